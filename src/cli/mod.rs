@@ -1,0 +1,125 @@
+//! Command-line interface: every clap type lives here or in the subcommand's own file;
+//! each subcommand has `run(&Context, Args) -> anyhow::Result<Outcome>` and only parses
+//! arguments, calls the library and reports.
+//!
+//! Exit codes: 0 success, 1 error, 2 usage error, 3 finished with warnings (for example
+//! skipped sessions or label contradictions left unresolved).
+
+use clap::{Args, Parser, Subcommand};
+use indicatif::{ProgressBar, ProgressStyle};
+
+mod completions;
+mod inspect;
+mod schema;
+
+pub const EXIT_OK: u8 = 0;
+pub const EXIT_ERROR: u8 = 1;
+pub const EXIT_USAGE: u8 = 2;
+pub const EXIT_WARNINGS: u8 = 3;
+
+/// engage: multimodal starting-engagement corpora and experiments for companion robots.
+#[derive(Debug, Parser, PartialEq)]
+#[command(name = "engage", version, about, long_about = None, after_help = "Exit codes: 0 ok, 1 error, 2 usage, 3 finished with warnings.")]
+pub struct Cli {
+    #[command(flatten)]
+    pub global: GlobalArgs,
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// Options every subcommand takes.
+#[derive(Debug, Args, PartialEq, Clone, Default)]
+pub struct GlobalArgs {
+    /// More log output on stderr (-v info, -vv debug, -vvv trace).
+    #[arg(short, long, global = true, action = clap::ArgAction::Count)]
+    pub verbose: u8,
+    /// Only errors on stderr; no progress bars.
+    #[arg(short, long, global = true, conflicts_with = "verbose")]
+    pub quiet: bool,
+}
+
+#[derive(Debug, Subcommand, PartialEq)]
+pub enum Command {
+    /// Show a recording's channels, message counts, time span, rates and usable sensors.
+    Inspect(inspect::InspectArgs),
+    /// Print the feature catalogue and the label set.
+    Schema(schema::SchemaArgs),
+    /// Print a shell completion script.
+    Completions(completions::CompletionsArgs),
+}
+
+/// How a command ended when it did not fail.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Outcome {
+    Ok,
+    /// Finished, with this many warnings worth a non-zero exit (code 3).
+    Warnings(usize),
+}
+
+/// What every subcommand may use: verbosity and progress reporting.
+pub struct Context {
+    pub quiet: bool,
+}
+
+impl Context {
+    pub fn new(g: &GlobalArgs) -> Self {
+        Self { quiet: g.quiet }
+    }
+
+    /// A progress bar on stderr (hidden when quiet or when stderr is not a terminal).
+    pub fn progress(&self, len: u64, what: &str) -> ProgressBar {
+        if self.quiet {
+            return ProgressBar::hidden();
+        }
+        let pb = ProgressBar::new(len);
+        pb.set_style(
+            ProgressStyle::with_template("{prefix:>12} [{bar:30}] {pos}/{len} {msg} ({elapsed}, eta {eta})")
+                .expect("valid template")
+                .progress_chars("=> "),
+        );
+        pb.set_prefix(what.to_string());
+        pb
+    }
+}
+
+pub fn init_logging(verbose: u8, quiet: bool) {
+    let level = if quiet {
+        "error"
+    } else {
+        match verbose {
+            0 => "warn",
+            1 => "info",
+            2 => "debug",
+            _ => "trace",
+        }
+    };
+    let filter = tracing_subscriber::EnvFilter::try_from_env("ENGAGE_LOG")
+        .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new(format!("engage={level},{level}")));
+    tracing_subscriber::fmt().with_env_filter(filter).with_writer(std::io::stderr).with_target(false).init();
+}
+
+pub fn dispatch(ctx: &Context, command: Command) -> anyhow::Result<Outcome> {
+    match command {
+        Command::Inspect(a) => inspect::run(ctx, a),
+        Command::Schema(a) => schema::run(ctx, a),
+        Command::Completions(a) => completions::run(ctx, a),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parses_whole_structs() {
+        let cli = Cli::try_parse_from(["engage", "-vv", "schema", "--json"]).unwrap();
+        assert_eq!(
+            cli,
+            Cli {
+                global: GlobalArgs { verbose: 2, quiet: false },
+                command: Command::Schema(schema::SchemaArgs { json: true }),
+            }
+        );
+        assert!(Cli::try_parse_from(["engage", "-q", "-v", "schema"]).is_err());
+    }
+}

@@ -1,0 +1,6 @@
+//! Frames: native-rate sensor streams and their synchronisation onto the laser's 80 ms
+//! clock, giving one row of the 99-feature catalogue per frame.
+
+pub mod stream;
+
+pub use stream::{Person, Sample, SensorStream, Skip};

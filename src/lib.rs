@@ -1,0 +1,22 @@
+//! engage turns what a companion robot recorded (laser range finder, Kinect v1 skeletons,
+//! RGB frames, 4-microphone audio, tablet touches) plus the experimenter's notes into a
+//! labeled 80 ms feature corpus, and runs the experiments of Vaufreydaz, Johal & Combe,
+//! "Starting Engagement Detection Toward a Companion Robot Using Multimodal Features":
+//! stratified 10-fold SVM and MLP, MRMR feature ranking, k-means checks, tables and figures.
+//!
+//! Modules, from the foundations up: [`catalogue`] (features and labels), [`recording`]
+//! (MCAP in and out), [`table`] (CSV/Parquet), [`frames`] (streams and 80 ms sync),
+//! [`learn`], [`report`]; the stages [`sensors`], [`simulate`], [`labels`], [`select`];
+//! and the orchestration that joins them.
+
+pub mod catalogue;
+pub mod frames;
+pub mod fsio;
+pub mod labels;
+pub mod learn;
+pub mod recording;
+pub mod report;
+pub mod select;
+pub mod sensors;
+pub mod simulate;
+pub mod table;

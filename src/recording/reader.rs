@@ -1,0 +1,292 @@
+//! Reads an engage recording (or any ROS 2 / ROS 1 MCAP with the same message types) and
+//! puts every message on the robot clock.
+
+use std::collections::{BTreeMap, HashMap};
+use std::path::{Path, PathBuf};
+
+use memmap2::Mmap;
+
+use super::msgs::{LaserScan, RosMessage, TfMessage, TransformStamped};
+use super::notes::{self, Note};
+use super::session::{SessionInfo, NOTES_METADATA, SESSION_METADATA};
+use super::topics::Topics;
+use super::{ros1, RecordingError};
+
+/// One channel as `engage inspect` shows it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ChannelInfo {
+    pub topic: String,
+    pub schema_name: String,
+    pub schema_encoding: String,
+    pub message_encoding: String,
+    pub message_count: u64,
+    /// Robot-clock log time of the first and last message.
+    pub first_nanos: i64,
+    pub last_nanos: i64,
+}
+
+impl ChannelInfo {
+    /// Mean message rate over the channel's span, Hz.
+    pub fn rate_hz(&self) -> f64 {
+        let span = (self.last_nanos - self.first_nanos) as f64 / 1e9;
+        if self.message_count < 2 || span <= 0.0 {
+            0.0
+        } else {
+            (self.message_count - 1) as f64 / span
+        }
+    }
+}
+
+/// A message as stored: log time and undecoded payload.
+#[derive(Debug, Clone)]
+pub struct RawMessage {
+    pub log_time_nanos: i64,
+    pub data: Vec<u8>,
+}
+
+/// A decoded message with its time on the robot clock (header stamp, shifted from the
+/// Kinect clock when its topic is on it).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Stamped<T> {
+    pub time_nanos: i64,
+    pub msg: T,
+}
+
+/// An opened recording.
+pub struct Recording {
+    path: PathBuf,
+    map: Mmap,
+    topics: Topics,
+    /// Session metadata (defaults when the recording has none, e.g. a researcher's own bag).
+    pub session: SessionInfo,
+    notes_csv: Option<String>,
+    channels: BTreeMap<String, (String, String, String)>,
+}
+
+impl Recording {
+    /// Opens and checks a recording: magic, summary, metadata.
+    pub fn open(path: &Path, topics: &Topics) -> Result<Self, RecordingError> {
+        let file = std::fs::File::open(path).map_err(|e| RecordingError::io(path, e))?;
+        // SAFETY: the file is opened read-only; engage never writes a recording in place
+        // (writers rename a finished temporary file), so the mapping does not change under us.
+        let map = unsafe { Mmap::map(&file) }.map_err(|e| RecordingError::io(path, e))?;
+        if map.len() < 8 || &map[..8] != b"\x89MCAP0\r\n" {
+            return Err(RecordingError::Corrupt {
+                path: path.to_path_buf(),
+                detail: "not an MCAP file (bad magic)".into(),
+            });
+        }
+        let summary = mcap::Summary::read(&map)
+            .map_err(|e| RecordingError::Corrupt {
+                path: path.to_path_buf(),
+                detail: format!("truncated or corrupt (summary unreadable: {e})"),
+            })?
+            .ok_or_else(|| RecordingError::Corrupt {
+                path: path.to_path_buf(),
+                detail: "no summary section (was the recording cut short?)".into(),
+            })?;
+        let mut session = SessionInfo::default();
+        let mut notes_csv = None;
+        for idx in &summary.metadata_indexes {
+            let md = mcap::read::metadata(&map, idx).map_err(|e| RecordingError::mcap(path, e))?;
+            if md.name == SESSION_METADATA {
+                session = SessionInfo::from_metadata(&md.metadata).map_err(|detail| {
+                    RecordingError::Corrupt { path: path.to_path_buf(), detail }
+                })?;
+            } else if md.name == NOTES_METADATA {
+                notes_csv = md.metadata.get("csv").cloned();
+            }
+        }
+        let mut channels = BTreeMap::new();
+        for ch in summary.channels.values() {
+            let (name, enc) = ch
+                .schema
+                .as_ref()
+                .map(|s| (s.name.clone(), s.encoding.clone()))
+                .unwrap_or_default();
+            channels.insert(ch.topic.clone(), (name, enc, ch.message_encoding.clone()));
+        }
+        Ok(Self { path: path.to_path_buf(), map, topics: topics.clone(), session, notes_csv, channels })
+    }
+
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    pub fn topics(&self) -> &Topics {
+        &self.topics
+    }
+
+    /// Whether the recording has a channel on `topic`.
+    pub fn has_topic(&self, topic: &str) -> bool {
+        self.channels.contains_key(topic)
+    }
+
+    /// Schema name of the channel on `topic`.
+    pub fn schema_of(&self, topic: &str) -> Option<&str> {
+        self.channels.get(topic).map(|c| c.0.as_str())
+    }
+
+    /// Every channel with its message count and time span, sorted by topic. Reads the file.
+    pub fn channels(&self) -> Result<Vec<ChannelInfo>, RecordingError> {
+        let mut out: BTreeMap<String, ChannelInfo> = BTreeMap::new();
+        for (topic, (schema_name, schema_encoding, message_encoding)) in &self.channels {
+            out.insert(
+                topic.clone(),
+                ChannelInfo {
+                    topic: topic.clone(),
+                    schema_name: schema_name.clone(),
+                    schema_encoding: schema_encoding.clone(),
+                    message_encoding: message_encoding.clone(),
+                    message_count: 0,
+                    first_nanos: i64::MAX,
+                    last_nanos: i64::MIN,
+                },
+            );
+        }
+        let stream = mcap::MessageStream::new(&self.map).map_err(|e| RecordingError::mcap(&self.path, e))?;
+        for m in stream {
+            let m = m.map_err(|e| RecordingError::mcap(&self.path, e))?;
+            if let Some(c) = out.get_mut(&m.channel.topic) {
+                c.message_count += 1;
+                let t = m.log_time as i64;
+                c.first_nanos = c.first_nanos.min(t);
+                c.last_nanos = c.last_nanos.max(t);
+            }
+        }
+        Ok(out.into_values().collect())
+    }
+
+    /// Every message of the given topics, in file order, in one pass over the file.
+    pub fn read_raw(&self, topics: &[&str]) -> Result<HashMap<String, Vec<RawMessage>>, RecordingError> {
+        let mut out: HashMap<String, Vec<RawMessage>> =
+            topics.iter().map(|t| (t.to_string(), Vec::new())).collect();
+        let stream = mcap::MessageStream::new(&self.map).map_err(|e| RecordingError::mcap(&self.path, e))?;
+        for m in stream {
+            let m = m.map_err(|e| RecordingError::mcap(&self.path, e))?;
+            if let Some(v) = out.get_mut(&m.channel.topic) {
+                v.push(RawMessage { log_time_nanos: m.log_time as i64, data: m.data.into_owned() });
+            }
+        }
+        Ok(out)
+    }
+
+    /// Checks that `topic` carries `T`, then decodes `raw` onto the robot clock, requiring
+    /// header stamps in non-decreasing order.
+    pub fn decode<T: RosMessage>(
+        &self,
+        topic: &str,
+        raw: &[RawMessage],
+        stamp_of: impl Fn(&T) -> i64,
+    ) -> Result<Vec<Stamped<T>>, RecordingError> {
+        self.expect_schema(topic, T::SCHEMA_NAME)?;
+        let offset = if self.topics.on_kinect_clock(topic) { self.session.kinect_clock_offset_nanos } else { 0 };
+        let mut out = Vec::with_capacity(raw.len());
+        let mut prev = i64::MIN;
+        for (index, r) in raw.iter().enumerate() {
+            let msg = T::decode(&r.data).map_err(|source| RecordingError::Decode {
+                path: self.path.clone(),
+                topic: topic.to_string(),
+                index,
+                log_time_nanos: r.log_time_nanos,
+                source,
+            })?;
+            let time_nanos = stamp_of(&msg) + offset;
+            if time_nanos < prev {
+                return Err(RecordingError::Unsorted {
+                    path: self.path.clone(),
+                    topic: topic.to_string(),
+                    index,
+                    time_nanos,
+                    previous_nanos: prev,
+                });
+            }
+            prev = time_nanos;
+            out.push(Stamped { time_nanos, msg });
+        }
+        Ok(out)
+    }
+
+    /// Reads and decodes one topic; `None` when the recording has no such channel.
+    pub fn read<T: RosMessage>(
+        &self,
+        topic: &str,
+        stamp_of: impl Fn(&T) -> i64,
+    ) -> Result<Option<Vec<Stamped<T>>>, RecordingError> {
+        if !self.has_topic(topic) {
+            return Ok(None);
+        }
+        let mut raw = self.read_raw(&[topic])?;
+        let raw = raw.remove(topic).unwrap_or_default();
+        self.decode(topic, &raw, stamp_of).map(Some)
+    }
+
+    fn expect_schema(&self, topic: &str, expected: &str) -> Result<(), RecordingError> {
+        match self.channels.get(topic) {
+            None => Err(RecordingError::MissingChannel { path: self.path.clone(), topic: topic.into() }),
+            Some((name, _, enc)) if name == expected && enc == "cdr" => Ok(()),
+            Some((name, _, enc)) => Err(RecordingError::UnknownSchema {
+                path: self.path.clone(),
+                topic: topic.into(),
+                found: format!("{name} ({enc})"),
+                expected: format!("{expected} (cdr)"),
+            }),
+        }
+    }
+
+    /// Laser scans from `raw`, accepting ROS 2 CDR and ROS 1 encodings.
+    pub fn decode_laser(&self, raw: &[RawMessage]) -> Result<Vec<Stamped<LaserScan>>, RecordingError> {
+        let topic = self.topics.laser.clone();
+        match self.channels.get(&topic) {
+            Some((name, _, enc)) if enc == "ros1" && (name == "sensor_msgs/LaserScan" || name == LaserScan::SCHEMA_NAME) => {
+                let mut out = Vec::with_capacity(raw.len());
+                let mut prev = i64::MIN;
+                for (index, r) in raw.iter().enumerate() {
+                    let msg = ros1::decode_laser_scan(&r.data).map_err(|source| RecordingError::Decode {
+                        path: self.path.clone(),
+                        topic: topic.clone(),
+                        index,
+                        log_time_nanos: r.log_time_nanos,
+                        source,
+                    })?;
+                    let t = msg.header.stamp_nanos;
+                    if t < prev {
+                        return Err(RecordingError::Unsorted { path: self.path.clone(), topic: topic.clone(), index, time_nanos: t, previous_nanos: prev });
+                    }
+                    prev = t;
+                    out.push(Stamped { time_nanos: t, msg });
+                }
+                Ok(out)
+            }
+            _ => self.decode(&topic, raw, |m: &LaserScan| m.header.stamp_nanos),
+        }
+    }
+
+    /// All laser scans of the recording.
+    pub fn laser_scans(&self) -> Result<Vec<Stamped<LaserScan>>, RecordingError> {
+        let topic = self.topics.laser.clone();
+        if !self.has_topic(&topic) {
+            return Err(RecordingError::MissingChannel { path: self.path.clone(), topic });
+        }
+        let mut raw = self.read_raw(&[&topic])?;
+        self.decode_laser(&raw.remove(&topic).unwrap_or_default())
+    }
+
+    /// The static transforms of `/tf_static` (empty when the recording has none).
+    pub fn static_transforms(&self) -> Result<Vec<TransformStamped>, RecordingError> {
+        let topic = self.topics.tf_static.clone();
+        Ok(self
+            .read::<TfMessage>(&topic, |_| 0)?
+            .unwrap_or_default()
+            .into_iter()
+            .flat_map(|m| m.msg.transforms)
+            .collect())
+    }
+
+    /// The experimenter notes carried in the recording, if any.
+    pub fn notes(&self) -> Option<Result<Vec<Note>, notes::NotesError>> {
+        let span = (self.session.end_nanos > self.session.start_nanos)
+            .then_some((self.session.start_nanos, self.session.end_nanos));
+        self.notes_csv.as_ref().map(|csv| notes::parse_csv(csv, &self.path, span))
+    }
+}
