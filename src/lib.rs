@@ -10,6 +10,8 @@
 //! and the orchestration that joins them.
 
 pub mod catalogue;
+pub mod evaluate;
+pub mod extract;
 pub mod frames;
 pub mod fsio;
 pub mod labels;

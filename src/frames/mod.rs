@@ -2,5 +2,7 @@
 //! clock, giving one row of the 99-feature catalogue per frame.
 
 pub mod stream;
+pub mod sync;
 
 pub use stream::{Person, Sample, SensorStream, Skip};
+pub use sync::{synchronise, SyncParams, TargetPolicy};

@@ -57,6 +57,17 @@ pub mod joint {
     pub const FOOT_RIGHT: usize = 19;
 }
 
+/// Kinect SDK skeleton-space axes (x to the sensor's left, y up, z out of the sensor) to
+/// the ROS body convention of the `kinect` frame in `/tf_static` (x forward, y left, z up).
+pub fn kinect_sdk_to_ros(p: [f64; 3]) -> [f64; 3] {
+    [p[2], p[0], p[1]]
+}
+
+/// Inverse of [`kinect_sdk_to_ros`].
+pub fn ros_to_kinect_sdk(p: [f64; 3]) -> [f64; 3] {
+    [p[1], p[2], p[0]]
+}
+
 /// A message type that can live on an MCAP channel.
 pub trait RosMessage: Sized {
     /// ROS 2 type name, e.g. `sensor_msgs/msg/LaserScan`.
