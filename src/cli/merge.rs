@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use anyhow::{bail, Context as _};
+use anyhow::bail;
 use clap::Args;
 use engage::table::{Column, Table};
 
@@ -48,5 +48,5 @@ pub fn run(_ctx: &Context, args: MergeArgs) -> anyhow::Result<Outcome> {
         t.write_parquet(&args.out)?;
     }
     println!("{} rows -> {}", t.n_rows(), args.out.display());
-    Ok(Outcome::Ok).context("merge")
+    Ok(Outcome::Ok)
 }

@@ -5,6 +5,10 @@ use serde::{Deserialize, Serialize};
 
 use crate::frames::SyncParams;
 use crate::recording::Topics;
+use crate::sensors::audio::{AudioExtractor, AudioParams};
+use crate::sensors::body::{BodyExtractor, BodyParams};
+use crate::sensors::face::{FaceExtractor, FaceParams};
+use crate::sensors::laser::{LaserExtractor, LaserParams};
 use crate::sensors::Extractor;
 
 /// Everything `engage extract` can be told. Every field defaults as documented on its type.
@@ -15,19 +19,33 @@ pub struct ExtractConfig {
     pub topics: Topics,
     /// 80 ms synchronisation (defaults: `corpus-schema/sync.md`).
     pub sync: SyncParams,
+    /// Pedestrian tracking (defaults: `corpus-schema/laser.md`).
+    pub laser: LaserParams,
+    /// Body pose (defaults: `corpus-schema/body.md`).
+    pub body: BodyParams,
+    /// Face detection (defaults: `corpus-schema/faces.md`).
+    pub face: FaceParams,
+    /// Speech activity and sound source (defaults: `corpus-schema/audio.md`).
+    pub audio: AudioParams,
 }
 
 impl ExtractConfig {
+    /// Checks every section; the message names the bad value.
     pub fn check(&self) -> Result<(), String> {
-        self.sync.check()
-    }
-
-    /// Reads a TOML file holding an `[extract]` table or the bare fields.
-    pub fn from_toml(text: &str) -> Result<Self, String> {
-        toml::from_str(text).map_err(|e| e.to_string())
+        self.sync.check()?;
+        self.laser.check()?;
+        self.body.check().map_err(|e| e.to_string())?;
+        self.face.check().map_err(|e| e.to_string())?;
+        self.audio.check()?;
+        Ok(())
     }
 }
 
-pub(super) fn build_extractors(_cfg: &ExtractConfig) -> Vec<Box<dyn Extractor>> {
-    Vec::new()
+pub(super) fn build_extractors(cfg: &ExtractConfig) -> Result<Vec<Box<dyn Extractor>>, String> {
+    Ok(vec![
+        Box::new(LaserExtractor { params: cfg.laser.clone() }),
+        Box::new(BodyExtractor::new(cfg.body.clone()).map_err(|e| e.to_string())?),
+        Box::new(FaceExtractor::new(cfg.face.clone()).map_err(|e| e.to_string())?),
+        Box::new(AudioExtractor::new(cfg.audio.clone()).map_err(|e| e.to_string())?),
+    ])
 }

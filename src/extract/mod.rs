@@ -58,14 +58,14 @@ pub struct SessionReport {
 }
 
 /// The extractors engage runs, in order; each is enabled when its first topic is present.
-pub fn extractors(cfg: &ExtractConfig) -> Vec<Box<dyn Extractor>> {
-    config::build_extractors(cfg)
+pub fn extractors(cfg: &ExtractConfig) -> Result<Vec<Box<dyn Extractor>>, ExtractError> {
+    config::build_extractors(cfg).map_err(ExtractError::Config)
 }
 
 /// Extracts one recording into frames (and streams), without writing anything.
 pub fn extract_recording(path: &Path, cfg: &ExtractConfig) -> Result<(Table, Vec<SensorStream>, Vec<String>), ExtractError> {
     let rec = Recording::open(path, &cfg.topics)?;
-    let all = extractors(cfg);
+    let all = extractors(cfg)?;
     let enabled: Vec<&Box<dyn Extractor>> = all
         .iter()
         .filter(|e| e.topics(&cfg.topics).first().is_some_and(|t| rec.has_topic(t)))

@@ -184,6 +184,41 @@ pub struct ReproduceConfig {
     pub note: String,
 }
 
+fn load_value(path: &Path, depth: usize) -> Result<toml::Value, String> {
+    if depth > 8 {
+        return Err(format!("{}: `base` chain too deep", path.display()));
+    }
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut value: toml::Value = toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    let base = value.as_table_mut().and_then(|t| t.remove("base"));
+    match base {
+        None => Ok(value),
+        Some(toml::Value::String(b)) => {
+            let bp = path.parent().unwrap_or(Path::new(".")).join(b);
+            let mut merged = load_value(&bp, depth + 1)?;
+            merge(&mut merged, value);
+            Ok(merged)
+        }
+        Some(other) => Err(format!("{}: base = {other} must be a file name", path.display())),
+    }
+}
+
+fn merge(into: &mut toml::Value, over: toml::Value) {
+    match (into, over) {
+        (toml::Value::Table(a), toml::Value::Table(b)) => {
+            for (k, v) in b {
+                match a.get_mut(&k) {
+                    Some(existing) if existing.is_table() && v.is_table() => merge(existing, v),
+                    _ => {
+                        a.insert(k, v);
+                    }
+                }
+            }
+        }
+        (slot, v) => *slot = v,
+    }
+}
+
 fn default_out() -> PathBuf {
     PathBuf::from("out/paper")
 }
@@ -193,10 +228,12 @@ fn all_experiments() -> Vec<Experiment> {
 }
 
 impl ReproduceConfig {
-    /// Reads and checks a config file; errors name the file and the bad value.
+    /// Reads and checks a config file; errors name the file and the bad value. A file may
+    /// start from another with `base = "other.toml"` (relative to itself): its tables are
+    /// merged key by key over the base's.
     pub fn load(path: &Path) -> Result<Self, String> {
-        let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-        let cfg: Self = toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+        let value = load_value(path, 0)?;
+        let cfg: Self = value.try_into().map_err(|e| format!("{}: {e}", path.display()))?;
         cfg.check().map_err(|e| format!("{}: {e}", path.display()))?;
         Ok(cfg)
     }
@@ -253,7 +290,7 @@ mod tests {
 
     #[test]
     fn shipped_configs_parse_and_check() {
-        for f in ["paper.toml", "ci.toml"] {
+        for f in ["paper.toml", "ci.toml", "dataset.toml", "first.toml", "mrmr.toml", "kmeans.toml", "second.toml", "beyond.toml"] {
             let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("experiments").join(f);
             ReproduceConfig::load(&p).unwrap();
         }

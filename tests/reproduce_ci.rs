@@ -1,0 +1,120 @@
+//! CI reproduces the paper on a small simulated corpus (`experiments/ci.toml`) and checks
+//! the outputs: every table and figure present, rates within [0, 1], confusion matrices that
+//! sum to the fold sizes, LaTeX that parses, images that decode, and the same bytes twice.
+
+use std::path::Path;
+use std::process::Command;
+
+use engage::report::table::check_latex;
+
+fn reproduce(corpus: &Path, out: &Path) {
+    let status = Command::new(env!("CARGO_BIN_EXE_engage"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(["-q", "reproduce", "--config", "experiments/ci.toml", "--corpus"])
+        .arg(corpus)
+        .arg("--out")
+        .arg(out)
+        .status()
+        .unwrap();
+    // 0, or 3 when label contradictions remain for review
+    assert!(matches!(status.code(), Some(0) | Some(3)), "reproduce exited {status:?}");
+}
+
+fn simulate(corpus: &Path) {
+    let status = Command::new(env!("CARGO_BIN_EXE_engage"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(["-q", "simulate", "--config", "experiments/sim/ci.toml", "--out"])
+        .arg(corpus)
+        .status()
+        .unwrap();
+    assert!(status.success());
+}
+
+fn files(dir: &Path, ext: &str) -> Vec<std::path::PathBuf> {
+    let mut v: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == ext))
+        .collect();
+    v.sort();
+    v
+}
+
+fn check_rates(v: &serde_json::Value, path: &str) {
+    match v {
+        serde_json::Value::Object(m) => {
+            for (k, x) in m {
+                let p = format!("{path}.{k}");
+                if ["precision", "recall", "f1", "accuracy", "kappa_free"].contains(&k.as_str()) {
+                    if let Some(f) = x.as_f64() {
+                        assert!((0.0..=1.0).contains(&f), "{p} = {f} is not a rate");
+                    }
+                }
+                check_rates(x, &p);
+            }
+        }
+        serde_json::Value::Array(a) => a.iter().enumerate().for_each(|(i, x)| check_rates(x, &format!("{path}[{i}]"))),
+        _ => {}
+    }
+}
+
+#[test]
+fn ci_reproduction_writes_every_table_and_figure() {
+    let dir = tempfile::tempdir().unwrap();
+    let corpus = dir.path().join("corpus");
+    simulate(&corpus);
+    let out = dir.path().join("out");
+    reproduce(&corpus, &out);
+
+    let report = std::fs::read_to_string(out.join("REPORT.md")).unwrap();
+    for heading in ["The dataset in numbers", "First experiment", "MRMR", "k-means", "Second experiment", "Grouped folds", "Anticipation"] {
+        assert!(report.contains(heading), "REPORT.md has a section on {heading}");
+    }
+    assert!(report.contains("simulated"), "the report says the corpus is simulated");
+
+    let tables = out.join("tables");
+    let tex = files(&tables, "tex");
+    assert!(tex.len() >= 8, "tables: {tex:?}");
+    for t in &tex {
+        let text = std::fs::read_to_string(t).unwrap();
+        check_latex(&text).unwrap_or_else(|e| panic!("{}: {e}", t.display()));
+        let stem = t.file_stem().unwrap().to_string_lossy().to_string();
+        assert!(tables.join(format!("{stem}.md")).exists() && tables.join(format!("{stem}.csv")).exists());
+    }
+    for name in ["mlp_5class", "svm_5class", "svm_3class", "mrmr32", "mrmr99", "kmeans"] {
+        assert!(tables.join(format!("{name}.tex")).exists(), "table {name}");
+    }
+    let figures = out.join("figures");
+    let pngs = files(&figures, "png");
+    for name in ["class_shares_5", "class_shares_3", "mrmr_precision", "mrmr_recall", "kmeans_separation"] {
+        assert!(figures.join(format!("{name}.png")).exists(), "figure {name}");
+        assert!(figures.join(format!("{name}.svg")).exists(), "figure {name} svg");
+    }
+    for p in &pngs {
+        image::open(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
+    }
+
+    // confusion matrices sum to the test folds; every rate is a rate
+    let results = out.join("results");
+    let mut checked = 0;
+    for j in files(&results, "json") {
+        let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&j).unwrap()).unwrap();
+        check_rates(&v, &j.display().to_string());
+        if let (Some(confusions), Some(sizes)) = (v.get("fold_confusions").and_then(|c| c.as_array()), v.get("fold_test_sizes").and_then(|c| c.as_array())) {
+            for (m, n) in confusions.iter().zip(sizes) {
+                let total: u64 = m.as_array().unwrap().iter().flat_map(|r| r.as_array().unwrap().iter().map(|x| x.as_u64().unwrap())).sum();
+                assert_eq!(total, n.as_u64().unwrap(), "{}: a fold's confusion matrix sums to its test size", j.display());
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked >= 10, "checked {checked} fold confusion matrices");
+
+    // deterministic: the same config gives byte-identical tables
+    let again = dir.path().join("again");
+    reproduce(&corpus, &again);
+    for t in files(&tables, "md") {
+        let other = again.join("tables").join(t.file_name().unwrap());
+        assert_eq!(std::fs::read(&t).unwrap(), std::fs::read(&other).unwrap(), "{} differs between two runs", t.display());
+    }
+}
