@@ -66,9 +66,13 @@ pub fn extractors(cfg: &ExtractConfig) -> Result<Vec<Box<dyn Extractor>>, Extrac
 pub fn extract_recording(path: &Path, cfg: &ExtractConfig) -> Result<(Table, Vec<SensorStream>, Vec<String>), ExtractError> {
     let rec = Recording::open(path, &cfg.topics)?;
     let all = extractors(cfg)?;
+    // An extractor runs when one of its sensor channels is present; poses, odometry and
+    // the audio format only accompany them.
+    let t = &cfg.topics;
+    let auxiliary = [&t.tf_static, &t.odom, &t.audio_info];
     let enabled: Vec<&Box<dyn Extractor>> = all
         .iter()
-        .filter(|e| e.topics(&cfg.topics).first().is_some_and(|t| rec.has_topic(t)))
+        .filter(|e| e.topics(t).iter().filter(|x| !auxiliary.contains(x)).any(|x| rec.has_topic(x)))
         .collect();
     if !enabled.iter().any(|e| e.name() == "laser") {
         return Err(crate::recording::RecordingError::MissingChannel {

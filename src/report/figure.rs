@@ -116,9 +116,18 @@ impl LineChart {
                 })
                 .draw()
                 .map_err(|e| fig_err(&self.title, e))?;
-            for (i, s) in self.series.iter().enumerate() {
-                let color = if s.reference { PALETTE[5] } else { PALETTE[i % 5] };
-                let style = ShapeStyle::from(&color).stroke_width(if s.reference { 1 } else { 2 });
+            // a reference line takes the colour of the data series of the same position,
+            // lightened, so "telemeter, will_interact" pairs with "will_interact"
+            let (mut data_i, mut ref_i) = (0, 0);
+            for s in self.series.iter() {
+                let color = if s.reference {
+                    ref_i += 1;
+                    PALETTE[(ref_i - 1) % 5].mix(0.45).to_rgba()
+                } else {
+                    data_i += 1;
+                    PALETTE[(data_i - 1) % 5].to_rgba()
+                };
+                let style = ShapeStyle::from(&color).stroke_width(if s.reference { 3 } else { 2 });
                 let pts: Vec<(f64, f64)> = s.points.iter().map(|&(x, y)| (tx(x), y)).collect();
                 chart
                     .draw_series(LineSeries::new(pts.clone(), style))

@@ -5,7 +5,7 @@
 use serde::Serialize;
 
 use super::output::f2;
-use super::{paper, FitRecord, ReproduceError, Run};
+use super::{paper, FitRecord, OofSet, ReproduceError, Run};
 use crate::catalogue::{catalogue, Label};
 use crate::learn::anticipation::Roles;
 use crate::learn::{self, AnticipationParams, CvReport, Dataset, FoldKind, FoldSpec, MlpParams, ModelSpec, SvmParams};
@@ -154,8 +154,13 @@ pub fn first(run: &mut Run) -> Result<(), ReproduceError> {
         ("svm", "Multi-class SVM (engage's libsvm-rule C-SVC)", paper::SVM_TELEMETER, paper::SVM_MULTIMODAL),
     ] {
         let spec = fold_spec(run, model_name, kind, k);
-        let (r_tel, _) = cross_validate(run, &format!("{model_name}_5class_telemeter"), &d_tel, model_name, "telemeter", Map::Five, spec.clone())?;
-        let (r_mm, _) = cross_validate(run, &format!("{model_name}_5class_multimodal"), &d_mm, model_name, "multimodal", Map::Five, spec)?;
+        let (r_tel, p_tel) = cross_validate(run, &format!("{model_name}_5class_telemeter"), &d_tel, model_name, "telemeter", Map::Five, spec.clone())?;
+        let (r_mm, p_mm) = cross_validate(run, &format!("{model_name}_5class_multimodal"), &d_mm, model_name, "multimodal", Map::Five, spec)?;
+        if model_name == "svm" {
+            for (set, d, pred) in [("telemeter", &d_tel, p_tel), ("multimodal", &d_mm, p_mm)] {
+                run.svm_oof.push(OofSet { set: set.into(), classes: d.classes.clone(), truth: d.y.clone(), pred });
+            }
+        }
         let t = pr_table(
             &format!("{model_name}_5class"),
             &format!("{title}, 5 classes: telemeter condition, then multimodal condition"),
@@ -239,7 +244,7 @@ pub fn grouped(run: &mut Run) -> Result<(), ReproduceError> {
 
 pub fn anticipation(run: &mut Run) -> Result<(), ReproduceError> {
     let k = run.cfg.cv.folds;
-    run.stage("anticipation", 2 * k);
+    run.stage("anticipation", if run.svm_oof.len() == 2 { 0 } else { 2 * k });
     let times: Vec<i64> = run.corpus.numbers("time_nanos")?.iter().map(|&t| t as i64).collect();
     let sessions = run.corpus.texts("session")?;
     let params = AnticipationParams { k: run.cfg.cv.detect_frames };
@@ -250,15 +255,21 @@ pub fn anticipation(run: &mut Run) -> Result<(), ReproduceError> {
     );
     let mut reports = Vec::new();
     for set in ["telemeter", "multimodal"] {
-        let feats = features(set);
-        let d = dataset(run, &feats, Map::Five)?;
-        let spec = fold_spec(run, "svm", paper_kind(run), k);
-        let (_, pred) = cross_validate(run, &format!("svm_5class_{set}_predictions"), &d, "svm", set, Map::Five, spec)?;
-        let idx = |c: &str| d.classes.iter().position(|x| x == c);
+        // the first experiment's predictions when it ran, else a cross-validation of its own
+        let oof = match run.svm_oof.iter().position(|o| o.set == set) {
+            Some(i) => run.svm_oof.swap_remove(i),
+            None => {
+                let d = dataset(run, &features(set), Map::Five)?;
+                let spec = fold_spec(run, "svm", paper_kind(run), k);
+                let (_, pred) = cross_validate(run, &format!("svm_5class_{set}"), &d, "svm", set, Map::Five, spec)?;
+                OofSet { set: set.into(), classes: d.classes, truth: d.y, pred }
+            }
+        };
+        let idx = |c: &str| oof.classes.iter().position(|x| x == c);
         let (Some(w), Some(i), Some(s)) = (idx("will_interact"), idx("interact"), idx("someone_around")) else {
             continue;
         };
-        let a = learn::anticipation(&times, &sessions, &d.y, &pred, Roles { will_interact: w, interact: i, someone_around: s }, &params);
+        let a = learn::anticipation(&times, &sessions, &oof.truth, &oof.pred, Roles { will_interact: w, interact: i, someone_around: s }, &params);
         let opt = |v: Option<f64>| v.map_or("–".to_string(), |x| format!("{x:.1}"));
         t.push_row(vec![
             set.to_string(),

@@ -80,6 +80,17 @@ pub(crate) struct Run<'a> {
     pub top7: Option<Vec<String>>,
     /// Every model fit of the run, for the cost estimate with other tools.
     pub fits: Vec<FitRecord>,
+    /// Out-of-fold SVM predictions of the first experiment, per feature set, reused by the
+    /// anticipation figures: (set, classes, truth, predictions).
+    pub svm_oof: Vec<OofSet>,
+}
+
+/// Out-of-fold predictions of one cross-validation.
+pub(crate) struct OofSet {
+    pub set: String,
+    pub classes: Vec<String>,
+    pub truth: Vec<usize>,
+    pub pred: Vec<Option<usize>>,
 }
 
 /// One classifier fit and its prediction, as timed.
@@ -151,7 +162,7 @@ pub fn run(cfg: &ReproduceConfig, opts: &RunOptions, on_event: &(dyn Fn(Event) +
     timings.push(("label".to_string(), t.elapsed().as_secs_f64()));
 
     let corpus = Table::read(&labeled.out)?;
-    let mut run = Run { cfg, corpus, out: Output::default(), on_event, timings, top7: None, fits: Vec::new() };
+    let mut run = Run { cfg, corpus, out: Output::default(), on_event, timings, top7: None, fits: Vec::new(), svm_oof: Vec::new() };
     let mut order = cfg.run.clone();
     order.sort();
     order.dedup();

@@ -29,10 +29,11 @@ pub fn preamble(
             "**The corpus is simulated.** The paper's 300 GB corpus is not available; `engage simulate` built a corpus in the same recording format from `{}` (seed {}): {} sessions, {} participants, {} interactions, {} frames ({}). Recordings, notes and ground truth are in `{}`. The extractors and the labeling read only the recordings and the notes, never the ground truth. The numbers below therefore test the method and the tool, not the paper's data: where they differ from the paper's, the simulated world is the first suspect.\n\n",
             path.display(), sim.seed, sim.sessions.len(), sim.participants, sim.interactions, sim.frames, hms(sim.duration_s), corpus_dir.display()
         )),
-        None => s.push_str(&format!(
-            "Corpus: `{}` ({} recordings). If it was made by `engage simulate`, the numbers test the method and the tool, not the paper's data.\n\n",
+        None if corpus_dir.join("truth").is_dir() => s.push_str(&format!(
+            "**The corpus is simulated.** `{}` ({} recordings) was written by `engage simulate` (its ground truth is in `truth/`, which neither the extractors nor the labeling read). The numbers test the method and the tool, not the paper's data: where they differ from the paper's, the simulated world is the first suspect.\n\n",
             corpus_dir.display(), extracted.len()
         )),
+        None => s.push_str(&format!("Corpus: `{}` ({} recordings).\n\n", corpus_dir.display(), extracted.len())),
     }
     let frames: usize = extracted.iter().map(|r| r.frames).sum();
     s.push_str(&format!(

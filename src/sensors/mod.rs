@@ -28,7 +28,8 @@ pub enum SensorError {
 pub trait Extractor: Sync {
     /// Short name (`laser`, `body`, `face`, `audio`).
     fn name(&self) -> &'static str;
-    /// Topics this extractor reads; the first is the one whose presence enables it.
+    /// Topics this extractor reads. It runs when any of them other than `/tf_static`,
+    /// `/odom` and the audio format channel is present.
     fn topics(&self, topics: &Topics) -> Vec<String>;
     /// Runs on the raw messages of its topics (read in one pass by the caller).
     fn extract(
