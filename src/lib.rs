@@ -18,6 +18,7 @@ pub mod labels;
 pub mod learn;
 pub mod recording;
 pub mod report;
+pub mod reproduce;
 pub mod select;
 pub mod sensors;
 pub mod simulate;

@@ -8,9 +8,20 @@
 use clap::{Args, Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
 
+mod audio;
 mod completions;
+mod cv;
+mod evaluate;
+mod extract;
+mod faces;
+mod merge;
+mod reproduce;
 mod inspect;
+mod kmeans;
+mod mrmr;
+mod label;
 mod schema;
+mod simulate;
 
 pub const EXIT_OK: u8 = 0;
 pub const EXIT_ERROR: u8 = 1;
@@ -44,6 +55,28 @@ pub enum Command {
     Inspect(inspect::InspectArgs),
     /// Print the feature catalogue and the label set.
     Schema(schema::SchemaArgs),
+    /// Extract 80 ms frames from recordings (a corpus directory or one recording).
+    Extract(extract::ExtractArgs),
+    /// Label a corpus's frames with the five classes (or three), write review sheets.
+    Label(label::LabelArgs),
+    /// Run the paper's experiments end to end and write its tables and figures.
+    Reproduce(reproduce::ReproduceArgs),
+    /// Rank a table's features by minimum redundancy, maximum relevance (MID, MIQ, FCD, FCQ).
+    Mrmr(mrmr::MrmrArgs),
+    /// k-means over a range of k and how two classes separate over the clusters.
+    Kmeans(kmeans::KmeansArgs),
+    /// Join tables with the same columns (per-session or per-job outputs).
+    Merge(merge::MergeArgs),
+    /// Print the 10 ms speech decisions and 8 Hz sound directions of WAV files.
+    Audio(audio::AudioArgs),
+    /// Print the face boxes found in image files (CSV or JSON).
+    Faces(faces::FacesArgs),
+    /// Cross-validate an SVM or MLP on a table or an experiment config (per-class precision, recall, F1).
+    Cv(cv::CvArgs),
+    /// Score a stage against a simulated corpus's ground truth (laser tracking, ...).
+    Evaluate(evaluate::EvaluateArgs),
+    /// Write a synthetic corpus (recordings, notes, ground truth) from a simulation config.
+    Simulate(simulate::SimulateArgs),
     /// Print a shell completion script.
     Completions(completions::CompletionsArgs),
 }
@@ -102,7 +135,18 @@ pub fn dispatch(ctx: &Context, command: Command) -> anyhow::Result<Outcome> {
     match command {
         Command::Inspect(a) => inspect::run(ctx, a),
         Command::Schema(a) => schema::run(ctx, a),
+        Command::Audio(a) => audio::run(ctx, a),
+        Command::Faces(a) => faces::run(ctx, a),
         Command::Completions(a) => completions::run(ctx, a),
+        Command::Cv(a) => cv::run(ctx, a),
+        Command::Evaluate(a) => evaluate::run(ctx, a),
+        Command::Simulate(a) => simulate::run(ctx, a),
+        Command::Extract(a) => extract::run(ctx, a),
+        Command::Merge(a) => merge::run(ctx, a),
+        Command::Mrmr(a) => mrmr::run(ctx, a),
+        Command::Kmeans(a) => kmeans::run(ctx, a),
+        Command::Reproduce(a) => reproduce::run(ctx, a),
+        Command::Label(a) => label::run(ctx, a),
     }
 }
 

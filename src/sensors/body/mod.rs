@@ -1,1 +1,214 @@
-//! body extractor.
+//! The body extractor: Kinect v1 skeletons (`engage_msgs/Skeletons`, 30 Hz) to the
+//! skeleton features (number of skeletons, tracking id, the 60 joint coordinates) and the
+//! Schegloff body-pose metrics of [`pose`], one sample per depth frame, each person placed
+//! in the robot frame through the Kinect's pose in `/tf_static`.
+//!
+//! Definitions and the tracking-state policy: `corpus-schema/body.md`.
+
+use std::collections::HashMap;
+
+use serde::{Deserialize, Serialize};
+
+use crate::frames::{Person, Sample, SensorStream, Skip};
+use crate::recording::msgs::{
+    body_state, kinect_sdk_to_ros, Skeletons, Transform, TransformStamped, KINECT_JOINT_NAMES,
+};
+use crate::recording::topics::frame;
+use crate::recording::{RawMessage, Recording, Topics};
+
+use super::{Extractor, SensorError};
+
+pub mod pose;
+
+pub use pose::{body_features, segment_rot, wrap_angle, BodyFeatures, Segment, SegmentPose, SkeletonSkip};
+
+/// Names of the 20 body-pose features in catalogue order.
+pub const POSE_COLUMNS: [&str; 20] = [
+    "stancePose_x",
+    "stancePose_y",
+    "stancePose_z",
+    "stancePose_rot",
+    "hipPose_x",
+    "hipPose_y",
+    "hipPose_z",
+    "hipPose_rot",
+    "torsoPose_x",
+    "torsoPose_y",
+    "torsoPose_z",
+    "torsoPose_rot",
+    "shoulderPose_x",
+    "shoulderPose_y",
+    "shoulderPose_z",
+    "shoulderPose_rot",
+    "hipTorque",
+    "torsoTorque",
+    "shoulderTorque",
+    "skl_dist",
+];
+
+/// Extra per-person columns of the native stream (not catalogue features).
+pub const EXTRA_COLUMNS: [&str; 2] = ["joints_inferred", "segments_inferred"];
+
+/// Person columns of the body stream: `skl_id`, the 60 joint coordinates
+/// (`<Joint>_x/_y/_z` in SDK joint order), the 20 body-pose features, then [`EXTRA_COLUMNS`].
+pub fn person_columns() -> Vec<String> {
+    let mut c = vec!["skl_id".to_string()];
+    for n in KINECT_JOINT_NAMES {
+        for a in ["x", "y", "z"] {
+            c.push(format!("{n}_{a}"));
+        }
+    }
+    c.extend(POSE_COLUMNS.iter().map(|s| s.to_string()));
+    c.extend(EXTRA_COLUMNS.iter().map(|s| s.to_string()));
+    c
+}
+
+/// Tunables of the body extractor.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct BodyParams {
+    /// Also report bodies in the SDK's position-only state (only their centre is known;
+    /// joints and pose take neutral values). Default `false`: only fully tracked skeletons.
+    pub include_position_only: bool,
+}
+
+impl Default for BodyParams {
+    fn default() -> Self {
+        Self { include_position_only: false }
+    }
+}
+
+impl BodyParams {
+    /// Nothing to check today; kept so every params struct is validated the same way.
+    pub fn check(&self) -> Result<(), SensorError> {
+        Ok(())
+    }
+}
+
+/// Pose of `child` in the robot frame (`base_link`), composing the static transforms up to
+/// it; identity when `child` is absent or its chain does not reach `base_link`.
+pub fn pose_in_robot(transforms: &[TransformStamped], child: &str) -> Transform {
+    let mut chain = Vec::new();
+    let mut cur = child.to_string();
+    for _ in 0..16 {
+        if cur == frame::ROBOT {
+            break;
+        }
+        match transforms.iter().find(|t| t.child_frame_id == cur) {
+            Some(t) => {
+                chain.push(t.transform);
+                cur = t.header.frame_id.clone();
+            }
+            None => return Transform::default(),
+        }
+    }
+    if cur != frame::ROBOT {
+        return Transform::default();
+    }
+    compose_chain(&chain)
+}
+
+/// Composes child-to-parent transforms listed from the innermost outward.
+fn compose_chain(chain: &[Transform]) -> Transform {
+    let mut acc = Transform::default();
+    for t in chain {
+        // acc maps child -> this transform's child frame; prepend t (outer).
+        let translation = t.apply(acc.translation);
+        let [ax, ay, az, aw] = t.rotation;
+        let [bx, by, bz, bw] = acc.rotation;
+        let rotation = [
+            aw * bx + ax * bw + ay * bz - az * by,
+            aw * by - ax * bz + ay * bw + az * bx,
+            aw * bz + ax * by - ay * bx + az * bw,
+            aw * bw - ax * bx - ay * by - az * bz,
+        ];
+        acc = Transform { translation, rotation };
+    }
+    acc
+}
+
+/// The body extractor (name `body`).
+#[derive(Debug, Clone, Default)]
+pub struct BodyExtractor {
+    pub params: BodyParams,
+}
+
+impl BodyExtractor {
+    pub fn new(params: BodyParams) -> Result<Self, SensorError> {
+        params.check()?;
+        Ok(Self { params })
+    }
+
+    /// Turns decoded skeleton frames into the body stream; `kinect` is the Kinect's pose
+    /// in the robot frame.
+    pub fn stream(&self, frames: &[crate::recording::Stamped<Skeletons>], kinect: &Transform) -> SensorStream {
+        let cols = person_columns();
+        let cols: Vec<&str> = cols.iter().map(|s| s.as_str()).collect();
+        let mut out = SensorStream::new("body", &["nb_skeletons"], &cols);
+        for f in frames {
+            let mut people = Vec::new();
+            for b in &f.msg.bodies {
+                let position_only = b.tracking_state == body_state::POSITION_ONLY;
+                if b.tracking_state != body_state::TRACKED && !(position_only && self.params.include_position_only) {
+                    continue;
+                }
+                let feats = match body_features(b) {
+                    Ok(x) => x,
+                    Err(e) => {
+                        out.skipped.push(Skip {
+                            time_nanos: f.time_nanos,
+                            reason: format!("skeleton {}: {e}", b.tracking_id),
+                        });
+                        continue;
+                    }
+                };
+                let (bearing_rad, distance_m) = match feats.centre(b) {
+                    Some(c) => {
+                        let p = kinect.apply(kinect_sdk_to_ros(c));
+                        (Some(p[1].atan2(p[0])), Some(p[0].hypot(p[1])))
+                    }
+                    None => (None, None),
+                };
+                let mut values = Vec::with_capacity(cols.len());
+                values.push(b.tracking_id as f64);
+                if position_only {
+                    values.extend(std::iter::repeat(0.0).take(80));
+                } else {
+                    values.extend(feats.joints.iter().flatten());
+                    values.extend(feats.pose_values());
+                }
+                values.push(feats.joints_inferred as f64);
+                values.push(feats.segments_inferred() as f64);
+                people.push(Person { id: b.tracking_id as i64, bearing_rad, distance_m, values });
+            }
+            out.samples.push(Sample { time_nanos: f.time_nanos, scene: vec![people.len() as f64], people });
+        }
+        out
+    }
+}
+
+impl Extractor for BodyExtractor {
+    fn name(&self) -> &'static str {
+        "body"
+    }
+
+    fn topics(&self, topics: &Topics) -> Vec<String> {
+        vec![topics.skeletons.clone()]
+    }
+
+    fn extract(&self, recording: &Recording, raw: &HashMap<String, Vec<RawMessage>>) -> Result<Vec<SensorStream>, SensorError> {
+        let topic = &recording.topics().skeletons;
+        let empty = Vec::new();
+        let msgs = raw.get(topic).unwrap_or(&empty);
+        let frames = if msgs.is_empty() {
+            Vec::new()
+        } else {
+            recording.decode(topic, msgs, |m: &Skeletons| m.header.stamp_nanos)?
+        };
+        let kinect = pose_in_robot(&recording.static_transforms()?, frame::KINECT);
+        Ok(vec![self.stream(&frames, &kinect)])
+    }
+}
+
+#[cfg(test)]
+mod tests;

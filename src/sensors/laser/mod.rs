@@ -1,1 +1,324 @@
-//! laser extractor.
+//! The laser extractor: pedestrians around the robot from a single-row laser range finder,
+//! as in the paper's "Spacial features" — adaptive background subtraction per beam
+//! ([`background`]), feet as shin-wide clusters of foreground returns ([`feet`]), a Kalman
+//! filter per foot with gated Hungarian association ([`tracker`]), and pedestrians by feet
+//! pairing on a constant space between legs ([`pedestrians`]). Tracking runs in the odometry
+//! frame when the recording has `/odom` (so a moving robot works) and reports pedestrians in
+//! the robot frame: `cible_x`, `cible_y`, speed, acceleration, distance, one sample per scan.
+//!
+//! Documented skips (counted in [`SensorStream::skipped`], no sample for that scan): a scan
+//! with no usable reading (all NaN/0/below `range_min`), a scan not later than the previous
+//! one, a scan with an empty or degenerate beam layout, and a scan whose beam layout
+//! (count, `angle_min`, `angle_increment`) differs from the previous one — that scan resets
+//! the background model, which it initialises; tracks carry on.
+
+pub mod assign;
+pub mod background;
+pub mod feet;
+pub mod kalman;
+pub mod params;
+pub mod pedestrians;
+pub mod pose;
+pub mod tracker;
+
+#[cfg(test)]
+mod tests;
+#[cfg(test)]
+mod testscene;
+
+use std::collections::HashMap;
+
+use background::{reading, Background, BeamGeometry, Reading};
+use feet::{FeetDetector, FootDetection};
+use pedestrians::PedestrianTracker;
+use pose::{Affine2, OdomTrack};
+use tracker::FootTracker;
+
+pub use params::{LaserParams, MotionModel};
+
+use super::{Extractor, SensorError};
+use crate::frames::{Person, Sample, SensorStream, Skip};
+use crate::recording::msgs::{LaserScan, Odometry, TfMessage, Transform, TransformStamped};
+use crate::recording::topics::frame;
+use crate::recording::{RawMessage, Recording, Stamped, Topics};
+
+/// Scene columns of the laser stream.
+pub const SCENE_COLUMNS: [&str; 1] = ["nb_pedestrians"];
+/// Person columns of the laser stream (robot frame; speeds are world speeds in robot axes).
+pub const PERSON_COLUMNS: [&str; 9] = [
+    "cible_id",
+    "cible_x",
+    "cible_y",
+    "cible_dx",
+    "cible_dy",
+    "cible_ddx",
+    "cible_ddy",
+    "cible_dist",
+    "feet_seen",
+];
+
+/// The laser's pose on the robot: the `/tf_static` transform whose child is the scans'
+/// frame id, else the one whose child is `laser`; `None` when absent (the laser frame is
+/// then the robot frame).
+pub fn laser_mount(transforms: &[TransformStamped], scan_frame_id: &str) -> Option<Transform> {
+    let norm = |s: &str| s.trim_start_matches('/').to_string();
+    let want = norm(scan_frame_id);
+    transforms
+        .iter()
+        .find(|t| !want.is_empty() && norm(&t.child_frame_id) == want)
+        .or_else(|| {
+            transforms
+                .iter()
+                .find(|t| norm(&t.child_frame_id) == frame::LASER)
+        })
+        .map(|t| t.transform)
+}
+
+/// Scan-by-scan pedestrian tracker.
+pub struct LaserTracker {
+    params: LaserParams,
+    mount: Affine2,
+    background: Option<Background>,
+    feet: FeetDetector,
+    foot_tracks: FootTracker,
+    peds: PedestrianTracker,
+    last_time: Option<i64>,
+    fg: Vec<bool>,
+    dets: Vec<FootDetection>,
+    world: Vec<[f64; 2]>,
+    owned: Vec<bool>,
+}
+
+impl LaserTracker {
+    /// A tracker for a laser mounted at `laser_pose` on the robot (`None`: laser frame =
+    /// robot frame). Checks the parameters.
+    pub fn new(params: LaserParams, laser_pose: Option<&Transform>) -> Result<Self, SensorError> {
+        params.check().map_err(SensorError::Config)?;
+        let mount = laser_pose.map_or(Affine2::IDENTITY, Affine2::from_transform);
+        if mount.inverse().is_none() {
+            return Err(SensorError::Config(
+                "the laser pose in /tf_static does not scan a horizontal plane".into(),
+            ));
+        }
+        Ok(Self {
+            params,
+            mount,
+            background: None,
+            feet: FeetDetector::default(),
+            foot_tracks: FootTracker::default(),
+            peds: PedestrianTracker::default(),
+            last_time: None,
+            fg: Vec::new(),
+            dets: Vec::new(),
+            world: Vec::new(),
+            owned: Vec::new(),
+        })
+    }
+
+    /// The pedestrian tracks (tracking frame) after the last scan.
+    pub fn pedestrians(&self) -> &PedestrianTracker {
+        &self.peds
+    }
+
+    /// Processes one scan taken at `time_nanos` while the robot base was at `base_to_odom`
+    /// (identity without odometry). Returns the sample, or the documented skip.
+    pub fn process(
+        &mut self,
+        time_nanos: i64,
+        scan: &LaserScan,
+        base_to_odom: &Affine2,
+    ) -> Result<Sample, Skip> {
+        let skip = |reason: String| Skip { time_nanos, reason };
+        if let Some(last) = self.last_time {
+            if time_nanos <= last {
+                return Err(skip(format!(
+                    "scan time {:.3} s is not after the previous scan ({:.3} s)",
+                    time_nanos as f64 / 1e9,
+                    last as f64 / 1e9
+                )));
+            }
+        }
+        let g = BeamGeometry::of(scan);
+        if g.count == 0
+            || !g.angle_increment.is_finite()
+            || g.angle_increment == 0.0
+            || !g.angle_min.is_finite()
+        {
+            return Err(skip(format!(
+                "unusable beam layout ({} beams, increment {})",
+                g.count, g.angle_increment
+            )));
+        }
+        if !scan
+            .ranges
+            .iter()
+            .any(|&r| reading(r, scan.range_min, scan.range_max) != Reading::Invalid)
+        {
+            return Err(skip(
+                "no usable range in the scan (all NaN, zero or below range_min)".into(),
+            ));
+        }
+        let laser_to_odom = base_to_odom.compose(&self.mount);
+        let p = &self.params;
+        let dt = self
+            .last_time
+            .map_or(0.0, |l| (time_nanos - l) as f64 / 1e9);
+        self.last_time = Some(time_nanos);
+        if dt > p.max_gap_secs {
+            self.foot_tracks.clear();
+            self.peds.clear();
+        }
+        match &mut self.background {
+            Some(bg) if bg.geometry().same_as(&g) => bg.align(&laser_to_odom, scan.range_max),
+            Some(bg) => {
+                let old = *bg.geometry();
+                let mut fresh = Background::new(g, laser_to_odom);
+                fresh.update(scan, time_nanos, &[], p);
+                self.background = Some(fresh);
+                return Err(skip(format!(
+                    "beam layout changed from {} beams at {:.5} rad to {} beams at {:.5} rad: background reset",
+                    old.count, old.angle_increment, g.count, g.angle_increment
+                )));
+            }
+            None => {
+                let mut fresh = Background::new(g, laser_to_odom);
+                fresh.update(scan, time_nanos, &[], p);
+                self.background = Some(fresh);
+                return Ok(self.sample(time_nanos, base_to_odom));
+            }
+        }
+        let bg = self.background.as_mut().expect("set above");
+        bg.classify(scan, p, &mut self.fg);
+        self.feet.detect(scan, &self.fg, p, &mut self.dets);
+        self.world.clear();
+        self.world
+            .extend(self.dets.iter().map(|d| laser_to_odom.apply(d.pos)));
+        self.foot_tracks.step(time_nanos, dt, &self.world, p);
+        self.peds.step(time_nanos, dt, &mut self.foot_tracks, p);
+        // Beams of feet that belong to pedestrians are never absorbed into the background.
+        self.owned.clear();
+        self.owned.resize(g.count, false);
+        for f in self.foot_tracks.tracks.iter().filter(|f| f.owner.is_some()) {
+            if let Some(d) = f.detection.map(|j| &self.dets[j]) {
+                self.owned[d.first_beam..=d.last_beam]
+                    .iter_mut()
+                    .for_each(|o| *o = true);
+            }
+        }
+        bg.update(scan, time_nanos, &self.owned, p);
+        Ok(self.sample(time_nanos, base_to_odom))
+    }
+
+    fn sample(&self, time_nanos: i64, base_to_odom: &Affine2) -> Sample {
+        let to_robot = base_to_odom.inverse().unwrap_or(Affine2::IDENTITY);
+        let mut people: Vec<Person> = self
+            .peds
+            .peds
+            .iter()
+            .map(|ped| {
+                let pos = to_robot.apply(ped.pos);
+                let vel = to_robot.apply_vec(ped.kf.vel());
+                let acc = to_robot.apply_vec(ped.kf.acc());
+                let dist = (pos[0] * pos[0] + pos[1] * pos[1]).sqrt();
+                Person {
+                    id: ped.id as i64,
+                    bearing_rad: Some(pos[1].atan2(pos[0])),
+                    distance_m: Some(dist),
+                    values: vec![
+                        ped.id as f64,
+                        pos[0],
+                        pos[1],
+                        vel[0],
+                        vel[1],
+                        acc[0],
+                        acc[1],
+                        dist,
+                        ped.feet_seen as f64,
+                    ],
+                }
+            })
+            .collect();
+        people.sort_by_key(|q| q.id);
+        Sample {
+            time_nanos,
+            scene: vec![people.len() as f64],
+            people,
+        }
+    }
+}
+
+/// Tracks pedestrians over a session's scans. `laser_pose` is the laser's pose on the robot
+/// (`None`: laser frame = robot frame); `odom` the robot's odometry (empty: a fixed robot).
+pub fn track_scans(
+    scans: &[Stamped<LaserScan>],
+    laser_pose: Option<&Transform>,
+    odom: &[Stamped<Odometry>],
+    params: &LaserParams,
+) -> Result<SensorStream, SensorError> {
+    let mut tracker = LaserTracker::new(params.clone(), laser_pose)?;
+    let odom = OdomTrack::new(odom);
+    let mut stream = SensorStream::new("laser", &SCENE_COLUMNS, &PERSON_COLUMNS);
+    stream.samples.reserve(scans.len());
+    for s in scans {
+        match tracker.process(s.time_nanos, &s.msg, &odom.at(s.time_nanos)) {
+            Ok(sample) => stream.samples.push(sample),
+            Err(skip) => stream.skipped.push(skip),
+        }
+    }
+    Ok(stream)
+}
+
+/// The laser [`Extractor`]: reads the scans, `/tf_static` and `/odom`.
+#[derive(Debug, Clone, Default)]
+pub struct LaserExtractor {
+    pub params: LaserParams,
+}
+
+impl Extractor for LaserExtractor {
+    fn name(&self) -> &'static str {
+        "laser"
+    }
+
+    fn topics(&self, topics: &Topics) -> Vec<String> {
+        vec![
+            topics.laser.clone(),
+            topics.tf_static.clone(),
+            topics.odom.clone(),
+        ]
+    }
+
+    fn extract(
+        &self,
+        recording: &Recording,
+        raw: &HashMap<String, Vec<RawMessage>>,
+    ) -> Result<Vec<SensorStream>, SensorError> {
+        let topics = recording.topics();
+        let empty = Vec::new();
+        let scans = recording.decode_laser(raw.get(&topics.laser).unwrap_or(&empty))?;
+        let transforms: Vec<TransformStamped> = match raw.get(&topics.tf_static) {
+            Some(r) if recording.has_topic(&topics.tf_static) => recording
+                .decode::<TfMessage>(&topics.tf_static, r, |_| 0)?
+                .into_iter()
+                .flat_map(|m| m.msg.transforms)
+                .collect(),
+            _ => Vec::new(),
+        };
+        let odom = match raw.get(&topics.odom) {
+            Some(r) if recording.has_topic(&topics.odom) => {
+                recording.decode::<Odometry>(&topics.odom, r, |m| m.header.stamp_nanos)?
+            }
+            _ => Vec::new(),
+        };
+        let frame_id = scans
+            .first()
+            .map(|s| s.msg.header.frame_id.as_str())
+            .unwrap_or("");
+        let mount = laser_mount(&transforms, frame_id);
+        Ok(vec![track_scans(
+            &scans,
+            mount.as_ref(),
+            &odom,
+            &self.params,
+        )?])
+    }
+}

@@ -1,0 +1,299 @@
+//! `engage evaluate <stage> --corpus DIR`: scores a stage of engage against the ground truth
+//! of a simulated corpus (`DIR/truth/`). `evaluate laser` runs the pedestrian tracker on every
+//! recording and prints CLEAR-MOT accuracy, position and speed errors, overall and per scenario.
+
+use std::path::PathBuf;
+
+use anyhow::Context as _;
+use clap::{Args, Subcommand};
+use engage::evaluate::laser::{evaluate_laser, LaserScores};
+use engage::sensors::laser::LaserParams;
+
+use super::{Context, Outcome};
+
+#[derive(Debug, Args, PartialEq)]
+pub struct EvaluateArgs {
+    #[command(subcommand)]
+    pub stage: EvaluateStage,
+}
+
+/// Which stage to evaluate.
+#[derive(Debug, Subcommand, PartialEq)]
+pub enum EvaluateStage {
+    /// Laser pedestrian tracking: MOTA, identity switches, position and speed RMSE.
+    Laser(LaserEvalArgs),
+    /// Corpus labels: frame agreement, Cohen's kappa and per-class agreement with the truth.
+    Labels(LabelsEvalArgs),
+    /// Face detection: recall of frontal faces and false positives per 100 frames.
+    Faces(FacesEvalArgs),
+}
+
+#[derive(Debug, Args, PartialEq)]
+pub struct FacesEvalArgs {
+    /// A simulated corpus with RGB (DIR/recordings/*.mcap and DIR/truth/*_faces.parquet).
+    #[arg(long)]
+    pub corpus: PathBuf,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
+    /// Face parameters (TOML, the fields of the face parameters); defaults otherwise.
+    #[arg(long)]
+    pub params: Option<PathBuf>,
+}
+
+#[derive(Debug, Args, PartialEq)]
+pub struct LabelsEvalArgs {
+    /// A simulated corpus labeled by `engage label` (DIR/corpus.parquet and DIR/truth/).
+    #[arg(long)]
+    pub corpus: PathBuf,
+    /// The labeled corpus file (default DIR/corpus.parquet).
+    #[arg(long)]
+    pub labels: Option<PathBuf>,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Debug, Args, PartialEq)]
+pub struct LaserEvalArgs {
+    /// A simulated corpus (DIR/recordings/*.mcap and DIR/truth/).
+    #[arg(long)]
+    pub corpus: PathBuf,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
+    /// Tracker parameters (TOML, the fields of the laser parameters); defaults otherwise.
+    #[arg(long)]
+    pub params: Option<PathBuf>,
+    /// Only true people this close to the robot count (metres).
+    #[arg(long, default_value_t = 4.0)]
+    pub radius: f64,
+    /// Largest distance between a track and a true person that corresponds (metres).
+    #[arg(long, default_value_t = 0.5)]
+    pub gate: f64,
+    /// Also write each session's native-rate tracks to DIR/<session>_laser.parquet.
+    #[arg(long)]
+    pub tracks_out: Option<PathBuf>,
+}
+
+pub fn run(ctx: &Context, args: EvaluateArgs) -> anyhow::Result<Outcome> {
+    match args.stage {
+        EvaluateStage::Laser(a) => run_laser(ctx, a),
+        EvaluateStage::Labels(a) => run_labels(a),
+        EvaluateStage::Faces(a) => run_faces(a),
+    }
+}
+
+fn run_faces(args: FacesEvalArgs) -> anyhow::Result<Outcome> {
+    let params: engage::sensors::face::FaceParams = match &args.params {
+        Some(p) => {
+            let text =
+                std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?;
+            toml::from_str(&text).with_context(|| format!("{}: face parameters", p.display()))?
+        }
+        None => Default::default(),
+    };
+    let ev = engage::evaluate::faces::evaluate_faces(&args.corpus, &params)?;
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&ev)?);
+        return Ok(Outcome::Ok);
+    }
+    println!(
+        "faces on {} ({} sessions), min size {} px",
+        ev.dir.display(),
+        ev.sessions.len(),
+        params.min_size_px
+    );
+    println!(
+        "\n{:<16} {:>7} {:>9} {:>6} {:>7} {:>6} {:>9} {:>9} {:>8}",
+        "", "frames", "eligible", "found", "recall", "fp", "fp/100fr", "centre px", "size err"
+    );
+    let row = |name: &str, s: &engage::evaluate::faces::FaceScores| {
+        println!(
+            "{:<16} {:>7} {:>9} {:>6} {:>7.3} {:>6} {:>9.2} {:>9.1} {:>8.3}",
+            name,
+            s.frames,
+            s.eligible_faces,
+            s.found,
+            s.recall,
+            s.false_positives,
+            s.false_positives_per_100_frames,
+            s.median_centre_error_px,
+            s.median_size_error
+        )
+    };
+    for (id, s) in &ev.sessions {
+        row(id, s);
+    }
+    row("all", &ev.overall);
+    if ev.overall.skipped_frames > 0 {
+        println!(
+            "\n{} frame(s) skipped (undecodable or unsupported encoding)",
+            ev.overall.skipped_frames
+        );
+        return Ok(Outcome::Warnings(ev.overall.skipped_frames as usize));
+    }
+    Ok(Outcome::Ok)
+}
+
+fn run_labels(args: LabelsEvalArgs) -> anyhow::Result<Outcome> {
+    let path = args
+        .labels
+        .unwrap_or_else(|| args.corpus.join("corpus.parquet"));
+    let ev = engage::evaluate::labels::label_agreement(&path, &args.corpus.join("truth"))?;
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&ev)?);
+        return Ok(Outcome::Ok);
+    }
+    let o = &ev.overall;
+    println!(
+        "labels {} against {}: {} frames",
+        path.display(),
+        args.corpus.join("truth").display(),
+        o.frames
+    );
+    println!("agreement {:.4}, Cohen's kappa {:.4}", o.agreement, o.kappa);
+    println!(
+        "\n{:<16} {:>8} {:>8} {:>8} {:>8} {:>9}",
+        "class", "truth", "labeled", "agreed", "recall", "precision"
+    );
+    for c in o
+        .classes
+        .iter()
+        .filter(|c| c.truth_frames + c.labeled_frames > 0)
+    {
+        println!(
+            "{:<16} {:>8} {:>8} {:>8} {:>8.3} {:>9.3}",
+            c.label, c.truth_frames, c.labeled_frames, c.agreed, c.recall, c.precision
+        );
+    }
+    println!();
+    for (s, a) in &ev.sessions {
+        println!(
+            "{s:<16} {:>8} frames  agreement {:.4}  kappa {:.4}",
+            a.frames, a.agreement, a.kappa
+        );
+    }
+    if ev.unmatched_frames > 0 {
+        println!(
+            "\n{} corpus frame(s) had no truth frame within 40 ms",
+            ev.unmatched_frames
+        );
+    }
+    Ok(Outcome::Ok)
+}
+
+fn run_laser(_ctx: &Context, args: LaserEvalArgs) -> anyhow::Result<Outcome> {
+    let params: LaserParams = match &args.params {
+        Some(p) => {
+            let text =
+                std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?;
+            toml::from_str(&text).with_context(|| format!("{}: laser parameters", p.display()))?
+        }
+        None => LaserParams::default(),
+    };
+    if !(args.radius > 0.0 && args.gate > 0.0) {
+        anyhow::bail!(
+            "--radius {} and --gate {} must be positive",
+            args.radius,
+            args.gate
+        );
+    }
+    let ev = evaluate_laser(
+        &args.corpus,
+        &params,
+        args.radius,
+        args.gate,
+        args.tracks_out.as_deref(),
+    )?;
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&ev)?);
+        return Ok(Outcome::Ok);
+    }
+    println!(
+        "laser tracking on {} ({} sessions), within {} m, gate {} m",
+        ev.dir.display(),
+        ev.sessions.len(),
+        ev.radius_m,
+        ev.gate_m
+    );
+    println!(
+        "\n{:<16} {:>8} {:>8} {:>7} {:>7} {:>6} {:>7} {:>9} {:>8} {:>9} {:>9}",
+        "",
+        "scans",
+        "objects",
+        "misses",
+        "fp",
+        "idsw",
+        "tracks",
+        "idsw/trk",
+        "MOTA",
+        "pos RMSE",
+        "spd RMSE"
+    );
+    let row = |name: &str, s: &LaserScores| {
+        println!(
+            "{:<16} {:>8} {:>8} {:>7} {:>7} {:>6} {:>7} {:>9.3} {:>8.3} {:>8.3}m {:>6.3}m/s",
+            name,
+            s.scans,
+            s.objects,
+            s.misses,
+            s.false_positives,
+            s.id_switches,
+            s.true_tracks,
+            s.id_switches_per_true_track,
+            s.mota,
+            s.position_rmse_m,
+            s.speed_rmse_mps
+        )
+    };
+    for s in &ev.sessions {
+        row(&s.session, &s.scores);
+    }
+    println!();
+    for (k, s) in &ev.by_scenario {
+        row(&format!("scenario {k}"), s);
+    }
+    row("all", &ev.overall);
+    let skipped: u64 = ev.sessions.iter().map(|s| s.scores.skipped_scans).sum();
+    if skipped > 0 {
+        println!("\n{skipped} scan(s) skipped (see the laser stream's skip reasons)");
+        return Ok(Outcome::Warnings(skipped as usize));
+    }
+    Ok(Outcome::Ok)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::{Cli, Command, GlobalArgs};
+    use super::*;
+    use clap::Parser;
+
+    #[test]
+    fn parses_evaluate_laser() {
+        let cli = Cli::try_parse_from([
+            "engage", "evaluate", "laser", "--corpus", "/tmp/c", "--json", "--radius", "3",
+        ])
+        .unwrap();
+        assert_eq!(
+            cli,
+            Cli {
+                global: GlobalArgs {
+                    verbose: 0,
+                    quiet: false
+                },
+                command: Command::Evaluate(EvaluateArgs {
+                    stage: EvaluateStage::Laser(LaserEvalArgs {
+                        corpus: "/tmp/c".into(),
+                        json: true,
+                        params: None,
+                        radius: 3.0,
+                        gate: 0.5,
+                        tracks_out: None,
+                    })
+                }),
+            }
+        );
+        assert!(Cli::try_parse_from(["engage", "evaluate", "laser"]).is_err());
+    }
+}

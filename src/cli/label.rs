@@ -1,0 +1,165 @@
+//! `engage label --corpus DIR`: the five-class (or 3-class) labeled corpus, review sheets,
+//! overrides, and the contradictions left for review (exit code 3 while any remain).
+
+use std::path::PathBuf;
+
+use anyhow::Context as _;
+use clap::Args;
+use engage::labels::{self, LabelOptions, LabelParams};
+
+use super::{Context, Outcome};
+
+#[derive(Debug, Args, PartialEq)]
+pub struct LabelArgs {
+    /// A corpus directory (reads DIR/frames/, DIR/recordings/, DIR/notes/).
+    #[arg(long)]
+    pub corpus: PathBuf,
+    /// Write the 3-class corpus (interact dropped, leave_interact as someone_around).
+    #[arg(long)]
+    pub three_class: bool,
+    /// Expert corrections, CSV `session,start_s,end_s,label`, applied after the rules.
+    #[arg(long)]
+    pub overrides: Option<PathBuf>,
+    /// TOML with the labeling parameters (an experiment config's [label] table or the bare fields).
+    #[arg(long)]
+    pub params: Option<PathBuf>,
+    /// Output Parquet (default DIR/corpus.parquet, or DIR/corpus3.parquet with --three-class).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Do not write the review sheets (DIR/review/<session>.svg and .png).
+    #[arg(long)]
+    pub no_review: bool,
+    /// Print the summary as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Reads labeling parameters from a TOML file: its `[label]` table, or the bare fields.
+pub fn load_params(path: Option<&PathBuf>) -> anyhow::Result<LabelParams> {
+    let Some(p) = path else {
+        return Ok(LabelParams::default());
+    };
+    let text = std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?;
+    let value: toml::Value =
+        toml::from_str(&text).with_context(|| format!("parsing {}", p.display()))?;
+    let table = value.get("label").cloned().unwrap_or(value);
+    let params: LabelParams = table
+        .try_into()
+        .with_context(|| format!("{}: [label]", p.display()))?;
+    params.check().with_context(|| p.display().to_string())?;
+    Ok(params)
+}
+
+pub fn run(ctx: &Context, args: LabelArgs) -> anyhow::Result<Outcome> {
+    let params = load_params(args.params.as_ref())?;
+    let n = labels::corpus::sessions(&args.corpus)?.len();
+    let pb = ctx.progress(n as u64, "label");
+    let progress = |s: &str| {
+        pb.set_message(s.to_string());
+        pb.inc(1);
+    };
+    let opts = LabelOptions {
+        params,
+        overrides: args.overrides.clone(),
+        three_class: args.three_class,
+        out: args.out.clone(),
+        no_review: args.no_review,
+        progress: Some(&progress),
+    };
+    let summary = labels::label_corpus_with(&args.corpus, &opts)?;
+    pb.finish_and_clear();
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&summary)?);
+    } else {
+        for s in &summary.sessions {
+            let counts: Vec<String> = s.counts.iter().map(|(k, v)| format!("{k} {v}")).collect();
+            println!(
+                "{:<16} {:>7} frames, {} episode(s): {}",
+                s.session,
+                s.frames,
+                s.episodes.len(),
+                counts.join(", ")
+            );
+            if s.overridden_frames > 0 || !s.reviewed.is_empty() {
+                println!(
+                    "{:<16} overrides changed {} frame(s), {} contradiction(s) reviewed",
+                    "",
+                    s.overridden_frames,
+                    s.reviewed.len()
+                );
+            }
+            for c in &s.contradictions {
+                println!("{:<16} contradiction at {c}", "");
+            }
+        }
+        for line in &summary.unused_override_lines {
+            eprintln!("warning: overrides line {line} names a session the corpus does not have");
+        }
+        println!(
+            "{} rows -> {} (params {})",
+            summary.rows,
+            summary.out.display(),
+            summary.params_hash
+        );
+    }
+    let left = summary.unresolved();
+    if left > 0 {
+        eprintln!(
+            "{left} contradiction(s) left: check them on the review sheets, then add overrides"
+        );
+        return Ok(Outcome::Warnings(left));
+    }
+    Ok(Outcome::Ok)
+}
+
+#[cfg(test)]
+mod tests {
+    use clap::Parser;
+
+    use super::super::{Cli, Command};
+    use super::*;
+
+    #[test]
+    fn parses_label_arguments() {
+        let cli = Cli::try_parse_from([
+            "engage",
+            "label",
+            "--corpus",
+            "c",
+            "--three-class",
+            "--overrides",
+            "o.csv",
+            "--out",
+            "x.parquet",
+        ])
+        .unwrap();
+        assert_eq!(
+            cli.command,
+            Command::Label(LabelArgs {
+                corpus: "c".into(),
+                three_class: true,
+                overrides: Some("o.csv".into()),
+                params: None,
+                out: Some("x.parquet".into()),
+                no_review: false,
+                json: false,
+            })
+        );
+        assert!(
+            Cli::try_parse_from(["engage", "label"]).is_err(),
+            "--corpus is required"
+        );
+    }
+
+    #[test]
+    fn params_file_takes_a_label_table_or_bare_fields() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("p.toml");
+        std::fs::write(&p, "[label]\nepisode_gap_s = 9.0\n").unwrap();
+        assert_eq!(load_params(Some(&p)).unwrap().episode_gap_s, 9.0);
+        std::fs::write(&p, "max_dwell_s = 3.0\n").unwrap();
+        assert_eq!(load_params(Some(&p)).unwrap().max_dwell_s, 3.0);
+        std::fs::write(&p, "[label]\nmax_dwel_s = 3.0\n").unwrap();
+        assert!(load_params(Some(&p)).is_err());
+    }
+}

@@ -1,0 +1,456 @@
+//! How well the laser tracker recovers the simulator's people (`DIR/truth/<session>_people
+//! .parquet`: `time_nanos`, `person`, `x_m`, `y_m`, `vx_mps`, `vy_mps`, robot frame).
+//!
+//! CLEAR MOT per scan: a true person and a track correspond when their positions are within
+//! the gate (0.5 m); a correspondence of the previous scan is kept while it stays within the
+//! gate, the others are made by the Hungarian algorithm on distance. Only true people within
+//! `radius_m` of the robot count as objects (misses, identity switches, errors), and only
+//! unmatched tracks within that radius count as false positives. MOTA = 1 − (misses + false
+//! positives + identity switches) / objects. Identity switches are also given per true
+//! trajectory (a session's person).
+
+use std::collections::{BTreeMap, HashMap};
+use std::path::{Path, PathBuf};
+
+use rayon::prelude::*;
+use serde::Serialize;
+
+use crate::frames::SensorStream;
+use crate::recording::{Recording, RecordingError, Topics};
+use crate::sensors::laser::{assign::assign, LaserExtractor, LaserParams};
+use crate::sensors::{Extractor, SensorError};
+use crate::table::{Table, TableError};
+
+/// Why a laser evaluation could not run.
+#[derive(Debug, thiserror::Error)]
+pub enum LaserEvalError {
+    #[error(transparent)]
+    Table(#[from] TableError),
+    #[error(transparent)]
+    Recording(#[from] RecordingError),
+    #[error(transparent)]
+    Sensor(#[from] SensorError),
+    #[error("{dir}: no recordings (expected DIR/recordings/<session>.mcap)")]
+    NoSessions { dir: PathBuf },
+    #[error("{path}: missing truth file (expected DIR/truth/<session>_people.parquet)")]
+    MissingTruth { path: PathBuf },
+    #[error("{path}: {source}")]
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
+}
+
+/// A true person at one scan time.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TruePerson {
+    pub time_nanos: i64,
+    pub person: String,
+    pub pos: [f64; 2],
+    pub vel: [f64; 2],
+}
+
+/// Scores of a set of scans.
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+pub struct LaserScores {
+    pub scans: u64,
+    /// True people within the radius, summed over scans.
+    pub objects: u64,
+    pub matched: u64,
+    pub misses: u64,
+    pub false_positives: u64,
+    pub id_switches: u64,
+    /// True trajectories (session, person) seen within the radius at least once.
+    pub true_tracks: u64,
+    pub id_switches_per_true_track: f64,
+    pub mota: f64,
+    /// Over matched pairs within the radius.
+    pub position_rmse_m: f64,
+    pub speed_rmse_mps: f64,
+    /// Scans the tracker skipped (documented skips).
+    pub skipped_scans: u64,
+}
+
+#[derive(Debug, Clone, Default)]
+struct Tally {
+    s: LaserScores,
+    pos_sq: f64,
+    vel_sq: f64,
+}
+
+impl Tally {
+    fn add(&mut self, o: &Tally) {
+        let (a, b) = (&mut self.s, &o.s);
+        a.scans += b.scans;
+        a.objects += b.objects;
+        a.matched += b.matched;
+        a.misses += b.misses;
+        a.false_positives += b.false_positives;
+        a.id_switches += b.id_switches;
+        a.true_tracks += b.true_tracks;
+        a.skipped_scans += b.skipped_scans;
+        self.pos_sq += o.pos_sq;
+        self.vel_sq += o.vel_sq;
+    }
+
+    fn finish(&self) -> LaserScores {
+        let mut s = self.s.clone();
+        let nan_div = |a: f64, b: u64| if b > 0 { a / b as f64 } else { f64::NAN };
+        s.mota = 1.0
+            - nan_div(
+                (s.misses + s.false_positives + s.id_switches) as f64,
+                s.objects,
+            );
+        s.id_switches_per_true_track = nan_div(s.id_switches as f64, s.true_tracks);
+        s.position_rmse_m = nan_div(self.pos_sq, s.matched).sqrt();
+        s.speed_rmse_mps = nan_div(self.vel_sq, s.matched).sqrt();
+        s
+    }
+}
+
+/// One session's result.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SessionLaser {
+    pub session: String,
+    pub scenario: u8,
+    pub scores: LaserScores,
+}
+
+/// The whole evaluation.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LaserEvaluation {
+    pub dir: PathBuf,
+    pub radius_m: f64,
+    pub gate_m: f64,
+    pub params: LaserParams,
+    pub sessions: Vec<SessionLaser>,
+    /// Per scenario (SessionInfo.scenario), sorted.
+    pub by_scenario: Vec<(u8, LaserScores)>,
+    pub overall: LaserScores,
+}
+
+/// Reads a `<session>_people.parquet` truth table, sorted by time then person.
+pub fn read_truth(path: &Path) -> Result<Vec<TruePerson>, LaserEvalError> {
+    let t = Table::read(path)?;
+    let times = t.numbers("time_nanos")?;
+    let person = t.texts("person")?;
+    let (x, y, vx, vy) = (
+        t.numbers("x_m")?,
+        t.numbers("y_m")?,
+        t.numbers("vx_mps")?,
+        t.numbers("vy_mps")?,
+    );
+    let mut out: Vec<TruePerson> = (0..t.n_rows())
+        .filter(|&i| x[i].is_finite() && y[i].is_finite())
+        .map(|i| TruePerson {
+            time_nanos: times[i] as i64,
+            person: person[i].clone(),
+            pos: [x[i], y[i]],
+            vel: [vx[i], vy[i]],
+        })
+        .collect();
+    out.sort_by(|a, b| {
+        a.time_nanos
+            .cmp(&b.time_nanos)
+            .then_with(|| a.person.cmp(&b.person))
+    });
+    Ok(out)
+}
+
+/// Scores one session's laser stream against its truth.
+pub fn score_stream(
+    stream: &SensorStream,
+    truth: &[TruePerson],
+    radius_m: f64,
+    gate_m: f64,
+) -> LaserScores {
+    tally_stream(stream, truth, radius_m, gate_m).finish()
+}
+
+fn tally_stream(stream: &SensorStream, truth: &[TruePerson], radius_m: f64, gate_m: f64) -> Tally {
+    let cols = &stream.person_columns;
+    let col = |n: &str| cols.iter().position(|c| c == n);
+    let (ix, iy, idx, idy) = (
+        col("cible_x"),
+        col("cible_y"),
+        col("cible_dx"),
+        col("cible_dy"),
+    );
+    let mut by_time: BTreeMap<i64, (Vec<&TruePerson>, Vec<(i64, [f64; 2], [f64; 2])>)> =
+        BTreeMap::new();
+    for tp in truth {
+        by_time.entry(tp.time_nanos).or_default().0.push(tp);
+    }
+    for s in &stream.samples {
+        let e = by_time.entry(s.time_nanos).or_default();
+        for p in &s.people {
+            let v = |i: Option<usize>| i.and_then(|i| p.values.get(i).copied()).unwrap_or(f64::NAN);
+            e.1.push((p.id, [v(ix), v(iy)], [v(idx), v(idy)]));
+        }
+    }
+    let mut t = Tally::default();
+    t.s.scans = stream.samples.len() as u64;
+    t.s.skipped_scans = stream.skipped.len() as u64;
+    let mut last: HashMap<String, i64> = HashMap::new();
+    let mut prev: HashMap<String, i64> = HashMap::new();
+    let mut seen_inside: Vec<String> = Vec::new();
+    for (gts, tracks) in by_time.values() {
+        let d = |g: &TruePerson, k: usize| {
+            ((tracks[k].1[0] - g.pos[0]).powi(2) + (tracks[k].1[1] - g.pos[1]).powi(2)).sqrt()
+        };
+        let mut m: Vec<Option<usize>> = vec![None; gts.len()];
+        let mut taken = vec![false; tracks.len()];
+        // Keep last scan's correspondences that are still inside the gate.
+        for (gi, g) in gts.iter().enumerate() {
+            if let Some(&id) = prev.get(&g.person) {
+                if let Some(k) = tracks.iter().position(|tr| tr.0 == id) {
+                    if !taken[k] && d(g, k) <= gate_m {
+                        m[gi] = Some(k);
+                        taken[k] = true;
+                    }
+                }
+            }
+        }
+        let (rows, free): (Vec<usize>, Vec<usize>) = (
+            (0..gts.len()).filter(|&g| m[g].is_none()).collect(),
+            (0..tracks.len()).filter(|&k| !taken[k]).collect(),
+        );
+        let cost: Vec<f64> = rows
+            .iter()
+            .flat_map(|&g| free.iter().map(move |&k| (g, k)))
+            .map(|(g, k)| d(gts[g], k))
+            .collect();
+        for (r, c) in rows
+            .iter()
+            .zip(assign(&cost, rows.len(), free.len(), gate_m))
+        {
+            if let Some(c) = c {
+                m[*r] = Some(free[c]);
+                taken[free[c]] = true;
+            }
+        }
+        prev.clear();
+        for (gi, g) in gts.iter().enumerate() {
+            if let Some(k) = m[gi] {
+                prev.insert(g.person.clone(), tracks[k].0);
+            }
+            if (g.pos[0].powi(2) + g.pos[1].powi(2)).sqrt() > radius_m {
+                continue;
+            }
+            if !seen_inside.contains(&g.person) {
+                seen_inside.push(g.person.clone());
+            }
+            t.s.objects += 1;
+            let Some(k) = m[gi] else {
+                t.s.misses += 1;
+                continue;
+            };
+            let (id, pos, vel) = tracks[k];
+            t.s.matched += 1;
+            t.pos_sq += (pos[0] - g.pos[0]).powi(2) + (pos[1] - g.pos[1]).powi(2);
+            if vel[0].is_finite()
+                && vel[1].is_finite()
+                && g.vel[0].is_finite()
+                && g.vel[1].is_finite()
+            {
+                t.vel_sq += (vel[0] - g.vel[0]).powi(2) + (vel[1] - g.vel[1]).powi(2);
+            }
+            if last.get(&g.person).is_some_and(|&l| l != id) {
+                t.s.id_switches += 1;
+            }
+            last.insert(g.person.clone(), id);
+        }
+        for (k, tr) in tracks.iter().enumerate() {
+            if !taken[k] && (tr.1[0].powi(2) + tr.1[1].powi(2)).sqrt() <= radius_m {
+                t.s.false_positives += 1;
+            }
+        }
+    }
+    t.s.true_tracks = seen_inside.len() as u64;
+    t
+}
+
+/// Session ids of `DIR/recordings/*.mcap`, sorted.
+pub fn sessions(dir: &Path) -> Result<Vec<String>, LaserEvalError> {
+    let rec = dir.join("recordings");
+    let rd = std::fs::read_dir(&rec).map_err(|source| LaserEvalError::Io {
+        path: rec.clone(),
+        source,
+    })?;
+    let mut out: Vec<String> = rd
+        .filter_map(|e| e.ok())
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|x| x == "mcap"))
+        .filter_map(|p| p.file_stem().map(|s| s.to_string_lossy().into_owned()))
+        .collect();
+    out.sort();
+    Ok(out)
+}
+
+/// Runs the laser extractor on every session of a simulated corpus and scores it; with
+/// `tracks_out`, also writes each session's native-rate tracks to `<tracks_out>/<session>_laser.parquet`.
+pub fn evaluate_laser(
+    dir: &Path,
+    params: &LaserParams,
+    radius_m: f64,
+    gate_m: f64,
+    tracks_out: Option<&Path>,
+) -> Result<LaserEvaluation, LaserEvalError> {
+    params.check().map_err(SensorError::Config)?;
+    let ids = sessions(dir)?;
+    if ids.is_empty() {
+        return Err(LaserEvalError::NoSessions {
+            dir: dir.to_path_buf(),
+        });
+    }
+    let ex = LaserExtractor {
+        params: params.clone(),
+    };
+    let results: Vec<Result<(SessionLaser, Tally), LaserEvalError>> = ids
+        .par_iter()
+        .map(|id| {
+            let tpath = dir.join("truth").join(format!("{id}_people.parquet"));
+            if !tpath.exists() {
+                return Err(LaserEvalError::MissingTruth { path: tpath });
+            }
+            let truth = read_truth(&tpath)?;
+            let rec = Recording::open(
+                &dir.join("recordings").join(format!("{id}.mcap")),
+                &Topics::default(),
+            )?;
+            let topics = ex.topics(rec.topics());
+            let present: Vec<&str> = topics
+                .iter()
+                .map(|s| s.as_str())
+                .filter(|t| rec.has_topic(t))
+                .collect();
+            let raw = rec.read_raw(&present)?;
+            let stream = ex.extract(&rec, &raw)?.remove(0);
+            if let Some(out) = tracks_out {
+                stream
+                    .to_table()
+                    .write_parquet(&out.join(format!("{id}_laser.parquet")))?;
+            }
+            let tally = tally_stream(&stream, &truth, radius_m, gate_m);
+            Ok((
+                SessionLaser {
+                    session: id.clone(),
+                    scenario: rec.session.scenario,
+                    scores: tally.finish(),
+                },
+                tally,
+            ))
+        })
+        .collect();
+    let mut sessions = Vec::new();
+    let mut overall = Tally::default();
+    let mut by: BTreeMap<u8, Tally> = BTreeMap::new();
+    for r in results {
+        let (s, t) = r?;
+        overall.add(&t);
+        by.entry(s.scenario).or_default().add(&t);
+        sessions.push(s);
+    }
+    Ok(LaserEvaluation {
+        dir: dir.to_path_buf(),
+        radius_m,
+        gate_m,
+        params: params.clone(),
+        sessions,
+        by_scenario: by.into_iter().map(|(k, t)| (k, t.finish())).collect(),
+        overall: overall.finish(),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::frames::{Person, Sample};
+    use crate::sensors::laser::{PERSON_COLUMNS, SCENE_COLUMNS};
+
+    fn stream(samples: Vec<(i64, Vec<(i64, f64, f64)>)>) -> SensorStream {
+        let mut s = SensorStream::new("laser", &SCENE_COLUMNS, &PERSON_COLUMNS);
+        for (t, people) in samples {
+            let people: Vec<Person> = people
+                .into_iter()
+                .map(|(id, x, y)| Person {
+                    id,
+                    bearing_rad: None,
+                    distance_m: None,
+                    values: vec![
+                        id as f64,
+                        x,
+                        y,
+                        1.0,
+                        0.0,
+                        0.0,
+                        0.0,
+                        (x * x + y * y).sqrt(),
+                        2.0,
+                    ],
+                })
+                .collect();
+            s.samples.push(Sample {
+                time_nanos: t,
+                scene: vec![people.len() as f64],
+                people,
+            });
+        }
+        s
+    }
+
+    fn tp(t: i64, p: &str, x: f64, y: f64) -> TruePerson {
+        TruePerson {
+            time_nanos: t,
+            person: p.into(),
+            pos: [x, y],
+            vel: [1.0, 0.0],
+        }
+    }
+
+    #[test]
+    fn clear_mot_counts_by_hand() {
+        // Scan 0: A matched by track 1 (0.1 m off). Scan 1: A matched by track 2 (switch),
+        // track 1 a false positive. Scan 2: A missed; B at 5 m (outside) matched, not counted;
+        // track 3 at 6 m unmatched (outside: no false positive).
+        let truth = vec![
+            tp(0, "A", 1.0, 0.0),
+            tp(1, "A", 1.1, 0.0),
+            tp(2, "A", 1.2, 0.0),
+            tp(2, "B", 5.0, 0.0),
+        ];
+        let st = stream(vec![
+            (0, vec![(1, 1.1, 0.0)]),
+            (1, vec![(1, 2.0, 0.0), (2, 1.1, 0.0)]),
+            (2, vec![(3, 6.0, 0.0), (4, 5.0, 0.1)]),
+        ]);
+        let s = score_stream(&st, &truth, 4.0, 0.5);
+        assert_eq!(
+            (
+                s.objects,
+                s.matched,
+                s.misses,
+                s.false_positives,
+                s.id_switches
+            ),
+            (3, 2, 1, 1, 1)
+        );
+        assert!((s.mota - (1.0 - 3.0 / 3.0)).abs() < 1e-12);
+        assert!((s.position_rmse_m - (0.01f64 / 2.0).sqrt()).abs() < 1e-12);
+        assert_eq!(s.true_tracks, 1);
+        assert_eq!(s.id_switches_per_true_track, 1.0);
+        assert_eq!(s.speed_rmse_mps, 0.0);
+    }
+
+    #[test]
+    fn a_kept_correspondence_beats_a_closer_newcomer() {
+        // Track 1 follows A; at scan 1 track 2 is closer but track 1 is still inside the gate.
+        let truth = vec![tp(0, "A", 1.0, 0.0), tp(1, "A", 1.0, 0.0)];
+        let st = stream(vec![
+            (0, vec![(1, 1.0, 0.0)]),
+            (1, vec![(1, 1.4, 0.0), (2, 1.0, 0.05)]),
+        ]);
+        let s = score_stream(&st, &truth, 4.0, 0.5);
+        assert_eq!((s.id_switches, s.false_positives, s.matched), (0, 1, 2));
+    }
+}

@@ -1,0 +1,145 @@
+//! A bounded kernel-column cache, least recently used out first (libsvm's `Cache`): columns
+//! grow on demand to the solver's active length, and index swaps from shrinking are
+//! mirrored in every cached column.
+
+/// Column storage for `l` indices under a budget of f32 entries.
+pub struct Cache {
+    cols: Vec<Vec<f32>>,
+    prev: Vec<usize>,
+    next: Vec<usize>,
+    /// f32 entries still free.
+    free: usize,
+    /// Sentinel of the LRU ring (index `l`).
+    head: usize,
+}
+
+impl Cache {
+    /// At least two full columns, whatever the budget.
+    pub fn new(l: usize, bytes: usize) -> Self {
+        let free = (bytes / 4).max(2 * l);
+        Self {
+            cols: vec![Vec::new(); l],
+            prev: vec![l; l + 1],
+            next: vec![l; l + 1],
+            free,
+            head: l,
+        }
+    }
+
+    fn unlink(&mut self, i: usize) {
+        let (p, n) = (self.prev[i], self.next[i]);
+        self.next[p] = n;
+        self.prev[n] = p;
+    }
+
+    fn push_back(&mut self, i: usize) {
+        let last = self.prev[self.head];
+        self.next[last] = i;
+        self.prev[i] = last;
+        self.next[i] = self.head;
+        self.prev[self.head] = i;
+    }
+
+    /// Makes column `i` at least `len` long and most recently used; returns how many leading
+    /// entries already hold values (the caller fills the rest).
+    pub fn request(&mut self, i: usize, len: usize) -> usize {
+        let have = self.cols[i].len();
+        if have > 0 {
+            self.unlink(i);
+        }
+        if len > have {
+            let more = len - have;
+            while self.free < more {
+                let victim = self.next[self.head];
+                if victim == self.head {
+                    break;
+                }
+                self.unlink(victim);
+                self.free += self.cols[victim].len();
+                self.cols[victim] = Vec::new();
+            }
+            self.cols[i].resize(len, 0.0);
+            self.free = self.free.saturating_sub(more);
+        }
+        self.push_back(i);
+        have.min(len)
+    }
+
+    pub fn col(&self, i: usize) -> &[f32] {
+        &self.cols[i]
+    }
+
+    pub fn col_mut(&mut self, i: usize) -> &mut [f32] {
+        &mut self.cols[i]
+    }
+
+    /// Mirrors a swap of indices `i` and `j`; columns that cover only one of them are dropped.
+    pub fn swap_index(&mut self, i: usize, j: usize) {
+        if i == j {
+            return;
+        }
+        let (li, lj) = (self.cols[i].len(), self.cols[j].len());
+        if li > 0 {
+            self.unlink(i);
+        }
+        if lj > 0 {
+            self.unlink(j);
+        }
+        self.cols.swap(i, j);
+        if lj > 0 {
+            self.push_back(i);
+        }
+        if li > 0 {
+            self.push_back(j);
+        }
+        let (a, b) = if i < j { (i, j) } else { (j, i) };
+        let mut h = self.next[self.head];
+        while h != self.head {
+            let nx = self.next[h];
+            let len = self.cols[h].len();
+            if len > a {
+                if len > b {
+                    self.cols[h].swap(a, b);
+                } else {
+                    self.unlink(h);
+                    self.free += len;
+                    self.cols[h] = Vec::new();
+                }
+            }
+            h = nx;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn evicts_least_recently_used_and_mirrors_swaps() {
+        // Budget of 12 entries for l = 4 columns of 4: three full columns fit.
+        let mut c = Cache::new(4, 48);
+        for i in 0..3 {
+            assert_eq!(c.request(i, 4), 0);
+            for (t, v) in c.col_mut(i).iter_mut().enumerate() {
+                *v = (10 * i + t) as f32;
+            }
+        }
+        assert_eq!(c.request(0, 4), 4, "already filled");
+        // Column 3 evicts the least recently used, column 1.
+        assert_eq!(c.request(3, 4), 0);
+        assert!(c.col(1).is_empty());
+        assert_eq!(c.col(0), [0.0, 1.0, 2.0, 3.0]);
+        c.swap_index(0, 2);
+        assert_eq!(c.col(2), [2.0, 1.0, 0.0, 3.0]);
+        assert_eq!(c.col(0), [22.0, 21.0, 20.0, 23.0]);
+        // A short column covering only the lower index is dropped on swap.
+        let mut c = Cache::new(4, 1000);
+        c.request(1, 2);
+        c.swap_index(1, 3);
+        assert!(c.col(3).is_empty() && c.col(1).is_empty());
+        c.request(2, 4);
+        c.swap_index(0, 1);
+        assert_eq!(c.col(2).len(), 4);
+    }
+}

@@ -1,0 +1,225 @@
+//! Kernel evaluation on f32 rows with precomputed squared norms: a whole kernel column at a
+//! time (one query row against a block of rows), RBF as `exp(-gamma (|a|^2 + |b|^2 - 2 a.b))`
+//! with a vectorisable exp, AVX2/FMA when the CPU has it (detected at run time).
+
+/// Which kernel, with its resolved parameter.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum KernelFn {
+    Rbf { gamma: f32 },
+    Linear,
+}
+
+/// Rows (row-major, `d` wide) with their squared norms; rows can be swapped in place so a
+/// solver's active rows stay contiguous.
+#[derive(Debug, Clone)]
+pub struct Rows {
+    pub x: Vec<f32>,
+    pub d: usize,
+    pub norms: Vec<f32>,
+}
+
+impl Rows {
+    pub fn new(x: Vec<f32>, d: usize) -> Self {
+        let norms = x.chunks_exact(d).map(|r| r.iter().map(|v| v * v).sum()).collect();
+        Self { x, d, norms }
+    }
+
+    pub fn len(&self) -> usize {
+        self.norms.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.norms.is_empty()
+    }
+
+    pub fn row(&self, i: usize) -> &[f32] {
+        &self.x[i * self.d..(i + 1) * self.d]
+    }
+
+    pub fn swap(&mut self, i: usize, j: usize) {
+        if i == j {
+            return;
+        }
+        let d = self.d;
+        let (a, b) = if i < j { (i, j) } else { (j, i) };
+        let (lo, hi) = self.x.split_at_mut(b * d);
+        lo[a * d..(a + 1) * d].swap_with_slice(&mut hi[..d]);
+        self.norms.swap(i, j);
+    }
+
+    /// `out[t] = K(row i, row start + t)`.
+    pub fn column(&self, k: KernelFn, i: usize, start: usize, out: &mut [f32]) {
+        let end = start + out.len();
+        kernel_row(
+            k,
+            self.row(i),
+            self.norms[i],
+            &self.x[start * self.d..end * self.d],
+            &self.norms[start..end],
+            self.d,
+            out,
+        );
+    }
+
+    pub fn eval(&self, k: KernelFn, i: usize, j: usize) -> f32 {
+        let mut o = [0f32];
+        kernel_row(k, self.row(i), self.norms[i], self.row(j), &self.norms[j..j + 1], self.d, &mut o);
+        o[0]
+    }
+}
+
+/// `out[t] = K(q, rows[t])` for a query row `q` with squared norm `qn`.
+pub fn kernel_row(k: KernelFn, q: &[f32], qn: f32, rows: &[f32], norms: &[f32], d: usize, out: &mut [f32]) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
+            // SAFETY: the CPU supports the features the function is compiled for.
+            unsafe { avx2::kernel_row(k, q, qn, rows, norms, d, out) };
+            return;
+        }
+    }
+    generic_dots(q, rows, d, out);
+    finish(k, qn, norms, out);
+}
+
+fn generic_dots(q: &[f32], rows: &[f32], d: usize, out: &mut [f32]) {
+    for (o, r) in out.iter_mut().zip(rows.chunks_exact(d)) {
+        let mut acc = [0f32; 8];
+        let mut qc = q.chunks_exact(8);
+        let mut rc = r.chunks_exact(8);
+        for (a, b) in (&mut qc).zip(&mut rc) {
+            for l in 0..8 {
+                acc[l] += a[l] * b[l];
+            }
+        }
+        let mut s: f32 = acc.iter().sum();
+        for (a, b) in qc.remainder().iter().zip(rc.remainder()) {
+            s += a * b;
+        }
+        *o = s;
+    }
+}
+
+/// Turns dot products into kernel values.
+#[inline(always)]
+fn finish(k: KernelFn, qn: f32, norms: &[f32], out: &mut [f32]) {
+    if let KernelFn::Rbf { gamma } = k {
+        for (o, &n) in out.iter_mut().zip(norms) {
+            let d2 = (qn + n - 2.0 * *o).max(0.0);
+            *o = exp_neg(-gamma * d2);
+        }
+    }
+}
+
+/// exp(x) for x <= 0 (Cephes expf polynomial, relative error ~1e-7), branch-free so loops
+/// over it vectorise; below -87 it returns ~1e-38 rather than 0.
+#[inline(always)]
+pub fn exp_neg(x: f32) -> f32 {
+    let x = x.clamp(-87.0, 0.0);
+    let n = (x * std::f32::consts::LOG2_E + 0.5).floor();
+    let r = x - n * 0.693_359_4 - n * -2.121_944_4e-4;
+    let p = ((((1.987_569_1e-4 * r + 1.398_2e-3) * r + 8.333_452e-3) * r + 4.166_579_6e-2) * r + 0.166_666_65) * r + 0.5;
+    let e = p * r * r + r + 1.0;
+    // 2^n from the low mantissa bits of (n + 127 + 1.5 * 2^23).
+    let bits = ((n + 127.0 + 12_582_912.0).to_bits().wrapping_sub(0x4B40_0000)) << 23;
+    e * f32::from_bits(bits)
+}
+
+#[cfg(target_arch = "x86_64")]
+mod avx2 {
+    use super::KernelFn;
+    use std::arch::x86_64::*;
+
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn hsum(v: __m256) -> f32 {
+        let s4 = _mm_add_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
+        let s2 = _mm_add_ps(s4, _mm_movehl_ps(s4, s4));
+        _mm_cvtss_f32(_mm_add_ss(s2, _mm_shuffle_ps(s2, s2, 1)))
+    }
+
+    #[target_feature(enable = "avx2,fma")]
+    pub unsafe fn kernel_row(k: KernelFn, q: &[f32], qn: f32, rows: &[f32], norms: &[f32], d: usize, out: &mut [f32]) {
+        let n = out.len();
+        let chunks = d / 8;
+        let tail = chunks * 8;
+        let qp = q.as_ptr();
+        let rp = rows.as_ptr();
+        let mut j = 0;
+        // Four rows at a time: four independent FMA chains.
+        while j + 4 <= n {
+            let (r0, r1, r2, r3) = (rp.add(j * d), rp.add((j + 1) * d), rp.add((j + 2) * d), rp.add((j + 3) * d));
+            let (mut a0, mut a1, mut a2, mut a3) = (_mm256_setzero_ps(), _mm256_setzero_ps(), _mm256_setzero_ps(), _mm256_setzero_ps());
+            for c in 0..chunks {
+                let qv = _mm256_loadu_ps(qp.add(c * 8));
+                a0 = _mm256_fmadd_ps(qv, _mm256_loadu_ps(r0.add(c * 8)), a0);
+                a1 = _mm256_fmadd_ps(qv, _mm256_loadu_ps(r1.add(c * 8)), a1);
+                a2 = _mm256_fmadd_ps(qv, _mm256_loadu_ps(r2.add(c * 8)), a2);
+                a3 = _mm256_fmadd_ps(qv, _mm256_loadu_ps(r3.add(c * 8)), a3);
+            }
+            let mut s = [hsum(a0), hsum(a1), hsum(a2), hsum(a3)];
+            for t in tail..d {
+                let qt = *qp.add(t);
+                s[0] += qt * *r0.add(t);
+                s[1] += qt * *r1.add(t);
+                s[2] += qt * *r2.add(t);
+                s[3] += qt * *r3.add(t);
+            }
+            out[j..j + 4].copy_from_slice(&s);
+            j += 4;
+        }
+        while j < n {
+            let r = rp.add(j * d);
+            let mut a = _mm256_setzero_ps();
+            for c in 0..chunks {
+                a = _mm256_fmadd_ps(_mm256_loadu_ps(qp.add(c * 8)), _mm256_loadu_ps(r.add(c * 8)), a);
+            }
+            let mut s = hsum(a);
+            for t in tail..d {
+                s += *qp.add(t) * *r.add(t);
+            }
+            out[j] = s;
+            j += 1;
+        }
+        super::finish(k, qn, norms, out);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn exp_matches_std() {
+        let mut worst = 0f32;
+        for i in 0..20_000 {
+            let x = -(i as f32) * 0.004;
+            let rel = (exp_neg(x) - x.exp()).abs() / x.exp();
+            worst = worst.max(rel);
+        }
+        assert!(worst < 3e-7, "{worst}");
+        assert!(exp_neg(-1000.0) < 1e-37);
+    }
+
+    #[test]
+    fn rbf_and_linear_columns() {
+        let d = 11;
+        let x: Vec<f32> = (0..7 * d).map(|i| ((i * 37 % 19) as f32 - 9.0) / 7.0).collect();
+        let rows = Rows::new(x.clone(), d);
+        let g = 0.3f32;
+        let mut out = vec![0f32; 6];
+        rows.column(KernelFn::Rbf { gamma: g }, 2, 1, &mut out);
+        for t in 0..6 {
+            let (a, b) = (&x[2 * d..3 * d], &x[(t + 1) * d..(t + 2) * d]);
+            let d2: f32 = a.iter().zip(b).map(|(u, v)| (u - v).powi(2)).sum();
+            assert!((out[t] - (-g * d2).exp()).abs() < 1e-5, "{t}");
+        }
+        let mut lin = vec![0f32; 7];
+        rows.column(KernelFn::Linear, 0, 0, &mut lin);
+        let dot: f32 = x[..d].iter().zip(&x[3 * d..4 * d]).map(|(u, v)| u * v).sum();
+        assert!((lin[3] - dot).abs() < 1e-5);
+        let mut s = rows.clone();
+        s.swap(1, 5);
+        assert_eq!(s.row(1), rows.row(5));
+        assert_eq!(s.norms[5], rows.norms[1]);
+    }
+}

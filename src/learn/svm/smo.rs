@@ -1,0 +1,412 @@
+//! The binary C-SVC dual solver: SMO with second-order working-set selection (Fan, Chen &
+//! Lin 2005, libsvm's WSS), shrinking with gradient reconstruction, kernel columns from a
+//! bounded LRU cache. Minimises `0.5 a'Qa - e'a` subject to `y'a = 0`, `0 <= a_i <= C_i`,
+//! with `Q_ij = y_i y_j K(x_i, x_j)`.
+
+use super::cache::Cache;
+use super::kernel::{KernelFn, Rows};
+
+const TAU: f64 = 1e-12;
+const LOWER: u8 = 0;
+const UPPER: u8 = 1;
+const FREE: u8 = 2;
+
+/// The solved binary problem, in the caller's row order.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BinarySolution {
+    /// `alpha_i` (not multiplied by `y_i`).
+    pub alpha: Vec<f64>,
+    /// Decision function `sum alpha_i y_i K(x_i, x) - rho`.
+    pub rho: f64,
+    pub iterations: u64,
+    /// Dual objective value.
+    pub objective: f64,
+}
+
+struct Solver {
+    l: usize,
+    active: usize,
+    y: Vec<i8>,
+    g: Vec<f64>,
+    g_bar: Vec<f64>,
+    alpha: Vec<f64>,
+    status: Vec<u8>,
+    c: Vec<f64>,
+    order: Vec<usize>,
+    qd: Vec<f64>,
+    rows: Rows,
+    k: KernelFn,
+    cache: Cache,
+    eps: f64,
+    unshrink: bool,
+}
+
+#[allow(clippy::too_many_arguments)]
+/// Solves the C-SVC dual for rows with labels `y` (+1/-1) and per-row bounds `c`.
+pub fn solve(
+    rows: Rows,
+    y: &[i8],
+    c: &[f64],
+    k: KernelFn,
+    eps: f64,
+    shrinking: bool,
+    cache_bytes: usize,
+    max_iter: Option<u64>,
+) -> BinarySolution {
+    let l = y.len();
+    let qd = (0..l).map(|i| rows.eval(k, i, i) as f64).collect();
+    let mut s = Solver {
+        l,
+        active: l,
+        y: y.to_vec(),
+        g: vec![-1.0; l],
+        g_bar: vec![0.0; l],
+        alpha: vec![0.0; l],
+        status: vec![LOWER; l],
+        c: c.to_vec(),
+        order: (0..l).collect(),
+        qd,
+        rows,
+        k,
+        cache: Cache::new(l, cache_bytes),
+        eps,
+        unshrink: false,
+    };
+    let max_iter = max_iter.unwrap_or_else(|| (100 * l as u64).max(10_000_000));
+    let mut iter = 0u64;
+    let mut counter = l.min(1000) + 1;
+    while iter < max_iter {
+        counter -= 1;
+        if counter == 0 {
+            counter = l.min(1000);
+            if shrinking {
+                s.do_shrinking();
+            }
+        }
+        let (i, j) = match s.select_working_set() {
+            Some(p) => p,
+            None => {
+                s.reconstruct_gradient();
+                s.active = l;
+                match s.select_working_set() {
+                    Some(p) => {
+                        counter = 1;
+                        p
+                    }
+                    None => break,
+                }
+            }
+        };
+        iter += 1;
+        s.step(i, j);
+    }
+    if s.active < l {
+        s.reconstruct_gradient();
+        s.active = l;
+    }
+    let rho = s.rho();
+    let objective = (0..l).map(|i| s.alpha[i] * (s.g[i] - 1.0)).sum::<f64>() / 2.0;
+    let mut alpha = vec![0.0; l];
+    for i in 0..l {
+        alpha[s.order[i]] = s.alpha[i];
+    }
+    BinarySolution {
+        alpha,
+        rho,
+        iterations: iter,
+        objective,
+    }
+}
+
+impl Solver {
+    /// Kernel column `i` (times the labels) over the first `len` indices, into the cache.
+    fn fill(&mut self, i: usize, len: usize) {
+        let start = self.cache.request(i, len);
+        if start < len {
+            let col = &mut self.cache.col_mut(i)[start..len];
+            self.rows.column(self.k, i, start, col);
+            let yi = self.y[i];
+            for (v, &yt) in col.iter_mut().zip(&self.y[start..len]) {
+                if yt != yi {
+                    *v = -*v;
+                }
+            }
+        }
+    }
+
+    fn set_status(&mut self, i: usize) {
+        self.status[i] = if self.alpha[i] >= self.c[i] {
+            UPPER
+        } else if self.alpha[i] <= 0.0 {
+            LOWER
+        } else {
+            FREE
+        };
+    }
+
+    #[allow(clippy::needless_range_loop)]
+    fn select_working_set(&mut self) -> Option<(usize, usize)> {
+        let mut gmax = f64::NEG_INFINITY;
+        let mut gmax2 = f64::NEG_INFINITY;
+        let mut imax = usize::MAX;
+        for t in 0..self.active {
+            if self.y[t] == 1 {
+                if self.status[t] != UPPER && -self.g[t] >= gmax {
+                    gmax = -self.g[t];
+                    imax = t;
+                }
+            } else if self.status[t] != LOWER && self.g[t] >= gmax {
+                gmax = self.g[t];
+                imax = t;
+            }
+        }
+        if imax == usize::MAX {
+            return None;
+        }
+        let i = imax;
+        self.fill(i, self.active);
+        let qi = self.cache.col(i);
+        let yi = self.y[i] as f64;
+        let mut jmin = usize::MAX;
+        let mut obj_min = f64::INFINITY;
+        for t in 0..self.active {
+            let (grad_diff, quad) = if self.y[t] == 1 {
+                if self.status[t] == LOWER {
+                    continue;
+                }
+                gmax2 = gmax2.max(self.g[t]);
+                (gmax + self.g[t], self.qd[i] + self.qd[t] - 2.0 * yi * qi[t] as f64)
+            } else {
+                if self.status[t] == UPPER {
+                    continue;
+                }
+                gmax2 = gmax2.max(-self.g[t]);
+                (gmax - self.g[t], self.qd[i] + self.qd[t] + 2.0 * yi * qi[t] as f64)
+            };
+            if grad_diff > 0.0 {
+                let obj = -(grad_diff * grad_diff) / if quad > 0.0 { quad } else { TAU };
+                if obj <= obj_min {
+                    jmin = t;
+                    obj_min = obj;
+                }
+            }
+        }
+        if gmax + gmax2 < self.eps || jmin == usize::MAX {
+            return None;
+        }
+        Some((i, jmin))
+    }
+
+    fn step(&mut self, i: usize, j: usize) {
+        let len = self.active;
+        self.fill(i, len);
+        self.fill(j, len);
+        let (ci, cj) = (self.c[i], self.c[j]);
+        let (oi, oj) = (self.alpha[i], self.alpha[j]);
+        let qij = self.cache.col(i)[j] as f64;
+        let (mut ai, mut aj) = (oi, oj);
+        if self.y[i] != self.y[j] {
+            let quad = self.qd[i] + self.qd[j] + 2.0 * qij;
+            let delta = (-self.g[i] - self.g[j]) / if quad > 0.0 { quad } else { TAU };
+            let diff = ai - aj;
+            ai += delta;
+            aj += delta;
+            if diff > 0.0 {
+                if aj < 0.0 {
+                    aj = 0.0;
+                    ai = diff;
+                }
+            } else if ai < 0.0 {
+                ai = 0.0;
+                aj = -diff;
+            }
+            if diff > ci - cj {
+                if ai > ci {
+                    ai = ci;
+                    aj = ci - diff;
+                }
+            } else if aj > cj {
+                aj = cj;
+                ai = cj + diff;
+            }
+        } else {
+            let quad = self.qd[i] + self.qd[j] - 2.0 * qij;
+            let delta = (self.g[i] - self.g[j]) / if quad > 0.0 { quad } else { TAU };
+            let sum = ai + aj;
+            ai -= delta;
+            aj += delta;
+            if sum > ci {
+                if ai > ci {
+                    ai = ci;
+                    aj = sum - ci;
+                }
+            } else if aj < 0.0 {
+                aj = 0.0;
+                ai = sum;
+            }
+            if sum > cj {
+                if aj > cj {
+                    aj = cj;
+                    ai = sum - cj;
+                }
+            } else if ai < 0.0 {
+                ai = 0.0;
+                aj = sum;
+            }
+        }
+        self.alpha[i] = ai;
+        self.alpha[j] = aj;
+        let (dai, daj) = (ai - oi, aj - oj);
+        {
+            let (qi, qj) = (self.cache.col(i), self.cache.col(j));
+            for ((g, &a), &b) in self.g[..len].iter_mut().zip(&qi[..len]).zip(&qj[..len]) {
+                *g += a as f64 * dai + b as f64 * daj;
+            }
+        }
+        for (t, ct) in [(i, ci), (j, cj)] {
+            let was_upper = self.status[t] == UPPER;
+            self.set_status(t);
+            let is_upper = self.status[t] == UPPER;
+            if was_upper != is_upper {
+                self.fill(t, self.l);
+                let sign = if was_upper { -ct } else { ct };
+                let q = self.cache.col(t);
+                for (gb, &v) in self.g_bar.iter_mut().zip(q) {
+                    *gb += sign * v as f64;
+                }
+            }
+        }
+    }
+
+    #[allow(clippy::needless_range_loop)]
+    fn reconstruct_gradient(&mut self) {
+        if self.active == self.l {
+            return;
+        }
+        let (a, l) = (self.active, self.l);
+        for t in a..l {
+            self.g[t] = self.g_bar[t] - 1.0;
+        }
+        let nr_free = (0..a).filter(|&t| self.status[t] == FREE).count();
+        if nr_free * l > 2 * a * (l - a) {
+            for t in a..l {
+                self.fill(t, a);
+                let q = self.cache.col(t);
+                let mut s = 0.0;
+                for u in 0..a {
+                    if self.status[u] == FREE {
+                        s += self.alpha[u] * q[u] as f64;
+                    }
+                }
+                self.g[t] += s;
+            }
+        } else {
+            for u in 0..a {
+                if self.status[u] == FREE {
+                    self.fill(u, l);
+                    let q = self.cache.col(u);
+                    let au = self.alpha[u];
+                    for t in a..l {
+                        self.g[t] += au * q[t] as f64;
+                    }
+                }
+            }
+        }
+    }
+
+    fn be_shrunk(&self, t: usize, gmax1: f64, gmax2: f64) -> bool {
+        match self.status[t] {
+            UPPER => -self.g[t] > if self.y[t] == 1 { gmax1 } else { gmax2 },
+            LOWER => self.g[t] > if self.y[t] == 1 { gmax2 } else { gmax1 },
+            _ => false,
+        }
+    }
+
+    fn swap_index(&mut self, i: usize, j: usize) {
+        self.cache.swap_index(i, j);
+        self.rows.swap(i, j);
+        self.y.swap(i, j);
+        self.g.swap(i, j);
+        self.status.swap(i, j);
+        self.alpha.swap(i, j);
+        self.order.swap(i, j);
+        self.g_bar.swap(i, j);
+        self.c.swap(i, j);
+        self.qd.swap(i, j);
+    }
+
+    fn do_shrinking(&mut self) {
+        let mut gmax1 = f64::NEG_INFINITY;
+        let mut gmax2 = f64::NEG_INFINITY;
+        for t in 0..self.active {
+            let (up, low) = (self.status[t] != UPPER, self.status[t] != LOWER);
+            if self.y[t] == 1 {
+                if up {
+                    gmax1 = gmax1.max(-self.g[t]);
+                }
+                if low {
+                    gmax2 = gmax2.max(self.g[t]);
+                }
+            } else {
+                if up {
+                    gmax2 = gmax2.max(-self.g[t]);
+                }
+                if low {
+                    gmax1 = gmax1.max(self.g[t]);
+                }
+            }
+        }
+        if !self.unshrink && gmax1 + gmax2 <= self.eps * 10.0 {
+            self.unshrink = true;
+            self.reconstruct_gradient();
+            self.active = self.l;
+        }
+        let mut t = 0;
+        while t < self.active {
+            if self.be_shrunk(t, gmax1, gmax2) {
+                self.active -= 1;
+                while self.active > t {
+                    if !self.be_shrunk(self.active, gmax1, gmax2) {
+                        self.swap_index(t, self.active);
+                        break;
+                    }
+                    self.active -= 1;
+                }
+            }
+            t += 1;
+        }
+    }
+
+    fn rho(&self) -> f64 {
+        let (mut ub, mut lb) = (f64::INFINITY, f64::NEG_INFINITY);
+        let (mut nr_free, mut sum_free) = (0usize, 0.0);
+        for t in 0..self.active {
+            let yg = self.y[t] as f64 * self.g[t];
+            match self.status[t] {
+                UPPER => {
+                    if self.y[t] == -1 {
+                        ub = ub.min(yg)
+                    } else {
+                        lb = lb.max(yg)
+                    }
+                }
+                LOWER => {
+                    if self.y[t] == 1 {
+                        ub = ub.min(yg)
+                    } else {
+                        lb = lb.max(yg)
+                    }
+                }
+                _ => {
+                    nr_free += 1;
+                    sum_free += yg;
+                }
+            }
+        }
+        if nr_free > 0 {
+            sum_free / nr_free as f64
+        } else {
+            (ub + lb) / 2.0
+        }
+    }
+}

@@ -1,0 +1,181 @@
+//! SVM tests on problems whose solutions are known by hand or were recorded from
+//! scikit-learn 1.9.1 (`SVC`, libsvm inside) on the same data.
+
+use super::*;
+
+fn names(k: usize) -> Vec<String> {
+    (0..k).map(|c| format!("c{c}")).collect()
+}
+
+#[test]
+fn linear_hard_margin_by_hand() {
+    // Class 0: (2,0), (3,1); class 1: (0,0), (-1,1). The widest margin is the line x = 1:
+    // w = (1, 0), support vectors (2,0) and (0,0) with alpha = 1/2 (w = 0.5 (2,0) - 0.5 (0,0)),
+    // rho = 1, so f(x) = x_0 - 1.
+    let x = [2.0, 0.0, 3.0, 1.0, 0.0, 0.0, -1.0, 1.0];
+    let y = [0, 0, 1, 1];
+    let p = SvmParams {
+        c: 10.0,
+        kernel: Kernel::Linear,
+        ..Default::default()
+    };
+    let m = train(&x, 2, &y, 2, &names(2), &p).unwrap();
+    assert_eq!(m.n_support(), 2);
+    let pm = &m.pairs[0];
+    assert!((pm.rho - 1.0).abs() < 1e-5, "{}", pm.rho);
+    let mut coef = pm.coef.clone();
+    coef.sort_by_key(|c| c.0);
+    // Support vectors in row order: (2,0) then (0,0).
+    assert!((coef[0].1 - 0.5).abs() < 1e-5 && (coef[1].1 + 0.5).abs() < 1e-5, "{coef:?}");
+    assert!((m.decision_values(&[1.0, 5.0])[0]).abs() < 1e-5);
+    assert!((m.decision_values(&[2.5, -3.0])[0] - 1.5).abs() < 1e-5);
+    assert_eq!(m.predict(&[4.0, 0.0, -2.0, 0.0], 2), vec![0, 1]);
+}
+
+#[test]
+fn rbf_xor_by_symmetry() {
+    // XOR on (+-1, +-1): all four points are support vectors with one alpha and rho = 0;
+    // f(x1) = alpha (1 + e^{-8g} - 2 e^{-4g}). Hard margin (C = 10): f = 1, alpha = 1.337533
+    // for g = 0.5; with C = 1 alpha sits at the bound and f(x1) = 0.747645.
+    let x = [1.0, 1.0, -1.0, -1.0, 1.0, -1.0, -1.0, 1.0];
+    let y = [0, 0, 1, 1];
+    for (c, alpha, f) in [(10.0, 1.337_533, 1.0), (1.0, 1.0, 0.747_645)] {
+        let p = SvmParams {
+            c,
+            gamma: Gamma::Value(0.5),
+            ..Default::default()
+        };
+        let m = train(&x, 2, &y, 2, &names(2), &p).unwrap();
+        assert_eq!(m.n_support(), 4);
+        for &(_, a) in &m.pairs[0].coef {
+            assert!((a.abs() as f64 - alpha).abs() < 2e-3, "C={c}: {a}");
+        }
+        assert!(m.pairs[0].rho.abs() < 1e-4);
+        assert!((m.decision_values(&[1.0, 1.0])[0] - f).abs() < 2e-3);
+    }
+}
+
+#[test]
+fn matches_recorded_scikit_learn() {
+    // X_i = (2 sin 1.3i, 2 cos 0.7i), y = [x0 x1 > 0], i = 0..40; SVC(C=1, gamma=0.5):
+    // n_support_ = [8, 10], intercept_ = 0.02674096 (= rho), sum |dual_coef_| = 13.7426017,
+    // decision_function at (0.5,0.5), (-1,0.3), (1.5,-1.5) = 1.04314564, -0.05183005,
+    // -1.37318789 (scikit-learn's sign: positive is class 1, ours is class 0).
+    let mut x = Vec::new();
+    let mut y = Vec::new();
+    for i in 0..40 {
+        let (a, b) = ((i as f64 * 1.3).sin() * 2.0, (i as f64 * 0.7).cos() * 2.0);
+        x.extend([a, b]);
+        y.push(usize::from(a * b > 0.0));
+    }
+    let p = SvmParams {
+        c: 1.0,
+        gamma: Gamma::Value(0.5),
+        ..Default::default()
+    };
+    let m = train(&x, 2, &y, 2, &names(2), &p).unwrap();
+    let pm = &m.pairs[0];
+    let n0 = pm.coef.iter().filter(|c| c.1 > 0.0).count();
+    assert_eq!((n0, pm.coef.len() - n0), (8, 10));
+    assert!((pm.rho - 0.026_740_96).abs() < 2e-3, "{}", pm.rho);
+    let s: f64 = pm.coef.iter().map(|c| c.1.abs() as f64).sum();
+    assert!((s - 13.742_601_7).abs() < 2e-2, "{s}");
+    for (q, sk) in [
+        ([0.5, 0.5], 1.043_145_64),
+        ([-1.0, 0.3], -0.051_830_05),
+        ([1.5, -1.5], -1.373_187_89),
+    ] {
+        let ours = m.decision_values(&q)[0];
+        assert!((ours + sk).abs() < 5e-3, "{q:?}: {ours} vs {sk}");
+    }
+    assert_eq!(m.predict(&x, 40), y);
+}
+
+#[test]
+fn shrinking_and_small_cache_give_the_same_solution() {
+    // Overlapping 3-class blobs; shrinking on/off and a tiny cache must agree.
+    let mut x = Vec::new();
+    let mut y = Vec::new();
+    for i in 0..300 {
+        let c = i % 3;
+        let t = i as f64 * 0.618;
+        x.extend([c as f64 + (t * 7.1).sin(), (t * 3.3).cos() + 0.5 * c as f64, (t * 1.7).sin()]);
+        y.push(c);
+    }
+    let base = SvmParams {
+        c: 2.0,
+        gamma: Gamma::Scale,
+        ..Default::default()
+    };
+    let a = train(&x, 3, &y, 3, &names(3), &base).unwrap();
+    let b = train(
+        &x,
+        3,
+        &y,
+        3,
+        &names(3),
+        &SvmParams {
+            shrinking: false,
+            cache_mb: 0.000_1,
+            ..base.clone()
+        },
+    )
+    .unwrap();
+    for (pa, pb) in a.pairs.iter().zip(&b.pairs) {
+        assert!((pa.rho - pb.rho).abs() < 1e-2, "{} {}", pa.rho, pb.rho);
+    }
+    let (pa, pb) = (a.predict(&x, 300), b.predict(&x, 300));
+    let agree = pa.iter().zip(&pb).filter(|(u, v)| u == v).count();
+    assert!(agree >= 297, "{agree}");
+    let acc = pa.iter().zip(&y).filter(|(u, v)| u == v).count() as f64 / 300.0;
+    assert!(acc > 0.6, "{acc}");
+}
+
+#[test]
+fn votes_tie_to_the_lower_class() {
+    // Three pairs each voting for a different class: 0 wins the tie.
+    let pair = |first, second, rho| PairModel {
+        first,
+        second,
+        coef: vec![],
+        rho,
+        iterations: 0,
+    };
+    let m = SvmModel {
+        n_classes: 3,
+        kernel: KernelFn::Linear,
+        sv: Rows::new(vec![], 1),
+        pairs: vec![pair(0, 1, 1.0), pair(0, 2, 1.0), pair(1, 2, -1.0)],
+    };
+    // s = -rho: (0,1) votes 1, (0,2) votes 2, (1,2) votes 1 -> class 1.
+    assert_eq!(m.predict(&[0.0], 1), vec![1]);
+    let m = SvmModel {
+        pairs: vec![pair(0, 1, -1.0), pair(0, 2, 1.0), pair(1, 2, -1.0)],
+        ..m
+    };
+    // (0,1) votes 0, (0,2) votes 2, (1,2) votes 1: a three-way tie -> class 0.
+    assert_eq!(m.predict(&[0.0], 1), vec![0]);
+}
+
+#[test]
+fn class_weights_and_bad_params() {
+    let x = [0.0, 0.1, 0.2, 1.0, 1.1];
+    let y = [0, 0, 0, 1, 1];
+    let p = SvmParams {
+        c: -1.0,
+        ..Default::default()
+    };
+    let e = train(&x, 1, &y, 2, &names(2), &p).unwrap_err().to_string();
+    assert!(e.contains("svm.c") && e.contains("-1"), "{e}");
+    let mut p = SvmParams::default();
+    p.class_weights.insert("nope".into(), 2.0);
+    let e = train(&x, 1, &y, 2, &names(2), &p).unwrap_err().to_string();
+    assert!(e.contains("nope"), "{e}");
+    let p = SvmParams {
+        class_weight: "balanced".into(),
+        ..Default::default()
+    };
+    assert!(train(&x, 1, &y, 2, &names(2), &p).is_ok());
+    assert!("0.25".parse::<Gamma>().unwrap() == Gamma::Value(0.25));
+    assert!("wide".parse::<Gamma>().is_err());
+}

@@ -1,0 +1,118 @@
+//! Speech activity detection every 10 ms with WebRTC's voice activity detector
+//! (`webrtc-vad`, libfvad), on one channel or the mean of all channels, with an optional
+//! hangover that holds a speech decision for a few frames after the detector drops it.
+
+use serde::{Deserialize, Serialize};
+use webrtc_vad::{SampleRate, Vad, VadMode};
+
+use super::AudioError;
+
+/// Length of one decision, milliseconds.
+pub const SAD_FRAME_MS: u32 = 10;
+
+/// Tunables of the speech detector.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SadParams {
+    /// WebRTC VAD aggressiveness, 0 (quality) to 3 (very aggressive). Default 2: chosen on
+    /// synthesised speech in room noise (see `corpus-schema/audio.md`).
+    pub mode: u8,
+    /// Frames (10 ms each) a speech decision is held after the detector drops it.
+    /// Default 5 (50 ms).
+    pub hangover_frames: usize,
+    /// Channel fed to the detector; `None` (default) = the mean of all channels.
+    pub channel: Option<usize>,
+}
+
+impl Default for SadParams {
+    fn default() -> Self {
+        Self { mode: 2, hangover_frames: 5, channel: None }
+    }
+}
+
+impl SadParams {
+    pub fn check(&self) -> Result<(), String> {
+        if self.mode > 3 {
+            return Err(format!("sad.mode = {} is out of range 0..=3", self.mode));
+        }
+        if self.hangover_frames > 1000 {
+            return Err(format!("sad.hangover_frames = {} is more than 10 s", self.hangover_frames));
+        }
+        Ok(())
+    }
+}
+
+/// Sample rates WebRTC's detector accepts.
+pub const SAD_RATES: [u32; 4] = [8_000, 16_000, 32_000, 48_000];
+
+/// A running detector: 10 ms frames in, decisions out.
+pub struct SpeechDetector {
+    vad: Vad,
+    frame_len: usize,
+    hangover: usize,
+    held: usize,
+}
+
+impl SpeechDetector {
+    pub fn new(params: &SadParams, sample_rate: u32) -> Result<Self, AudioError> {
+        params.check().map_err(AudioError::Params)?;
+        let rate = match sample_rate {
+            8_000 => SampleRate::Rate8kHz,
+            16_000 => SampleRate::Rate16kHz,
+            32_000 => SampleRate::Rate32kHz,
+            48_000 => SampleRate::Rate48kHz,
+            r => return Err(AudioError::SadRate(r)),
+        };
+        let mode = match params.mode {
+            0 => VadMode::Quality,
+            1 => VadMode::LowBitrate,
+            2 => VadMode::Aggressive,
+            _ => VadMode::VeryAggressive,
+        };
+        Ok(Self {
+            vad: Vad::new_with_rate_and_mode(rate, mode),
+            frame_len: (sample_rate / 1000 * SAD_FRAME_MS) as usize,
+            hangover: params.hangover_frames,
+            held: 0,
+        })
+    }
+
+    /// Samples per decision.
+    pub fn frame_len(&self) -> usize {
+        self.frame_len
+    }
+
+    /// Decision for one frame of [`Self::frame_len`] mono samples.
+    pub fn decide(&mut self, frame: &[i16]) -> bool {
+        debug_assert_eq!(frame.len(), self.frame_len);
+        // the length is always one of the detector's frame sizes, so it cannot refuse it
+        let raw = self.vad.is_voice_segment(frame).unwrap_or(false);
+        if raw {
+            self.held = self.hangover;
+            true
+        } else if self.held > 0 {
+            self.held -= 1;
+            true
+        } else {
+            false
+        }
+    }
+
+    /// Forgets the hangover state (after a gap in the audio).
+    pub fn reset_hangover(&mut self) {
+        self.held = 0;
+    }
+}
+
+/// The detector's input from one interleaved frame: one channel, or the mean of all.
+pub fn mono_frame(interleaved: &[i16], channels: usize, channel: Option<usize>, out: &mut Vec<i16>) {
+    out.clear();
+    match channel {
+        Some(c) => out.extend(interleaved.chunks_exact(channels).map(|f| f[c])),
+        None => out.extend(
+            interleaved
+                .chunks_exact(channels)
+                .map(|f| (f.iter().map(|&s| s as i32).sum::<i32>() / channels as i32) as i16),
+        ),
+    }
+}

@@ -1,0 +1,454 @@
+//! Multi-scale Viola–Jones scanning with OpenCV's `CascadeClassifier::detectMultiScale`
+//! semantics: the image (not the features) is scaled down by `scale_factor^k`, each level's
+//! integral images are scanned with a 24x24 window (step 2 px below scale 2, else 1 px,
+//! skipping one extra step after a stage-0 rejection), every window is normalised by the
+//! standard deviation of its inner rectangle, the stages are evaluated in order with early
+//! rejection, and the raw hits are grouped (`groupRectangles`, eps 0.2) and clipped to the
+//! image.
+
+use rayon::prelude::*;
+
+use super::cascade::{Cascade, HaarFeature};
+use super::group::{group_rectangles, Grouped};
+use super::integral::Integral;
+use super::pyramid::GrayImage;
+use super::Rect;
+
+/// OpenCV's grouping tolerance in `detectMultiScale`.
+pub const GROUP_EPS: f64 = 0.2;
+
+/// Scan settings in OpenCV's terms (a square minimum and maximum object size).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ScanParams {
+    /// Must be > 1.
+    pub scale_factor: f64,
+    /// OpenCV's `minNeighbors`; 0 returns the raw windows.
+    pub min_neighbors: u32,
+    /// Smallest box side, pixels (0: the cascade window).
+    pub min_size: u32,
+    /// Largest box side, pixels (`None`: the image).
+    pub max_size: Option<u32>,
+}
+
+/// A detection: the box in image pixels and how many raw windows support it.
+pub type Detection = Grouped;
+
+/// One pyramid level.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Level {
+    scale: f32,
+    width: usize,
+    height: usize,
+    step: usize,
+}
+
+/// A feature's rectangle corners as offsets from the window's top-left table entry.
+#[derive(Debug, Clone, Copy)]
+struct OptFeature {
+    ofs: [[usize; 4]; 3],
+    weight: [f32; 3],
+}
+
+impl OptFeature {
+    fn new(f: &HaarFeature, stride: usize) -> Self {
+        let mut ofs = [[0usize; 4]; 3];
+        let mut weight = [0.0f32; 3];
+        for (k, r) in f.rects.iter().enumerate() {
+            let (x, y, w, h) = (
+                r.x as usize,
+                r.y as usize,
+                r.width as usize,
+                r.height as usize,
+            );
+            ofs[k] = [
+                y * stride + x,
+                y * stride + x + w,
+                (y + h) * stride + x,
+                (y + h) * stride + x + w,
+            ];
+            weight[k] = r.weight;
+        }
+        Self { ofs, weight }
+    }
+
+    #[inline(always)]
+    fn calc(&self, t: &[i32]) -> f32 {
+        let s = |o: &[usize; 4]| (t[o[0]] - t[o[1]] - t[o[2]] + t[o[3]]) as f32;
+        let mut v = self.weight[0] * s(&self.ofs[0]) + self.weight[1] * s(&self.ofs[1]);
+        if self.weight[2] != 0.0 {
+            v += self.weight[2] * s(&self.ofs[2]);
+        }
+        v
+    }
+}
+
+/// The cascade flattened for one table stride.
+struct Prepared<'a> {
+    cascade: &'a Cascade,
+    features: Vec<OptFeature>,
+    /// Inner normalisation rectangle (1, 1, w-2, h-2) corners and its area.
+    norm_ofs: [usize; 4],
+    norm_area: f64,
+    /// Largest table offset a window touches, for a cheap bounds test.
+    reach: usize,
+}
+
+impl<'a> Prepared<'a> {
+    fn new(cascade: &'a Cascade, stride: usize) -> Self {
+        let (w, h) = (
+            cascade.window_width as usize,
+            cascade.window_height as usize,
+        );
+        let features = cascade
+            .features
+            .iter()
+            .map(|f| OptFeature::new(f, stride))
+            .collect();
+        let norm_ofs = [
+            stride + 1,
+            stride + w - 1,
+            (h - 1) * stride + 1,
+            (h - 1) * stride + w - 1,
+        ];
+        Self {
+            cascade,
+            features,
+            norm_ofs,
+            norm_area: ((w - 2) * (h - 2)) as f64,
+            reach: h * stride + w + 1,
+        }
+    }
+
+    /// OpenCV's `runAt`: 1 when the window passes every stage, `-k` when stage `k > 0`
+    /// rejects it, 0 when stage 0 does, -1 when its contrast is too low to evaluate.
+    #[inline]
+    fn run_at(&self, ii: &Integral, base: usize) -> i32 {
+        let sum = &ii.sum[base..base + self.reach];
+        let sq = &ii.sqsum[base..base + self.reach];
+        let o = &self.norm_ofs;
+        let valsum = sum[o[0]] - sum[o[1]] - sum[o[2]] + sum[o[3]];
+        let valsq = sq[o[0]]
+            .wrapping_sub(sq[o[1]])
+            .wrapping_sub(sq[o[2]])
+            .wrapping_add(sq[o[3]]) as u32;
+        let nf = self.norm_area * valsq as f64 - valsum as f64 * valsum as f64;
+        if nf <= 0.0 {
+            return -1;
+        }
+        let inv = (1.0 / nf.sqrt()) as f32;
+        // Windows whose standard deviation is at most 10 grey levels are not evaluated.
+        if self.norm_area * inv as f64 >= 0.1 {
+            return -1;
+        }
+        for (k, stage) in self.cascade.stages.iter().enumerate() {
+            let mut acc = 0.0f64;
+            for tree in &stage.trees {
+                let mut idx = 0i32;
+                loop {
+                    let node = &tree.nodes[idx as usize];
+                    let v = (self.features[node.feature].calc(sum) * inv) as f64;
+                    idx = if v < node.threshold as f64 {
+                        node.left
+                    } else {
+                        node.right
+                    };
+                    if idx <= 0 {
+                        break;
+                    }
+                }
+                acc += tree.leaves[(-idx) as usize] as f64;
+            }
+            if acc < stage.threshold as f64 {
+                return -(k as i32);
+            }
+        }
+        1
+    }
+}
+
+/// The pyramid levels OpenCV scans for an image of `width` x `height`.
+fn levels(cascade: &Cascade, width: usize, height: usize, p: &ScanParams) -> Vec<Level> {
+    let (ww, wh) = (cascade.window_width, cascade.window_height);
+    let (iw, ih) = (width as i32, height as i32);
+    if iw < ww || ih < wh || !(p.scale_factor > 1.0) {
+        return Vec::new();
+    }
+    let max = p.max_size.map_or((iw, ih), |m| (m as i32, m as i32));
+    let max = if max.0 == 0 || max.1 == 0 {
+        (iw, ih)
+    } else {
+        max
+    };
+    let mut all = Vec::new();
+    let mut factor = 1.0f64;
+    loop {
+        let (w, h) = (
+            (ww as f64 * factor).round_ties_even() as i32,
+            (wh as f64 * factor).round_ties_even() as i32,
+        );
+        if w > iw || h > ih {
+            break;
+        }
+        all.push(factor as f32);
+        factor *= p.scale_factor;
+    }
+    let mut out = Vec::new();
+    for s in all {
+        let (w, h) = (
+            (ww as f32 * s).round_ties_even() as i32,
+            (wh as f32 * s).round_ties_even() as i32,
+        );
+        if w > max.0 || h > max.1 {
+            break;
+        }
+        if w < p.min_size as i32 || h < p.min_size as i32 {
+            continue;
+        }
+        out.push(Level {
+            scale: s,
+            width: (width as f32 / s).round_ties_even() as usize,
+            height: (height as f32 / s).round_ties_even() as usize,
+            step: if s >= 2.0 { 1 } else { 2 },
+        });
+    }
+    out
+}
+
+/// Raw windows (before grouping) of every level, in level then row order.
+pub fn raw_windows(cascade: &Cascade, img: &GrayImage, p: &ScanParams) -> Vec<Rect> {
+    let lv = levels(cascade, img.width, img.height, p);
+    let Some(first) = lv.first() else {
+        return Vec::new();
+    };
+    let (ww, wh) = (
+        cascade.window_width as usize,
+        cascade.window_height as usize,
+    );
+    // One stride for every level, as OpenCV's shared buffer, so offsets are computed once.
+    let stride = first.width + 1;
+    let prep = Prepared::new(cascade, stride);
+    // OpenCV scans rows in stripes sized from the first level; rows past the last full
+    // stripe are never visited.
+    let nstripes = ((first.width + 1).saturating_sub(ww) as f64 / 32.0)
+        .ceil()
+        .max(1.0) as usize;
+    let per_level: Vec<Vec<Rect>> = lv
+        .par_iter()
+        .map(|l| {
+            let small = img.resize_linear_exact(l.width, l.height);
+            let ii = Integral::new(&small, stride);
+            let (szw_w, szw_h) = (
+                (l.width + 1).saturating_sub(ww),
+                (l.height + 1).saturating_sub(wh),
+            );
+            let stripe = ((szw_h / l.step + nstripes - 1) / nstripes).max(1) * l.step;
+            let y_end = szw_h.min(stripe * nstripes);
+            let win = (
+                (ww as f32 * l.scale).round_ties_even() as i32,
+                (wh as f32 * l.scale).round_ties_even() as i32,
+            );
+            let mut found = Vec::new();
+            for y in (0..y_end).step_by(l.step) {
+                let mut x = 0;
+                while x < szw_w {
+                    let r = prep.run_at(&ii, y * stride + x);
+                    if r > 0 {
+                        found.push(Rect {
+                            x: (x as f32 * l.scale).round_ties_even() as i32,
+                            y: (y as f32 * l.scale).round_ties_even() as i32,
+                            width: win.0,
+                            height: win.1,
+                        });
+                    }
+                    if r == 0 {
+                        x += l.step;
+                    }
+                    x += l.step;
+                }
+            }
+            found
+        })
+        .collect();
+    per_level.into_iter().flatten().collect()
+}
+
+/// OpenCV's `detectMultiScale`: grouped, clipped detections, largest first (then top to
+/// bottom, left to right).
+pub fn detect_multi_scale(cascade: &Cascade, img: &GrayImage, p: &ScanParams) -> Vec<Detection> {
+    let raw = raw_windows(cascade, img, p);
+    let bounds = Rect {
+        x: 0,
+        y: 0,
+        width: img.width as i32,
+        height: img.height as i32,
+    };
+    let mut out: Vec<Detection> = group_rectangles(&raw, p.min_neighbors as i32, GROUP_EPS)
+        .into_iter()
+        .filter_map(|g| {
+            g.rect.intersect(&bounds).map(|rect| Grouped {
+                rect,
+                neighbors: g.neighbors,
+            })
+        })
+        .collect();
+    out.sort_by_key(|d| {
+        (
+            -(d.rect.width as i64 * d.rect.height as i64),
+            d.rect.y,
+            d.rect.x,
+        )
+    });
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::cascade::{Stage, TreeNode, WeakTree, WeightedRect};
+    use super::*;
+
+    /// A one-stump cascade on a 4x4 window: feature = left half minus right half.
+    fn tiny(threshold: f32) -> Cascade {
+        let f = HaarFeature {
+            rects: [
+                WeightedRect {
+                    x: 0,
+                    y: 0,
+                    width: 4,
+                    height: 4,
+                    weight: -1.0,
+                },
+                WeightedRect {
+                    x: 0,
+                    y: 0,
+                    width: 2,
+                    height: 4,
+                    weight: 2.0,
+                },
+                WeightedRect::default(),
+            ],
+        };
+        let tree = WeakTree {
+            nodes: vec![TreeNode {
+                feature: 0,
+                threshold,
+                left: 0,
+                right: -1,
+            }],
+            leaves: vec![-1.0, 1.0],
+        };
+        Cascade {
+            window_width: 4,
+            window_height: 4,
+            stages: vec![Stage {
+                threshold: 0.5,
+                trees: vec![tree],
+            }],
+            features: vec![f],
+        }
+    }
+
+    #[test]
+    fn window_normalisation_and_stump() {
+        // Left half 200, right half 0: the inner 2x2 rectangle at (1, 1) has columns of
+        // 200 and 0, so inner sum 400, squares 80000, area 4:
+        // nf = sqrt(4 * 80000 - 400^2) = 400; 4/400 = 0.01 < 0.1, evaluated.
+        let mut data = vec![0u8; 16];
+        for y in 0..4 {
+            data[y * 4] = 200;
+            data[y * 4 + 1] = 200;
+        }
+        let img = GrayImage::new(4, 4, data).unwrap();
+        let ii = Integral::new(&img, 5);
+        // Feature: -1 * 1600 + 2 * 1600 = 1600, normalised 1600 / 400 = 4.
+        let c = tiny(3.9);
+        let prep = Prepared::new(&c, 5);
+        assert_eq!(prep.run_at(&ii, 0), 1); // 4 >= 3.9 -> right leaf +1 >= 0.5
+        let c = tiny(4.1);
+        let prep = Prepared::new(&c, 5);
+        assert_eq!(prep.run_at(&ii, 0), 0); // 4 < 4.1 -> left leaf -1: stage 0 rejects
+                                            // A flat window is never evaluated.
+        let flat = Integral::new(&GrayImage::new(4, 4, vec![90; 16]).unwrap(), 5);
+        assert_eq!(prep.run_at(&flat, 0), -1);
+        // Low contrast (std 5 <= 10): inner columns 100 and 110 -> sd 5.
+        let mut d = vec![100u8; 16];
+        for y in 0..4 {
+            d[y * 4 + 2] = 110;
+            d[y * 4 + 3] = 110;
+        }
+        let low = Integral::new(&GrayImage::new(4, 4, d).unwrap(), 5);
+        assert_eq!(prep.run_at(&low, 0), -1);
+    }
+
+    /// 96x96 gray crop of the public-domain NASA astronaut portrait (scikit-image); the
+    /// boxes are what OpenCV 4.14's `detectMultiScale` returns on it.
+    #[test]
+    fn astronaut_crop_gives_opencv_boxes() {
+        let png =
+            image::load_from_memory(include_bytes!("testdata/astronaut_face_96.png")).unwrap();
+        let img = super::super::extractor::gray_of_dynamic(&png);
+        assert_eq!((img.width, img.height), (96, 96));
+        let c = Cascade::frontal_face_default();
+        let scan = |sf, mn, ms| ScanParams {
+            scale_factor: sf,
+            min_neighbors: mn,
+            min_size: ms,
+            max_size: None,
+        };
+        let boxes = |d: Vec<Detection>| {
+            let mut v: Vec<(i32, i32, i32, i32)> = d
+                .iter()
+                .map(|d| (d.rect.x, d.rect.y, d.rect.width, d.rect.height))
+                .collect();
+            v.sort();
+            v
+        };
+        assert_eq!(
+            boxes(detect_multi_scale(c, &img, &scan(1.1, 3, 24))),
+            vec![(34, 21, 41, 41)]
+        );
+        assert_eq!(
+            boxes(detect_multi_scale(c, &img, &scan(1.05, 2, 30))),
+            vec![(33, 21, 41, 41)]
+        );
+        let raw = boxes(detect_multi_scale(c, &img, &scan(1.1, 0, 24)));
+        assert_eq!(
+            raw,
+            vec![
+                (28, 15, 51, 51),
+                (28, 17, 51, 51),
+                (31, 19, 47, 47),
+                (32, 18, 43, 43),
+                (32, 21, 43, 43),
+                (32, 23, 39, 39),
+                (35, 19, 39, 39),
+                (35, 21, 43, 43),
+                (35, 23, 35, 35),
+                (35, 23, 39, 39),
+                (35, 26, 39, 39),
+                (39, 27, 29, 29),
+                (41, 27, 29, 29),
+            ]
+        );
+    }
+
+    #[test]
+    fn levels_follow_opencv_rounding() {
+        let c = Cascade::frontal_face_default();
+        let p = ScanParams {
+            scale_factor: 1.1,
+            min_neighbors: 3,
+            min_size: 30,
+            max_size: None,
+        };
+        let lv = levels(c, 640, 480, &p);
+        // 24 * 1.1^k: 24, 26, 29 are below 30; the first level is 1.331 (window 32).
+        assert!((lv[0].scale - 1.331).abs() < 1e-6);
+        assert_eq!((lv[0].width, lv[0].height, lv[0].step), (481, 361, 2));
+        // The last window fits in 480 rows: 24 * 1.1^31 = 460.7 -> 461; 1.1^32 gives 507.
+        let last = lv.last().unwrap();
+        assert_eq!((24.0 * last.scale).round_ties_even(), 461.0);
+        assert_eq!(last.step, 1);
+        assert_eq!(lv.len(), 29);
+        assert!(levels(c, 20, 480, &p).is_empty());
+    }
+}

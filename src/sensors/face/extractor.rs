@@ -1,0 +1,308 @@
+//! The `face` extractor: decodes the Kinect's RGB frames (`sensor_msgs/Image` rgb8, bgr8,
+//! mono8, or `CompressedImage` jpeg/png), detects faces and reports, per frame, `nb_faces`
+//! and for each face `face_x`, `face_y` (pixels from the image centre, x right, y up) and
+//! `face_size` (box side), largest face first, with the face centre's bearing in the robot
+//! frame from a pinhole model of the camera turned by the `kinect` pose of `/tf_static`.
+
+use std::collections::HashMap;
+
+use rayon::prelude::*;
+
+use super::cascade::Cascade;
+use super::detect::{detect_multi_scale, Detection};
+use super::pyramid::{ChannelOrder, GrayImage};
+use super::{FaceError, FaceParams};
+use crate::frames::{Person, Sample, SensorStream, Skip};
+use crate::recording::msgs::{CompressedImage, Image};
+use crate::recording::topics::frame;
+use crate::recording::{RawMessage, Recording, Stamped, Topics};
+use crate::sensors::{Extractor, SensorError};
+
+/// Scene and person columns of the stream.
+pub const SCENE_COLUMNS: [&str; 1] = ["nb_faces"];
+pub const PERSON_COLUMNS: [&str; 3] = ["face_x", "face_y", "face_size"];
+
+/// Faces in RGB frames.
+pub struct FaceExtractor {
+    pub params: FaceParams,
+    cascade: &'static Cascade,
+}
+
+impl FaceExtractor {
+    /// An extractor with OpenCV's frontal face cascade.
+    pub fn new(params: FaceParams) -> Result<Self, FaceError> {
+        Self::with_cascade(params, Cascade::frontal_face_default())
+    }
+
+    /// An extractor with another cascade (for example one loaded with [`Cascade::from_xml`]
+    /// and leaked for the program's lifetime).
+    pub fn with_cascade(params: FaceParams, cascade: &'static Cascade) -> Result<Self, FaceError> {
+        params.check()?;
+        Ok(Self { params, cascade })
+    }
+
+    /// Faces of one gray frame, largest first.
+    pub fn detect(&self, img: &GrayImage) -> Vec<Detection> {
+        detect_multi_scale(self.cascade, img, &self.params.scan())
+    }
+
+    /// The stream of decoded frames; `camera_yaw_rad` is the camera's yaw on the robot.
+    /// Frames that cannot be used are counted skips naming why.
+    pub fn stream<F: Sync>(
+        &self,
+        frames: &[Stamped<F>],
+        to_gray: impl Fn(&F) -> Result<GrayImage, FaceError> + Sync,
+        camera_yaw_rad: f64,
+    ) -> SensorStream {
+        let stride = self.params.frame_stride.max(1) as usize;
+        let results: Vec<(i64, Result<Sample, String>)> = frames
+            .par_iter()
+            .step_by(stride)
+            .map(|f| {
+                let r = to_gray(&f.msg)
+                    .map(|img| self.sample(f.time_nanos, &img, camera_yaw_rad))
+                    .map_err(|e| e.to_string());
+                (f.time_nanos, r)
+            })
+            .collect();
+        let mut out = SensorStream::new("face", &SCENE_COLUMNS, &PERSON_COLUMNS);
+        for (time_nanos, r) in results {
+            match r {
+                Ok(s) => out.samples.push(s),
+                Err(reason) => out.skipped.push(Skip { time_nanos, reason }),
+            }
+        }
+        out
+    }
+
+    fn sample(&self, time_nanos: i64, img: &GrayImage, camera_yaw_rad: f64) -> Sample {
+        let faces = self.detect(img);
+        let (w, h) = (img.width as f64, img.height as f64);
+        let people = faces
+            .iter()
+            .enumerate()
+            .map(|(i, d)| {
+                let r = d.rect;
+                let cx = r.x as f64 + r.width as f64 / 2.0 - w / 2.0;
+                let cy = h / 2.0 - (r.y as f64 + r.height as f64 / 2.0);
+                Person {
+                    id: i as i64,
+                    bearing_rad: Some(face_bearing_rad(
+                        cx,
+                        img.width,
+                        self.params.hfov_deg,
+                        camera_yaw_rad,
+                    )),
+                    distance_m: None,
+                    values: vec![cx, cy, r.width as f64],
+                }
+            })
+            .collect::<Vec<_>>();
+        Sample {
+            time_nanos,
+            scene: vec![people.len() as f64],
+            people,
+        }
+    }
+}
+
+/// Bearing in the robot frame (radians, counter-clockwise positive) of a point `face_x_px`
+/// pixels right of the image centre, for a pinhole camera of horizontal field of view
+/// `hfov_deg` whose optical axis has yaw `camera_yaw_rad` on the robot. The camera's offset
+/// from the robot centre is neglected (faces are metres away, the camera centimetres).
+pub fn face_bearing_rad(
+    face_x_px: f64,
+    image_width: usize,
+    hfov_deg: f64,
+    camera_yaw_rad: f64,
+) -> f64 {
+    let focal_px = image_width as f64 / 2.0 / (hfov_deg.to_radians() / 2.0).tan();
+    let a = camera_yaw_rad + (-face_x_px / focal_px).atan();
+    a.sin().atan2(a.cos())
+}
+
+/// Gray pixels of a raw `sensor_msgs/Image`.
+pub fn decode_image(msg: &Image) -> Result<GrayImage, FaceError> {
+    let (w, h, step) = (msg.width as usize, msg.height as usize, msg.step as usize);
+    let shape = || FaceError::Shape {
+        width: msg.width,
+        height: msg.height,
+        step: msg.step,
+        len: msg.data.len(),
+    };
+    match msg.encoding.as_str() {
+        "rgb8" => GrayImage::from_color(w, h, step, &msg.data, ChannelOrder::Rgb).ok_or_else(shape),
+        "bgr8" => GrayImage::from_color(w, h, step, &msg.data, ChannelOrder::Bgr).ok_or_else(shape),
+        "mono8" | "8UC1" => GrayImage::from_mono(w, h, step, &msg.data).ok_or_else(shape),
+        other => Err(FaceError::Encoding(other.to_string())),
+    }
+}
+
+/// Gray pixels of a `sensor_msgs/CompressedImage` (jpeg or png; the format string may be
+/// `jpeg`, `png` or the ROS transport's `bgr8; jpeg compressed bgr8`).
+pub fn decode_compressed(msg: &CompressedImage) -> Result<GrayImage, FaceError> {
+    let f = msg.format.to_ascii_lowercase();
+    let format = if f.contains("png") {
+        image::ImageFormat::Png
+    } else if f.contains("jpeg") || f.contains("jpg") {
+        image::ImageFormat::Jpeg
+    } else {
+        return Err(FaceError::Decode {
+            format: msg.format.clone(),
+            detail: "not jpeg or png".into(),
+        });
+    };
+    let err = |e: image::ImageError| FaceError::Decode {
+        format: msg.format.clone(),
+        detail: e.to_string(),
+    };
+    let img = image::load_from_memory_with_format(&msg.data, format).map_err(err)?;
+    Ok(gray_of_dynamic(&img))
+}
+
+/// Gray pixels of a decoded image file (OpenCV's weights for colour, luma as is).
+pub fn gray_of_dynamic(img: &image::DynamicImage) -> GrayImage {
+    let (w, h) = (img.width() as usize, img.height() as usize);
+    match img {
+        image::DynamicImage::ImageLuma8(g) => GrayImage {
+            width: w,
+            height: h,
+            data: g.as_raw().clone(),
+        },
+        _ => {
+            let rgb = img.to_rgb8();
+            GrayImage::from_color(w, h, w * 3, rgb.as_raw(), ChannelOrder::Rgb)
+                .expect("rgb8 buffer fills the image")
+        }
+    }
+}
+
+impl Extractor for FaceExtractor {
+    fn name(&self) -> &'static str {
+        "face"
+    }
+
+    fn topics(&self, topics: &Topics) -> Vec<String> {
+        vec![topics.rgb.clone(), topics.rgb_compressed.clone()]
+    }
+
+    fn extract(
+        &self,
+        recording: &Recording,
+        raw: &HashMap<String, Vec<RawMessage>>,
+    ) -> Result<Vec<SensorStream>, SensorError> {
+        let topics = recording.topics();
+        let yaw = recording
+            .static_transforms()?
+            .iter()
+            .find(|t| t.child_frame_id == frame::KINECT)
+            .map_or(0.0, |t| t.transform.yaw());
+        let empty = Vec::new();
+        let raw_rgb = raw.get(&topics.rgb).unwrap_or(&empty);
+        let raw_jpeg = raw.get(&topics.rgb_compressed).unwrap_or(&empty);
+        let stream = if !raw_rgb.is_empty() {
+            let frames =
+                recording.decode(&topics.rgb, raw_rgb, |m: &Image| m.header.stamp_nanos)?;
+            self.stream(&frames, decode_image, yaw)
+        } else if !raw_jpeg.is_empty() {
+            let frames =
+                recording.decode(&topics.rgb_compressed, raw_jpeg, |m: &CompressedImage| {
+                    m.header.stamp_nanos
+                })?;
+            self.stream(&frames, decode_compressed, yaw)
+        } else {
+            SensorStream::new("face", &SCENE_COLUMNS, &PERSON_COLUMNS)
+        };
+        Ok(vec![stream])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::recording::msgs::Header;
+
+    fn image(encoding: &str, w: u32, h: u32, data: Vec<u8>) -> Image {
+        Image {
+            header: Header::new(0, "kinect_rgb"),
+            height: h,
+            width: w,
+            encoding: encoding.into(),
+            is_bigendian: 0,
+            step: w * 3,
+            data,
+        }
+    }
+
+    #[test]
+    fn encodings_decode_or_name_themselves() {
+        let px = vec![96, 64, 2, 255, 255, 255];
+        assert_eq!(
+            decode_image(&image("rgb8", 2, 1, px.clone())).unwrap().data,
+            vec![67, 255]
+        );
+        let bgr: Vec<u8> = px.chunks(3).flat_map(|p| [p[2], p[1], p[0]]).collect();
+        assert_eq!(
+            decode_image(&image("bgr8", 2, 1, bgr)).unwrap().data,
+            vec![67, 255]
+        );
+        let mut mono = image("mono8", 2, 1, vec![7, 9]);
+        mono.step = 2;
+        assert_eq!(decode_image(&mono).unwrap().data, vec![7, 9]);
+        let e = decode_image(&image("yuv422", 2, 1, vec![0; 6])).unwrap_err();
+        assert!(e.to_string().contains("yuv422"));
+        assert!(matches!(
+            decode_image(&image("rgb8", 2, 2, vec![0; 6])),
+            Err(FaceError::Shape { .. })
+        ));
+        let png = {
+            let mut buf = std::io::Cursor::new(Vec::new());
+            image::RgbImage::from_raw(2, 1, px)
+                .unwrap()
+                .write_to(&mut buf, image::ImageFormat::Png)
+                .unwrap();
+            buf.into_inner()
+        };
+        let c = CompressedImage {
+            header: Header::new(0, "kinect_rgb"),
+            format: "png".into(),
+            data: png,
+        };
+        assert_eq!(decode_compressed(&c).unwrap().data, vec![67, 255]);
+        let c = CompressedImage {
+            format: "tiff".into(),
+            ..c
+        };
+        assert!(decode_compressed(&c).is_err());
+    }
+
+    #[test]
+    fn bearing_from_pinhole_and_camera_yaw() {
+        // At the image edge the bearing is half the field of view; left of centre is positive.
+        let b = face_bearing_rad(-320.0, 640, 62.0, 0.0);
+        assert!((b - 31f64.to_radians()).abs() < 1e-12);
+        assert!((face_bearing_rad(320.0, 640, 62.0, 0.0) + 31f64.to_radians()).abs() < 1e-12);
+        assert_eq!(face_bearing_rad(0.0, 640, 62.0, 0.25), 0.25);
+    }
+
+    #[test]
+    fn bad_frames_are_counted_skips() {
+        let ex = FaceExtractor::new(FaceParams::default()).unwrap();
+        let frames = vec![
+            Stamped {
+                time_nanos: 1,
+                msg: image("rgb8", 40, 40, vec![128; 4800]),
+            },
+            Stamped {
+                time_nanos: 2,
+                msg: image("rgba8", 40, 40, vec![128; 6400]),
+            },
+        ];
+        let s = ex.stream(&frames, decode_image, 0.0);
+        assert_eq!(s.samples.len(), 1);
+        assert_eq!(s.samples[0].scene, vec![0.0]);
+        assert_eq!(s.skipped.len(), 1);
+        assert!(s.skipped[0].reason.contains("rgba8"));
+        assert_eq!(s.skipped[0].time_nanos, 2);
+    }
+}

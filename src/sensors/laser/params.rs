@@ -1,0 +1,243 @@
+//! Every tunable of the laser pedestrian tracker, with its documented default and a
+//! `check()` that names a bad value. Read from TOML (`[laser]` tables) or built in code.
+
+use serde::{Deserialize, Serialize};
+
+/// Motion model of a Kalman filter (per axis: position, speed, acceleration).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MotionModel {
+    /// Constant velocity; the process noise is a white acceleration (PSD in m²/s³) and the
+    /// acceleration state stays zero.
+    ConstantVelocity,
+    /// Constant acceleration; the process noise is a white jerk (PSD in m²/s⁵).
+    ConstantAcceleration,
+}
+
+/// Parameters of background subtraction, feet detection, foot tracking and feet pairing.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct LaserParams {
+    // --- background (per beam) ---
+    /// Fixed part of the foreground margin: a return is foreground when it is closer than the
+    /// beam's background by more than `bg_margin_m + bg_margin_ratio * background`.
+    /// Default 0.10 m.
+    pub bg_margin_m: f64,
+    /// Range-proportional part of the foreground margin (range noise grows with range).
+    /// Default 0.03.
+    pub bg_margin_ratio: f64,
+    /// Weight of a return that agrees with the background (within the margin) in the beam's
+    /// running mean. Default 0.05 per scan.
+    pub bg_learn_rate: f64,
+    /// Foreground that no tracked pedestrian owns and that stays this long on a beam becomes
+    /// background (a moved chair, a closed door). Beams owned by a tracked pedestrian never
+    /// are absorbed, so a person who stops, stands or sits stays tracked. Default 20 s.
+    pub bg_absorb_secs: f64,
+    /// Consecutive scans with a return farther than the background (beyond the margin) after
+    /// which the background recedes to it (an object left). Default 2.
+    pub bg_reveal_scans: u32,
+
+    // --- feet detection ---
+    /// Minimum distance between successive points that splits a cluster. Default 0.10 m.
+    pub cluster_jump_m: f64,
+    /// The split distance grows with range to at least this many beam spacings
+    /// (`range * angle_increment`). Default 3.0.
+    pub cluster_jump_beams: f64,
+    /// Invalid or background beams tolerated inside one cluster. Default 1.
+    pub cluster_max_gap_beams: u32,
+    /// Minimum number of returns in a foot cluster. Default 2.
+    pub foot_min_points: u32,
+    /// Width bounds of a foot cluster (chord plus one beam footprint). Defaults 0.05 m and 0.35 m.
+    pub foot_min_width_m: f64,
+    pub foot_max_width_m: f64,
+    /// Shin radius: a cluster centroid lies `π/4 · r` in front of the shin axis (mean depth of
+    /// the visible half of a circle), so it is pushed back along the beam by that much.
+    /// Default 0.05 m.
+    pub shin_radius_m: f64,
+    /// Feet farther than this from the laser are ignored. Default 8 m.
+    pub max_range_m: f64,
+
+    // --- foot tracks ---
+    /// Foot Kalman filter model. Default constant velocity.
+    pub foot_model: MotionModel,
+    /// Process noise PSD of a foot filter (m²/s³ for constant velocity). Default 60.
+    pub foot_process_noise: f64,
+    /// Standard deviation of a foot position measurement. Default 0.03 m.
+    pub foot_meas_sigma_m: f64,
+    /// Standard deviation of a new foot's unknown speed. Default 1.0 m/s.
+    pub foot_init_speed_sigma_mps: f64,
+    /// Squared Mahalanobis gate of foot association (2 degrees of freedom). Default 11.8 (99.7 %).
+    pub foot_gate_chi2: f64,
+    /// Hard Euclidean cap of the foot gate. Default 0.45 m.
+    pub foot_gate_max_m: f64,
+    /// A foot of a walking pedestrian moves along the walk: a detection farther than this
+    /// across the pedestrian's direction from the foot's prediction is not that foot (this
+    /// keeps the feet of people walking side by side apart). Default 0.20 m.
+    pub foot_lateral_gate_m: f64,
+    /// A foot track unseen this long is deleted. Default 0.4 s.
+    pub foot_coast_secs: f64,
+
+    // --- pedestrians (feet pairing) ---
+    /// Feet closer than this form a candidate pedestrian. Default 1.0 m (the paper's value).
+    pub pair_max_m: f64,
+    /// Expected space between legs, used to rank competing candidates. Default 0.30 m.
+    pub leg_space_nominal_m: f64,
+    /// Bounds of the mean space between legs of a candidate. Defaults 0.02 m and 0.50 m.
+    pub leg_space_min_m: f64,
+    pub leg_space_max_m: f64,
+    /// Largest standard deviation of the space between legs over the window. Default 0.07 m.
+    pub leg_space_std_m: f64,
+    /// Length of the confirmation window in scans. Default 5.
+    pub pair_window_scans: u32,
+    /// A candidate is confirmed only while moving at least this fast (the paper initialises
+    /// pedestrians in movement). Default 0.20 m/s.
+    pub init_min_speed_mps: f64,
+    /// Smoothing weight of the newest main direction vector. Default 0.4.
+    pub direction_smoothing: f64,
+    /// A free foot this close to a pedestrian that has lost a foot is paired back to it (when
+    /// its space to the remaining foot across the walking direction is plausible).
+    /// Default 0.5 m.
+    pub reattach_max_m: f64,
+    /// A pedestrian with both feet lost coasts this long before it is deleted. Default 0.5 s.
+    pub ped_grace_secs: f64,
+    /// Pedestrian Kalman filter model. Default constant acceleration.
+    pub ped_model: MotionModel,
+    /// Process noise PSD of the pedestrian filter (m²/s⁵ for constant acceleration). Low, so
+    /// that the speed follows the walk rather than the swing of each step. Default 0.3.
+    pub ped_process_noise: f64,
+    /// Measurement sigma of the feet midpoint when both feet are seen. Default 0.06 m.
+    pub ped_meas_sigma_two_m: f64,
+    /// Measurement sigma when only one foot is seen (its position stands for the midpoint).
+    /// Default 0.30 m.
+    pub ped_meas_sigma_one_m: f64,
+    /// Two pedestrians closer than this are one: the younger is dropped. Default 0.25 m.
+    pub ped_merge_m: f64,
+    /// A gap between scans longer than this clears all tracks. Default 1.0 s.
+    pub max_gap_secs: f64,
+}
+
+impl Default for LaserParams {
+    fn default() -> Self {
+        Self {
+            bg_margin_m: 0.10,
+            bg_margin_ratio: 0.03,
+            bg_learn_rate: 0.05,
+            bg_absorb_secs: 20.0,
+            bg_reveal_scans: 2,
+            cluster_jump_m: 0.10,
+            cluster_jump_beams: 3.0,
+            cluster_max_gap_beams: 1,
+            foot_min_points: 2,
+            foot_min_width_m: 0.05,
+            foot_max_width_m: 0.35,
+            shin_radius_m: 0.05,
+            max_range_m: 8.0,
+            foot_model: MotionModel::ConstantVelocity,
+            foot_process_noise: 60.0,
+            foot_meas_sigma_m: 0.03,
+            foot_init_speed_sigma_mps: 1.0,
+            foot_gate_chi2: 11.8,
+            foot_gate_max_m: 0.45,
+            foot_lateral_gate_m: 0.20,
+            foot_coast_secs: 0.4,
+            pair_max_m: 1.0,
+            leg_space_nominal_m: 0.30,
+            leg_space_min_m: 0.02,
+            leg_space_max_m: 0.50,
+            leg_space_std_m: 0.07,
+            pair_window_scans: 5,
+            init_min_speed_mps: 0.20,
+            direction_smoothing: 0.4,
+            reattach_max_m: 0.5,
+            ped_grace_secs: 0.5,
+            ped_model: MotionModel::ConstantAcceleration,
+            ped_process_noise: 0.3,
+            ped_meas_sigma_two_m: 0.06,
+            ped_meas_sigma_one_m: 0.30,
+            ped_merge_m: 0.25,
+            max_gap_secs: 1.0,
+        }
+    }
+}
+
+impl LaserParams {
+    /// Checks every value; the error names the field and the value.
+    pub fn check(&self) -> Result<(), String> {
+        let positive = [
+            ("bg_margin_m", self.bg_margin_m),
+            ("bg_absorb_secs", self.bg_absorb_secs),
+            ("cluster_jump_m", self.cluster_jump_m),
+            ("foot_max_width_m", self.foot_max_width_m),
+            ("max_range_m", self.max_range_m),
+            ("foot_process_noise", self.foot_process_noise),
+            ("foot_meas_sigma_m", self.foot_meas_sigma_m),
+            ("foot_init_speed_sigma_mps", self.foot_init_speed_sigma_mps),
+            ("foot_gate_chi2", self.foot_gate_chi2),
+            ("foot_gate_max_m", self.foot_gate_max_m),
+            ("foot_lateral_gate_m", self.foot_lateral_gate_m),
+            ("foot_coast_secs", self.foot_coast_secs),
+            ("pair_max_m", self.pair_max_m),
+            ("leg_space_max_m", self.leg_space_max_m),
+            ("leg_space_std_m", self.leg_space_std_m),
+            ("reattach_max_m", self.reattach_max_m),
+            ("ped_process_noise", self.ped_process_noise),
+            ("ped_meas_sigma_two_m", self.ped_meas_sigma_two_m),
+            ("ped_meas_sigma_one_m", self.ped_meas_sigma_one_m),
+            ("max_gap_secs", self.max_gap_secs),
+        ];
+        for (name, v) in positive {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(format!("laser.{name} = {v} must be a positive number"));
+            }
+        }
+        let non_negative = [
+            ("bg_margin_ratio", self.bg_margin_ratio),
+            ("cluster_jump_beams", self.cluster_jump_beams),
+            ("foot_min_width_m", self.foot_min_width_m),
+            ("shin_radius_m", self.shin_radius_m),
+            ("leg_space_nominal_m", self.leg_space_nominal_m),
+            ("leg_space_min_m", self.leg_space_min_m),
+            ("init_min_speed_mps", self.init_min_speed_mps),
+            ("ped_grace_secs", self.ped_grace_secs),
+            ("ped_merge_m", self.ped_merge_m),
+        ];
+        for (name, v) in non_negative {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(format!("laser.{name} = {v} must be a non-negative number"));
+            }
+        }
+        for (name, v) in [
+            ("bg_learn_rate", self.bg_learn_rate),
+            ("direction_smoothing", self.direction_smoothing),
+        ] {
+            if !(v > 0.0 && v <= 1.0) {
+                return Err(format!("laser.{name} = {v} must be in (0, 1]"));
+            }
+        }
+        if self.foot_min_width_m >= self.foot_max_width_m {
+            return Err(format!(
+                "laser.foot_min_width_m = {} must be below foot_max_width_m = {}",
+                self.foot_min_width_m, self.foot_max_width_m
+            ));
+        }
+        if self.leg_space_min_m >= self.leg_space_max_m {
+            return Err(format!(
+                "laser.leg_space_min_m = {} must be below leg_space_max_m = {}",
+                self.leg_space_min_m, self.leg_space_max_m
+            ));
+        }
+        if self.foot_min_points == 0 {
+            return Err("laser.foot_min_points = 0 must be at least 1".into());
+        }
+        if self.pair_window_scans < 2 {
+            return Err(format!(
+                "laser.pair_window_scans = {} must be at least 2",
+                self.pair_window_scans
+            ));
+        }
+        if self.bg_reveal_scans == 0 {
+            return Err("laser.bg_reveal_scans = 0 must be at least 1".into());
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,443 @@
+//! Pedestrians by feet pairing, as in the paper's two-stage filter:
+//! 1. every scan, free feet (owned by no pedestrian) less than `pair_max_m` apart form
+//!    candidate pairs;
+//! 2. a candidate becomes a pedestrian when, over `pair_window_scans` scans, its space between
+//!    legs stays about constant and plausible while it moves. The space between legs is the
+//!    sum of the distances of both feet to the main direction vector, the sum of the two foot
+//!    direction vectors, drawn through the feet midpoint; that sum is the feet separation
+//!    across the walking direction.
+//!
+//! A pedestrian that loses a foot keeps going on the other and pairs a free foot back when
+//! one appears near it; with both feet lost it coasts `ped_grace_secs`, then it is deleted.
+//! Its position is the feet midpoint smoothed by its own Kalman filter (one foot seen: that
+//! foot stands for the midpoint with a larger measurement noise), with speed and acceleration.
+
+use std::collections::VecDeque;
+
+use super::kalman::Kalman;
+use super::params::{LaserParams, MotionModel};
+use super::tracker::FootTracker;
+
+/// One tracked pedestrian.
+#[derive(Debug, Clone)]
+pub struct Pedestrian {
+    /// Stable track id, from 1.
+    pub id: u64,
+    /// Smooth motion filter of the feet midpoint: speed and acceleration.
+    pub kf: Kalman,
+    /// Reported position: the midpoint of the two filtered feet when both are seen, else the
+    /// motion filter's position.
+    pub pos: [f64; 2],
+    /// Ids of its foot tracks (at most two).
+    pub feet: Vec<u64>,
+    pub last_seen_nanos: i64,
+    /// Feet seen in the current scan.
+    pub feet_seen: u8,
+}
+
+#[derive(Debug, Clone)]
+struct Candidate {
+    a: u64,
+    b: u64,
+    spaces: VecDeque<f64>,
+    /// Smoothed main direction vector (sum of the foot speeds).
+    dir: [f64; 2],
+    /// Feet midpoints over the window (time in seconds, position): the initial speed of a
+    /// confirmed pedestrian is their least-squares slope.
+    mids: VecDeque<(f64, [f64; 2])>,
+    updated: bool,
+}
+
+/// All pedestrians and candidate pairs.
+#[derive(Debug, Clone, Default)]
+pub struct PedestrianTracker {
+    pub peds: Vec<Pedestrian>,
+    candidates: Vec<Candidate>,
+    next_id: u64,
+}
+
+fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
+}
+
+/// Space between legs: distances of both feet to the line through their midpoint along `dir`.
+pub fn leg_space(a: [f64; 2], b: [f64; 2], dir: [f64; 2]) -> Option<f64> {
+    let n = (dir[0] * dir[0] + dir[1] * dir[1]).sqrt();
+    if n < 1e-6 {
+        return None;
+    }
+    let u = [dir[0] / n, dir[1] / n];
+    let m = [(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0];
+    let d = |p: [f64; 2]| ((p[0] - m[0]) * u[1] - (p[1] - m[1]) * u[0]).abs();
+    Some(d(a) + d(b))
+}
+
+/// Least-squares slope of timed positions (m/s); `None` with fewer than two distinct times.
+fn slope(pts: &VecDeque<(f64, [f64; 2])>) -> Option<[f64; 2]> {
+    let n = pts.len() as f64;
+    if pts.len() < 2 {
+        return None;
+    }
+    let tm = pts.iter().map(|p| p.0).sum::<f64>() / n;
+    let xm = pts.iter().map(|p| p.1[0]).sum::<f64>() / n;
+    let ym = pts.iter().map(|p| p.1[1]).sum::<f64>() / n;
+    let stt: f64 = pts.iter().map(|p| (p.0 - tm).powi(2)).sum();
+    if stt <= 0.0 {
+        return None;
+    }
+    let sx: f64 = pts.iter().map(|p| (p.0 - tm) * (p.1[0] - xm)).sum();
+    let sy: f64 = pts.iter().map(|p| (p.0 - tm) * (p.1[1] - ym)).sum();
+    Some([sx / stt, sy / stt])
+}
+
+impl PedestrianTracker {
+    pub fn clear(&mut self) {
+        self.peds.clear();
+        self.candidates.clear();
+    }
+
+    /// Pairs, confirms, updates and deletes pedestrians after the feet of the scan at
+    /// `time_nanos` were associated (`dt` seconds after the previous scan).
+    pub fn step(&mut self, time_nanos: i64, dt: f64, feet: &mut FootTracker, p: &LaserParams) {
+        let grace = (p.ped_grace_secs * 1e9) as i64;
+        for ped in &mut self.peds {
+            ped.kf.predict(dt);
+        }
+        self.prune_feet(feet, p);
+        self.reattach(feet, p);
+        self.pair(time_nanos, feet, p);
+        self.confirm(time_nanos, feet, p);
+        for ped in &mut self.peds {
+            let seen: Vec<[f64; 2]> = ped
+                .feet
+                .iter()
+                .filter_map(|&f| feet.get(f))
+                .filter(|f| f.seen())
+                .map(|f| f.kf.pos())
+                .collect();
+            ped.feet_seen = seen.len() as u8;
+            match seen.as_slice() {
+                [a, b] => {
+                    let mid = [(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0];
+                    ped.kf.update(mid, p.ped_meas_sigma_two_m);
+                    ped.pos = mid;
+                }
+                [a] => {
+                    ped.kf.update(*a, p.ped_meas_sigma_one_m);
+                    ped.pos = ped.kf.pos();
+                }
+                _ => ped.pos = ped.kf.pos(),
+            }
+            if !seen.is_empty() {
+                ped.last_seen_nanos = time_nanos;
+            }
+        }
+        self.peds
+            .retain(|ped| time_nanos - ped.last_seen_nanos <= grace);
+        self.merge(p);
+        // Ownership follows the surviving pedestrians.
+        for f in &mut feet.tracks {
+            f.owner = None;
+            f.walk_dir = None;
+        }
+        for ped in &self.peds {
+            let v = ped.kf.vel();
+            let speed = (v[0] * v[0] + v[1] * v[1]).sqrt();
+            let dir = (speed >= p.init_min_speed_mps).then(|| [v[0] / speed, v[1] / speed]);
+            for &fid in &ped.feet {
+                if let Some(f) = feet.get_mut(fid) {
+                    f.owner = Some(ped.id);
+                    f.walk_dir = dir;
+                }
+            }
+        }
+    }
+
+    /// Drops deleted feet, and a foot that drifted too far from its partner.
+    fn prune_feet(&mut self, feet: &FootTracker, p: &LaserParams) {
+        for ped in &mut self.peds {
+            ped.feet.retain(|&f| feet.get(f).is_some());
+            if let [a, b] = ped.feet[..] {
+                let (pa, pb) = (
+                    feet.get(a).expect("kept").kf.pos(),
+                    feet.get(b).expect("kept").kf.pos(),
+                );
+                if dist(pa, pb) > p.pair_max_m {
+                    let c = ped.kf.pos();
+                    let drop = if dist(pa, c) > dist(pb, c) { a } else { b };
+                    ped.feet.retain(|&f| f != drop);
+                }
+            }
+        }
+    }
+
+    /// Gives free feet seen in this scan to nearby pedestrians that miss a foot (lost, or
+    /// unseen: the new foot then replaces the coasting one).
+    fn reattach(&mut self, feet: &FootTracker, p: &LaserParams) {
+        let owned: Vec<u64> = self
+            .peds
+            .iter()
+            .flat_map(|q| q.feet.iter().copied())
+            .collect();
+        let mut pairs: Vec<(f64, usize, u64)> = Vec::new();
+        for (k, ped) in self.peds.iter().enumerate() {
+            let seen: Vec<[f64; 2]> = ped
+                .feet
+                .iter()
+                .filter_map(|&f| feet.get(f))
+                .filter(|f| f.seen())
+                .map(|f| f.kf.pos())
+                .collect();
+            if seen.len() >= 2 {
+                continue;
+            }
+            let c = ped.kf.pos();
+            let v = ped.kf.vel();
+            let moving = (v[0] * v[0] + v[1] * v[1]).sqrt() >= p.init_min_speed_mps;
+            let partner = seen.first().copied();
+            for f in feet
+                .tracks
+                .iter()
+                .filter(|f| f.seen() && !owned.contains(&f.id))
+            {
+                let d = dist(f.kf.pos(), c);
+                let fits_partner = partner.is_none_or(|q| {
+                    dist(q, f.kf.pos()) < p.pair_max_m
+                        && (!moving
+                            || leg_space(q, f.kf.pos(), v).is_none_or(|s| s <= p.leg_space_max_m))
+                });
+                if d < p.reattach_max_m && fits_partner {
+                    pairs.push((d, k, f.id));
+                }
+            }
+        }
+        pairs.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)).then(x.2.cmp(&y.2)));
+        let mut taken: Vec<u64> = Vec::new();
+        for (_, k, fid) in pairs {
+            let ped = &mut self.peds[k];
+            let n_seen = ped
+                .feet
+                .iter()
+                .filter(|&&f| feet.get(f).is_some_and(|t| t.seen()))
+                .count();
+            if taken.contains(&fid) || n_seen >= 2 {
+                continue;
+            }
+            if ped.feet.len() >= 2 {
+                // Replace a coasting foot.
+                if let Some(i) = ped
+                    .feet
+                    .iter()
+                    .position(|&f| !feet.get(f).is_some_and(|t| t.seen()))
+                {
+                    ped.feet.remove(i);
+                }
+            }
+            ped.feet.push(fid);
+            taken.push(fid);
+        }
+        self.candidates
+            .retain(|c| !taken.contains(&c.a) && !taken.contains(&c.b));
+    }
+
+    /// Updates the candidate pairs of free feet.
+    fn pair(&mut self, time_nanos: i64, feet: &FootTracker, p: &LaserParams) {
+        let owned: Vec<u64> = self
+            .peds
+            .iter()
+            .flat_map(|q| q.feet.iter().copied())
+            .collect();
+        let free: Vec<_> = feet
+            .tracks
+            .iter()
+            .filter(|f| !owned.contains(&f.id))
+            .collect();
+        for c in &mut self.candidates {
+            c.updated = false;
+        }
+        let window = p.pair_window_scans as usize;
+        for (i, fa) in free.iter().enumerate() {
+            for fb in &free[i + 1..] {
+                if !(fa.seen() || fb.seen()) {
+                    continue;
+                }
+                let (pa, pb) = (fa.kf.pos(), fb.kf.pos());
+                if dist(pa, pb) >= p.pair_max_m {
+                    continue;
+                }
+                let (a, b) = if fa.id < fb.id {
+                    (fa.id, fb.id)
+                } else {
+                    (fb.id, fa.id)
+                };
+                let d = [
+                    fa.direction()[0] + fb.direction()[0],
+                    fa.direction()[1] + fb.direction()[1],
+                ];
+                let idx = match self.candidates.iter().position(|c| c.a == a && c.b == b) {
+                    Some(k) => k,
+                    None => {
+                        self.candidates.push(Candidate {
+                            a,
+                            b,
+                            spaces: VecDeque::new(),
+                            dir: d,
+                            mids: VecDeque::new(),
+                            updated: false,
+                        });
+                        self.candidates.len() - 1
+                    }
+                };
+                let c = &mut self.candidates[idx];
+                let w = p.direction_smoothing;
+                c.dir = [
+                    (1.0 - w) * c.dir[0] + w * d[0],
+                    (1.0 - w) * c.dir[1] + w * d[1],
+                ];
+                if let Some(s) = leg_space(pa, pb, c.dir) {
+                    c.spaces.push_back(s);
+                    if c.spaces.len() > window {
+                        c.spaces.pop_front();
+                    }
+                }
+                c.mids.push_back((
+                    time_nanos as f64 / 1e9,
+                    [(pa[0] + pb[0]) / 2.0, (pa[1] + pb[1]) / 2.0],
+                ));
+                if c.mids.len() > window {
+                    c.mids.pop_front();
+                }
+                c.updated = true;
+            }
+        }
+        self.candidates.retain(|c| c.updated);
+    }
+
+    /// Turns stable, moving candidates into pedestrians, best leg space first.
+    fn confirm(&mut self, time_nanos: i64, feet: &FootTracker, p: &LaserParams) {
+        let window = p.pair_window_scans as usize;
+        let plausible = |c: &Candidate| -> Option<(f64, f64)> {
+            if c.spaces.len() < 2 {
+                return None;
+            }
+            let n = c.spaces.len() as f64;
+            let mean = c.spaces.iter().sum::<f64>() / n;
+            let std = (c.spaces.iter().map(|s| (s - mean).powi(2)).sum::<f64>() / n).sqrt();
+            (std <= p.leg_space_std_m && mean >= p.leg_space_min_m && mean <= p.leg_space_max_m)
+                .then_some((mean, std))
+        };
+        let mut ready: Vec<(f64, usize)> = Vec::new();
+        for (k, c) in self.candidates.iter().enumerate() {
+            let Some((mean, std)) = plausible(c) else {
+                continue;
+            };
+            // The two foot speeds sum to twice the walking speed on average.
+            let speed = 0.5 * (c.dir[0] * c.dir[0] + c.dir[1] * c.dir[1]).sqrt();
+            if c.spaces.len() < window || speed < p.init_min_speed_mps {
+                continue;
+            }
+            // Two people side by side: the inner feet look like a pedestrian too, but pairing
+            // them would leave both outer feet alone while each has a plausible partner.
+            let partners = |f: u64| -> Vec<u64> {
+                self.candidates
+                    .iter()
+                    .filter(|o| {
+                        (o.a == f || o.b == f)
+                            && !(o.a == c.a && o.b == c.b)
+                            && plausible(o).is_some()
+                    })
+                    .map(|o| if o.a == f { o.b } else { o.a })
+                    .collect()
+            };
+            let (pa, pb) = (partners(c.a), partners(c.b));
+            let blocked = pa
+                .iter()
+                .any(|x| pb.iter().any(|y| x != y && *x != c.b && *y != c.a));
+            if !blocked {
+                ready.push(((mean - p.leg_space_nominal_m).abs() + std, k));
+            }
+        }
+        ready.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+        let mut taken: Vec<u64> = Vec::new();
+        for (_, k) in ready {
+            let (a, b) = (self.candidates[k].a, self.candidates[k].b);
+            if taken.contains(&a) || taken.contains(&b) {
+                continue;
+            }
+            let (fa, fb) = (
+                feet.get(a).expect("free foot"),
+                feet.get(b).expect("free foot"),
+            );
+            let (pa, pb) = (fa.kf.pos(), fb.kf.pos());
+            let mid = [(pa[0] + pb[0]) / 2.0, (pa[1] + pb[1]) / 2.0];
+            let c = &self.candidates[k];
+            let vel = slope(&c.mids).unwrap_or([0.5 * c.dir[0], 0.5 * c.dir[1]]);
+            self.next_id += 1;
+            let acc_sigma = if p.ped_model == MotionModel::ConstantAcceleration {
+                1.0
+            } else {
+                0.0
+            };
+            self.peds.push(Pedestrian {
+                id: self.next_id,
+                kf: Kalman::new(
+                    p.ped_model,
+                    p.ped_process_noise,
+                    mid,
+                    vel,
+                    p.ped_meas_sigma_two_m,
+                    0.5,
+                    acc_sigma,
+                ),
+                pos: mid,
+                feet: vec![a, b],
+                last_seen_nanos: time_nanos,
+                feet_seen: 0,
+            });
+            taken.push(a);
+            taken.push(b);
+        }
+        self.candidates
+            .retain(|c| !taken.contains(&c.a) && !taken.contains(&c.b));
+    }
+
+    /// Two pedestrians on the same spot are one: the older keeps its id and takes the feet.
+    fn merge(&mut self, p: &LaserParams) {
+        let mut k = 0;
+        while k < self.peds.len() {
+            let dup = (0..self.peds.len()).find(|&j| {
+                j != k
+                    && self.peds[j].id < self.peds[k].id
+                    && dist(self.peds[j].kf.pos(), self.peds[k].kf.pos()) < p.ped_merge_m
+            });
+            match dup {
+                Some(j) => {
+                    let young = self.peds.remove(k);
+                    let j = if j > k { j - 1 } else { j };
+                    for f in young.feet {
+                        if self.peds[j].feet.len() < 2 && !self.peds[j].feet.contains(&f) {
+                            self.peds[j].feet.push(f);
+                        }
+                    }
+                }
+                None => k += 1,
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn leg_space_is_the_separation_across_the_walking_direction() {
+        // Walking along +x, feet 0.5 m apart along x and 0.24 m across.
+        let s = leg_space([1.0, 0.12], [1.5, -0.12], [1.0, 0.0]).unwrap();
+        assert!((s - 0.24).abs() < 1e-12);
+        // Diagonal walk: the direction (1, 1) and feet offset (0.3, 0.3) + (0.1, -0.1).
+        let s = leg_space([0.0, 0.0], [0.4, 0.2], [1.0, 1.0]).unwrap();
+        assert!((s - 0.2 / 2f64.sqrt()).abs() < 1e-12, "{s}");
+        assert!(leg_space([0.0, 0.0], [1.0, 0.0], [0.0, 0.0]).is_none());
+    }
+}

@@ -1,0 +1,353 @@
+//! End-to-end tests of the laser tracker on ray-cast scenes with known truth.
+
+use super::testscene::{Frame, Scene, Walker};
+use super::*;
+use crate::recording::msgs::Header;
+
+fn scans(scene: &Scene, frames: &[Frame]) -> Vec<Stamped<LaserScan>> {
+    frames
+        .iter()
+        .map(|f| Stamped {
+            time_nanos: f.time_nanos,
+            msg: LaserScan {
+                header: Header::new(f.time_nanos, "laser"),
+                angle_min: scene.angle_min as f32,
+                angle_max: (scene.angle_min + (scene.beams - 1) as f64 * scene.angle_increment)
+                    as f32,
+                angle_increment: scene.angle_increment as f32,
+                time_increment: 0.0,
+                scan_time: scene.period_s as f32,
+                range_min: 0.02,
+                range_max: scene.range_max as f32,
+                ranges: f.ranges.clone(),
+                intensities: Vec::new(),
+            },
+        })
+        .collect()
+}
+
+fn odom(frames: &[Frame]) -> Vec<Stamped<Odometry>> {
+    frames
+        .iter()
+        .map(|f| Stamped {
+            time_nanos: f.time_nanos,
+            msg: Odometry {
+                header: Header::new(f.time_nanos, "odom"),
+                child_frame_id: "base_link".into(),
+                pose: Transform::from_xyz_yaw([f.robot.0, f.robot.1, 0.0], f.robot.2),
+                twist: [0.0; 6],
+            },
+        })
+        .collect()
+}
+
+/// CLEAR-MOT-style score within `radius_m` of the robot, 0.5 m gate.
+#[derive(Debug, Default)]
+struct Score {
+    objects: usize,
+    misses: usize,
+    false_positives: usize,
+    switches: usize,
+    pos_sq: f64,
+    vel_sq: f64,
+    matched: usize,
+    /// Distinct track ids matched to each walker.
+    ids: Vec<Vec<i64>>,
+}
+
+impl Score {
+    fn pos_rmse(&self) -> f64 {
+        (self.pos_sq / self.matched.max(1) as f64).sqrt()
+    }
+    fn vel_rmse(&self) -> f64 {
+        (self.vel_sq / self.matched.max(1) as f64).sqrt()
+    }
+    fn mota(&self) -> f64 {
+        1.0 - (self.misses + self.false_positives + self.switches) as f64
+            / self.objects.max(1) as f64
+    }
+}
+
+fn score(
+    stream: &SensorStream,
+    frames: &[Frame],
+    walkers: usize,
+    radius_m: f64,
+    from_s: f64,
+) -> Score {
+    let mut s = Score {
+        ids: vec![Vec::new(); walkers],
+        ..Default::default()
+    };
+    let mut last: Vec<Option<i64>> = vec![None; walkers];
+    let by_time: HashMap<i64, &Sample> = stream.samples.iter().map(|x| (x.time_nanos, x)).collect();
+    let t0 = frames[0].time_nanos;
+    for f in frames {
+        if ((f.time_nanos - t0) as f64 / 1e9) < from_s {
+            continue;
+        }
+        let people: &[Person] = by_time.get(&f.time_nanos).map_or(&[], |x| &x.people);
+        let mut cost = Vec::new();
+        for tr in &f.truth {
+            for p in people {
+                cost.push(
+                    ((p.values[1] - tr.pos[0]).powi(2) + (p.values[2] - tr.pos[1]).powi(2)).sqrt(),
+                );
+            }
+        }
+        let m = assign::assign(&cost, f.truth.len(), people.len(), 0.5);
+        let mut used = vec![false; people.len()];
+        for (tr, mj) in f.truth.iter().zip(&m) {
+            let inside = (tr.pos[0].powi(2) + tr.pos[1].powi(2)).sqrt() <= radius_m;
+            if let Some(j) = *mj {
+                used[j] = true;
+            }
+            if !inside {
+                continue;
+            }
+            s.objects += 1;
+            match *mj {
+                None => s.misses += 1,
+                Some(j) => {
+                    let p = &people[j];
+                    s.matched += 1;
+                    s.pos_sq +=
+                        (p.values[1] - tr.pos[0]).powi(2) + (p.values[2] - tr.pos[1]).powi(2);
+                    s.vel_sq +=
+                        (p.values[3] - tr.vel[0]).powi(2) + (p.values[4] - tr.vel[1]).powi(2);
+                    if last[tr.walker].is_some_and(|l| l != p.id) {
+                        s.switches += 1;
+                    }
+                    last[tr.walker] = Some(p.id);
+                    if !s.ids[tr.walker].contains(&p.id) {
+                        s.ids[tr.walker].push(p.id);
+                    }
+                }
+            }
+        }
+        for (j, p) in people.iter().enumerate() {
+            if !used[j] && p.distance_m.unwrap() <= radius_m {
+                s.false_positives += 1;
+            }
+        }
+    }
+    s
+}
+
+fn straight_walker() -> Walker {
+    // Passes in front of the robot from right to left at 1.2 m/s, 2 m ahead.
+    Walker::new(vec![(0.5, 2.0, -5.5), (9.67, 2.0, 5.5)])
+}
+
+#[test]
+fn a_single_walker_is_tracked_accurately_with_one_id() {
+    let scene = Scene::room(vec![straight_walker()]);
+    let frames = scene.render(130, 11);
+    let stream = track_scans(&scans(&scene, &frames), None, &[], &LaserParams::default()).unwrap();
+    assert_eq!(stream.samples.len(), frames.len());
+    assert!(stream.skipped.is_empty());
+    let s = score(&stream, &frames, 1, 4.0, 1.5);
+    assert!(s.objects > 30, "{s:?}");
+    assert!(
+        s.pos_rmse() < 0.05,
+        "position RMSE {} ({s:?})",
+        s.pos_rmse()
+    );
+    assert!(s.vel_rmse() < 0.15, "speed RMSE {} ({s:?})", s.vel_rmse());
+    assert_eq!(s.false_positives, 0, "{s:?}");
+    assert_eq!(s.ids[0].len(), 1, "{s:?}");
+    assert!(s.mota() > 0.95, "{s:?}");
+    // The wall segment, posts and walls never become pedestrians.
+    assert!(stream.samples.iter().all(|x| x.people.len() <= 1));
+}
+
+#[test]
+fn a_foot_hidden_for_five_scans_keeps_the_id() {
+    let mut w = straight_walker();
+    w.hidden.push((0, 4.0, 4.0 + 5.0 * 0.08));
+    w.hidden.push((1, 6.0, 6.0 + 5.0 * 0.08));
+    let scene = Scene::room(vec![w]);
+    let frames = scene.render(130, 12);
+    let stream = track_scans(&scans(&scene, &frames), None, &[], &LaserParams::default()).unwrap();
+    let s = score(&stream, &frames, 1, 4.0, 1.5);
+    assert_eq!(s.ids[0].len(), 1, "{s:?}");
+    assert_eq!(s.misses, 0, "{s:?}");
+    // During the occlusion the track reports one foot seen.
+    let during: Vec<f64> = stream
+        .samples
+        .iter()
+        .filter(|x| {
+            (x.time_nanos - 1_000_000_000) as f64 / 1e9 >= 4.1
+                && (x.time_nanos - 1_000_000_000) as f64 / 1e9 < 4.35
+        })
+        .flat_map(|x| x.people.iter().map(|p| p.values[8]))
+        .collect();
+    assert!(
+        !during.is_empty() && during.iter().all(|&n| n <= 1.0),
+        "{during:?}"
+    );
+}
+
+#[test]
+fn two_people_side_by_side_are_two_tracks() {
+    let a = Walker::new(vec![(0.5, 3.2, -5.0), (9.0, 3.2, 5.0)]);
+    let b = Walker::new(vec![(0.5, 2.6, -5.0), (9.0, 2.6, 5.0)]);
+    let scene = Scene::room(vec![a, b]);
+    let frames = scene.render(120, 13);
+    let stream = track_scans(&scans(&scene, &frames), None, &[], &LaserParams::default()).unwrap();
+    let s = score(&stream, &frames, 2, 4.0, 1.5);
+    assert!(s.ids.iter().all(|ids| ids.len() == 1), "{s:?}");
+    assert_ne!(s.ids[0], s.ids[1]);
+    assert!(s.mota() > 0.9, "{s:?}");
+    assert!(s.pos_rmse() < 0.08, "{s:?}");
+}
+
+#[test]
+fn a_person_who_stops_for_half_a_minute_stays_tracked() {
+    // Walks in, stands 30 s (longer than the background absorption time), walks away.
+    let w = Walker::new(vec![
+        (0.5, 2.5, -5.5),
+        (5.0, 2.5, -0.5),
+        (35.0, 2.5, -0.5),
+        (39.0, 2.5, 5.5),
+    ]);
+    let scene = Scene::room(vec![w]);
+    let frames = scene.render((40.0 / 0.08) as usize, 14);
+    let stream = track_scans(&scans(&scene, &frames), None, &[], &LaserParams::default()).unwrap();
+    let s = score(&stream, &frames, 1, 4.0, 1.5);
+    assert_eq!(s.ids[0].len(), 1, "{s:?}");
+    assert!(s.misses < 5, "{s:?}");
+    assert_eq!(s.false_positives, 0, "{s:?}");
+    assert!(s.pos_rmse() < 0.05, "{s:?}");
+}
+
+#[test]
+fn bad_scans_are_counted_skips() {
+    let scene = Scene::room(vec![straight_walker()]);
+    let frames = scene.render(130, 15);
+    let mut sc = scans(&scene, &frames);
+    sc[30].msg.ranges.iter_mut().for_each(|r| *r = f32::NAN);
+    // A repeated stamp.
+    sc[40].time_nanos = sc[39].time_nanos;
+    // From scan 50 on, the driver reports every other beam.
+    for s in &mut sc[50..] {
+        s.msg.ranges = s.msg.ranges.iter().step_by(2).copied().collect();
+        s.msg.angle_increment *= 2.0;
+    }
+    let stream = track_scans(&sc, None, &[], &LaserParams::default()).unwrap();
+    assert_eq!(stream.skipped.len(), 3, "{:?}", stream.skipped);
+    assert!(stream.skipped[0].reason.contains("no usable range"));
+    assert!(stream.skipped[1].reason.contains("not after"));
+    assert!(
+        stream.skipped[2].reason.contains("1081 beams")
+            && stream.skipped[2].reason.contains("541 beams")
+    );
+    assert_eq!(stream.samples.len(), frames.len() - 3);
+    // The walker is still tracked, with the same id, after the layout change.
+    let ids: Vec<i64> = stream
+        .samples
+        .iter()
+        .filter(|x| x.time_nanos > sc[52].time_nanos)
+        .flat_map(|x| x.people.iter().map(|p| p.id))
+        .collect();
+    assert!(
+        ids.len() > 20 && ids.iter().all(|&i| i == ids[0]),
+        "{ids:?}"
+    );
+}
+
+#[test]
+fn a_mounted_laser_reports_in_the_robot_frame() {
+    let mut scene = Scene::room(vec![straight_walker()]);
+    scene.mount = (0.25, 0.05, 0.3);
+    let frames = scene.render(130, 16);
+    let mount = Transform::from_xyz_yaw([0.25, 0.05, 0.2], 0.3);
+    let stream = track_scans(
+        &scans(&scene, &frames),
+        Some(&mount),
+        &[],
+        &LaserParams::default(),
+    )
+    .unwrap();
+    let s = score(&stream, &frames, 1, 4.0, 1.5);
+    assert!(s.pos_rmse() < 0.05 && s.ids[0].len() == 1, "{s:?}");
+}
+
+#[test]
+fn a_moving_robot_with_odometry_tracks_in_the_world() {
+    let mut scene = Scene::room(vec![straight_walker()]);
+    scene.robot_motion = Some(([0.15, 0.05], 0.12));
+    let frames = scene.render(130, 17);
+    let stream = track_scans(
+        &scans(&scene, &frames),
+        None,
+        &odom(&frames),
+        &LaserParams::default(),
+    )
+    .unwrap();
+    let s = score(&stream, &frames, 1, 4.0, 1.5);
+    assert!(s.pos_rmse() < 0.06, "{s:?}");
+    assert!(s.vel_rmse() < 0.2, "{s:?}");
+    assert_eq!(s.false_positives, 0, "{s:?}");
+    assert_eq!(s.ids[0].len(), 1, "{s:?}");
+}
+
+#[test]
+fn parameters_are_checked() {
+    let p = LaserParams {
+        foot_min_width_m: 0.5,
+        ..Default::default()
+    };
+    assert!(p.check().unwrap_err().contains("foot_min_width_m"));
+    assert!(track_scans(&[], None, &[], &p).is_err());
+    let t: LaserParams =
+        toml::from_str("pair_max_m = 0.8\nped_model = \"constant_velocity\"").unwrap();
+    assert_eq!(t.pair_max_m, 0.8);
+    assert_eq!(t.ped_model, MotionModel::ConstantVelocity);
+    assert!(toml::from_str::<LaserParams>("pair_max = 0.8").is_err());
+}
+
+#[test]
+fn the_extractor_reads_a_recording() {
+    use crate::recording::{RecordingWriter, WriterOptions};
+    let mut scene = Scene::room(vec![straight_walker()]);
+    scene.mount = (0.2, 0.0, 0.0);
+    let frames = scene.render(100, 18);
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("s.mcap");
+    let topics = Topics::default();
+    let mut w = RecordingWriter::create(&path, &WriterOptions::default()).unwrap();
+    let tf = TfMessage {
+        transforms: vec![TransformStamped {
+            header: Header::new(0, frame::ROBOT),
+            child_frame_id: frame::LASER.into(),
+            transform: Transform::from_xyz_yaw([0.2, 0.0, 0.2], 0.0),
+        }],
+    };
+    w.write(&topics.tf_static, 0, &tf).unwrap();
+    for s in scans(&scene, &frames) {
+        w.write(&topics.laser, s.time_nanos, &s.msg).unwrap();
+    }
+    w.finish().unwrap();
+    let rec = Recording::open(&path, &topics).unwrap();
+    let ex = LaserExtractor::default();
+    let names = ex.topics(&topics);
+    let raw = rec
+        .read_raw(&names.iter().map(|s| s.as_str()).collect::<Vec<_>>())
+        .unwrap();
+    let out = ex.extract(&rec, &raw).unwrap();
+    assert_eq!(out.len(), 1);
+    assert_eq!(out[0].samples.len(), 100);
+    assert_eq!(out[0].person_columns, PERSON_COLUMNS);
+    let s = score(&out[0], &frames, 1, 4.0, 1.5);
+    assert!(s.pos_rmse() < 0.05 && s.ids[0].len() == 1, "{s:?}");
+    let table = out[0].to_table();
+    assert_eq!(
+        table.n_rows(),
+        out[0]
+            .samples
+            .iter()
+            .map(|x| x.people.len().max(1))
+            .sum::<usize>()
+    );
+}

@@ -1,0 +1,187 @@
+//! Foot tracks: one Kalman filter per foot in the tracking frame (odometry, or the robot
+//! frame without odometry), associated scan to scan by the Hungarian algorithm on the squared
+//! Mahalanobis distance inside a gate, in two rounds: tracks seen in the previous scan first,
+//! then tracks that are coasting (whose grown uncertainty would otherwise let them take the
+//! detections of well-tracked feet). Unmatched detections start tracks; tracks unseen for
+//! `foot_coast_secs` are deleted. Each track's speed is its direction vector for pairing.
+
+use super::assign::assign;
+use super::kalman::Kalman;
+use super::params::{LaserParams, MotionModel};
+
+/// One tracked foot.
+#[derive(Debug, Clone)]
+pub struct FootTrack {
+    pub id: u64,
+    pub kf: Kalman,
+    pub last_seen_nanos: i64,
+    /// Scans in which the foot was seen.
+    pub hits: u32,
+    /// Consecutive scans in which it was not seen.
+    pub missed: u32,
+    /// Index of the detection it was matched to in the current scan.
+    pub detection: Option<usize>,
+    /// The pedestrian this foot belongs to.
+    pub owner: Option<u64>,
+    /// Unit walking direction of that pedestrian when it moves (narrows the gate across it).
+    pub walk_dir: Option<[f64; 2]>,
+}
+
+impl FootTrack {
+    pub fn seen(&self) -> bool {
+        self.detection.is_some()
+    }
+    /// Direction vector: the foot's speed (m/s).
+    pub fn direction(&self) -> [f64; 2] {
+        self.kf.vel()
+    }
+}
+
+/// All foot tracks.
+#[derive(Debug, Clone, Default)]
+pub struct FootTracker {
+    pub tracks: Vec<FootTrack>,
+    next_id: u64,
+    cost: Vec<f64>,
+}
+
+impl FootTracker {
+    pub fn clear(&mut self) {
+        self.tracks.clear();
+    }
+
+    pub fn get(&self, id: u64) -> Option<&FootTrack> {
+        self.tracks.iter().find(|t| t.id == id)
+    }
+
+    pub fn get_mut(&mut self, id: u64) -> Option<&mut FootTrack> {
+        self.tracks.iter_mut().find(|t| t.id == id)
+    }
+
+    /// Advances every track by `dt` seconds and associates the detections `dets`
+    /// (tracking-frame positions) seen at `time_nanos`.
+    pub fn step(&mut self, time_nanos: i64, dt: f64, dets: &[[f64; 2]], p: &LaserParams) {
+        let sigma = p.foot_meas_sigma_m;
+        for t in &mut self.tracks {
+            t.kf.predict(dt);
+            t.detection = None;
+        }
+        let mut used = vec![false; dets.len()];
+        for round in 0..2 {
+            let rows: Vec<usize> = (0..self.tracks.len())
+                .filter(|&k| (self.tracks[k].missed == 0) == (round == 0))
+                .collect();
+            let cols: Vec<usize> = (0..dets.len()).filter(|&j| !used[j]).collect();
+            self.cost.clear();
+            for &k in &rows {
+                let t = &self.tracks[k];
+                let pos = t.kf.pos();
+                for &j in &cols {
+                    let d = dets[j];
+                    let e2 = (d[0] - pos[0]).powi(2) + (d[1] - pos[1]).powi(2);
+                    let lateral = t.walk_dir.map_or(0.0, |u| {
+                        ((d[0] - pos[0]) * u[1] - (d[1] - pos[1]) * u[0]).abs()
+                    });
+                    let inside = e2 <= p.foot_gate_max_m * p.foot_gate_max_m
+                        && lateral <= p.foot_lateral_gate_m;
+                    let c = if inside {
+                        t.kf.mahalanobis2(d, sigma)
+                    } else {
+                        f64::INFINITY
+                    };
+                    self.cost.push(c);
+                }
+            }
+            let matched = assign(&self.cost, rows.len(), cols.len(), p.foot_gate_chi2);
+            for (&k, m) in rows.iter().zip(&matched) {
+                if let Some(c) = *m {
+                    let j = cols[c];
+                    let t = &mut self.tracks[k];
+                    t.kf.update(dets[j], sigma);
+                    t.detection = Some(j);
+                    t.last_seen_nanos = time_nanos;
+                    t.hits += 1;
+                    used[j] = true;
+                }
+            }
+        }
+        for t in &mut self.tracks {
+            t.missed = if t.seen() { 0 } else { t.missed + 1 };
+        }
+        for (j, d) in dets.iter().enumerate() {
+            if !used[j] {
+                self.next_id += 1;
+                let acc_sigma = if p.foot_model == MotionModel::ConstantAcceleration {
+                    5.0
+                } else {
+                    0.0
+                };
+                self.tracks.push(FootTrack {
+                    id: self.next_id,
+                    kf: Kalman::new(
+                        p.foot_model,
+                        p.foot_process_noise,
+                        *d,
+                        [0.0, 0.0],
+                        sigma,
+                        p.foot_init_speed_sigma_mps,
+                        acc_sigma,
+                    ),
+                    last_seen_nanos: time_nanos,
+                    hits: 1,
+                    missed: 0,
+                    detection: Some(j),
+                    owner: None,
+                    walk_dir: None,
+                });
+            }
+        }
+        let coast = (p.foot_coast_secs * 1e9) as i64;
+        self.tracks
+            .retain(|t| time_nanos - t.last_seen_nanos <= coast);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn crossing_feet_keep_their_tracks() {
+        let p = LaserParams::default();
+        let mut ft = FootTracker::default();
+        let dt = 0.08;
+        // Two feet 0.4 m apart moving in opposite directions along y at 0.5 m/s.
+        let mut ids = Vec::new();
+        for k in 0..30 {
+            let t = k as f64 * dt;
+            let dets = [[2.0, -0.6 + 0.5 * t], [2.4, 0.6 - 0.5 * t]];
+            ft.step((t * 1e9) as i64, if k == 0 { 0.0 } else { dt }, &dets, &p);
+            let mut by_det: Vec<(usize, u64)> = ft
+                .tracks
+                .iter()
+                .filter_map(|tr| tr.detection.map(|d| (d, tr.id)))
+                .collect();
+            by_det.sort();
+            ids.push(by_det.iter().map(|x| x.1).collect::<Vec<_>>());
+        }
+        assert!(ids.iter().all(|v| v == &ids[0]), "{ids:?}");
+        let v = ft.get(ids[0][0]).unwrap().direction();
+        assert!((v[1] - 0.5).abs() < 0.1, "{v:?}");
+    }
+
+    #[test]
+    fn unseen_tracks_coast_then_die() {
+        let p = LaserParams {
+            foot_coast_secs: 0.2,
+            ..Default::default()
+        };
+        let mut ft = FootTracker::default();
+        ft.step(0, 0.0, &[[1.0, 0.0]], &p);
+        ft.step(80_000_000, 0.08, &[], &p);
+        ft.step(160_000_000, 0.08, &[], &p);
+        assert_eq!(ft.tracks.len(), 1);
+        ft.step(240_000_000, 0.08, &[], &p);
+        assert!(ft.tracks.is_empty());
+    }
+}

@@ -1,0 +1,284 @@
+//! Where every body part of a participant is at a given time: the shin-level legs that
+//! swing while walking, the yaw of stance, hips, torso, shoulders and head, sitting or not,
+//! and the 20 Kinect joints of that pose (in the robot frame, noise-free).
+
+use std::f64::consts::PI;
+
+use super::plan::{Activity, Attention, PersonPlan, Segment, SEC};
+use super::world::{wrap, World, P2};
+use crate::recording::msgs::{joint, KINECT_JOINTS};
+
+/// The true pose of one person at one time (robot frame).
+#[derive(Debug, Clone, PartialEq)]
+pub struct BodyState {
+    /// Midpoint between the two shins at laser height.
+    pub pos: P2,
+    /// Left and right shin centres.
+    pub legs: [P2; 2],
+    /// Facing yaw of stance, hip, torso, shoulders, head.
+    pub yaw: [f64; 5],
+    pub sitting: bool,
+    /// Floor point under the hips.
+    pub seat: P2,
+    pub att: Attention,
+}
+
+pub const STANCE: usize = 0;
+pub const HIP: usize = 1;
+pub const TORSO: usize = 2;
+pub const SHOULDER: usize = 3;
+pub const HEAD: usize = 4;
+
+fn left(yaw: f64) -> P2 {
+    [-yaw.sin(), yaw.cos()]
+}
+fn fwd(yaw: f64) -> P2 {
+    [yaw.cos(), yaw.sin()]
+}
+fn add(p: P2, v: P2, k: f64) -> P2 {
+    [p[0] + k * v[0], p[1] + k * v[1]]
+}
+
+fn raw(p: &PersonPlan, world: &World, seg: &Segment, t: i64) -> BodyState {
+    let tr = &p.traits;
+    let ts = t as f64 / SEC as f64;
+    let ph0 = tr.stature_m * 37.0; // a per-person phase for idle motions
+    let to_robot = |q: P2| (-q[1]).atan2(-q[0]);
+    match &seg.act {
+        Activity::Walk { path, cum, speed } => {
+            let len = *cum.last().unwrap_or(&0.0);
+            let s = (((t - seg.t0) as f64 / SEC as f64) * speed).clamp(0.0, len);
+            let at = |s: f64| -> P2 {
+                let s = s.clamp(0.0, len);
+                let i = cum
+                    .partition_point(|&c| c <= s)
+                    .saturating_sub(1)
+                    .min(path.len().saturating_sub(2));
+                if path.len() < 2 {
+                    return path[0];
+                }
+                let seg_len = (cum[i + 1] - cum[i]).max(1e-9);
+                let u = ((s - cum[i]) / seg_len).clamp(0.0, 1.0);
+                [
+                    path[i][0] + u * (path[i + 1][0] - path[i][0]),
+                    path[i][1] + u * (path[i + 1][1] - path[i][1]),
+                ]
+            };
+            let pos = at(s);
+            let (a, b) = (at(s - 0.35), at(s + 0.35));
+            let h = (b[1] - a[1]).atan2(b[0] - a[0]);
+            let n_steps = (len / tr.step_m).round().max(1.0);
+            let phase = PI * s * n_steps / len.max(1e-9);
+            let off = 0.4 * (len / n_steps) * phase.sin();
+            let l = left(h);
+            let f = fwd(h);
+            let legs = [
+                add(add(pos, l, tr.leg_gap_m / 2.0), f, off),
+                add(add(pos, l, -tr.leg_gap_m / 2.0), f, -off),
+            ];
+            let mut yaw = [
+                h,
+                h + 0.06 * phase.sin(),
+                h + 0.03 * phase.sin(),
+                h - 0.07 * phase.sin(),
+                h + 0.25 * (0.8 * ts + ph0).sin(),
+            ];
+            if seg.att == Attention::Robot {
+                let d = wrap(to_robot(pos) - h).clamp(-1.0, 1.0);
+                yaw[TORSO] += 0.3 * d;
+                yaw[SHOULDER] += 0.6 * d;
+                yaw[HEAD] = h + wrap(to_robot(pos) - h).clamp(-1.3, 1.3);
+            }
+            BodyState {
+                pos,
+                legs,
+                yaw,
+                sitting: false,
+                seat: pos,
+                att: seg.att,
+            }
+        }
+        Activity::Stand { pos, yaw } => {
+            let y = *yaw;
+            let sway = 0.03 * (0.5 * ts + ph0).sin();
+            let head = match seg.att {
+                Attention::Play => y + 0.08 * (0.7 * ts + ph0).sin(),
+                Attention::Sink => y + 0.1 * (0.4 * ts + ph0).sin(),
+                _ => y + 0.35 * (0.6 * ts + ph0).sin(),
+            };
+            let l = left(y);
+            let legs = [
+                add(*pos, l, tr.leg_gap_m / 2.0),
+                add(*pos, l, -tr.leg_gap_m / 2.0),
+            ];
+            BodyState {
+                pos: *pos,
+                legs,
+                yaw: [y, y + sway, y + sway, y + 1.5 * sway, head],
+                sitting: false,
+                seat: *pos,
+                att: seg.att,
+            }
+        }
+        Activity::Sit { chair } => {
+            let c = world.chairs[*chair];
+            let y = c.yaw;
+            let l = left(y);
+            let legs = [add(c.feet, l, 0.1), add(c.feet, l, -0.1)];
+            let torso = y + 0.1 * (0.2 * ts + ph0).sin();
+            let head = y + 0.25 * (0.3 * ts + ph0).sin();
+            BodyState {
+                pos: c.feet,
+                legs,
+                yaw: [y, y, torso, torso, head],
+                sitting: true,
+                seat: c.seat,
+                att: seg.att,
+            }
+        }
+    }
+}
+
+fn lerp_angle(a: f64, b: f64, w: f64) -> f64 {
+    wrap(a + w * wrap(b - a))
+}
+
+/// The pose of `p` at session time `t`, or `None` when they are not in the world (outside).
+pub fn state(p: &PersonPlan, world: &World, t: i64) -> Option<BodyState> {
+    let i = p.segments.partition_point(|s| s.t0 <= t).checked_sub(1)?;
+    let seg = &p.segments[i];
+    if t >= seg.t1 {
+        return None;
+    }
+    let mut b = raw(p, world, seg, t);
+    // Turn smoothly into a new segment instead of snapping.
+    let blend = SEC * 8 / 10;
+    if i > 0 && p.segments[i - 1].t1 == seg.t0 && t - seg.t0 < blend {
+        let prev = raw(p, world, &p.segments[i - 1], seg.t0 - 1);
+        let u = (t - seg.t0) as f64 / blend as f64;
+        let w = u * u * (3.0 - 2.0 * u);
+        for k in 0..5 {
+            b.yaw[k] = lerp_angle(prev.yaw[k], b.yaw[k], w);
+        }
+    }
+    for y in b.yaw.iter_mut() {
+        *y = wrap(*y);
+    }
+    Some(b)
+}
+
+/// Whether the person speaks at `t`.
+pub fn speaking(p: &PersonPlan, t: i64) -> bool {
+    let i = p.utterances.partition_point(|u| u.0 <= t);
+    i > 0 && t < p.utterances[i - 1].1
+}
+
+/// The 20 Kinect v1 joints of a pose, robot frame (x, y, z), noise-free.
+pub fn joints(b: &BodyState, stature: f64) -> [[f64; 3]; KINECT_JOINTS] {
+    let h = stature;
+    let mut j = [[0.0; 3]; KINECT_JOINTS];
+    let p3 = |p: P2, z: f64| [p[0], p[1], z];
+    let [ys, yh, _yt, ysh, yhead] = b.yaw;
+    let playing = b.att == Attention::Play;
+    if b.sitting {
+        let base = b.seat;
+        j[joint::HIP_CENTER] = p3(base, 0.47);
+        j[joint::SPINE] = p3(base, 0.47 + 0.1 * h);
+        j[joint::SHOULDER_CENTER] = p3(base, 0.47 + 0.3 * h);
+        j[joint::HEAD] = p3(add(base, fwd(yhead), 0.03), 0.47 + 0.41 * h);
+        for (side, hip, knee, ankle, foot, leg) in [
+            (
+                1.0,
+                joint::HIP_LEFT,
+                joint::KNEE_LEFT,
+                joint::ANKLE_LEFT,
+                joint::FOOT_LEFT,
+                0,
+            ),
+            (
+                -1.0,
+                joint::HIP_RIGHT,
+                joint::KNEE_RIGHT,
+                joint::ANKLE_RIGHT,
+                joint::FOOT_RIGHT,
+                1,
+            ),
+        ] {
+            j[hip] = p3(add(base, left(yh), side * 0.085 * h), 0.47);
+            j[knee] = p3(add(add(base, fwd(ys), 0.3 * h), left(ys), side * 0.1), 0.5);
+            j[ankle] = p3(b.legs[leg], 0.08);
+            j[foot] = p3(add(b.legs[leg], fwd(ys), 0.1), 0.03);
+        }
+    } else {
+        let base = b.pos;
+        j[joint::HIP_CENTER] = p3(base, 0.52 * h);
+        j[joint::SPINE] = p3(base, 0.62 * h);
+        j[joint::SHOULDER_CENTER] = p3(base, 0.81 * h);
+        j[joint::HEAD] = p3(add(base, fwd(yhead), 0.03), 0.93 * h);
+        for (side, hip, knee, ankle, foot, leg) in [
+            (
+                1.0,
+                joint::HIP_LEFT,
+                joint::KNEE_LEFT,
+                joint::ANKLE_LEFT,
+                joint::FOOT_LEFT,
+                0,
+            ),
+            (
+                -1.0,
+                joint::HIP_RIGHT,
+                joint::KNEE_RIGHT,
+                joint::ANKLE_RIGHT,
+                joint::FOOT_RIGHT,
+                1,
+            ),
+        ] {
+            j[hip] = p3(add(base, left(yh), side * 0.085 * h), 0.52 * h);
+            let hipxy = [j[hip][0], j[hip][1]];
+            let knee_xy = [
+                (hipxy[0] + b.legs[leg][0]) / 2.0,
+                (hipxy[1] + b.legs[leg][1]) / 2.0,
+            ];
+            j[knee] = p3(knee_xy, 0.28 * h);
+            j[ankle] = p3(b.legs[leg], 0.08);
+            j[foot] = p3(add(b.legs[leg], fwd(ys), 0.1), 0.03);
+        }
+    }
+    let sc = j[joint::SHOULDER_CENTER];
+    let sh_z = sc[2] - 0.01 * h;
+    for (side, sh, el, wr, ha) in [
+        (
+            1.0,
+            joint::SHOULDER_LEFT,
+            joint::ELBOW_LEFT,
+            joint::WRIST_LEFT,
+            joint::HAND_LEFT,
+        ),
+        (
+            -1.0,
+            joint::SHOULDER_RIGHT,
+            joint::ELBOW_RIGHT,
+            joint::WRIST_RIGHT,
+            joint::HAND_RIGHT,
+        ),
+    ] {
+        let s = add([sc[0], sc[1]], left(ysh), side * 0.12 * h);
+        j[sh] = p3(s, sh_z);
+        let (reach, drop) = if playing && side < 0.0 {
+            (0.25, 0.12)
+        } else {
+            (0.03, 0.18)
+        };
+        let e = add(s, fwd(ysh), reach * 0.6);
+        j[el] = p3(e, sh_z - drop * h);
+        let (wreach, wz) = if playing && side < 0.0 {
+            (0.42, sh_z - 0.15 * h)
+        } else {
+            (0.05, sh_z - 0.32 * h)
+        };
+        let w = add(s, fwd(ysh), wreach);
+        j[wr] = p3(w, wz);
+        j[ha] = p3(add(w, fwd(ysh), 0.06), wz - 0.03);
+    }
+    j
+}

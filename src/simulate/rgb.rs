@@ -1,0 +1,327 @@
+//! The Kinect RGB camera (optional): a pinhole camera at the Kinect origin (62 degrees of
+//! horizontal view) that draws a textured room, the participants' bodies, and, when a
+//! participant faces the camera, a real face photograph (the public-domain NASA portrait of
+//! `assets/face.png`) scaled to the face's projected size with a brightness change.
+
+use std::sync::OnceLock;
+
+use image::RgbImage;
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
+
+use super::motion::{BodyState, HEAD};
+use super::world::wrap;
+use crate::recording::msgs::{joint, KINECT_JOINTS};
+
+/// Horizontal field of view of the Kinect v1 RGB camera, degrees.
+pub const HFOV_DEG: f64 = 62.0;
+/// Largest head-yaw offset from the camera direction at which a face is drawn frontal.
+pub const FRONTAL_DEG: f64 = 25.0;
+
+static SPRITE: OnceLock<RgbImage> = OnceLock::new();
+
+fn sprite() -> &'static RgbImage {
+    SPRITE.get_or_init(|| {
+        image::load_from_memory(include_bytes!("assets/face.png"))
+            .expect("embedded face sprite is a valid PNG")
+            .to_rgb8()
+    })
+}
+
+/// Pinhole model of the RGB camera.
+#[derive(Debug, Clone, Copy)]
+pub struct Camera {
+    pub width: u32,
+    pub height: u32,
+    /// Focal length, pixels.
+    pub f: f64,
+    pub origin: [f64; 3],
+}
+
+impl Camera {
+    pub fn new(width: u32, height: u32, origin: [f64; 3]) -> Self {
+        Self {
+            width,
+            height,
+            f: (width as f64 / 2.0) / (HFOV_DEG.to_radians() / 2.0).tan(),
+            origin,
+        }
+    }
+    /// Pixel (u right, v down, origin top-left) and depth of a robot-frame point.
+    pub fn project(&self, p: [f64; 3]) -> Option<(f64, f64, f64)> {
+        let (x, y, z) = (
+            p[0] - self.origin[0],
+            p[1] - self.origin[1],
+            p[2] - self.origin[2],
+        );
+        (x > 0.3).then(|| {
+            (
+                self.width as f64 / 2.0 - self.f * y / x,
+                self.height as f64 / 2.0 - self.f * z / x,
+                x,
+            )
+        })
+    }
+}
+
+/// A face in a frame: centre relative to the image centre (x right, y up), box side, frontal.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Face {
+    pub person: usize,
+    pub cx_px: f64,
+    pub cy_px: f64,
+    pub size_px: f64,
+    pub frontal: bool,
+}
+
+/// Someone to draw.
+pub struct Figure<'a> {
+    pub person: usize,
+    pub body: &'a BodyState,
+    pub joints: [[f64; 3]; KINECT_JOINTS],
+    pub shirt: [u8; 3],
+    pub trousers: [u8; 3],
+}
+
+/// Draws frames of one session.
+pub struct Renderer {
+    pub cam: Camera,
+    background: Vec<u8>,
+    face_box_m: f64,
+}
+
+impl Renderer {
+    pub fn new(cam: Camera, face_box_m: f64, rng: &mut ChaCha8Rng) -> Self {
+        let (w, h) = (cam.width as usize, cam.height as usize);
+        let mut bg = vec![0u8; w * h * 3];
+        let wall: [f64; 3] = [
+            rng.gen_range(150.0..210.0),
+            rng.gen_range(140.0..200.0),
+            rng.gen_range(120.0..190.0),
+        ];
+        let floor: [f64; 3] = [
+            rng.gen_range(80.0..130.0),
+            rng.gen_range(60.0..110.0),
+            rng.gen_range(40.0..90.0),
+        ];
+        let horizon = h as f64 * 0.62;
+        let rects: Vec<(usize, usize, usize, usize, [f64; 3])> = (0..6)
+            .map(|_| {
+                let x0 = rng.gen_range(0..w);
+                let y0 = rng.gen_range(0..h * 2 / 3);
+                (
+                    x0,
+                    y0,
+                    rng.gen_range(w / 16..w / 4),
+                    rng.gen_range(h / 16..h / 3),
+                    [
+                        rng.gen_range(40.0..220.0),
+                        rng.gen_range(40.0..220.0),
+                        rng.gen_range(40.0..220.0),
+                    ],
+                )
+            })
+            .collect();
+        for y in 0..h {
+            for x in 0..w {
+                let (base, k) = if (y as f64) < horizon {
+                    (wall, 0.75 + 0.35 * y as f64 / horizon)
+                } else {
+                    (
+                        floor,
+                        0.8 + 0.4 * (y as f64 - horizon) / (h as f64 - horizon),
+                    )
+                };
+                let mut c = base.map(|v| v * k * (1.0 - 0.15 * (x as f64 / w as f64)));
+                for &(x0, y0, rw, rh, col) in &rects {
+                    if x >= x0 && x < x0 + rw && y >= y0 && y < y0 + rh {
+                        c = col.map(|v| v * (0.9 + 0.1 * ((x + y) % 7) as f64 / 7.0));
+                    }
+                }
+                let grain = ((x * 7919 + y * 104_729) % 23) as f64 - 11.0;
+                for ch in 0..3 {
+                    bg[(y * w + x) * 3 + ch] = (c[ch] + grain).clamp(0.0, 255.0) as u8;
+                }
+            }
+        }
+        Self {
+            cam,
+            background: bg,
+            face_box_m,
+        }
+    }
+
+    fn fill_rect(
+        &self,
+        img: &mut [u8],
+        x0: f64,
+        y0: f64,
+        x1: f64,
+        y1: f64,
+        col: [u8; 3],
+        shade: f64,
+    ) {
+        let (w, h) = (self.cam.width as i64, self.cam.height as i64);
+        let (xa, xb) = (
+            (x0.min(x1).floor() as i64).max(0),
+            (x0.max(x1).ceil() as i64).min(w),
+        );
+        let (ya, yb) = (
+            (y0.min(y1).floor() as i64).max(0),
+            (y0.max(y1).ceil() as i64).min(h),
+        );
+        for y in ya..yb {
+            for x in xa..xb {
+                let k = shade * (0.85 + 0.15 * ((x - xa) as f64 / (xb - xa).max(1) as f64));
+                let i = ((y * w + x) * 3) as usize;
+                for ch in 0..3 {
+                    img[i + ch] = (col[ch] as f64 * k).clamp(0.0, 255.0) as u8;
+                }
+            }
+        }
+    }
+
+    fn fill_ellipse(&self, img: &mut [u8], cx: f64, cy: f64, rx: f64, ry: f64, col: [u8; 3]) {
+        let (w, h) = (self.cam.width as i64, self.cam.height as i64);
+        for y in ((cy - ry).floor() as i64).max(0)..((cy + ry).ceil() as i64).min(h) {
+            for x in ((cx - rx).floor() as i64).max(0)..((cx + rx).ceil() as i64).min(w) {
+                let (dx, dy) = ((x as f64 + 0.5 - cx) / rx, (y as f64 + 0.5 - cy) / ry);
+                if dx * dx + dy * dy <= 1.0 {
+                    let i = ((y * w + x) * 3) as usize;
+                    img[i..i + 3].copy_from_slice(&col);
+                }
+            }
+        }
+    }
+
+    /// Pastes the face sprite, bilinearly scaled to `side` pixels, centred at (cx, cy).
+    fn paste_face(&self, img: &mut [u8], cx: f64, cy: f64, side: f64, gain: f64) {
+        let s = sprite();
+        let (sw, sh) = (s.width() as f64, s.height() as f64);
+        let (w, h) = (self.cam.width as i64, self.cam.height as i64);
+        let (x0, y0) = (cx - side / 2.0, cy - side / 2.0);
+        for y in (y0.floor() as i64).max(0)..((y0 + side).ceil() as i64).min(h) {
+            for x in (x0.floor() as i64).max(0)..((x0 + side).ceil() as i64).min(w) {
+                let u = ((x as f64 + 0.5 - x0) / side * sw - 0.5).clamp(0.0, sw - 1.0);
+                let v = ((y as f64 + 0.5 - y0) / side * sh - 0.5).clamp(0.0, sh - 1.0);
+                let (ui, vi) = (u.floor() as u32, v.floor() as u32);
+                let (u1, v1) = ((ui + 1).min(s.width() - 1), (vi + 1).min(s.height() - 1));
+                let (fu, fv) = (u - ui as f64, v - vi as f64);
+                let i = ((y * w + x) * 3) as usize;
+                for ch in 0..3 {
+                    let p = |a: u32, b: u32| s.get_pixel(a, b)[ch] as f64;
+                    let val = (p(ui, vi) * (1.0 - fu) + p(u1, vi) * fu) * (1.0 - fv)
+                        + (p(ui, v1) * (1.0 - fu) + p(u1, v1) * fu) * fv;
+                    img[i + ch] = (val * gain).clamp(0.0, 255.0) as u8;
+                }
+            }
+        }
+    }
+
+    /// Renders one frame (rgb8, row-major) and the faces in it.
+    pub fn render(&self, figures: &[Figure], rng: &mut ChaCha8Rng) -> (Vec<u8>, Vec<Face>) {
+        let mut img = self.background.clone();
+        let cam = &self.cam;
+        let mut order: Vec<(f64, usize)> = figures
+            .iter()
+            .enumerate()
+            .filter_map(|(i, f)| cam.project(f.joints[joint::SPINE]).map(|p| (p.2, i)))
+            .collect();
+        order.sort_by(|a, b| b.0.total_cmp(&a.0));
+        let mut boxes: Vec<(f64, [f64; 4])> = Vec::new();
+        let mut faces = Vec::new();
+        for &(depth, i) in &order {
+            let fig = &figures[i];
+            let j = &fig.joints;
+            let px = |k: usize| cam.project(j[k]);
+            let (Some(sc), Some(hc), Some(head)) = (
+                px(joint::SHOULDER_CENTER),
+                px(joint::HIP_CENTER),
+                px(joint::HEAD),
+            ) else {
+                continue;
+            };
+            let half = cam.f * 0.2 / depth;
+            let feet_v = px(joint::ANKLE_LEFT).map_or(hc.1 + (hc.1 - sc.1), |a| a.1);
+            self.fill_rect(
+                &mut img,
+                hc.0 - half * 0.8,
+                hc.1,
+                hc.0 + half * 0.8,
+                feet_v,
+                fig.trousers,
+                0.9,
+            );
+            self.fill_rect(
+                &mut img,
+                sc.0 - half,
+                sc.1,
+                hc.0 + half,
+                hc.1,
+                fig.shirt,
+                1.0,
+            );
+            let side = cam.f * self.face_box_m / head.2;
+            let to_cam =
+                (cam.origin[1] - j[joint::HEAD][1]).atan2(cam.origin[0] - j[joint::HEAD][0]);
+            let frontal = wrap(fig.body.yaw[HEAD] - to_cam).abs() < FRONTAL_DEG.to_radians();
+            if frontal {
+                let gain = rng.gen_range(0.75..1.2);
+                self.fill_ellipse(
+                    &mut img,
+                    head.0,
+                    head.1 - side * 0.1,
+                    side * 0.5,
+                    side * 0.6,
+                    [70, 50, 35],
+                );
+                self.paste_face(&mut img, head.0, head.1, side, gain);
+            } else {
+                self.fill_ellipse(
+                    &mut img,
+                    head.0,
+                    head.1,
+                    side * 0.45,
+                    side * 0.55,
+                    [60, 45, 30],
+                );
+            }
+            boxes.push((
+                depth,
+                [sc.0 - half, head.1 - side / 2.0, sc.0 + half, feet_v],
+            ));
+            let (cx, cy) = (
+                head.0 - cam.width as f64 / 2.0,
+                cam.height as f64 / 2.0 - head.1,
+            );
+            let inside = head.0 >= 0.0
+                && head.0 < cam.width as f64
+                && head.1 >= 0.0
+                && head.1 < cam.height as f64;
+            if inside {
+                faces.push((
+                    depth,
+                    Face {
+                        person: fig.person,
+                        cx_px: cx,
+                        cy_px: cy,
+                        size_px: side,
+                        frontal,
+                    },
+                    head,
+                ));
+            }
+        }
+        // A face hidden behind someone nearer is not in the frame.
+        let visible = faces
+            .into_iter()
+            .filter(|(d, _, h)| {
+                !boxes.iter().any(|(bd, b)| {
+                    *bd < d - 0.2 && h.0 >= b[0] && h.0 <= b[2] && h.1 >= b[1] && h.1 <= b[3]
+                })
+            })
+            .map(|(_, f, _)| f)
+            .collect();
+        (img, visible)
+    }
+}
