@@ -20,13 +20,11 @@ const SECONDS: f64 = 3.0;
 fn cpu_seconds() -> f64 {
     let stat = std::fs::read_to_string("/proc/self/stat").unwrap_or_default();
     let after = stat.rsplit(')').next().unwrap_or("");
-    let f: Vec<f64> = after
-        .split_whitespace()
-        .filter_map(|x| x.parse().ok())
-        .collect();
-    // utime and stime are fields 14 and 15 of the line, 12 and 13 after the command name.
-    f.get(11)
-        .zip(f.get(12))
+    let f: Vec<&str> = after.split_whitespace().collect();
+    // utime and stime are fields 14 and 15 of the line, indices 11 and 12 after the name.
+    let tick = |i: usize| f.get(i).and_then(|x| x.parse::<f64>().ok());
+    tick(11)
+        .zip(tick(12))
         .map_or(f64::NAN, |(u, s)| (u + s) / 100.0)
 }
 
@@ -78,12 +76,13 @@ fn main() {
         })
         .filter(|v: &Vec<GrayImage>| !v.is_empty())
         .unwrap_or_else(|| vec![synthetic()]);
-    let ours = fps(&frames);
+    Cascade::frontal_face_default();
+    let (ours, _) = fps(&frames);
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(1)
         .build()
         .expect("one-thread pool");
-    let ours_1 = pool.install(|| fps(&frames));
+    let (ours_1, ours_cpu) = pool.install(|| fps(&frames));
     println!(
         "engage faces, {} frames of 640x480, scale 1.1, 3 neighbours, min 30 px",
         frames.len()

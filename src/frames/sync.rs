@@ -297,11 +297,12 @@ mod tests {
     #[test]
     fn last_value_is_held_and_stale_values_become_neutral() {
         let mut sad = SensorStream::new("sad", &["sad_event"], &[]);
-        // speech decided at 0.15 s only: held at 0.16 s (age 0.01), neutral at 0.32 s (age 0.17 > 0.1)
+        // speech decided at 0.15 s only: held at 0.16 s and 0.24 s (ages 0.01, 0.09 <= 0.1),
+        // neutral at 0.32 s (age 0.17 > 0.1)
         sad.samples.push(Sample { time_nanos: 150_000_000, scene: vec![1.0], people: vec![] });
         let t = synchronise("s", &[laser(), sad], &SyncParams::default()).unwrap();
         assert_eq!(t.n_rows(), 5);
-        assert_eq!(t.numbers("sad_event").unwrap(), vec![0.0, 0.0, 1.0, 0.0, 0.0]);
+        assert_eq!(t.numbers("sad_event").unwrap(), vec![0.0, 0.0, 1.0, 1.0, 0.0]);
         // nearest pedestrian (id 2 at 2 m) is carried; frame 2 has nobody: neutral 0
         assert_eq!(t.numbers("cible_id").unwrap(), vec![2.0, 2.0, 0.0, 2.0, 2.0]);
         assert_eq!(t.numbers("nb_pedestrians").unwrap(), vec![2.0, 2.0, 0.0, 2.0, 2.0]);

@@ -131,7 +131,11 @@ pub fn direct_path(
         }
         let (vx, vy) = (track.vx[i], track.vy[i]);
         let speed = vx.hypot(vy);
-        let edge = if backward { track.speed_before[i] } else { track.speed_after[i] };
+        let edge = if backward {
+            track.speed_before[i]
+        } else {
+            track.speed_after[i]
+        };
         if speed < p.stop_speed_mps || edge < p.stop_speed_mps {
             stopped += dt;
             if stopped > pause {
@@ -168,7 +172,9 @@ pub fn direct_path(
     // A track that ended outlived the person by the tracker's coasting time.
     if !backward && end == PathEnd::Lost {
         if let Some(a) = accepted {
-            let gone = (a + 1..track.len()).find(|&k| !track.present(k)).unwrap_or(a);
+            let gone = (a + 1..track.len())
+                .find(|&k| !track.present(k))
+                .unwrap_or(a);
             let real_end = track.time_nanos[gone] - nanos(p.track_coast_s);
             let k = track.time_nanos.partition_point(|&t| t < real_end);
             accepted = (k > anchor + 1).then(|| k - 1).map(|k| k.min(a));

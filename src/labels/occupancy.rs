@@ -277,7 +277,13 @@ pub fn refine_with_laser(
         let a = track.first_at_or_after(w0);
         let z = track.time_nanos.partition_point(|&t| t <= w1);
         // The laser count drops to zero only once the tracker stops coasting.
-        let shift = |t: i64| if entry { t } else { (t - nanos(p.track_coast_s)).max(w0) };
+        let shift = |t: i64| {
+            if entry {
+                t
+            } else {
+                (t - nanos(p.track_coast_s)).max(w0)
+            }
+        };
         if let Some(t_new) = change_point(track, a, z, entry, b, p.refine_min_frames).map(shift) {
             if t_new != b {
                 for &m in members {

@@ -122,7 +122,10 @@ fn straight_approach_gives_the_expected_boundaries() {
     );
     assert_eq!(
         l.refinements,
-        vec![(11_500_000_000, 10 * S), (53 * S, 638 * FRAME - 900_000_000)]
+        vec![
+            (11_500_000_000, 10 * S),
+            (53 * S, 638 * FRAME - 900_000_000)
+        ]
     );
     assert!(l.contradictions.is_empty(), "{:?}", l.contradictions);
     assert_eq!(l.episodes.len(), 1);
@@ -436,10 +439,18 @@ fn a_way_out_round_the_robot_is_one_leave() {
     let ids = f.numbers("cible_id").unwrap();
     let gone = (0..ids.len()).rev().find(|&i| ids[i] != 0.0).unwrap() + 1;
     // The path ends 0.9 s (tracker coasting) before the first untracked frame.
-    let leave_last = l.time_nanos.partition_point(|&t| t < l.time_nanos[gone] - 900_000_000) - 1;
+    let leave_last = l
+        .time_nanos
+        .partition_point(|&t| t < l.time_nanos[gone] - 900_000_000)
+        - 1;
     assert_eq!(l.episodes[0].leave_end, approach::PathEnd::Lost);
-    assert_eq!(l.episodes[0].leave_end_nanos, Some(leave_last as i64 * FRAME));
-    assert!(l.labels[251..=leave_last].iter().all(|&x| x == Label::LeaveInteract));
+    assert_eq!(
+        l.episodes[0].leave_end_nanos,
+        Some(leave_last as i64 * FRAME)
+    );
+    assert!(l.labels[251..=leave_last]
+        .iter()
+        .all(|&x| x == Label::LeaveInteract));
     // The room is empty right after (the leave note, 4 s late, is refined the same way).
     assert_eq!(l.labels[leave_last + 1], Label::NoOne);
 }

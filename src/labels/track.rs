@@ -151,7 +151,10 @@ impl Track {
                 self.vy[i] = (self.y[j1] - self.y[j0]) / dt;
             }
             // At a track's first or last frame the one-sided speed is the other side's.
-            let (before, after) = ((i > j0).then(|| speed(j0, i)), (j1 > i).then(|| speed(i, j1)));
+            let (before, after) = (
+                (i > j0).then(|| speed(j0, i)),
+                (j1 > i).then(|| speed(i, j1)),
+            );
             self.speed_before[i] = before.or(after).unwrap_or(0.0);
             self.speed_after[i] = after.or(before).unwrap_or(0.0);
         }

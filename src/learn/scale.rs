@@ -73,8 +73,8 @@ impl Scaler {
     pub fn apply(&self, x: &mut [f64]) {
         let d = self.offset.len();
         for r in x.chunks_exact_mut(d) {
-            for j in 0..d {
-                r[j] = (r[j] - self.offset[j]) / self.scale[j];
+            for ((v, o), s) in r.iter_mut().zip(&self.offset).zip(&self.scale) {
+                *v = (*v - o) / s;
             }
         }
     }

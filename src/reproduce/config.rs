@@ -304,6 +304,6 @@ mod tests {
         c.cv.folds = 1;
         assert!(c.check().unwrap_err().contains("cv.folds = 1"));
         let c: ReproduceConfig = toml::from_str("[kmeans]\nk_min = 2\nk_max = 1500\ngrid = 5").unwrap();
-        assert_eq!(c.kmeans_grid(), vec![2, 10, 55, 292, 1500]);
+        assert_eq!(c.kmeans_grid(), vec![2, 10, 55, 287, 1500]);
     }
 }

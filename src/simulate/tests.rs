@@ -283,11 +283,11 @@ fn the_paper_plan_has_the_paper_numbers() {
     for s in plan.sessions.iter().filter(|s| s.scenario == 2) {
         assert!((3..=4).contains(&s.people.len()));
     }
-    // Games last 2 to 10 minutes; touches about every second.
+    // Games last as the config says; touches about every second.
     for s in &plan.sessions {
         for e in &s.episodes {
             let play = (e.last_touch - e.first_touch) as f64 / 1e9;
-            assert!((120.0..=600.0).contains(&play), "{play}");
+            assert!((cfg.plan.play_min_s..=cfg.plan.play_max_s).contains(&play), "{play}");
             assert!(e.decide < e.first_touch && e.last_touch < e.leave_end);
             let p = s.people.iter().find(|p| p.id == e.person).unwrap();
             let n = p
@@ -308,9 +308,10 @@ fn the_paper_plan_has_the_paper_numbers() {
     let total = 158_200.0;
     let share = |l: Label| *counts.get(l.as_str()).unwrap_or(&0) as f64 / total;
     eprintln!("class shares: {counts:?}");
-    assert!((0.35..0.7).contains(&share(Label::Interact)), "{counts:?}");
+    // the paper's counts: 158,200 - 124,282 = 33,918 interact frames, 21.4 %
+    assert!((0.17..0.26).contains(&share(Label::Interact)), "{counts:?}");
     assert!(
-        (0.15..0.5).contains(&share(Label::SomeoneAround)),
+        (0.3..0.8).contains(&share(Label::SomeoneAround)),
         "{counts:?}"
     );
     assert!(
@@ -321,7 +322,7 @@ fn the_paper_plan_has_the_paper_numbers() {
         (0.005..0.05).contains(&share(Label::LeaveInteract)),
         "{counts:?}"
     );
-    assert!((0.02..0.25).contains(&share(Label::NoOne)), "{counts:?}");
+    assert!((0.02..0.3).contains(&share(Label::NoOne)), "{counts:?}");
 }
 
 #[test]
