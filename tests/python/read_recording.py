@@ -16,6 +16,7 @@ def main(path):
     with open(path, "rb") as f:
         reader = make_reader(f, decoder_factories=[DecoderFactory()])
         summary = reader.get_summary()
+        profile = reader.get_header().profile
         meta = {m.name: dict(m.metadata) for m in reader.iter_metadata()}
         for schema, channel, message, decoded in reader.iter_decoded_messages():
             counts[channel.topic] = counts.get(channel.topic, 0) + 1
@@ -43,7 +44,7 @@ def main(path):
                 elif schema.name == "audio_common_msgs/msg/AudioDataStamped":
                     samples[channel.topic] = {"bytes": len(decoded.audio.data)}
     print(json.dumps({
-        "profile": reader.get_header().profile,
+        "profile": profile,
         "counts": counts,
         "samples": samples,
         "metadata": meta,
