@@ -4,6 +4,7 @@
 //! a talker at known azimuths on the Kinect array. Without espeak-ng and sox the speech
 //! parts are skipped with a note and the timing runs on noise. With `ENGAGE_SIM_DIR=DIR` (a
 //! corpus written by `engage simulate`), also the errors against its truth.
+#![allow(clippy::type_complexity)]
 
 use std::process::Command;
 use std::time::Instant;
@@ -29,8 +30,20 @@ const SENTENCES: [(&str, &str); 8] = [
 fn espeak(voice: &str, text: &str, dir: &std::path::Path, k: usize) -> Option<Vec<f64>> {
     let raw = dir.join(format!("raw{k}.wav"));
     let wav = dir.join(format!("s{k}.wav"));
-    let ok = Command::new("espeak-ng").args(["-v", voice, "-w"]).arg(&raw).arg(text).status().ok()?.success()
-        && Command::new("sox").arg(&raw).args(["-r", "16000", "-c", "1", "-b", "16"]).arg(&wav).status().ok()?.success();
+    let ok = Command::new("espeak-ng")
+        .args(["-v", voice, "-w"])
+        .arg(&raw)
+        .arg(text)
+        .status()
+        .ok()?
+        .success()
+        && Command::new("sox")
+            .arg(&raw)
+            .args(["-r", "16000", "-c", "1", "-b", "16"])
+            .arg(&wav)
+            .status()
+            .ok()?
+            .success();
     if !ok {
         return None;
     }
@@ -46,7 +59,11 @@ fn espeak(voice: &str, text: &str, dir: &std::path::Path, k: usize) -> Option<Ve
 /// A mono track of utterances separated by 0.5–2.5 s pauses, and its speech intervals.
 fn speech_track(seconds: f64, seed: u64) -> Option<(Vec<f64>, Vec<(usize, usize)>)> {
     let dir = tempfile::tempdir().ok()?;
-    let utts: Vec<Vec<f64>> = SENTENCES.iter().enumerate().map(|(k, (v, t))| espeak(v, t, dir.path(), k)).collect::<Option<_>>()?;
+    let utts: Vec<Vec<f64>> = SENTENCES
+        .iter()
+        .enumerate()
+        .map(|(k, (v, t))| espeak(v, t, dir.path(), k))
+        .collect::<Option<_>>()?;
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let n = (seconds * FS as f64) as usize;
     let mut x = vec![0.0; n];
@@ -108,7 +125,10 @@ fn mixture(x: &[f64], spans: &[(usize, usize)], deg: f64, snr_db: f64, seed: u64
 }
 
 fn sad_accuracy(sig: &[i16], spans: &[(usize, usize)], sad: SadParams) -> f64 {
-    let p = AudioParams { sad, ..AudioParams::default() };
+    let p = AudioParams {
+        sad,
+        ..AudioParams::default()
+    };
     let mut a = AudioAnalyser::new(PcmFormat::KINECT, None, &p).expect("valid params");
     a.push(0, sig);
     let out = a.finish();
@@ -132,8 +152,16 @@ fn median(mut v: Vec<f64>) -> f64 {
 fn main() {
     if let Ok(dir) = std::env::var("ENGAGE_SIM_DIR") {
         println!("simulated corpus {dir}: SAD accuracy; localisation error of single talkers within ±50° (degrees)");
-        println!("  {:<22} {:>7} {:>7} {:>7} {:>7} {:>7} {:>9} {:>9}", "ssl band", "SAD acc", "median", "p90", "<=5°", "bias", "conf.talk", "conf.quiet");
-        for (lo, hi) in [(200.0, 7000.0), (200.0, 4000.0), (400.0, 4000.0), (400.0, 7000.0)] {
+        println!(
+            "  {:<22} {:>7} {:>7} {:>7} {:>7} {:>7} {:>9} {:>9}",
+            "ssl band", "SAD acc", "median", "p90", "<=5°", "bias", "conf.talk", "conf.quiet"
+        );
+        for (lo, hi) in [
+            (200.0, 7000.0),
+            (200.0, 4000.0),
+            (400.0, 4000.0),
+            (400.0, 7000.0),
+        ] {
             let mut p = AudioParams::default();
             p.ssl.min_freq_hz = lo;
             p.ssl.max_freq_hz = hi;
@@ -142,10 +170,21 @@ fn main() {
                     let row = |name: &str, s: &engage::evaluate::audio::SslEval, sad: f64| {
                         println!(
                             "  {:<22} {:>7.3} {:>7.2} {:>7.2} {:>7.3} {:>7.2} {:>9.3} {:>9.3}",
-                            name, sad, s.error_deg.median, s.error_deg.p90, s.within_5deg, s.bias_deg, s.confidence_single, s.confidence_silence
+                            name,
+                            sad,
+                            s.error_deg.median,
+                            s.error_deg.p90,
+                            s.within_5deg,
+                            s.bias_deg,
+                            s.confidence_single,
+                            s.confidence_silence
                         )
                     };
-                    row(&format!("SRP-PHAT {lo:.0}-{hi:.0} Hz"), &e.ssl, e.sad.accuracy);
+                    row(
+                        &format!("SRP-PHAT {lo:.0}-{hi:.0} Hz"),
+                        &e.ssl,
+                        e.sad.accuracy,
+                    );
                     if let Some(r) = &e.sdk_report {
                         if lo == 200.0 && hi == 7000.0 {
                             row("SDK report (reference)", r, f64::NAN);
@@ -159,7 +198,9 @@ fn main() {
     let seconds = 60.0;
     let track = speech_track(seconds, 1);
     if track.is_none() {
-        println!("note: espeak-ng or sox not found; speech accuracy parts skipped, timing on noise");
+        println!(
+            "note: espeak-ng or sox not found; speech accuracy parts skipped, timing on noise"
+        );
     }
 
     // 1. real-time factor
@@ -167,7 +208,11 @@ fn main() {
         Some((x, spans)) => mixture(x, spans, 20.0, 15.0, 3),
         None => {
             let src = white_noise((seconds * FS as f64) as usize, 2000.0, 1);
-            interleave_i16(&plane_wave(&src, &AudioParams::default().geometry, 0.35, FS), 200.0, 2)
+            interleave_i16(
+                &plane_wave(&src, &AudioParams::default().geometry, 0.35, FS),
+                200.0,
+                2,
+            )
         }
     };
     let p = AudioParams::default();
@@ -181,7 +226,8 @@ fn main() {
         best
     };
     let run = |geometry: bool| {
-        let mut a = AudioAnalyser::new(PcmFormat::KINECT, geometry.then_some(&p.geometry), &p).expect("valid");
+        let mut a = AudioAnalyser::new(PcmFormat::KINECT, geometry.then_some(&p.geometry), &p)
+            .expect("valid");
         for (k, block) in sig.chunks(1600 * 4).enumerate() {
             a.push(k as i64 * 100_000_000, block);
         }
@@ -196,32 +242,70 @@ fn main() {
         }
     });
     println!("real-time factor, one core, {seconds:.0} s of 4-channel 16 kHz audio (best of 5):");
-    println!("  speech detection only        {:>8.0}x real time ({:.1} ms)", seconds / t_sad, t_sad * 1e3);
-    println!("  SRP-PHAT at 8 Hz only        {:>8.0}x real time ({:.1} ms)", seconds / t_ssl, t_ssl * 1e3);
-    println!("  both (the extractor)         {:>8.0}x real time ({:.1} ms)", seconds / t_all, t_all * 1e3);
+    println!(
+        "  speech detection only        {:>8.0}x real time ({:.1} ms)",
+        seconds / t_sad,
+        t_sad * 1e3
+    );
+    println!(
+        "  SRP-PHAT at 8 Hz only        {:>8.0}x real time ({:.1} ms)",
+        seconds / t_ssl,
+        t_ssl * 1e3
+    );
+    println!(
+        "  both (the extractor)         {:>8.0}x real time ({:.1} ms)",
+        seconds / t_all,
+        t_all * 1e3
+    );
 
     let Some((x, spans)) = track else { return };
     let speech_frac = spans.iter().map(|(a, b)| b - a).sum::<usize>() as f64 / x.len() as f64;
     println!("\nspeech detection frame accuracy, espeak-ng speech ({:.0}% of frames) in room noise, talker at 20°:", speech_frac * 100.0);
-    println!("  {:>6} {:>4} {:>9} {:>8} {:>8} {:>8}", "mode", "hang", "channel", "20 dB", "10 dB", "5 dB");
-    let mixes: Vec<Vec<i16>> = [20.0, 10.0, 5.0].iter().map(|&snr| mixture(&x, &spans, 20.0, snr, 5)).collect();
+    println!(
+        "  {:>6} {:>4} {:>9} {:>8} {:>8} {:>8}",
+        "mode", "hang", "channel", "20 dB", "10 dB", "5 dB"
+    );
+    let mixes: Vec<Vec<i16>> = [20.0, 10.0, 5.0]
+        .iter()
+        .map(|&snr| mixture(&x, &spans, 20.0, snr, 5))
+        .collect();
     for mode in 0..=3u8 {
         for hang in [0usize, 5, 10, 20] {
             for channel in [None, Some(0)] {
-                let acc: Vec<f64> = mixes.iter().map(|m| sad_accuracy(m, &spans, SadParams { mode, hangover_frames: hang, channel })).collect();
+                let acc: Vec<f64> = mixes
+                    .iter()
+                    .map(|m| {
+                        sad_accuracy(
+                            m,
+                            &spans,
+                            SadParams {
+                                mode,
+                                hangover_frames: hang,
+                                channel,
+                            },
+                        )
+                    })
+                    .collect();
                 let ch = channel.map_or("mean".to_string(), |c| format!("ch{c}"));
-                println!("  {:>6} {:>4} {:>9} {:>8.3} {:>8.3} {:>8.3}", mode, hang, ch, acc[0], acc[1], acc[2]);
+                println!(
+                    "  {:>6} {:>4} {:>9} {:>8.3} {:>8.3} {:>8.3}",
+                    mode, hang, ch, acc[0], acc[1], acc[2]
+                );
             }
         }
     }
 
     println!("\nlocalisation of the talker (Kinect array, windows fully inside speech):");
-    println!("  {:>6} {:>14} {:>14}", "true", "median 20 dB", "median 5 dB");
+    println!(
+        "  {:>6} {:>14} {:>14}",
+        "true", "median 20 dB", "median 5 dB"
+    );
     for deg in (-50i32..=50).step_by(10) {
         let mut row = Vec::new();
         for snr in [20.0, 5.0] {
             let m = mixture(&x, &spans, deg as f64, snr, 7 + deg.unsigned_abs() as u64);
-            let mut a = AudioAnalyser::new(PcmFormat::KINECT, Some(&p.geometry), &p).expect("valid");
+            let mut a =
+                AudioAnalyser::new(PcmFormat::KINECT, Some(&p.geometry), &p).expect("valid");
             a.push(0, &m);
             let out = a.finish();
             let errs: Vec<f64> = out

@@ -5,7 +5,9 @@
 
 use std::time::Instant;
 
-use engage::recording::msgs::{body_state, joint_state, Body, Header, Joint, Skeletons, Transform, KINECT_JOINTS};
+use engage::recording::msgs::{
+    body_state, joint_state, Body, Header, Joint, Skeletons, Transform, KINECT_JOINTS,
+};
 use engage::recording::Stamped;
 use engage::sensors::body::BodyExtractor;
 use rand::{Rng, SeedableRng};
@@ -19,10 +21,18 @@ fn body(rng: &mut ChaCha8Rng, id: u32) -> Body {
             x: cx + rng.gen_range(-0.3..0.3),
             y: 1.0 - i as f32 * 0.1,
             z: cz + rng.gen_range(-0.1..0.1),
-            state: if rng.gen_bool(0.9) { joint_state::TRACKED } else { joint_state::INFERRED },
+            state: if rng.gen_bool(0.9) {
+                joint_state::TRACKED
+            } else {
+                joint_state::INFERRED
+            },
         };
     }
-    Body { tracking_id: id, tracking_state: body_state::TRACKED, joints }
+    Body {
+        tracking_id: id,
+        tracking_state: body_state::TRACKED,
+        joints,
+    }
 }
 
 fn main() {
@@ -31,7 +41,10 @@ fn main() {
     let frames: Vec<Stamped<Skeletons>> = (0..n)
         .map(|k| Stamped {
             time_nanos: k as i64 * 33_333_333,
-            msg: Skeletons { header: Header::new(0, "kinect"), bodies: vec![body(&mut rng, 1), body(&mut rng, 2)] },
+            msg: Skeletons {
+                header: Header::new(0, "kinect"),
+                bodies: vec![body(&mut rng, 1), body(&mut rng, 2)],
+            },
         })
         .collect();
     let ex = BodyExtractor::default();
@@ -49,8 +62,12 @@ fn main() {
         n as f64 / best / 30.0
     );
     if let Ok(dir) = std::env::var("ENGAGE_SIM_DIR") {
-        match engage::evaluate::body::evaluate_body(std::path::Path::new(&dir), &Default::default()) {
-            Ok(e) => println!("{}", serde_json::to_string_pretty(&e).expect("serialisable")),
+        match engage::evaluate::body::evaluate_body(std::path::Path::new(&dir), &Default::default())
+        {
+            Ok(e) => println!(
+                "{}",
+                serde_json::to_string_pretty(&e).expect("serialisable")
+            ),
             Err(e) => println!("evaluation on {dir} failed: {e}"),
         }
     }

@@ -12,7 +12,9 @@ use rand_distr::StandardNormal;
 fn mixture(n: usize, d: usize, seed: u64) -> Dataset {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let shares = [0.34, 0.26, 0.18, 0.13, 0.09];
-    let centres: Vec<f64> = (0..5 * 2 * d).map(|_| 0.55 * rng.sample::<f64, _>(StandardNormal)).collect();
+    let centres: Vec<f64> = (0..5 * 2 * d)
+        .map(|_| 0.55 * rng.sample::<f64, _>(StandardNormal))
+        .collect();
     let mut x = Vec::with_capacity(n * d);
     let mut labels = Vec::with_capacity(n);
     for _ in 0..n {
@@ -29,7 +31,14 @@ fn mixture(n: usize, d: usize, seed: u64) -> Dataset {
         }
         labels.push(format!("c{c}"));
     }
-    Dataset::new(x, d, &labels, (0..d).map(|j| format!("f{j}")).collect(), None).expect("valid data")
+    Dataset::new(
+        x,
+        d,
+        &labels,
+        (0..d).map(|j| format!("f{j}")).collect(),
+        None,
+    )
+    .expect("valid data")
 }
 
 fn main() {
@@ -41,7 +50,14 @@ fn main() {
     for n in [5_000, 20_000] {
         let data = mixture(n, 32, 0);
         let t = Instant::now();
-        let r = cross_validate(&data, &ModelSpec::Svm(SvmParams::default()), &spec, 0, &|_| {}).expect("cv");
+        let r = cross_validate(
+            &data,
+            &ModelSpec::Svm(SvmParams::default()),
+            &spec,
+            0,
+            &|_| {},
+        )
+        .expect("cv");
         println!(
             "svm 10-fold  {n:>6} x 32: accuracy {:.4}, {:.2} s",
             r.accuracy,

@@ -28,8 +28,9 @@ fn table(n: usize, nf: usize, classes: usize, rng: &mut ChaCha8Rng) -> (Vec<Vec<
         })
         .collect();
     for j in (3..nf).step_by(4) {
-        for i in 0..n {
-            cols[j][i] = 0.8 * cols[j - 1][i] + 0.2 * normal.sample(rng);
+        let (before, after) = cols.split_at_mut(j);
+        for (v, prev) in after[0].iter_mut().zip(&before[j - 1]) {
+            *v = 0.8 * prev + 0.2 * normal.sample(rng);
         }
     }
     (cols, y)

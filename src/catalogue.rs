@@ -71,17 +71,25 @@ impl Catalogue {
                 g => return Err(format!("features.csv:{line}: unknown group {g:?}")),
             };
             let num = |k: usize| -> Result<f64, String> {
-                f(k).parse().map_err(|_| format!("features.csv:{line}: column {k} {:?} is not a number", f(k)))
+                f(k).parse().map_err(|_| {
+                    format!("features.csv:{line}: column {k} {:?} is not a number", f(k))
+                })
             };
             features.push(Feature {
-                index: f(0).parse().map_err(|_| format!("features.csv:{line}: bad index"))?,
+                index: f(0)
+                    .parse()
+                    .map_err(|_| format!("features.csv:{line}: bad index"))?,
                 name: f(1),
                 group,
                 unit: f(3),
                 sensor: f(4),
                 rate_hz: num(5)?,
                 neutral: num(6)?,
-                multimodal_rank: if f(7).is_empty() { None } else { Some(num(7)? as usize) },
+                multimodal_rank: if f(7).is_empty() {
+                    None
+                } else {
+                    Some(num(7)? as usize)
+                },
                 telemeter: f(8) == "yes",
                 description: f(9),
             });
@@ -104,7 +112,11 @@ impl Catalogue {
 
     /// The paper's 32-feature multimodal set, in its appendix (MRMR) order.
     pub fn multimodal(&self) -> Vec<&Feature> {
-        let mut v: Vec<&Feature> = self.features.iter().filter(|f| f.multimodal_rank.is_some()).collect();
+        let mut v: Vec<&Feature> = self
+            .features
+            .iter()
+            .filter(|f| f.multimodal_rank.is_some())
+            .collect();
         v.sort_by_key(|f| f.multimodal_rank);
         v
     }
@@ -126,7 +138,9 @@ impl Catalogue {
 }
 
 /// The five classes of the paper.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, serde::Deserialize)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, serde::Deserialize,
+)]
 #[serde(rename_all = "snake_case")]
 pub enum Label {
     WillInteract,
@@ -138,8 +152,13 @@ pub enum Label {
 
 impl Label {
     /// In the order of the paper's tables... by class code.
-    pub const ALL: [Label; 5] =
-        [Label::WillInteract, Label::Interact, Label::LeaveInteract, Label::NoOne, Label::SomeoneAround];
+    pub const ALL: [Label; 5] = [
+        Label::WillInteract,
+        Label::Interact,
+        Label::LeaveInteract,
+        Label::NoOne,
+        Label::SomeoneAround,
+    ];
 
     pub fn as_str(self) -> &'static str {
         match self {
@@ -201,23 +220,63 @@ mod tests {
     fn multimodal_set_is_the_appendix_table_in_order() {
         // Appendix "Ordered list of 32 most relevant features", transcribed from the paper.
         let paper = [
-            "shoulderPose_rot", "cible_dx", "cible_y", "face_size", "face_x", "beam", "angle",
-            "hipPose_x", "hipPose_y", "hipPose_rot", "face_y", "sad_event", "stancePose_rot",
-            "torsoPose_rot", "shoulderTorque", "shoulderPose_y", "source_confidence",
-            "torsoTorque", "stancePose_z", "skl_dist", "cible_x", "hipTorque", "torsoPose_y",
-            "torsoPose_x", "shoulderPose_x", "stancePose_x", "cible_dy", "cible_dist",
-            "torsoPose_z", "stancePose_y", "hipPose_z", "shoulderPose_z",
+            "shoulderPose_rot",
+            "cible_dx",
+            "cible_y",
+            "face_size",
+            "face_x",
+            "beam",
+            "angle",
+            "hipPose_x",
+            "hipPose_y",
+            "hipPose_rot",
+            "face_y",
+            "sad_event",
+            "stancePose_rot",
+            "torsoPose_rot",
+            "shoulderTorque",
+            "shoulderPose_y",
+            "source_confidence",
+            "torsoTorque",
+            "stancePose_z",
+            "skl_dist",
+            "cible_x",
+            "hipTorque",
+            "torsoPose_y",
+            "torsoPose_x",
+            "shoulderPose_x",
+            "stancePose_x",
+            "cible_dy",
+            "cible_dist",
+            "torsoPose_z",
+            "stancePose_y",
+            "hipPose_z",
+            "shoulderPose_z",
         ];
-        let mm: Vec<&str> = catalogue().multimodal().iter().map(|f| f.name.as_str()).collect();
+        let mm: Vec<&str> = catalogue()
+            .multimodal()
+            .iter()
+            .map(|f| f.name.as_str())
+            .collect();
         assert_eq!(mm, paper);
-        let tele: Vec<&str> = catalogue().telemeter().iter().map(|f| f.name.as_str()).collect();
-        assert_eq!(tele, ["cible_x", "cible_y", "cible_dx", "cible_dy", "cible_dist"]);
+        let tele: Vec<&str> = catalogue()
+            .telemeter()
+            .iter()
+            .map(|f| f.name.as_str())
+            .collect();
+        assert_eq!(
+            tele,
+            ["cible_x", "cible_y", "cible_dx", "cible_dy", "cible_dist"]
+        );
     }
 
     #[test]
     fn three_class_map() {
         assert_eq!(Label::Interact.three_class(), None);
-        assert_eq!(Label::LeaveInteract.three_class(), Some(Label::SomeoneAround));
+        assert_eq!(
+            Label::LeaveInteract.three_class(),
+            Some(Label::SomeoneAround)
+        );
         assert_eq!(Label::WillInteract.three_class(), Some(Label::WillInteract));
         for l in Label::ALL {
             assert_eq!(Label::parse(l.as_str()), Some(l));

@@ -10,9 +10,15 @@ pub fn write_atomic<F>(path: &Path, fill: F) -> std::io::Result<()>
 where
     F: FnOnce(&mut BufWriter<&std::fs::File>) -> std::io::Result<()>,
 {
-    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let dir = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
     std::fs::create_dir_all(dir)?;
-    let tmp = tempfile::Builder::new().prefix(".engage-").suffix(".part").tempfile_in(dir)?;
+    let tmp = tempfile::Builder::new()
+        .prefix(".engage-")
+        .suffix(".part")
+        .tempfile_in(dir)?;
     {
         let mut w = BufWriter::new(tmp.as_file());
         fill(&mut w)?;
@@ -30,9 +36,15 @@ pub fn write_bytes_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
 
 /// A temporary path next to `path` that a writer can fill and [`finish_atomic`] renames.
 pub fn temp_beside(path: &Path) -> std::io::Result<tempfile::NamedTempFile> {
-    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let dir = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
     std::fs::create_dir_all(dir)?;
-    tempfile::Builder::new().prefix(".engage-").suffix(".part").tempfile_in(dir)
+    tempfile::Builder::new()
+        .prefix(".engage-")
+        .suffix(".part")
+        .tempfile_in(dir)
 }
 
 /// Moves a finished temporary file into place.

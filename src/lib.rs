@@ -9,6 +9,15 @@
 //! [`learn`], [`report`]; the stages [`sensors`], [`simulate`], [`labels`], [`select`];
 //! and the orchestration that joins them.
 
+// Numeric kernels index several arrays in step; NaN-rejecting checks are written `!(x > 0)`
+// on purpose; evaluation tables are keyed by tuples.
+#![allow(
+    clippy::needless_range_loop,
+    clippy::neg_cmp_op_on_partial_ord,
+    clippy::type_complexity,
+    clippy::too_many_arguments
+)]
+
 pub mod catalogue;
 pub mod evaluate;
 pub mod extract;

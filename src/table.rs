@@ -44,11 +44,18 @@ impl Column {
 #[derive(Debug, thiserror::Error)]
 pub enum TableError {
     #[error("{path}: {source}")]
-    Io { path: PathBuf, source: std::io::Error },
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
     #[error("{path}: {detail}")]
     Format { path: PathBuf, detail: String },
     #[error("{path}: no column {column:?} (columns: {available})")]
-    MissingColumn { path: PathBuf, column: String, available: String },
+    MissingColumn {
+        path: PathBuf,
+        column: String,
+        available: String,
+    },
 }
 
 /// Named columns of equal length, plus key-value metadata (kept in Parquet footers).
@@ -73,20 +80,26 @@ impl Table {
     /// Appends a column; panics if its length differs from the others (a programming error).
     pub fn push(&mut self, name: &str, col: Column) {
         if let Some(first) = self.columns.first() {
-            assert_eq!(first.len(), col.len(), "column {name} has a different length");
+            assert_eq!(
+                first.len(),
+                col.len(),
+                "column {name} has a different length"
+            );
         }
         self.names.push(name.to_string());
         self.columns.push(col);
     }
 
     pub fn column(&self, name: &str) -> Result<&Column, TableError> {
-        self.names.iter().position(|n| n == name).map(|i| &self.columns[i]).ok_or_else(|| {
-            TableError::MissingColumn {
+        self.names
+            .iter()
+            .position(|n| n == name)
+            .map(|i| &self.columns[i])
+            .ok_or_else(|| TableError::MissingColumn {
                 path: self.source.clone(),
                 column: name.to_string(),
                 available: self.names.join(", "),
-            }
-        })
+            })
     }
 
     /// A column as numbers (integers converted; text is an error).
@@ -109,7 +122,11 @@ impl Table {
 
     /// Reads `.csv` or `.parquet` by extension.
     pub fn read(path: &Path) -> Result<Self, TableError> {
-        let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
+        let ext = path
+            .extension()
+            .and_then(|e| e.to_str())
+            .unwrap_or("")
+            .to_ascii_lowercase();
         let mut t = match ext.as_str() {
             "parquet" | "pq" => read_parquet(path)?,
             "csv" | "tsv" | "txt" => read_csv(path, if ext == "tsv" { b'\t' } else { b',' })?,
@@ -126,8 +143,14 @@ impl Table {
 
     /// Writes Parquet (zstd), atomically, with the table's metadata in the footer.
     pub fn write_parquet(&self, path: &Path) -> Result<(), TableError> {
-        let io = |e: std::io::Error| TableError::Io { path: path.to_path_buf(), source: e };
-        let fmt = |e: String| TableError::Format { path: path.to_path_buf(), detail: e };
+        let io = |e: std::io::Error| TableError::Io {
+            path: path.to_path_buf(),
+            source: e,
+        };
+        let fmt = |e: String| TableError::Format {
+            path: path.to_path_buf(),
+            detail: e,
+        };
         let fields: Vec<Field> = self
             .names
             .iter()
@@ -182,13 +205,23 @@ impl Table {
     /// Writes CSV, atomically.
     pub fn write_csv(&self, path: &Path) -> Result<(), TableError> {
         let mut w = csv::Writer::from_writer(Vec::new());
-        let err = |e: csv::Error| TableError::Format { path: path.to_path_buf(), detail: e.to_string() };
+        let err = |e: csv::Error| TableError::Format {
+            path: path.to_path_buf(),
+            detail: e.to_string(),
+        };
         w.write_record(&self.names).map_err(err)?;
         for i in 0..self.n_rows() {
-            w.write_record(self.columns.iter().map(|c| c.text(i))).map_err(err)?;
+            w.write_record(self.columns.iter().map(|c| c.text(i)))
+                .map_err(err)?;
         }
-        let bytes = w.into_inner().map_err(|e| TableError::Format { path: path.to_path_buf(), detail: e.to_string() })?;
-        crate::fsio::write_bytes_atomic(path, &bytes).map_err(|e| TableError::Io { path: path.to_path_buf(), source: e })
+        let bytes = w.into_inner().map_err(|e| TableError::Format {
+            path: path.to_path_buf(),
+            detail: e.to_string(),
+        })?;
+        crate::fsio::write_bytes_atomic(path, &bytes).map_err(|e| TableError::Io {
+            path: path.to_path_buf(),
+            source: e,
+        })
     }
 }
 
@@ -196,47 +229,87 @@ fn read_csv(path: &Path, delimiter: u8) -> Result<Table, TableError> {
     let mut r = csv::ReaderBuilder::new()
         .delimiter(delimiter)
         .from_path(path)
-        .map_err(|e| TableError::Format { path: path.to_path_buf(), detail: e.to_string() })?;
+        .map_err(|e| TableError::Format {
+            path: path.to_path_buf(),
+            detail: e.to_string(),
+        })?;
     let names: Vec<String> = r
         .headers()
-        .map_err(|e| TableError::Format { path: path.to_path_buf(), detail: format!("header: {e}") })?
+        .map_err(|e| TableError::Format {
+            path: path.to_path_buf(),
+            detail: format!("header: {e}"),
+        })?
         .iter()
         .map(|s| s.trim().to_string())
         .collect();
     let mut raw: Vec<Vec<String>> = vec![Vec::new(); names.len()];
     for (i, rec) in r.records().enumerate() {
-        let rec = rec.map_err(|e| TableError::Format { path: path.to_path_buf(), detail: format!("line {}: {e}", i + 2) })?;
+        let rec = rec.map_err(|e| TableError::Format {
+            path: path.to_path_buf(),
+            detail: format!("line {}: {e}", i + 2),
+        })?;
         if rec.len() != names.len() {
             return Err(TableError::Format {
                 path: path.to_path_buf(),
-                detail: format!("line {}: {} fields, header has {}", i + 2, rec.len(), names.len()),
+                detail: format!(
+                    "line {}: {} fields, header has {}",
+                    i + 2,
+                    rec.len(),
+                    names.len()
+                ),
             });
         }
         for (c, v) in rec.iter().enumerate() {
             raw[c].push(v.trim().to_string());
         }
     }
-    let is_missing = |s: &str| s.is_empty() || s.eq_ignore_ascii_case("nan") || s == "?" || s.eq_ignore_ascii_case("na");
+    let is_missing = |s: &str| {
+        s.is_empty() || s.eq_ignore_ascii_case("nan") || s == "?" || s.eq_ignore_ascii_case("na")
+    };
     let columns = raw
         .into_iter()
         .map(|vals| {
-            let numeric = vals.iter().all(|s| is_missing(s) || s.parse::<f64>().is_ok())
+            let numeric = vals
+                .iter()
+                .all(|s| is_missing(s) || s.parse::<f64>().is_ok())
                 && vals.iter().any(|s| !is_missing(s));
             if numeric {
-                Column::Num(vals.iter().map(|s| if is_missing(s) { f64::NAN } else { s.parse().unwrap() }).collect())
+                Column::Num(
+                    vals.iter()
+                        .map(|s| {
+                            if is_missing(s) {
+                                f64::NAN
+                            } else {
+                                s.parse().unwrap()
+                            }
+                        })
+                        .collect(),
+                )
             } else {
                 Column::Str(vals)
             }
         })
         .collect();
-    Ok(Table { names, columns, metadata: BTreeMap::new(), source: path.to_path_buf() })
+    Ok(Table {
+        names,
+        columns,
+        metadata: BTreeMap::new(),
+        source: path.to_path_buf(),
+    })
 }
 
 fn read_parquet(path: &Path) -> Result<Table, TableError> {
     use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
-    let fmt = |e: String| TableError::Format { path: path.to_path_buf(), detail: e };
-    let file = std::fs::File::open(path).map_err(|e| TableError::Io { path: path.to_path_buf(), source: e })?;
-    let builder = ParquetRecordBatchReaderBuilder::try_new(file).map_err(|e| fmt(format!("not a readable Parquet file: {e}")))?;
+    let fmt = |e: String| TableError::Format {
+        path: path.to_path_buf(),
+        detail: e,
+    };
+    let file = std::fs::File::open(path).map_err(|e| TableError::Io {
+        path: path.to_path_buf(),
+        source: e,
+    })?;
+    let builder = ParquetRecordBatchReaderBuilder::try_new(file)
+        .map_err(|e| fmt(format!("not a readable Parquet file: {e}")))?;
     let mut metadata = BTreeMap::new();
     if let Some(kv) = builder.metadata().file_metadata().key_value_metadata() {
         for e in kv {
@@ -252,7 +325,13 @@ fn read_parquet(path: &Path) -> Result<Table, TableError> {
         .iter()
         .map(|f| match f.data_type() {
             DataType::Utf8 | DataType::LargeUtf8 | DataType::Utf8View => Column::Str(Vec::new()),
-            DataType::Int64 | DataType::Int32 | DataType::Int16 | DataType::Int8 | DataType::UInt32 | DataType::UInt16 | DataType::UInt8 => Column::Int(Vec::new()),
+            DataType::Int64
+            | DataType::Int32
+            | DataType::Int16
+            | DataType::Int8
+            | DataType::UInt32
+            | DataType::UInt16
+            | DataType::UInt8 => Column::Int(Vec::new()),
             _ => Column::Num(Vec::new()),
         })
         .collect();
@@ -264,26 +343,62 @@ fn read_parquet(path: &Path) -> Result<Table, TableError> {
             let name = &names[c];
             match col {
                 Column::Str(v) => {
-                    let s = arrow_cast_str(a).ok_or_else(|| fmt(format!("column {name:?}: unsupported text type")))?;
+                    let s = arrow_cast_str(a)
+                        .ok_or_else(|| fmt(format!("column {name:?}: unsupported text type")))?;
                     v.extend(s);
                 }
                 Column::Int(v) => {
-                    let x = arrow_cast_f64(a).ok_or_else(|| fmt(format!("column {name:?}: unsupported type {}", a.data_type())))?;
+                    let x = arrow_cast_f64(a).ok_or_else(|| {
+                        fmt(format!(
+                            "column {name:?}: unsupported type {}",
+                            a.data_type()
+                        ))
+                    })?;
                     v.extend(x.into_iter().map(|f| f as i64));
                 }
                 Column::Num(v) => {
-                    let x = arrow_cast_f64(a).ok_or_else(|| fmt(format!("column {name:?}: unsupported type {}", a.data_type())))?;
+                    let x = arrow_cast_f64(a).ok_or_else(|| {
+                        fmt(format!(
+                            "column {name:?}: unsupported type {}",
+                            a.data_type()
+                        ))
+                    })?;
                     v.extend(x);
                 }
             }
         }
     }
-    Ok(Table { names, columns, metadata, source: path.to_path_buf() })
+    Ok(Table {
+        names,
+        columns,
+        metadata,
+        source: path.to_path_buf(),
+    })
 }
 
 fn arrow_cast_str(a: &ArrayRef) -> Option<Vec<String>> {
-    let s = a.as_any().downcast_ref::<StringArray>()?;
-    Some((0..s.len()).map(|i| if s.is_null(i) { String::new() } else { s.value(i).to_string() }).collect())
+    use arrow_array::cast::AsArray;
+    // pandas and polars write Utf8, LargeUtf8 or Utf8View depending on their version
+    let get = |n: usize, null: &dyn Fn(usize) -> bool, val: &dyn Fn(usize) -> String| {
+        (0..n)
+            .map(|i| if null(i) { String::new() } else { val(i) })
+            .collect()
+    };
+    match a.data_type() {
+        DataType::Utf8 => {
+            let s = a.as_any().downcast_ref::<StringArray>()?;
+            Some(get(s.len(), &|i| s.is_null(i), &|i| s.value(i).to_string()))
+        }
+        DataType::LargeUtf8 => {
+            let s = a.as_string::<i64>();
+            Some(get(s.len(), &|i| s.is_null(i), &|i| s.value(i).to_string()))
+        }
+        DataType::Utf8View => {
+            let s = a.as_string_view();
+            Some(get(s.len(), &|i| s.is_null(i), &|i| s.value(i).to_string()))
+        }
+        _ => None,
+    }
 }
 
 fn arrow_cast_f64(a: &ArrayRef) -> Option<Vec<f64>> {
@@ -292,7 +407,17 @@ fn arrow_cast_f64(a: &ArrayRef) -> Option<Vec<f64>> {
     macro_rules! prim {
         ($t:ty) => {{
             let p = a.as_primitive::<$t>();
-            Some((0..p.len()).map(|i| if p.is_null(i) { f64::NAN } else { p.value(i) as f64 }).collect())
+            Some(
+                (0..p.len())
+                    .map(|i| {
+                        if p.is_null(i) {
+                            f64::NAN
+                        } else {
+                            p.value(i) as f64
+                        }
+                    })
+                    .collect(),
+            )
         }};
     }
     match a.data_type() {
@@ -308,7 +433,19 @@ fn arrow_cast_f64(a: &ArrayRef) -> Option<Vec<f64>> {
         DataType::UInt64 => prim!(UInt64Type),
         DataType::Boolean => {
             let b = a.as_boolean();
-            Some((0..b.len()).map(|i| if b.is_null(i) { f64::NAN } else if b.value(i) { 1.0 } else { 0.0 }).collect())
+            Some(
+                (0..b.len())
+                    .map(|i| {
+                        if b.is_null(i) {
+                            f64::NAN
+                        } else if b.value(i) {
+                            1.0
+                        } else {
+                            0.0
+                        }
+                    })
+                    .collect(),
+            )
         }
         _ => None,
     }
@@ -324,7 +461,10 @@ mod tests {
         let mut t = Table::new();
         t.push("time", Column::Int(vec![1, 2, 3]));
         t.push("x", Column::Num(vec![0.5, -1.25, 3.0]));
-        t.push("label", Column::Str(vec!["a".into(), "b".into(), "a".into()]));
+        t.push(
+            "label",
+            Column::Str(vec!["a".into(), "b".into(), "a".into()]),
+        );
         t.metadata.insert("engage_version".into(), "0.1.0".into());
         let p = dir.path().join("t.parquet");
         t.write_parquet(&p).unwrap();

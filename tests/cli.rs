@@ -37,7 +37,10 @@ fn inspect_of_a_missing_or_bad_file_exits_1_naming_it() {
     let out = engage().arg("inspect").arg(&bad).output().unwrap();
     assert_eq!(out.status.code(), Some(1));
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("bad.mcap") && err.contains("bad magic"), "{err}");
+    assert!(
+        err.contains("bad.mcap") && err.contains("bad magic"),
+        "{err}"
+    );
 }
 
 #[test]

@@ -18,7 +18,10 @@ fn python_ready() -> bool {
 #[test]
 fn python_mcap_reads_every_message() {
     if !python_ready() {
-        assert!(std::env::var("CI").is_err(), "CI must install the Python mcap readers (.ci/run)");
+        assert!(
+            std::env::var("CI").is_err(),
+            "CI must install the Python mcap readers (.ci/run)"
+        );
         eprintln!("note: python3 with mcap + mcap-ros2-support not found; independent reader check skipped");
         return;
     }
@@ -26,7 +29,13 @@ fn python_mcap_reads_every_message() {
     let path = dir.path().join("s.mcap");
     let topics = Topics::default();
     let mut w = RecordingWriter::create(&path, &WriterOptions::default()).unwrap();
-    w.write_session(&SessionInfo { session_id: "s".into(), scenario: 2, kinect_clock_offset_nanos: 7, ..Default::default() }).unwrap();
+    w.write_session(&SessionInfo {
+        session_id: "s".into(),
+        scenario: 2,
+        kinect_clock_offset_nanos: 7,
+        ..Default::default()
+    })
+    .unwrap();
     w.write(
         &topics.tf_static,
         0,
@@ -54,15 +63,51 @@ fn python_mcap_reads_every_message() {
             ..Default::default()
         };
         w.write(&topics.laser, t, &scan).unwrap();
-        let mut body = Body { tracking_id: 42, tracking_state: 2, ..Default::default() };
-        body.joints[3] = Joint { x: 0.1, y: 0.6, z: 2.5, state: 2 };
-        w.write(&topics.skeletons, t, &Skeletons { header: Header::new(t - 7, "kinect"), bodies: vec![body] }).unwrap();
-        w.write(&topics.audio, t, &AudioDataStamped { header: Header::new(t - 7, "kinect"), data: vec![0u8; 1280] }).unwrap();
+        let mut body = Body {
+            tracking_id: 42,
+            tracking_state: 2,
+            ..Default::default()
+        };
+        body.joints[3] = Joint {
+            x: 0.1,
+            y: 0.6,
+            z: 2.5,
+            state: 2,
+        };
+        w.write(
+            &topics.skeletons,
+            t,
+            &Skeletons {
+                header: Header::new(t - 7, "kinect"),
+                bodies: vec![body],
+            },
+        )
+        .unwrap();
+        w.write(
+            &topics.audio,
+            t,
+            &AudioDataStamped {
+                header: Header::new(t - 7, "kinect"),
+                data: vec![0u8; 1280],
+            },
+        )
+        .unwrap();
     }
     w.finish().unwrap();
-    let script = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/python/read_recording.py");
-    let out = Command::new("python3").arg(script).arg(&path).output().unwrap();
-    assert!(out.status.success(), "python reader failed: {}", String::from_utf8_lossy(&out.stderr));
+    let script = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/python/read_recording.py"
+    );
+    let out = Command::new("python3")
+        .arg(script)
+        .arg(&path)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "python reader failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["profile"], "ros2");
     assert_eq!(v["counts"]["/scan"], 25);
@@ -73,7 +118,14 @@ fn python_mcap_reads_every_message() {
     assert!((v["samples"]["/scan"]["first_range"].as_f64().unwrap() - 2.0).abs() < 1e-6);
     assert_eq!(v["samples"]["/kinect/skeletons"]["tracking_id"], 42);
     assert_eq!(v["samples"]["/kinect/skeletons"]["n_joints"], 20);
-    assert!((v["samples"]["/kinect/skeletons"]["head_z"].as_f64().unwrap() - 2.5).abs() < 1e-6);
+    assert!(
+        (v["samples"]["/kinect/skeletons"]["head_z"]
+            .as_f64()
+            .unwrap()
+            - 2.5)
+            .abs()
+            < 1e-6
+    );
     assert_eq!(v["samples"]["/tf_static"]["child"], "laser");
     assert_eq!(v["samples"]["/kinect/audio"]["bytes"], 1280);
     assert_eq!(v["metadata"]["engage_session"]["scenario"], "2");

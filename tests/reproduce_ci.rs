@@ -10,20 +10,35 @@ use engage::report::table::check_latex;
 fn reproduce(corpus: &Path, out: &Path) {
     let status = Command::new(env!("CARGO_BIN_EXE_engage"))
         .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .args(["-q", "reproduce", "--config", "experiments/ci.toml", "--corpus"])
+        .args([
+            "-q",
+            "reproduce",
+            "--config",
+            "experiments/ci.toml",
+            "--corpus",
+        ])
         .arg(corpus)
         .arg("--out")
         .arg(out)
         .status()
         .unwrap();
     // 0, or 3 when label contradictions remain for review
-    assert!(matches!(status.code(), Some(0) | Some(3)), "reproduce exited {status:?}");
+    assert!(
+        matches!(status.code(), Some(0) | Some(3)),
+        "reproduce exited {status:?}"
+    );
 }
 
 fn simulate(corpus: &Path) {
     let status = Command::new(env!("CARGO_BIN_EXE_engage"))
         .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .args(["-q", "simulate", "--config", "experiments/sim/ci.toml", "--out"])
+        .args([
+            "-q",
+            "simulate",
+            "--config",
+            "experiments/sim/ci.toml",
+            "--out",
+        ])
         .arg(corpus)
         .status()
         .unwrap();
@@ -53,7 +68,10 @@ fn check_rates(v: &serde_json::Value, path: &str) {
                 check_rates(x, &p);
             }
         }
-        serde_json::Value::Array(a) => a.iter().enumerate().for_each(|(i, x)| check_rates(x, &format!("{path}[{i}]"))),
+        serde_json::Value::Array(a) => a
+            .iter()
+            .enumerate()
+            .for_each(|(i, x)| check_rates(x, &format!("{path}[{i}]"))),
         _ => {}
     }
 }
@@ -67,10 +85,24 @@ fn ci_reproduction_writes_every_table_and_figure() {
     reproduce(&corpus, &out);
 
     let report = std::fs::read_to_string(out.join("REPORT.md")).unwrap();
-    for heading in ["The dataset in numbers", "First experiment", "MRMR", "k-means", "Second experiment", "Grouped folds", "Anticipation"] {
-        assert!(report.contains(heading), "REPORT.md has a section on {heading}");
+    for heading in [
+        "The dataset in numbers",
+        "First experiment",
+        "MRMR",
+        "k-means",
+        "Second experiment",
+        "Grouped folds",
+        "Anticipation",
+    ] {
+        assert!(
+            report.contains(heading),
+            "REPORT.md has a section on {heading}"
+        );
     }
-    assert!(report.contains("simulated"), "the report says the corpus is simulated");
+    assert!(
+        report.contains("simulated"),
+        "the report says the corpus is simulated"
+    );
 
     let tables = out.join("tables");
     let tex = files(&tables, "tex");
@@ -79,16 +111,38 @@ fn ci_reproduction_writes_every_table_and_figure() {
         let text = std::fs::read_to_string(t).unwrap();
         check_latex(&text).unwrap_or_else(|e| panic!("{}: {e}", t.display()));
         let stem = t.file_stem().unwrap().to_string_lossy().to_string();
-        assert!(tables.join(format!("{stem}.md")).exists() && tables.join(format!("{stem}.csv")).exists());
+        assert!(
+            tables.join(format!("{stem}.md")).exists()
+                && tables.join(format!("{stem}.csv")).exists()
+        );
     }
-    for name in ["mlp_5class", "svm_5class", "svm_3class", "mrmr32", "mrmr99", "kmeans"] {
+    for name in [
+        "mlp_5class",
+        "svm_5class",
+        "svm_3class",
+        "mrmr32",
+        "mrmr99",
+        "kmeans",
+    ] {
         assert!(tables.join(format!("{name}.tex")).exists(), "table {name}");
     }
     let figures = out.join("figures");
     let pngs = files(&figures, "png");
-    for name in ["class_shares_5", "class_shares_3", "mrmr_precision", "mrmr_recall", "kmeans_separation"] {
-        assert!(figures.join(format!("{name}.png")).exists(), "figure {name}");
-        assert!(figures.join(format!("{name}.svg")).exists(), "figure {name} svg");
+    for name in [
+        "class_shares_5",
+        "class_shares_3",
+        "mrmr_precision",
+        "mrmr_recall",
+        "kmeans_separation",
+    ] {
+        assert!(
+            figures.join(format!("{name}.png")).exists(),
+            "figure {name}"
+        );
+        assert!(
+            figures.join(format!("{name}.svg")).exists(),
+            "figure {name} svg"
+        );
     }
     for p in &pngs {
         image::open(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
@@ -100,10 +154,23 @@ fn ci_reproduction_writes_every_table_and_figure() {
     for j in files(&results, "json") {
         let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&j).unwrap()).unwrap();
         check_rates(&v, &j.display().to_string());
-        if let (Some(confusions), Some(sizes)) = (v.get("fold_confusions").and_then(|c| c.as_array()), v.get("fold_test_sizes").and_then(|c| c.as_array())) {
+        if let (Some(confusions), Some(sizes)) = (
+            v.get("fold_confusions").and_then(|c| c.as_array()),
+            v.get("fold_test_sizes").and_then(|c| c.as_array()),
+        ) {
             for (m, n) in confusions.iter().zip(sizes) {
-                let total: u64 = m.as_array().unwrap().iter().flat_map(|r| r.as_array().unwrap().iter().map(|x| x.as_u64().unwrap())).sum();
-                assert_eq!(total, n.as_u64().unwrap(), "{}: a fold's confusion matrix sums to its test size", j.display());
+                let total: u64 = m
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .flat_map(|r| r.as_array().unwrap().iter().map(|x| x.as_u64().unwrap()))
+                    .sum();
+                assert_eq!(
+                    total,
+                    n.as_u64().unwrap(),
+                    "{}: a fold's confusion matrix sums to its test size",
+                    j.display()
+                );
                 checked += 1;
             }
         }
@@ -115,6 +182,11 @@ fn ci_reproduction_writes_every_table_and_figure() {
     reproduce(&corpus, &again);
     for t in files(&tables, "md") {
         let other = again.join("tables").join(t.file_name().unwrap());
-        assert_eq!(std::fs::read(&t).unwrap(), std::fs::read(&other).unwrap(), "{} differs between two runs", t.display());
+        assert_eq!(
+            std::fs::read(&t).unwrap(),
+            std::fs::read(&other).unwrap(),
+            "{} differs between two runs",
+            t.display()
+        );
     }
 }

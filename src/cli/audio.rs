@@ -36,15 +36,26 @@ pub struct AudioArgs {
 
 /// Interleaved 16-bit samples of a WAV file and its format.
 fn read_wav(path: &Path) -> anyhow::Result<(PcmFormat, Vec<i16>)> {
-    let mut r = hound::WavReader::open(path).with_context(|| format!("reading {}", path.display()))?;
+    let mut r =
+        hound::WavReader::open(path).with_context(|| format!("reading {}", path.display()))?;
     let spec = r.spec();
     let bad = |e: hound::Error| anyhow::anyhow!("{}: {e}", path.display());
     let samples: Vec<i16> = match (spec.sample_format, spec.bits_per_sample) {
-        (hound::SampleFormat::Int, 16) => r.samples::<i16>().collect::<Result<_, _>>().map_err(bad)?,
+        (hound::SampleFormat::Int, 16) => {
+            r.samples::<i16>().collect::<Result<_, _>>().map_err(bad)?
+        }
         (hound::SampleFormat::Int, b @ (8 | 24 | 32)) => {
             let shift = b as i32 - 16;
             r.samples::<i32>()
-                .map(|s| s.map(|v| if shift >= 0 { (v >> shift) as i16 } else { (v << -shift) as i16 }))
+                .map(|s| {
+                    s.map(|v| {
+                        if shift >= 0 {
+                            (v >> shift) as i16
+                        } else {
+                            (v << -shift) as i16
+                        }
+                    })
+                })
                 .collect::<Result<_, _>>()
                 .map_err(bad)?
         }
@@ -53,9 +64,18 @@ fn read_wav(path: &Path) -> anyhow::Result<(PcmFormat, Vec<i16>)> {
             .map(|s| s.map(|v| (v * 32767.0).round().clamp(-32768.0, 32767.0) as i16))
             .collect::<Result<_, _>>()
             .map_err(bad)?,
-        (f, b) => bail!("{}: {b}-bit {f:?} samples are not supported", path.display()),
+        (f, b) => bail!(
+            "{}: {b}-bit {f:?} samples are not supported",
+            path.display()
+        ),
     };
-    Ok((PcmFormat { channels: spec.channels as usize, sample_rate: spec.sample_rate }, samples))
+    Ok((
+        PcmFormat {
+            channels: spec.channels as usize,
+            sample_rate: spec.sample_rate,
+        },
+        samples,
+    ))
 }
 
 pub fn run(ctx: &Context, args: AudioArgs) -> anyhow::Result<Outcome> {
@@ -136,7 +156,11 @@ pub fn run(ctx: &Context, args: AudioArgs) -> anyhow::Result<Outcome> {
     if args.json {
         println!("{}", serde_json::to_string_pretty(&json)?);
     }
-    Ok(if warnings > 0 { Outcome::Warnings(warnings) } else { Outcome::Ok })
+    Ok(if warnings > 0 {
+        Outcome::Warnings(warnings)
+    } else {
+        Outcome::Ok
+    })
 }
 
 #[cfg(test)]
@@ -147,7 +171,18 @@ mod tests {
 
     #[test]
     fn parses_files_and_options() {
-        let cli = Cli::try_parse_from(["engage", "audio", "a.wav", "b.wav", "--array", "g.toml", "--json", "--vad-mode", "2"]).unwrap();
+        let cli = Cli::try_parse_from([
+            "engage",
+            "audio",
+            "a.wav",
+            "b.wav",
+            "--array",
+            "g.toml",
+            "--json",
+            "--vad-mode",
+            "2",
+        ])
+        .unwrap();
         assert_eq!(
             cli.command,
             Command::Audio(AudioArgs {
@@ -171,23 +206,38 @@ mod tests {
                 channels: 2,
                 sample_rate: 16_000,
                 bits_per_sample: bits,
-                sample_format: if float { hound::SampleFormat::Float } else { hound::SampleFormat::Int },
+                sample_format: if float {
+                    hound::SampleFormat::Float
+                } else {
+                    hound::SampleFormat::Int
+                },
             };
             let mut w = hound::WavWriter::create(&path, spec).unwrap();
             for &v in values {
                 if float {
                     w.write_sample(v as f32).unwrap();
                 } else {
-                    w.write_sample((v * (1i64 << (bits - 1)) as f64) as i32).unwrap();
+                    w.write_sample((v * (1i64 << (bits - 1)) as f64) as i32)
+                        .unwrap();
                 }
             }
             w.finalize().unwrap();
             path
         };
         let v = [0.5, -0.25, 0.0, -1.0];
-        for (name, bits, float) in [("a.wav", 16, false), ("b.wav", 24, false), ("c.wav", 32, true)] {
+        for (name, bits, float) in [
+            ("a.wav", 16, false),
+            ("b.wav", 24, false),
+            ("c.wav", 32, true),
+        ] {
             let (f, s) = read_wav(&write(name, bits, float, &v)).unwrap();
-            assert_eq!(f, PcmFormat { channels: 2, sample_rate: 16_000 });
+            assert_eq!(
+                f,
+                PcmFormat {
+                    channels: 2,
+                    sample_rate: 16_000
+                }
+            );
             let want = [16384i16, -8192, 0, -32768];
             for (a, b) in s.iter().zip(want) {
                 assert!((*a as i32 - b as i32).abs() <= 1, "{name}: {s:?}");

@@ -11,6 +11,11 @@ pub struct CompletionsArgs {
 }
 
 pub fn run(_ctx: &Context, args: CompletionsArgs) -> anyhow::Result<Outcome> {
-    clap_complete::generate(args.shell, &mut Cli::command(), "engage", &mut std::io::stdout());
+    clap_complete::generate(
+        args.shell,
+        &mut Cli::command(),
+        "engage",
+        &mut std::io::stdout(),
+    );
     Ok(Outcome::Ok)
 }

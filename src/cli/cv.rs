@@ -7,7 +7,9 @@ use anyhow::Context as _;
 use clap::{Args, Subcommand, ValueEnum};
 use engage::catalogue::catalogue;
 use engage::learn::experiment::{apply_labels, LabelMap};
-use engage::learn::{self, CvReport, Dataset, FoldKind, FoldSpec, Gamma, Kernel, MlpParams, ModelSpec, SvmParams};
+use engage::learn::{
+    self, CvReport, Dataset, FoldKind, FoldSpec, Gamma, Kernel, MlpParams, ModelSpec, SvmParams,
+};
 use engage::table::Table;
 
 use super::{Context, Outcome};
@@ -120,8 +122,10 @@ pub fn run(ctx: &Context, args: CvArgs) -> anyhow::Result<Outcome> {
         let reports = parts
             .iter()
             .map(|p| -> anyhow::Result<CvReport> {
-                let text = std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?;
-                serde_json::from_str(&text).with_context(|| format!("{}: not a cv report", p.display()))
+                let text = std::fs::read_to_string(p)
+                    .with_context(|| format!("reading {}", p.display()))?;
+                serde_json::from_str(&text)
+                    .with_context(|| format!("{}: not a cv report", p.display()))
             })
             .collect::<anyhow::Result<Vec<_>>>()?;
         let merged = learn::merge_reports(reports)?;
@@ -144,7 +148,12 @@ pub fn run(ctx: &Context, args: CvArgs) -> anyhow::Result<Outcome> {
         let input = args.input.as_ref().expect("clap requires --input");
         let table = Table::read(input)?;
         let features = resolve_features(&args.features);
-        let data = Dataset::from_table(&table, &args.class, features.as_deref(), args.group.as_deref())?;
+        let data = Dataset::from_table(
+            &table,
+            &args.class,
+            features.as_deref(),
+            args.group.as_deref(),
+        )?;
         let data = apply_labels(
             &data,
             if args.labels == LabelsArg::Three {
@@ -241,11 +250,17 @@ fn write_json(path: &Path, report: &CvReport) -> anyhow::Result<()> {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
     }
     let bytes = serde_json::to_vec_pretty(report)?;
-    engage::fsio::write_bytes_atomic(path, &bytes).with_context(|| format!("writing {}", path.display()))
+    engage::fsio::write_bytes_atomic(path, &bytes)
+        .with_context(|| format!("writing {}", path.display()))
 }
 
 fn print_summary(r: &CvReport) {
-    let done = r.folds.iter().map(|f| f.fold.to_string()).collect::<Vec<_>>().join(",");
+    let done = r
+        .folds
+        .iter()
+        .map(|f| f.fold.to_string())
+        .collect::<Vec<_>>()
+        .join(",");
     println!(
         "{} on {} rows x {} features, {} folds ({}), folds run: {}, let aside: {}",
         r.config.model.name(),
@@ -260,7 +275,10 @@ fn print_summary(r: &CvReport) {
         "accuracy {:.4}  kappa {:.4}  (across folds {:.4} +- {:.4})",
         r.accuracy, r.pooled.kappa, r.across_folds.accuracy.mean, r.across_folds.accuracy.sd
     );
-    println!("{:<18} {:>9} {:>9} {:>9} {:>9}", "class", "precision", "recall", "f1", "support");
+    println!(
+        "{:<18} {:>9} {:>9} {:>9} {:>9}",
+        "class", "precision", "recall", "f1", "support"
+    );
     for c in &r.pooled.per_class {
         println!(
             "{:<18} {:>9.3} {:>9.3} {:>9.3} {:>9}",
@@ -268,9 +286,15 @@ fn print_summary(r: &CvReport) {
         );
     }
     let a = &r.pooled.macro_avg;
-    println!("{:<18} {:>9.3} {:>9.3} {:>9.3}", "macro avg", a.precision, a.recall, a.f1);
+    println!(
+        "{:<18} {:>9.3} {:>9.3} {:>9.3}",
+        "macro avg", a.precision, a.recall, a.f1
+    );
     let w = &r.pooled.weighted_avg;
-    println!("{:<18} {:>9.3} {:>9.3} {:>9.3}", "weighted avg", w.precision, w.recall, w.f1);
+    println!(
+        "{:<18} {:>9.3} {:>9.3} {:>9.3}",
+        "weighted avg", w.precision, w.recall, w.f1
+    );
     println!("wall {:.2} s", r.wall_seconds);
 }
 
@@ -300,12 +324,22 @@ mod tests {
             "--json",
         ])
         .unwrap();
-        let Command::Cv(a) = cli.command else { panic!("not cv") };
+        let Command::Cv(a) = cli.command else {
+            panic!("not cv")
+        };
         assert_eq!(a.input, Some(PathBuf::from("t.csv")));
         assert_eq!(a.features, ["a", "b"]);
-        assert_eq!((a.gamma, a.fold, a.folds, a.json), (Some(Gamma::Scale), Some(3), 10, true));
-        let cli = Cli::try_parse_from(["engage", "cv", "merge", "p0.json", "p1.json", "--out", "m.json"]).unwrap();
-        let Command::Cv(a) = cli.command else { panic!("not cv") };
+        assert_eq!(
+            (a.gamma, a.fold, a.folds, a.json),
+            (Some(Gamma::Scale), Some(3), 10, true)
+        );
+        let cli = Cli::try_parse_from([
+            "engage", "cv", "merge", "p0.json", "p1.json", "--out", "m.json",
+        ])
+        .unwrap();
+        let Command::Cv(a) = cli.command else {
+            panic!("not cv")
+        };
         assert_eq!(
             a.command,
             Some(CvCommand::Merge {

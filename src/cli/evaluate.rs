@@ -106,10 +106,28 @@ fn run_body(args: CorpusEvalArgs) -> anyhow::Result<Outcome> {
         println!("{}", serde_json::to_string_pretty(&ev)?);
         return Ok(Outcome::Ok);
     }
-    println!("body pose on {} ({} sessions): {} skeletons matched, {} truth rows unmatched, {} skipped", ev.dir.display(), ev.sessions.len(), ev.matched, ev.unmatched_truth, ev.skipped);
-    println!("\n{:<10} {:>8} {:>13} {:>10} {:>15} {:>11}", "segment", "n", "rot med deg", "rot p90", "pos med cm", "pos p90 cm");
+    println!(
+        "body pose on {} ({} sessions): {} skeletons matched, {} truth rows unmatched, {} skipped",
+        ev.dir.display(),
+        ev.sessions.len(),
+        ev.matched,
+        ev.unmatched_truth,
+        ev.skipped
+    );
+    println!(
+        "\n{:<10} {:>8} {:>13} {:>10} {:>15} {:>11}",
+        "segment", "n", "rot med deg", "rot p90", "pos med cm", "pos p90 cm"
+    );
     for s in &ev.segments {
-        println!("{:<10} {:>8} {:>13.2} {:>10.2} {:>15.2} {:>11.2}", s.segment, s.rot_deg.n, s.rot_deg.median, s.rot_deg.p90, 100.0 * s.position_m.median, 100.0 * s.position_m.p90);
+        println!(
+            "{:<10} {:>8} {:>13.2} {:>10.2} {:>15.2} {:>11.2}",
+            s.segment,
+            s.rot_deg.n,
+            s.rot_deg.median,
+            s.rot_deg.p90,
+            100.0 * s.position_m.median,
+            100.0 * s.position_m.p90
+        );
     }
     Ok(Outcome::Ok)
 }
@@ -120,10 +138,20 @@ fn run_audio(args: CorpusEvalArgs) -> anyhow::Result<Outcome> {
         println!("{}", serde_json::to_string_pretty(&ev)?);
         return Ok(Outcome::Ok);
     }
-    println!("sound on {} ({} sessions)", ev.dir.display(), ev.sessions.len());
-    println!("speech activity: {} frames of 10 ms, accuracy {:.3}, precision {:.3}, recall {:.3}", ev.sad.frames, ev.sad.accuracy, ev.sad.precision, ev.sad.recall);
+    println!(
+        "sound on {} ({} sessions)",
+        ev.dir.display(),
+        ev.sessions.len()
+    );
+    println!(
+        "speech activity: {} frames of 10 ms, accuracy {:.3}, precision {:.3}, recall {:.3}",
+        ev.sad.frames, ev.sad.accuracy, ev.sad.precision, ev.sad.recall
+    );
     let line = |name: &str, s: &engage::evaluate::audio::SslEval| {
-        println!("{name}: median error {:.2} deg (p90 {:.2}, n {}), bias {:+.2} deg, within 5 deg {:.3}", s.error_deg.median, s.error_deg.p90, s.error_deg.n, s.bias_deg, s.within_5deg)
+        println!(
+            "{name}: median error {:.2} deg (p90 {:.2}, n {}), bias {:+.2} deg, within 5 deg {:.3}",
+            s.error_deg.median, s.error_deg.p90, s.error_deg.n, s.bias_deg, s.within_5deg
+        )
     };
     line("localization (SRP-PHAT)", &ev.ssl);
     if let Some(r) = &ev.sdk_report {

@@ -34,32 +34,63 @@ pub struct ExtractArgs {
 }
 
 pub fn load_config(path: Option<&PathBuf>) -> anyhow::Result<ExtractConfig> {
-    let Some(p) = path else { return Ok(ExtractConfig::default()) };
+    let Some(p) = path else {
+        return Ok(ExtractConfig::default());
+    };
     let text = std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?;
-    let value: toml::Value = toml::from_str(&text).with_context(|| format!("parsing {}", p.display()))?;
+    let value: toml::Value =
+        toml::from_str(&text).with_context(|| format!("parsing {}", p.display()))?;
     let table = value.get("extract").cloned().unwrap_or(value);
-    let cfg: ExtractConfig = table.try_into().with_context(|| format!("{}: [extract]", p.display()))?;
-    cfg.check().map_err(anyhow::Error::msg).with_context(|| p.display().to_string())?;
+    let cfg: ExtractConfig = table
+        .try_into()
+        .with_context(|| format!("{}: [extract]", p.display()))?;
+    cfg.check()
+        .map_err(anyhow::Error::msg)
+        .with_context(|| p.display().to_string())?;
     Ok(cfg)
 }
 
 pub fn run(ctx: &Context, args: ExtractArgs) -> anyhow::Result<Outcome> {
     let cfg = load_config(args.config.as_ref())?;
     if let Some(rec) = &args.recording {
-        let Some(out) = &args.out else { bail!("--recording needs --out DIR") };
+        let Some(out) = &args.out else {
+            bail!("--recording needs --out DIR")
+        };
         let streams = args.streams.then(|| out.join("streams"));
         let r = extract::extract_to(rec, out, streams.as_deref(), &cfg, true)?;
-        println!("{}: {} frames ({:.1} s) -> {}", r.session, r.frames, r.duration_s, r.frames_path.display());
+        println!(
+            "{}: {} frames ({:.1} s) -> {}",
+            r.session,
+            r.frames,
+            r.duration_s,
+            r.frames_path.display()
+        );
         if let Some(s) = streams {
             println!("streams in {}", s.display());
         }
         let skipped: usize = r.skipped.iter().map(|s| s.1).sum();
-        return Ok(if skipped > 0 { Outcome::Warnings(skipped) } else { Outcome::Ok });
+        return Ok(if skipped > 0 {
+            Outcome::Warnings(skipped)
+        } else {
+            Outcome::Ok
+        });
     }
-    let Some(corpus) = args.corpus.clone() else { bail!("give --corpus DIR or --recording FILE.mcap") };
-    let n = if args.sessions.is_empty() { extract::corpus_recordings(&corpus)?.len() } else { args.sessions.len() };
+    let Some(corpus) = args.corpus.clone() else {
+        bail!("give --corpus DIR or --recording FILE.mcap")
+    };
+    let n = if args.sessions.is_empty() {
+        extract::corpus_recordings(&corpus)?.len()
+    } else {
+        args.sessions.len()
+    };
     let pb = ctx.progress(n as u64, "extract");
-    let job = CorpusJob { corpus, out: args.out, sessions: args.sessions, streams: args.streams, force: args.force };
+    let job = CorpusJob {
+        corpus,
+        out: args.out,
+        sessions: args.sessions,
+        streams: args.streams,
+        force: args.force,
+    };
     let reports = extract::extract_corpus(&job, &cfg, &|s| {
         pb.set_message(s.to_string());
         pb.inc(1)
@@ -74,9 +105,21 @@ pub fn run(ctx: &Context, args: ExtractArgs) -> anyhow::Result<Outcome> {
             r.session,
             r.frames,
             r.duration_s,
-            if r.resumed { "up to date".to_string() } else { format!("{:.1} s", r.seconds) },
-            if sk > 0 { format!("  ({sk} messages skipped)") } else { String::new() }
+            if r.resumed {
+                "up to date".to_string()
+            } else {
+                format!("{:.1} s", r.seconds)
+            },
+            if sk > 0 {
+                format!("  ({sk} messages skipped)")
+            } else {
+                String::new()
+            }
         );
     }
-    Ok(if skipped > 0 { Outcome::Warnings(skipped) } else { Outcome::Ok })
+    Ok(if skipped > 0 {
+        Outcome::Warnings(skipped)
+    } else {
+        Outcome::Ok
+    })
 }

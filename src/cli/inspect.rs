@@ -21,7 +21,9 @@ pub struct InspectArgs {
 pub fn run(_ctx: &Context, args: InspectArgs) -> anyhow::Result<Outcome> {
     let topics = Topics::default();
     let rec = Recording::open(&args.recording, &topics)?;
-    let channels = rec.channels().with_context(|| format!("reading {}", args.recording.display()))?;
+    let channels = rec
+        .channels()
+        .with_context(|| format!("reading {}", args.recording.display()))?;
     let sensors = [
         ("laser (pedestrians)", &topics.laser),
         ("kinect skeletons (body)", &topics.skeletons),
@@ -64,15 +66,37 @@ pub fn run(_ctx: &Context, args: InspectArgs) -> anyhow::Result<Outcome> {
     }
     let first = channels.iter().map(|c| c.first_nanos).min().unwrap_or(0);
     let last = channels.iter().map(|c| c.last_nanos).max().unwrap_or(0);
-    println!("span {:.3} s .. {:.3} s ({:.1} s)", first as f64 / 1e9, last as f64 / 1e9, (last - first) as f64 / 1e9);
-    println!("\n{:<28} {:<40} {:>9} {:>9}", "topic", "schema", "messages", "rate Hz");
+    println!(
+        "span {:.3} s .. {:.3} s ({:.1} s)",
+        first as f64 / 1e9,
+        last as f64 / 1e9,
+        (last - first) as f64 / 1e9
+    );
+    println!(
+        "\n{:<28} {:<40} {:>9} {:>9}",
+        "topic", "schema", "messages", "rate Hz"
+    );
     for c in &channels {
-        println!("{:<28} {:<40} {:>9} {:>9.2}", c.topic, c.schema_name, c.message_count, c.rate_hz());
+        println!(
+            "{:<28} {:<40} {:>9} {:>9.2}",
+            c.topic,
+            c.schema_name,
+            c.message_count,
+            c.rate_hz()
+        );
     }
     println!("\nsensors the extractors will find:");
     for (name, topic) in sensors {
-        println!("  [{}] {:<34} {}", if rec.has_topic(topic) { "x" } else { " " }, name, topic);
+        println!(
+            "  [{}] {:<34} {}",
+            if rec.has_topic(topic) { "x" } else { " " },
+            name,
+            topic
+        );
     }
-    println!("  [{}] experimenter notes", if rec.notes().is_some() { "x" } else { " " });
+    println!(
+        "  [{}] experimenter notes",
+        if rec.notes().is_some() { "x" } else { " " }
+    );
     Ok(Outcome::Ok)
 }

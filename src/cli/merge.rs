@@ -27,14 +27,22 @@ pub fn run(_ctx: &Context, args: MergeArgs) -> anyhow::Result<Outcome> {
             None => merged = Some(t),
             Some(m) => {
                 if m.names != t.names {
-                    bail!("{}: columns differ from {}", p.display(), args.inputs[0].display());
+                    bail!(
+                        "{}: columns differ from {}",
+                        p.display(),
+                        args.inputs[0].display()
+                    );
                 }
                 for (a, b) in m.columns.iter_mut().zip(t.columns) {
                     match (a, b) {
                         (Column::Num(a), Column::Num(b)) => a.extend(b),
                         (Column::Int(a), Column::Int(b)) => a.extend(b),
                         (Column::Str(a), Column::Str(b)) => a.extend(b),
-                        _ => bail!("{}: a column's type differs from {}", p.display(), args.inputs[0].display()),
+                        _ => bail!(
+                            "{}: a column's type differs from {}",
+                            p.display(),
+                            args.inputs[0].display()
+                        ),
                     }
                 }
             }

@@ -14,12 +14,12 @@ mod cv;
 mod evaluate;
 mod extract;
 mod faces;
-mod merge;
-mod reproduce;
 mod inspect;
 mod kmeans;
-mod mrmr;
 mod label;
+mod merge;
+mod mrmr;
+mod reproduce;
 mod schema;
 mod simulate;
 
@@ -51,32 +51,32 @@ pub struct GlobalArgs {
 
 #[derive(Debug, Subcommand, PartialEq)]
 pub enum Command {
+    /// Write a synthetic corpus (recordings, notes, ground truth) from a simulation config.
+    Simulate(simulate::SimulateArgs),
     /// Show a recording's channels, message counts, time span, rates and usable sensors.
     Inspect(inspect::InspectArgs),
-    /// Print the feature catalogue and the label set.
-    Schema(schema::SchemaArgs),
     /// Extract 80 ms frames from recordings (a corpus directory or one recording).
     Extract(extract::ExtractArgs),
     /// Label a corpus's frames with the five classes (or three), write review sheets.
     Label(label::LabelArgs),
-    /// Run the paper's experiments end to end and write its tables and figures.
-    Reproduce(reproduce::ReproduceArgs),
+    /// Cross-validate an SVM or MLP on a table or an experiment config (per-class precision, recall, F1).
+    Cv(cv::CvArgs),
     /// Rank a table's features by minimum redundancy, maximum relevance (MID, MIQ, FCD, FCQ).
     Mrmr(mrmr::MrmrArgs),
     /// k-means over a range of k and how two classes separate over the clusters.
     Kmeans(kmeans::KmeansArgs),
-    /// Join tables with the same columns (per-session or per-job outputs).
-    Merge(merge::MergeArgs),
-    /// Print the 10 ms speech decisions and 8 Hz sound directions of WAV files.
-    Audio(audio::AudioArgs),
-    /// Print the face boxes found in image files (CSV or JSON).
-    Faces(faces::FacesArgs),
-    /// Cross-validate an SVM or MLP on a table or an experiment config (per-class precision, recall, F1).
-    Cv(cv::CvArgs),
+    /// Run the paper's experiments end to end and write its tables and figures.
+    Reproduce(reproduce::ReproduceArgs),
     /// Score a stage against a simulated corpus's ground truth (laser tracking, ...).
     Evaluate(evaluate::EvaluateArgs),
-    /// Write a synthetic corpus (recordings, notes, ground truth) from a simulation config.
-    Simulate(simulate::SimulateArgs),
+    /// Print the face boxes found in image files (CSV or JSON).
+    Faces(faces::FacesArgs),
+    /// Print the 10 ms speech decisions and 8 Hz sound directions of WAV files.
+    Audio(audio::AudioArgs),
+    /// Join tables with the same columns (per-session or per-job outputs).
+    Merge(merge::MergeArgs),
+    /// Print the feature catalogue and the label set.
+    Schema(schema::SchemaArgs),
     /// Print a shell completion script.
     Completions(completions::CompletionsArgs),
 }
@@ -106,9 +106,11 @@ impl Context {
         }
         let pb = ProgressBar::new(len);
         pb.set_style(
-            ProgressStyle::with_template("{prefix:>12} [{bar:30}] {pos}/{len} {msg} ({elapsed}, eta {eta})")
-                .expect("valid template")
-                .progress_chars("=> "),
+            ProgressStyle::with_template(
+                "{prefix:>12} [{bar:30}] {pos}/{len} {msg} ({elapsed}, eta {eta})",
+            )
+            .expect("valid template")
+            .progress_chars("=> "),
         );
         pb.set_prefix(what.to_string());
         pb
@@ -128,7 +130,11 @@ pub fn init_logging(verbose: u8, quiet: bool) {
     };
     let filter = tracing_subscriber::EnvFilter::try_from_env("ENGAGE_LOG")
         .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new(format!("engage={level},{level}")));
-    tracing_subscriber::fmt().with_env_filter(filter).with_writer(std::io::stderr).with_target(false).init();
+    tracing_subscriber::fmt()
+        .with_env_filter(filter)
+        .with_writer(std::io::stderr)
+        .with_target(false)
+        .init();
 }
 
 pub fn dispatch(ctx: &Context, command: Command) -> anyhow::Result<Outcome> {
@@ -160,7 +166,10 @@ mod tests {
         assert_eq!(
             cli,
             Cli {
-                global: GlobalArgs { verbose: 2, quiet: false },
+                global: GlobalArgs {
+                    verbose: 2,
+                    quiet: false
+                },
                 command: Command::Schema(schema::SchemaArgs { json: true }),
             }
         );

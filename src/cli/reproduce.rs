@@ -46,8 +46,12 @@ pub fn run(ctx: &Context, args: ReproduceArgs) -> anyhow::Result<Outcome> {
             }
         }
     };
-    let opts = RunOptions { corpus: args.corpus, out: args.out };
-    let summary = reproduce::run(&cfg, &opts, &on_event).with_context(|| format!("reproducing {}", args.config.display()))?;
+    let opts = RunOptions {
+        corpus: args.corpus,
+        out: args.out,
+    };
+    let summary = reproduce::run(&cfg, &opts, &on_event)
+        .with_context(|| format!("reproducing {}", args.config.display()))?;
     if let Some(pb) = bar.lock().expect("progress lock").take() {
         pb.finish_and_clear();
     }
@@ -55,5 +59,9 @@ pub fn run(ctx: &Context, args: ReproduceArgs) -> anyhow::Result<Outcome> {
         eprintln!("{stage:<28} {secs:>9.1} s");
     }
     println!("report: {}", summary.report.display());
-    Ok(if summary.warnings > 0 { Outcome::Warnings(summary.warnings) } else { Outcome::Ok })
+    Ok(if summary.warnings > 0 {
+        Outcome::Warnings(summary.warnings)
+    } else {
+        Outcome::Ok
+    })
 }

@@ -34,9 +34,15 @@ pub fn run(_ctx: &Context, args: SchemaArgs) -> anyhow::Result<Outcome> {
         println!("{}", serde_json::to_string_pretty(&v)?);
         return Ok(Outcome::Ok);
     }
-    println!("{:>3}  {:<20} {:<11} {:<7} {:<16} {:>6} {:>7} {:>4} {:>4}", "#", "name", "group", "unit", "sensor", "Hz", "neutral", "mm", "tel");
+    println!(
+        "{:>3}  {:<20} {:<11} {:<7} {:<16} {:>6} {:>7} {:>4} {:>4}",
+        "#", "name", "group", "unit", "sensor", "Hz", "neutral", "mm", "tel"
+    );
     for f in &cat.features {
-        let group = serde_json::to_value(f.group)?.as_str().unwrap_or_default().to_string();
+        let group = serde_json::to_value(f.group)?
+            .as_str()
+            .unwrap_or_default()
+            .to_string();
         println!(
             "{:>3}  {:<20} {:<11} {:<7} {:<16} {:>6} {:>7} {:>4} {:>4}",
             f.index,

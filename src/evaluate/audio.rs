@@ -87,7 +87,13 @@ struct Acc {
 impl Acc {
     fn finish(self) -> SslEval {
         let n = self.errors.len().max(1) as f64;
-        let mean = |v: &[f64]| if v.is_empty() { 0.0 } else { v.iter().sum::<f64>() / v.len() as f64 };
+        let mean = |v: &[f64]| {
+            if v.is_empty() {
+                0.0
+            } else {
+                v.iter().sum::<f64>() / v.len() as f64
+            }
+        };
         let mut signed = self.signed;
         signed.sort_by(f64::total_cmp);
         SslEval {
@@ -106,7 +112,9 @@ fn utterances(t: &Table) -> Result<Vec<(String, i64, i64)>, TableError> {
     let p = t.texts("person")?;
     let s = ints(t, "start_nanos")?;
     let e = ints(t, "end_nanos")?;
-    Ok((0..t.n_rows()).map(|i| (p[i].clone(), s[i], e[i])).collect())
+    Ok((0..t.n_rows())
+        .map(|i| (p[i].clone(), s[i], e[i]))
+        .collect())
 }
 
 /// A person's (x, y) robot-frame track: (time, x, y) sorted by time.
@@ -115,7 +123,10 @@ fn track(people: &Table, person: &str) -> Result<Vec<(i64, f64, f64)>, TableErro
     let t = ints(people, "time_nanos")?;
     let x = people.numbers("x_m")?;
     let y = people.numbers("y_m")?;
-    let mut v: Vec<(i64, f64, f64)> = (0..people.n_rows()).filter(|&i| p[i] == person).map(|i| (t[i], x[i], y[i])).collect();
+    let mut v: Vec<(i64, f64, f64)> = (0..people.n_rows())
+        .filter(|&i| p[i] == person)
+        .map(|i| (t[i], x[i], y[i]))
+        .collect();
     v.sort_by_key(|r| r.0);
     Ok(v)
 }
@@ -123,14 +134,23 @@ fn track(people: &Table, person: &str) -> Result<Vec<(i64, f64, f64)>, TableErro
 fn position_at(track: &[(i64, f64, f64)], t: i64) -> Option<(f64, f64)> {
     let i = track.partition_point(|r| r.0 < t);
     let near = [i.checked_sub(1), (i < track.len()).then_some(i)];
-    near.iter().flatten().map(|&k| track[k]).filter(|r| (r.0 - t).abs() <= 100_000_000).min_by_key(|r| (r.0 - t).abs()).map(|r| (r.1, r.2))
+    near.iter()
+        .flatten()
+        .map(|&k| track[k])
+        .filter(|r| (r.0 - t).abs() <= 100_000_000)
+        .min_by_key(|r| (r.0 - t).abs())
+        .map(|r| (r.1, r.2))
 }
 
 /// Evaluates the audio extractor on every session of a simulated corpus `dir`.
 pub fn evaluate_audio(dir: &Path, params: &AudioParams) -> Result<AudioEvaluation, AudioEvalError> {
-    let ids = sessions(dir).map_err(|_| AudioEvalError::NoSessions { dir: dir.to_path_buf() })?;
+    let ids = sessions(dir).map_err(|_| AudioEvalError::NoSessions {
+        dir: dir.to_path_buf(),
+    })?;
     if ids.is_empty() {
-        return Err(AudioEvalError::NoSessions { dir: dir.to_path_buf() });
+        return Err(AudioEvalError::NoSessions {
+            dir: dir.to_path_buf(),
+        });
     }
     let mut p = params.clone();
     p.source = SourceChoice::Pcm;
@@ -144,17 +164,41 @@ pub fn evaluate_audio(dir: &Path, params: &AudioParams) -> Result<AudioEvaluatio
         let path = dir.join("recordings").join(format!("{id}.mcap"));
         let rec = Recording::open(&path, &Topics::default())?;
         let t = rec.topics().clone();
-        let blocks = rec.read::<AudioDataStamped>(&t.audio, |m| m.header.stamp_nanos)?.unwrap_or_default();
-        let info = rec.read::<AudioInfo>(&t.audio_info, |_| 0)?.unwrap_or_default();
+        let blocks = rec
+            .read::<AudioDataStamped>(&t.audio, |m| m.header.stamp_nanos)?
+            .unwrap_or_default();
+        let info = rec
+            .read::<AudioInfo>(&t.audio_info, |_| 0)?
+            .unwrap_or_default();
         let format = match info.first() {
-            Some(i) => Some(PcmFormat::from_info(&i.msg).map_err(|source| AudioEvalError::Audio { path: path.clone(), source })?),
+            Some(i) => {
+                Some(
+                    PcmFormat::from_info(&i.msg).map_err(|source| AudioEvalError::Audio {
+                        path: path.clone(),
+                        source,
+                    })?,
+                )
+            }
             None => None,
         };
-        let reports = rec.read::<SoundSource>(&t.sound_source, |m| m.header.stamp_nanos)?.unwrap_or_default();
-        let (sad, src) = ex.streams(&blocks, format, &[]).map_err(|source| AudioEvalError::Audio { path: path.clone(), source })?;
+        let reports = rec
+            .read::<SoundSource>(&t.sound_source, |m| m.header.stamp_nanos)?
+            .unwrap_or_default();
+        let (sad, src) =
+            ex.streams(&blocks, format, &[])
+                .map_err(|source| AudioEvalError::Audio {
+                    path: path.clone(),
+                    source,
+                })?;
         skipped += sad.skipped.len() as u64;
-        let utt = utterances(&Table::read(&dir.join("truth").join(format!("{id}_speech.parquet")))?)?;
-        let speaking = |a: i64, b: i64| utt.iter().filter(|u| u.1 < b && u.2 > a).collect::<Vec<_>>();
+        let utt = utterances(&Table::read(
+            &dir.join("truth").join(format!("{id}_speech.parquet")),
+        )?)?;
+        let speaking = |a: i64, b: i64| {
+            utt.iter()
+                .filter(|u| u.1 < b && u.2 > a)
+                .collect::<Vec<_>>()
+        };
         for s in &sad.samples {
             let mid = s.time_nanos + 5_000_000;
             let truth = utt.iter().any(|u| u.1 <= mid && mid < u.2);
@@ -185,7 +229,9 @@ pub fn evaluate_audio(dir: &Path, params: &AudioParams) -> Result<AudioEvaluatio
             if !tracks.contains_key(&person) {
                 tracks.insert(person.clone(), track(&people, &person)?);
             }
-            let Some((x, y)) = position_at(&tracks[&person], t0 + win / 2) else { return Ok(()) };
+            let Some((x, y)) = position_at(&tracks[&person], t0 + win / 2) else {
+                return Ok(());
+            };
             let mut az = wrap_angle((y - ky).atan2(x - kx) - kyaw);
             // a linear array reports the mirror image of a source behind it
             if az.abs() > std::f64::consts::FRAC_PI_2 {
@@ -205,7 +251,12 @@ pub fn evaluate_audio(dir: &Path, params: &AudioParams) -> Result<AudioEvaluatio
         if !reports.is_empty() {
             has_sdk = true;
             for r in &reports {
-                score(&mut sdk, r.time_nanos, r.msg.source_angle as f64, r.msg.confidence as f64)?;
+                score(
+                    &mut sdk,
+                    r.time_nanos,
+                    r.msg.source_angle as f64,
+                    r.msg.confidence as f64,
+                )?;
             }
         }
     }
@@ -213,7 +264,13 @@ pub fn evaluate_audio(dir: &Path, params: &AudioParams) -> Result<AudioEvaluatio
     Ok(AudioEvaluation {
         dir: dir.to_path_buf(),
         sessions: ids,
-        sad: SadEval { frames: n, accuracy: f(correct, n), precision: f(tp, decided), recall: f(tp, speech), speech_fraction: f(speech, n) },
+        sad: SadEval {
+            frames: n,
+            accuracy: f(correct, n),
+            precision: f(tp, decided),
+            recall: f(tp, speech),
+            speech_fraction: f(speech, n),
+        },
         ssl: ssl.finish(),
         sdk_report: has_sdk.then(|| sdk.finish()),
         skipped,

@@ -44,7 +44,11 @@ impl ErrorStats {
         }
         v.sort_by(f64::total_cmp);
         let q = |p: f64| v[((v.len() - 1) as f64 * p).round() as usize];
-        Self { n: v.len() as u64, median: q(0.5), p90: q(0.9) }
+        Self {
+            n: v.len() as u64,
+            median: q(0.5),
+            p90: q(0.9),
+        }
     }
 }
 
@@ -100,9 +104,13 @@ pub fn sessions(dir: &Path) -> Result<Vec<String>, std::io::Error> {
 
 /// Evaluates the body extractor on every session of a simulated corpus `dir`.
 pub fn evaluate_body(dir: &Path, params: &BodyParams) -> Result<BodyEvaluation, BodyEvalError> {
-    let ids = sessions(dir).map_err(|_| BodyEvalError::NoSessions { dir: dir.to_path_buf() })?;
+    let ids = sessions(dir).map_err(|_| BodyEvalError::NoSessions {
+        dir: dir.to_path_buf(),
+    })?;
     if ids.is_empty() {
-        return Err(BodyEvalError::NoSessions { dir: dir.to_path_buf() });
+        return Err(BodyEvalError::NoSessions {
+            dir: dir.to_path_buf(),
+        });
     }
     let ex = BodyExtractor::new(params.clone())?;
     let mut rot: Vec<Vec<f64>> = vec![Vec::new(); 4];
@@ -112,16 +120,24 @@ pub fn evaluate_body(dir: &Path, params: &BodyParams) -> Result<BodyEvaluation, 
     let mut torque: Vec<Vec<f64>> = vec![Vec::new(); 3];
     let (mut matched, mut unmatched, mut skipped) = (0u64, 0u64, 0u64);
     for id in &ids {
-        let rec = Recording::open(&dir.join("recordings").join(format!("{id}.mcap")), &Topics::default())?;
+        let rec = Recording::open(
+            &dir.join("recordings").join(format!("{id}.mcap")),
+            &Topics::default(),
+        )?;
         let topic = rec.topics().skeletons.clone();
-        let frames = rec.read::<Skeletons>(&topic, |m| m.header.stamp_nanos)?.unwrap_or_default();
+        let frames = rec
+            .read::<Skeletons>(&topic, |m| m.header.stamp_nanos)?
+            .unwrap_or_default();
         let stream = ex.stream(&frames, &Transform::default());
         skipped += stream.skipped.len() as u64;
         // tracking id -> (time, frame index, body index), sorted by time
         let mut by_id: HashMap<i64, Vec<(i64, usize, usize)>> = HashMap::new();
         for (fi, f) in frames.iter().enumerate() {
             for (bi, b) in f.msg.bodies.iter().enumerate() {
-                by_id.entry(b.tracking_id as i64).or_default().push((f.time_nanos, fi, bi));
+                by_id
+                    .entry(b.tracking_id as i64)
+                    .or_default()
+                    .push((f.time_nanos, fi, bi));
             }
         }
         // the nearest frame of that id within 1 ms (truth times may have been through f64)
@@ -144,7 +160,10 @@ pub fn evaluate_body(dir: &Path, params: &BodyParams) -> Result<BodyEvaluation, 
         let time = ints(&t, "time_nanos")?;
         let tid = ints(&t, "tracking_id")?;
         let cols = |suffix: &str| -> Result<Vec<Vec<f64>>, TableError> {
-            SEGMENTS.iter().map(|s| t.numbers(&format!("{s}_{suffix}"))).collect()
+            SEGMENTS
+                .iter()
+                .map(|s| t.numbers(&format!("{s}_{suffix}")))
+                .collect()
         };
         let (tx, ty, tz, trot) = (cols("x")?, cols("y")?, cols("z")?, cols("rot_rad")?);
         for r in 0..t.n_rows() {
@@ -152,7 +171,9 @@ pub fn evaluate_body(dir: &Path, params: &BodyParams) -> Result<BodyEvaluation, 
                 unmatched += 1;
                 continue;
             };
-            let Ok(f) = body_features(&frames[fi].msg.bodies[bi]) else { continue };
+            let Ok(f) = body_features(&frames[fi].msg.bodies[bi]) else {
+                continue;
+            };
             matched += 1;
             for s in 0..4 {
                 let seg = &f.segments[s];
@@ -161,7 +182,10 @@ pub fn evaluate_body(dir: &Path, params: &BodyParams) -> Result<BodyEvaluation, 
                 }
                 let e_rot = wrap_angle(seg.rot - trot[s][r]).abs().to_degrees();
                 let c = seg.centre;
-                let e_pos = ((c[0] - tx[s][r]).powi(2) + (c[1] - ty[s][r]).powi(2) + (c[2] - tz[s][r]).powi(2)).sqrt();
+                let e_pos = ((c[0] - tx[s][r]).powi(2)
+                    + (c[1] - ty[s][r]).powi(2)
+                    + (c[2] - tz[s][r]).powi(2))
+                .sqrt();
                 rot[s].push(e_rot);
                 pos[s].push(e_pos);
                 if !seg.inferred {
@@ -200,22 +224,43 @@ pub fn evaluate_body(dir: &Path, params: &BodyParams) -> Result<BodyEvaluation, 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::recording::msgs::{body_state, joint, joint_state, Body, Header, Joint, KINECT_JOINTS};
+    use crate::recording::msgs::{
+        body_state, joint, joint_state, Body, Header, Joint, KINECT_JOINTS,
+    };
     use crate::recording::{RecordingWriter, WriterOptions};
     use crate::table::Column;
 
     /// A skeleton facing the sensor squarely at depth 2 m: every segment's rot is 0.
     fn square_body(id: u32) -> Body {
-        let mut j = [Joint { x: 0.0, y: 0.0, z: 2.0, state: joint_state::TRACKED }; KINECT_JOINTS];
+        let mut j = [Joint {
+            x: 0.0,
+            y: 0.0,
+            z: 2.0,
+            state: joint_state::TRACKED,
+        }; KINECT_JOINTS];
         for (l, r, y) in [
             (joint::ANKLE_LEFT, joint::ANKLE_RIGHT, -0.9),
             (joint::HIP_LEFT, joint::HIP_RIGHT, 0.0),
             (joint::SHOULDER_LEFT, joint::SHOULDER_RIGHT, 0.4),
         ] {
-            j[l] = Joint { x: -0.15, y, z: 2.0, state: joint_state::TRACKED };
-            j[r] = Joint { x: 0.15, y, z: 2.0, state: joint_state::TRACKED };
+            j[l] = Joint {
+                x: -0.15,
+                y,
+                z: 2.0,
+                state: joint_state::TRACKED,
+            };
+            j[r] = Joint {
+                x: 0.15,
+                y,
+                z: 2.0,
+                state: joint_state::TRACKED,
+            };
         }
-        Body { tracking_id: id, tracking_state: body_state::TRACKED, joints: j }
+        Body {
+            tracking_id: id,
+            tracking_state: body_state::TRACKED,
+            joints: j,
+        }
     }
 
     #[test]
@@ -223,15 +268,25 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         std::fs::create_dir_all(dir.path().join("recordings")).unwrap();
         std::fs::create_dir_all(dir.path().join("truth")).unwrap();
-        let mut w = RecordingWriter::create(&dir.path().join("recordings/S01.mcap"), &WriterOptions::default()).unwrap();
+        let mut w = RecordingWriter::create(
+            &dir.path().join("recordings/S01.mcap"),
+            &WriterOptions::default(),
+        )
+        .unwrap();
         for k in 0..3i64 {
-            let m = Skeletons { header: Header::new(k * 33_000_000, "kinect"), bodies: vec![square_body(4)] };
+            let m = Skeletons {
+                header: Header::new(k * 33_000_000, "kinect"),
+                bodies: vec![square_body(4)],
+            };
             w.write("/kinect/skeletons", k * 33_000_000, &m).unwrap();
         }
         w.finish().unwrap();
         // truth: rot 0 for frames 0 and 1, hips at 10° in frame 2; one extra unmatched row
         let mut t = Table::new();
-        t.push("time_nanos", Column::Int(vec![0, 33_000_000, 66_000_000, 99_000_000]));
+        t.push(
+            "time_nanos",
+            Column::Int(vec![0, 33_000_000, 66_000_000, 99_000_000]),
+        );
         t.push("person", Column::Str(vec!["P01".into(); 4]));
         t.push("tracking_id", Column::Int(vec![4; 4]));
         for (s, y) in SEGMENTS.iter().zip([-0.9, 0.0, 0.2, 0.4]) {
@@ -240,18 +295,29 @@ mod tests {
             t.push(&format!("{s}_z"), Column::Num(vec![2.0, 2.0, 2.03, 2.0]));
         }
         for s in SEGMENTS {
-            let v = if s == "hip" { vec![0.0, 0.0, 10f64.to_radians(), 0.0] } else { vec![0.0; 4] };
+            let v = if s == "hip" {
+                vec![0.0, 0.0, 10f64.to_radians(), 0.0]
+            } else {
+                vec![0.0; 4]
+            };
             t.push(&format!("{s}_rot_rad"), Column::Num(v));
         }
-        t.write_parquet(&dir.path().join("truth/S01_skeletons.parquet")).unwrap();
+        t.write_parquet(&dir.path().join("truth/S01_skeletons.parquet"))
+            .unwrap();
         let e = evaluate_body(dir.path(), &BodyParams::default()).unwrap();
         assert_eq!((e.matched, e.unmatched_truth, e.skipped), (3, 1, 0));
         let hip = &e.segments[1];
         assert_eq!(hip.rot_deg.n, 3);
-        assert!(hip.rot_deg.median.abs() < 1e-4 && (hip.rot_deg.p90 - 10.0).abs() < 1e-4, "{hip:?}");
+        assert!(
+            hip.rot_deg.median.abs() < 1e-4 && (hip.rot_deg.p90 - 10.0).abs() < 1e-4,
+            "{hip:?}"
+        );
         assert!((hip.position_m.p90 - 0.03).abs() < 1e-6 && hip.position_m.median.abs() < 1e-6);
         // hipTorque truth in frame 2 is 10°, the extracted one 0°; torsoTorque truth −10°
-        assert!((e.torques_deg[0].p90 - 10.0).abs() < 1e-4 && (e.torques_deg[1].p90 - 10.0).abs() < 1e-4);
+        assert!(
+            (e.torques_deg[0].p90 - 10.0).abs() < 1e-4
+                && (e.torques_deg[1].p90 - 10.0).abs() < 1e-4
+        );
         assert!(e.segments[0].rot_deg.p90 < 1e-4);
     }
 }

@@ -43,7 +43,9 @@ impl ExtractConfig {
 
 pub(super) fn build_extractors(cfg: &ExtractConfig) -> Result<Vec<Box<dyn Extractor>>, String> {
     Ok(vec![
-        Box::new(LaserExtractor { params: cfg.laser.clone() }),
+        Box::new(LaserExtractor {
+            params: cfg.laser.clone(),
+        }),
         Box::new(BodyExtractor::new(cfg.body.clone()).map_err(|e| e.to_string())?),
         Box::new(FaceExtractor::new(cfg.face.clone()).map_err(|e| e.to_string())?),
         Box::new(AudioExtractor::new(cfg.audio.clone()).map_err(|e| e.to_string())?),

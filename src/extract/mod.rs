@@ -27,17 +27,27 @@ pub enum ExtractError {
     #[error(transparent)]
     Recording(#[from] crate::recording::RecordingError),
     #[error("{path}: {source}")]
-    Io { path: PathBuf, source: std::io::Error },
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
     #[error(transparent)]
     Table(#[from] TableError),
     #[error("{path}: {source}")]
-    Sync { path: PathBuf, source: crate::frames::sync::SyncError },
+    Sync {
+        path: PathBuf,
+        source: crate::frames::sync::SyncError,
+    },
     #[error("{0}")]
     Config(String),
     #[error("no recordings (*.mcap) in {0}")]
     Empty(PathBuf),
     #[error("session {session:?} is not in {dir} (sessions: {available})")]
-    UnknownSession { session: String, dir: PathBuf, available: String },
+    UnknownSession {
+        session: String,
+        dir: PathBuf,
+        available: String,
+    },
 }
 
 /// What one session's extraction produced.
@@ -63,7 +73,10 @@ pub fn extractors(cfg: &ExtractConfig) -> Result<Vec<Box<dyn Extractor>>, Extrac
 }
 
 /// Extracts one recording into frames (and streams), without writing anything.
-pub fn extract_recording(path: &Path, cfg: &ExtractConfig) -> Result<(Table, Vec<SensorStream>, Vec<String>), ExtractError> {
+pub fn extract_recording(
+    path: &Path,
+    cfg: &ExtractConfig,
+) -> Result<(Table, Vec<SensorStream>, Vec<String>), ExtractError> {
     let rec = Recording::open(path, &cfg.topics)?;
     let all = extractors(cfg)?;
     // An extractor runs when one of its sensor channels is present; poses, odometry and
@@ -72,7 +85,12 @@ pub fn extract_recording(path: &Path, cfg: &ExtractConfig) -> Result<(Table, Vec
     let auxiliary = [&t.tf_static, &t.odom, &t.audio_info];
     let enabled: Vec<&Box<dyn Extractor>> = all
         .iter()
-        .filter(|e| e.topics(t).iter().filter(|x| !auxiliary.contains(x)).any(|x| rec.has_topic(x)))
+        .filter(|e| {
+            e.topics(t)
+                .iter()
+                .filter(|x| !auxiliary.contains(x))
+                .any(|x| rec.has_topic(x))
+        })
         .collect();
     if !enabled.iter().any(|e| e.name() == "laser") {
         return Err(crate::recording::RecordingError::MissingChannel {
@@ -81,32 +99,55 @@ pub fn extract_recording(path: &Path, cfg: &ExtractConfig) -> Result<(Table, Vec
         }
         .into());
     }
-    let mut topics: Vec<String> = enabled.iter().flat_map(|e| e.topics(&cfg.topics)).filter(|t| rec.has_topic(t)).collect();
+    let mut topics: Vec<String> = enabled
+        .iter()
+        .flat_map(|e| e.topics(&cfg.topics))
+        .filter(|t| rec.has_topic(t))
+        .collect();
     topics.sort();
     topics.dedup();
     let refs: Vec<&str> = topics.iter().map(String::as_str).collect();
     let raw = rec.read_raw(&refs)?;
-    let results: Vec<Result<Vec<SensorStream>, SensorError>> = enabled.par_iter().map(|e| e.extract(&rec, &raw)).collect();
+    let results: Vec<Result<Vec<SensorStream>, SensorError>> =
+        enabled.par_iter().map(|e| e.extract(&rec, &raw)).collect();
     drop(raw);
     let mut streams = Vec::new();
     for r in results {
         streams.extend(r?);
     }
     let session = session_id(&rec, path);
-    let mut frames = synchronise(&session, &streams, &cfg.sync).map_err(|source| ExtractError::Sync { path: path.to_path_buf(), source })?;
-    frames.metadata.insert("engage_version".into(), env!("CARGO_PKG_VERSION").into());
+    let mut frames =
+        synchronise(&session, &streams, &cfg.sync).map_err(|source| ExtractError::Sync {
+            path: path.to_path_buf(),
+            source,
+        })?;
+    frames
+        .metadata
+        .insert("engage_version".into(), env!("CARGO_PKG_VERSION").into());
     frames.metadata.insert("session".into(), session);
-    frames.metadata.insert("scenario".into(), rec.session.scenario.to_string());
-    frames.metadata.insert("participants".into(), rec.session.participants.join(","));
+    frames
+        .metadata
+        .insert("scenario".into(), rec.session.scenario.to_string());
+    frames
+        .metadata
+        .insert("participants".into(), rec.session.participants.join(","));
     for s in &streams {
-        frames.metadata.insert(format!("skipped.{}", s.name), s.skipped.len().to_string());
+        frames
+            .metadata
+            .insert(format!("skipped.{}", s.name), s.skipped.len().to_string());
     }
-    Ok((frames, streams, enabled.iter().map(|e| e.name().to_string()).collect()))
+    Ok((
+        frames,
+        streams,
+        enabled.iter().map(|e| e.name().to_string()).collect(),
+    ))
 }
 
 fn session_id(rec: &Recording, path: &Path) -> String {
     if rec.session.session_id.is_empty() {
-        path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default()
+        path.file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default()
     } else {
         rec.session.session_id.clone()
     }
@@ -122,13 +163,21 @@ pub fn extract_to(
     force: bool,
 ) -> Result<SessionReport, ExtractError> {
     let start = Instant::now();
-    let stem = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+    let stem = path
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
     let out = out_dir.join(format!("{stem}.parquet"));
     let config_hash = hash::config_hash(cfg);
-    let input_hash = hash::file_hash(path).map_err(|e| ExtractError::Io { path: path.to_path_buf(), source: e })?;
+    let input_hash = hash::file_hash(path).map_err(|e| ExtractError::Io {
+        path: path.to_path_buf(),
+        source: e,
+    })?;
     if !force && streams_dir.is_none() && out.exists() {
         if let Ok(old) = Table::read(&out) {
-            if old.metadata.get("config_hash") == Some(&config_hash) && old.metadata.get("input_hash") == Some(&input_hash) {
+            if old.metadata.get("config_hash") == Some(&config_hash)
+                && old.metadata.get("input_hash") == Some(&input_hash)
+            {
                 let times = old.numbers("time_nanos").unwrap_or_default();
                 return Ok(SessionReport {
                     session: old.metadata.get("session").cloned().unwrap_or(stem),
@@ -150,7 +199,8 @@ pub fn extract_to(
     if let Some(dir) = streams_dir {
         let d = dir.join(&stem);
         for s in &streams {
-            s.to_table().write_parquet(&d.join(format!("{}.parquet", s.name)))?;
+            s.to_table()
+                .write_parquet(&d.join(format!("{}.parquet", s.name)))?;
         }
     }
     frames.write_parquet(&out)?;
@@ -162,7 +212,10 @@ pub fn extract_to(
         frames: frames.n_rows(),
         duration_s: duration(&times),
         extractors: names,
-        skipped: streams.iter().map(|s| (s.name.clone(), s.skipped.len())).collect(),
+        skipped: streams
+            .iter()
+            .map(|s| (s.name.clone(), s.skipped.len()))
+            .collect(),
         resumed: false,
         seconds: start.elapsed().as_secs_f64(),
     })
@@ -179,9 +232,16 @@ fn duration(times: &[f64]) -> f64 {
 
 /// The recordings of a corpus directory (`DIR/recordings/*.mcap`, or `DIR/*.mcap`), sorted.
 pub fn corpus_recordings(dir: &Path) -> Result<Vec<PathBuf>, ExtractError> {
-    let rec_dir = if dir.join("recordings").is_dir() { dir.join("recordings") } else { dir.to_path_buf() };
+    let rec_dir = if dir.join("recordings").is_dir() {
+        dir.join("recordings")
+    } else {
+        dir.to_path_buf()
+    };
     let mut v: Vec<PathBuf> = std::fs::read_dir(&rec_dir)
-        .map_err(|e| ExtractError::Io { path: rec_dir.clone(), source: e })?
+        .map_err(|e| ExtractError::Io {
+            path: rec_dir.clone(),
+            source: e,
+        })?
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| p.extension().is_some_and(|e| e == "mcap"))
         .collect();
@@ -205,17 +265,32 @@ pub struct CorpusJob {
 }
 
 /// Extracts a corpus directory in parallel; `tick` is called after each session.
-pub fn extract_corpus(job: &CorpusJob, cfg: &ExtractConfig, tick: &(dyn Fn(&str) + Sync)) -> Result<Vec<SessionReport>, ExtractError> {
+pub fn extract_corpus(
+    job: &CorpusJob,
+    cfg: &ExtractConfig,
+    tick: &(dyn Fn(&str) + Sync),
+) -> Result<Vec<SessionReport>, ExtractError> {
     cfg.check().map_err(ExtractError::Config)?;
     let mut recs = corpus_recordings(&job.corpus)?;
     if !job.sessions.is_empty() {
-        let stems: Vec<String> = recs.iter().map(|p| p.file_stem().unwrap().to_string_lossy().into_owned()).collect();
+        let stems: Vec<String> = recs
+            .iter()
+            .map(|p| p.file_stem().unwrap().to_string_lossy().into_owned())
+            .collect();
         for s in &job.sessions {
             if !stems.contains(s) {
-                return Err(ExtractError::UnknownSession { session: s.clone(), dir: job.corpus.clone(), available: stems.join(", ") });
+                return Err(ExtractError::UnknownSession {
+                    session: s.clone(),
+                    dir: job.corpus.clone(),
+                    available: stems.join(", "),
+                });
             }
         }
-        recs.retain(|p| job.sessions.iter().any(|s| p.file_stem().is_some_and(|f| f.to_string_lossy() == *s)));
+        recs.retain(|p| {
+            job.sessions
+                .iter()
+                .any(|s| p.file_stem().is_some_and(|f| f.to_string_lossy() == *s))
+        });
     }
     let out = job.out.clone().unwrap_or_else(|| job.corpus.join("frames"));
     let streams = job.streams.then(|| job.corpus.join("streams"));

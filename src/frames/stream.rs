@@ -71,8 +71,11 @@ impl SensorStream {
         let mut dist = Vec::new();
         let mut person: Vec<Vec<f64>> = vec![Vec::new(); self.person_columns.len()];
         for s in &self.samples {
-            let rows: Vec<Option<&Person>> =
-                if s.people.is_empty() { vec![None] } else { s.people.iter().map(Some).collect() };
+            let rows: Vec<Option<&Person>> = if s.people.is_empty() {
+                vec![None]
+            } else {
+                s.people.iter().map(Some).collect()
+            };
             for p in rows {
                 time.push(s.time_nanos);
                 for (c, v) in scene.iter_mut().enumerate() {
@@ -100,7 +103,8 @@ impl SensorStream {
             }
         }
         t.metadata.insert("engage_stream".into(), self.name.clone());
-        t.metadata.insert("skipped_messages".into(), self.skipped.len().to_string());
+        t.metadata
+            .insert("skipped_messages".into(), self.skipped.len().to_string());
         t
     }
 }

@@ -80,14 +80,22 @@ impl SyncParams {
             ("stale_sound_source_s", self.stale_sound_source_s),
         ] {
             if !(v.is_finite() && v >= 0.0) {
-                return Err(format!("sync.{name} = {v} must be a non-negative number of seconds"));
+                return Err(format!(
+                    "sync.{name} = {v} must be a non-negative number of seconds"
+                ));
             }
         }
         if !(self.association_deg > 0.0 && self.association_deg <= 180.0) {
-            return Err(format!("sync.association_deg = {} must be in (0, 180]", self.association_deg));
+            return Err(format!(
+                "sync.association_deg = {} must be in (0, 180]",
+                self.association_deg
+            ));
         }
         if !(self.kinect_hfov_deg > 0.0 && self.kinect_hfov_deg < 360.0) {
-            return Err(format!("sync.kinect_hfov_deg = {} must be in (0, 360)", self.kinect_hfov_deg));
+            return Err(format!(
+                "sync.kinect_hfov_deg = {} must be in (0, 360)",
+                self.kinect_hfov_deg
+            ));
         }
         Ok(())
     }
@@ -127,9 +135,18 @@ impl<'a> Mapping<'a> {
     fn new(stream: &'a SensorStream, stale_nanos: i64) -> Self {
         let cat = catalogue();
         let map = |cols: &[String]| {
-            cols.iter().enumerate().filter_map(|(i, n)| cat.index_of(n).map(|f| (i, f))).collect()
+            cols.iter()
+                .enumerate()
+                .filter_map(|(i, n)| cat.index_of(n).map(|f| (i, f)))
+                .collect()
         };
-        Self { stream, scene: map(&stream.scene_columns), person: map(&stream.person_columns), stale_nanos, cursor: 0 }
+        Self {
+            stream,
+            scene: map(&stream.scene_columns),
+            person: map(&stream.person_columns),
+            stale_nanos,
+            cursor: 0,
+        }
     }
 
     /// The last sample at or before `t` that is not stale. Frame times only increase, so
@@ -193,18 +210,27 @@ fn associate<'p>(
 
 fn nearest(people: &[Person]) -> Option<&Person> {
     people.iter().min_by(|a, b| {
-        a.distance_m.unwrap_or(f64::INFINITY).total_cmp(&b.distance_m.unwrap_or(f64::INFINITY))
+        a.distance_m
+            .unwrap_or(f64::INFINITY)
+            .total_cmp(&b.distance_m.unwrap_or(f64::INFINITY))
     })
 }
 
 /// Builds the frame table of one session: `session`, `time_nanos` and the 99 catalogue
 /// features in order, one row per laser scan.
-pub fn synchronise(session: &str, streams: &[SensorStream], params: &SyncParams) -> Result<Table, SyncError> {
+pub fn synchronise(
+    session: &str,
+    streams: &[SensorStream],
+    params: &SyncParams,
+) -> Result<Table, SyncError> {
     params.check().map_err(SyncError::Params)?;
     let cat = catalogue();
     let nf = cat.features.len();
     let neutral: Vec<f64> = cat.features.iter().map(|f| f.neutral).collect();
-    let laser = streams.iter().find(|s| s.name == "laser").ok_or(SyncError::NoLaser)?;
+    let laser = streams
+        .iter()
+        .find(|s| s.name == "laser")
+        .ok_or(SyncError::NoLaser)?;
     let mut laser_map = Mapping::new(laser, params.stale_nanos("laser"));
     let mut others: Vec<Mapping> = streams
         .iter()
@@ -229,7 +255,10 @@ pub fn synchronise(session: &str, streams: &[SensorStream], params: &SyncParams)
                     let in_view: Vec<Person> = ls
                         .people
                         .iter()
-                        .filter(|p| p.bearing_rad.is_some_and(|b| angle_diff(b, kinect_yaw) <= half_fov))
+                        .filter(|p| {
+                            p.bearing_rad
+                                .is_some_and(|b| angle_diff(b, kinect_yaw) <= half_fov)
+                        })
                         .cloned()
                         .collect();
                     nearest(&in_view)
@@ -277,19 +306,35 @@ mod tests {
     use super::*;
 
     fn person(id: i64, bearing_deg: f64, dist: f64, values: Vec<f64>) -> Person {
-        Person { id, bearing_rad: Some(bearing_deg.to_radians()), distance_m: Some(dist), values }
+        Person {
+            id,
+            bearing_rad: Some(bearing_deg.to_radians()),
+            distance_m: Some(dist),
+            values,
+        }
     }
 
     fn laser() -> SensorStream {
-        let mut s = SensorStream::new("laser", &["nb_pedestrians"], &["cible_id", "cible_x", "cible_dist", "feet_seen"]);
+        let mut s = SensorStream::new(
+            "laser",
+            &["nb_pedestrians"],
+            &["cible_id", "cible_x", "cible_dist", "feet_seen"],
+        );
         for i in 0..5 {
             let t = i * 80_000_000;
             let people = if i == 2 {
                 vec![]
             } else {
-                vec![person(1, 10.0, 3.0, vec![1.0, 2.9, 3.0, 2.0]), person(2, -40.0, 2.0, vec![2.0, 1.5, 2.0, 1.0])]
+                vec![
+                    person(1, 10.0, 3.0, vec![1.0, 2.9, 3.0, 2.0]),
+                    person(2, -40.0, 2.0, vec![2.0, 1.5, 2.0, 1.0]),
+                ]
             };
-            s.samples.push(Sample { time_nanos: t, scene: vec![people.len() as f64], people });
+            s.samples.push(Sample {
+                time_nanos: t,
+                scene: vec![people.len() as f64],
+                people,
+            });
         }
         s
     }
@@ -299,13 +344,26 @@ mod tests {
         let mut sad = SensorStream::new("sad", &["sad_event"], &[]);
         // speech decided at 0.15 s only: held at 0.16 s and 0.24 s (ages 0.01, 0.09 <= 0.1),
         // neutral at 0.32 s (age 0.17 > 0.1)
-        sad.samples.push(Sample { time_nanos: 150_000_000, scene: vec![1.0], people: vec![] });
+        sad.samples.push(Sample {
+            time_nanos: 150_000_000,
+            scene: vec![1.0],
+            people: vec![],
+        });
         let t = synchronise("s", &[laser(), sad], &SyncParams::default()).unwrap();
         assert_eq!(t.n_rows(), 5);
-        assert_eq!(t.numbers("sad_event").unwrap(), vec![0.0, 0.0, 1.0, 1.0, 0.0]);
+        assert_eq!(
+            t.numbers("sad_event").unwrap(),
+            vec![0.0, 0.0, 1.0, 1.0, 0.0]
+        );
         // nearest pedestrian (id 2 at 2 m) is carried; frame 2 has nobody: neutral 0
-        assert_eq!(t.numbers("cible_id").unwrap(), vec![2.0, 2.0, 0.0, 2.0, 2.0]);
-        assert_eq!(t.numbers("nb_pedestrians").unwrap(), vec![2.0, 2.0, 0.0, 2.0, 2.0]);
+        assert_eq!(
+            t.numbers("cible_id").unwrap(),
+            vec![2.0, 2.0, 0.0, 2.0, 2.0]
+        );
+        assert_eq!(
+            t.numbers("nb_pedestrians").unwrap(),
+            vec![2.0, 2.0, 0.0, 2.0, 2.0]
+        );
         assert_eq!(t.names.len(), 2 + 99);
     }
 
@@ -315,19 +373,34 @@ mod tests {
         body.samples.push(Sample {
             time_nanos: 70_000_000,
             scene: vec![2.0],
-            people: vec![person(11, 12.0, 3.1, vec![11.0, 3.1]), person(12, -30.0, 2.1, vec![12.0, 2.1])],
+            people: vec![
+                person(11, 12.0, 3.1, vec![11.0, 3.1]),
+                person(12, -30.0, 2.1, vec![12.0, 2.1]),
+            ],
         });
-        let mut p = SensorStream::default();
-        p.name = "x".into();
         let t = synchronise("s", &[laser(), body.clone()], &SyncParams::default()).unwrap();
         // frame 1 (80 ms): target id 2 at -40 deg; skeleton 12 at -30 deg is within 20 deg
         assert_eq!(t.numbers("skl_id").unwrap()[1], 12.0);
         assert_eq!(t.numbers("nb_skeletons").unwrap()[1], 2.0);
-        let far = SyncParams { association_deg: 5.0, ..Default::default() };
+        let far = SyncParams {
+            association_deg: 5.0,
+            ..Default::default()
+        };
         let t = synchronise("s", &[laser(), body.clone()], &far).unwrap();
-        assert_eq!(t.numbers("skl_id").unwrap()[1], 0.0, "no skeleton within 5 deg");
-        assert_eq!(t.numbers("nb_skeletons").unwrap()[1], 2.0, "scene count still carried");
-        let view = SyncParams { target: TargetPolicy::InKinectView, ..Default::default() };
+        assert_eq!(
+            t.numbers("skl_id").unwrap()[1],
+            0.0,
+            "no skeleton within 5 deg"
+        );
+        assert_eq!(
+            t.numbers("nb_skeletons").unwrap()[1],
+            2.0,
+            "scene count still carried"
+        );
+        let view = SyncParams {
+            target: TargetPolicy::InKinectView,
+            ..Default::default()
+        };
         let t = synchronise("s", &[laser(), body], &view).unwrap();
         // only id 1 (10 deg) is inside the 57 deg view: it becomes the target, skeleton 11 follows
         assert_eq!(t.numbers("cible_id").unwrap()[1], 1.0);

@@ -65,7 +65,11 @@ pub fn anticipation(
 ) -> AnticipationReport {
     let k = p.k.max(1);
     let mut order: Vec<usize> = (0..truth.len()).collect();
-    order.sort_by(|&a, &b| sessions[a].cmp(&sessions[b]).then(times_nanos[a].cmp(&times_nanos[b])));
+    order.sort_by(|&a, &b| {
+        sessions[a]
+            .cmp(&sessions[b])
+            .then(times_nanos[a].cmp(&times_nanos[b]))
+    });
     let mut gaps: Vec<i64> = order
         .windows(2)
         .filter(|w| sessions[w[0]] == sessions[w[1]])
@@ -95,7 +99,8 @@ pub fn anticipation(
             let run = &rows[a..b];
             if c == roles.will_interact && b < rows.len() && truth[rows[b]] == roles.interact {
                 let touch = times_nanos[rows[b]];
-                let lead_s = first_detection(run, pred, roles.will_interact, k).map(|i| (touch - times_nanos[i]) as f64 / 1e9);
+                let lead_s = first_detection(run, pred, roles.will_interact, k)
+                    .map(|i| (touch - times_nanos[i]) as f64 / 1e9);
                 interactions.push(Interaction {
                     session: sessions[rows[b]].clone(),
                     first_touch_nanos: touch,
@@ -137,7 +142,11 @@ pub fn anticipation(
 fn first_detection(run: &[usize], pred: &[Option<usize>], class: usize, k: usize) -> Option<usize> {
     let mut streak = 0;
     for &i in run {
-        streak = if pred[i] == Some(class) { streak + 1 } else { 0 };
+        streak = if pred[i] == Some(class) {
+            streak + 1
+        } else {
+            0
+        };
         if streak == k {
             return Some(i);
         }
@@ -149,7 +158,11 @@ fn first_detection(run: &[usize], pred: &[Option<usize>], class: usize, k: usize
 fn count_alarms(run: &[usize], pred: &[Option<usize>], class: usize, k: usize) -> usize {
     let (mut streak, mut n) = (0, 0);
     for &i in run {
-        streak = if pred[i] == Some(class) { streak + 1 } else { 0 };
+        streak = if pred[i] == Some(class) {
+            streak + 1
+        } else {
+            0
+        };
         if streak == k {
             n += 1;
         }
@@ -195,7 +208,14 @@ mod tests {
             truth.push(truth_a[i]);
             pred.push(Some(pred_a[i]));
         }
-        let r = anticipation(&times, &sess, &truth, &pred, roles, &AnticipationParams { k: 2 });
+        let r = anticipation(
+            &times,
+            &sess,
+            &truth,
+            &pred,
+            roles,
+            &AnticipationParams { k: 2 },
+        );
         assert_eq!(r.interactions.len(), 2);
         assert_eq!(r.interactions[0].session, "a");
         assert!((r.interactions[0].lead_s.unwrap() - 0.16).abs() < 1e-9);
@@ -207,12 +227,26 @@ mod tests {
         assert!((r.someone_around_hours - 0.8 / 3600.0).abs() < 1e-12);
         assert!((r.false_alarms_per_hour.unwrap() - 9000.0).abs() < 1e-6);
         // k = 3: session a detection at frame 8 -> 0.08 s; session b alarm kept (3 in a row).
-        let r = anticipation(&times, &sess, &truth, &pred, roles, &AnticipationParams { k: 3 });
+        let r = anticipation(
+            &times,
+            &sess,
+            &truth,
+            &pred,
+            roles,
+            &AnticipationParams { k: 3 },
+        );
         assert!((r.interactions[0].lead_s.unwrap() - 0.08).abs() < 1e-9);
         assert_eq!(r.false_alarms, 1);
         // A row in no fold breaks a streak.
         pred[truth_b.len() + 6] = None; // session a, frame 6: the streak restarts at 7
-        let r = anticipation(&times, &sess, &truth, &pred, roles, &AnticipationParams { k: 2 });
+        let r = anticipation(
+            &times,
+            &sess,
+            &truth,
+            &pred,
+            roles,
+            &AnticipationParams { k: 2 },
+        );
         assert!((r.interactions[0].lead_s.unwrap() - 0.08).abs() < 1e-9);
     }
 }

@@ -138,7 +138,13 @@ pub fn cross_validate(
 }
 
 /// Runs only fold `fold` (0-based) and returns a partial report for [`merge_reports`].
-pub fn cross_validate_fold(data: &Dataset, model: &ModelSpec, folds: &FoldSpec, seed: u64, fold: usize) -> Result<CvReport, LearnError> {
+pub fn cross_validate_fold(
+    data: &Dataset,
+    model: &ModelSpec,
+    folds: &FoldSpec,
+    seed: u64,
+    fold: usize,
+) -> Result<CvReport, LearnError> {
     Ok(run(data, model, folds, seed, Some(fold), &|_| {})?.0)
 }
 
@@ -156,10 +162,19 @@ pub fn cross_validate_with_predictions(
 /// The folds a run would use, for callers that want the split itself.
 pub fn split(data: &Dataset, folds: &FoldSpec, seed: u64) -> Result<Folds, LearnError> {
     folds.check()?;
-    if matches!(folds.kind, super::FoldKind::Paper | super::FoldKind::Stratified) {
+    if matches!(
+        folds.kind,
+        super::FoldKind::Paper | super::FoldKind::Stratified
+    ) {
         data.check_folds(folds.k)?;
     }
-    make_folds(&data.y, data.n_classes(), data.groups.as_deref(), folds, seed)
+    make_folds(
+        &data.y,
+        data.n_classes(),
+        data.groups.as_deref(),
+        folds,
+        seed,
+    )
 }
 
 fn run(
@@ -175,7 +190,13 @@ fn run(
     let folds = split(data, spec, seed)?;
     let k = folds.folds.len();
     let which: Vec<usize> = match only {
-        Some(f) if f >= k => return Err(super::bad("fold", f, format!("the split has folds 0..{}", k - 1))),
+        Some(f) if f >= k => {
+            return Err(super::bad(
+                "fold",
+                f,
+                format!("the split has folds 0..{}", k - 1),
+            ))
+        }
         Some(f) => vec![f],
         None => (0..k).collect(),
     };
@@ -295,7 +316,9 @@ fn assemble(
         }
     }
     let pooled = Metrics::from_confusion(&sum, &config.classes);
-    let of = |g: &dyn Fn(&Metrics) -> f64| MeanSd::of(&folds.iter().map(|f| g(&f.metrics)).collect::<Vec<_>>());
+    let of = |g: &dyn Fn(&Metrics) -> f64| {
+        MeanSd::of(&folds.iter().map(|f| g(&f.metrics)).collect::<Vec<_>>())
+    };
     let across = Across {
         accuracy: of(&|m| m.accuracy),
         kappa: of(&|m| m.kappa),
@@ -327,13 +350,23 @@ fn assemble(
 /// Joins partial reports of the same configuration into one report (the same numbers a
 /// full run gives, wall time summed). Errors on different configurations or repeated folds.
 pub fn merge_reports(parts: Vec<CvReport>) -> Result<CvReport, LearnError> {
-    let first = parts.first().ok_or_else(|| LearnError::Merge("no parts given".into()))?;
-    let (config, n_folds, let_aside, sizes) = (first.config.clone(), first.n_folds, first.let_aside, first.fold_sizes.clone());
+    let first = parts
+        .first()
+        .ok_or_else(|| LearnError::Merge("no parts given".into()))?;
+    let (config, n_folds, let_aside, sizes) = (
+        first.config.clone(),
+        first.n_folds,
+        first.let_aside,
+        first.fold_sizes.clone(),
+    );
     let mut folds: Vec<FoldResult> = Vec::new();
     let mut wall = 0.0;
     for (i, p) in parts.into_iter().enumerate() {
         if p.config != config || p.n_folds != n_folds {
-            return Err(LearnError::Merge(format!("part {} was run with another configuration", i + 1)));
+            return Err(LearnError::Merge(format!(
+                "part {} was run with another configuration",
+                i + 1
+            )));
         }
         wall += p.wall_seconds;
         for f in p.folds {
@@ -356,10 +389,21 @@ mod tests {
         for i in 0..n {
             let c = i % 3;
             let t = i as f64 * 0.618_034;
-            x.extend([c as f64 * 2.0 + (t * 9.1).sin(), (t * 4.7).cos() - c as f64, 10.0 * (t * 2.3).sin()]);
+            x.extend([
+                c as f64 * 2.0 + (t * 9.1).sin(),
+                (t * 4.7).cos() - c as f64,
+                10.0 * (t * 2.3).sin(),
+            ]);
             labels.push(["a", "b", "c"][c].to_string());
         }
-        Dataset::new(x, 3, &labels, vec!["f0".into(), "f1".into(), "f2".into()], None).unwrap()
+        Dataset::new(
+            x,
+            3,
+            &labels,
+            vec!["f0".into(), "f1".into(), "f2".into()],
+            None,
+        )
+        .unwrap()
     }
 
     #[test]
@@ -380,7 +424,10 @@ mod tests {
         assert!(full.complete);
         // 101 rows per class, k = 5: parts of 20, 1 row per class let aside.
         assert_eq!(full.let_aside, 3);
-        assert!(full.fold_sizes.iter().all(|s| s.test == 60 && s.train == 240));
+        assert!(full
+            .fold_sizes
+            .iter()
+            .all(|s| s.test == 60 && s.train == 240));
         assert!(full.accuracy > 0.85, "{}", full.accuracy);
         let n: u64 = full.pooled.confusion.iter().flatten().sum();
         assert_eq!(n, 300);
@@ -394,7 +441,8 @@ mod tests {
         assert_eq!(merged.across_folds, full.across_folds);
         assert!(merged.complete);
         // Round trip through JSON.
-        let back: CvReport = serde_json::from_str(&serde_json::to_string(&merged).unwrap()).unwrap();
+        let back: CvReport =
+            serde_json::from_str(&serde_json::to_string(&merged).unwrap()).unwrap();
         assert_eq!(back.pooled.confusion, merged.pooled.confusion);
         assert!((back.accuracy - merged.accuracy).abs() < 1e-15);
         // Merging parts read back from JSON recomputes every metric from the integer counts.
@@ -406,7 +454,9 @@ mod tests {
         )
         .unwrap();
         assert_eq!(reread.pooled, full.pooled);
-        let e = merge_reports(vec![parts[0].clone(), parts[0].clone()]).unwrap_err().to_string();
+        let e = merge_reports(vec![parts[0].clone(), parts[0].clone()])
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("twice"), "{e}");
         let other = cross_validate_fold(&data, &model, &spec, 4, 0).unwrap();
         assert!(merge_reports(vec![parts[1].clone(), other]).is_err());
@@ -427,7 +477,13 @@ mod tests {
         let (rep, oof) = cross_validate_with_predictions(&data, &model, &spec, 0, &|_| {}).unwrap();
         assert_eq!(rep.let_aside, 0);
         assert!(oof.pred.iter().all(Option::is_some));
-        let acc = oof.pred.iter().zip(&data.y).filter(|(p, y)| p.unwrap() == **y).count() as f64 / 120.0;
+        let acc = oof
+            .pred
+            .iter()
+            .zip(&data.y)
+            .filter(|(p, y)| p.unwrap() == **y)
+            .count() as f64
+            / 120.0;
         assert!((acc - rep.accuracy).abs() < 1e-12);
         assert!(rep.accuracy > 0.8, "{}", rep.accuracy);
         let spec = FoldSpec {
@@ -435,7 +491,9 @@ mod tests {
             k: 50,
             max_train: 0,
         };
-        let e = cross_validate(&data, &model, &spec, 0, &|_| {}).unwrap_err().to_string();
+        let e = cross_validate(&data, &model, &spec, 0, &|_| {})
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("40 frames") && e.contains("50 folds"), "{e}");
         let e = cross_validate_fold(&data, &model, &FoldSpec::default(), 0, 10)
             .unwrap_err()

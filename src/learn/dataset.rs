@@ -43,7 +43,11 @@ impl Dataset {
                 .names
                 .iter()
                 .zip(&table.columns)
-                .filter(|(n, c)| matches!(c, Column::Num(_)) && n.as_str() != class_column && Some(n.as_str()) != group_column)
+                .filter(|(n, c)| {
+                    matches!(c, Column::Num(_))
+                        && n.as_str() != class_column
+                        && Some(n.as_str()) != group_column
+                })
                 .map(|(n, _)| n.clone())
                 .collect(),
         };
@@ -109,7 +113,11 @@ impl Dataset {
             return Err(LearnError::NoRows);
         }
         if x.len() != n_rows * n_cols {
-            return Err(super::bad("x", x.len(), format!("expected {n_rows} x {n_cols} values")));
+            return Err(super::bad(
+                "x",
+                x.len(),
+                format!("expected {n_rows} x {n_cols} values"),
+            ));
         }
         if let Some(p) = x.iter().position(|v| !v.is_finite()) {
             return Err(LearnError::NonFinite {
@@ -147,7 +155,11 @@ impl Dataset {
         // The smallest class names the problem.
         let counts = self.class_counts();
         match (0..counts.len()).min_by_key(|&c| counts[c]) {
-            Some(c) if counts[c] < k => Err(LearnError::TooFewFrames { class: self.classes[c].clone(), count: counts[c], folds: k }),
+            Some(c) if counts[c] < k => Err(LearnError::TooFewFrames {
+                class: self.classes[c].clone(),
+                count: counts[c],
+                folds: k,
+            }),
             _ => Ok(()),
         }
     }
@@ -196,8 +208,17 @@ impl Dataset {
         if keep.is_empty() {
             return Err(LearnError::NoRows);
         }
-        let groups = self.groups.as_ref().map(|g| keep.iter().map(|&i| g[i].clone()).collect());
-        Dataset::new(self.take_x(&keep), self.n_cols, &labels, self.features.clone(), groups)
+        let groups = self
+            .groups
+            .as_ref()
+            .map(|g| keep.iter().map(|&i| g[i].clone()).collect());
+        Dataset::new(
+            self.take_x(&keep),
+            self.n_cols,
+            &labels,
+            self.features.clone(),
+            groups,
+        )
     }
 }
 
@@ -221,8 +242,14 @@ mod tests {
         t.push("a", Column::Num(vec![1.0, 2.0, 3.0, 4.0]));
         t.push("b", Column::Num(vec![0.5, 0.5, 0.5, 0.5]));
         t.push("time_nanos", Column::Int(vec![0, 1, 2, 3]));
-        t.push("label", Column::Str(vec!["z".into(), "y".into(), "z".into(), "y".into()]));
-        t.push("session", Column::Str(vec!["s1".into(), "s1".into(), "s2".into(), "s2".into()]));
+        t.push(
+            "label",
+            Column::Str(vec!["z".into(), "y".into(), "z".into(), "y".into()]),
+        );
+        t.push(
+            "session",
+            Column::Str(vec!["s1".into(), "s1".into(), "s2".into(), "s2".into()]),
+        );
         t.source = "t.csv".into();
         t
     }
@@ -241,7 +268,9 @@ mod tests {
     #[test]
     fn bad_inputs_are_clear_errors() {
         let mut t = table();
-        let e = Dataset::from_table(&t, "nope", None, None).unwrap_err().to_string();
+        let e = Dataset::from_table(&t, "nope", None, None)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("nope"), "{e}");
         let e = Dataset::from_table(&t, "label", Some(&["a".into(), "zz".into()]), None)
             .unwrap_err()
@@ -254,26 +283,42 @@ mod tests {
             .to_string();
         assert!(e.contains("session") && e.contains("text"), "{e}");
         t.columns[1] = Column::Num(vec![0.5, f64::NAN, 0.5, 0.5]);
-        let e = Dataset::from_table(&t, "label", None, None).unwrap_err().to_string();
-        assert!(e.contains("\"b\"") && e.contains("row 1") && e.contains("NaN"), "{e}");
+        let e = Dataset::from_table(&t, "label", None, None)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("\"b\"") && e.contains("row 1") && e.contains("NaN"),
+            "{e}"
+        );
         t.columns[1] = Column::Num(vec![0.5, 0.5, f64::INFINITY, 0.5]);
-        let e = Dataset::from_table(&t, "label", None, None).unwrap_err().to_string();
+        let e = Dataset::from_table(&t, "label", None, None)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("row 2") && e.contains("inf"), "{e}");
         t.columns[3] = Column::Str(vec!["z".into(); 4]);
         t.columns[1] = Column::Num(vec![0.5; 4]);
-        let e = Dataset::from_table(&t, "label", None, None).unwrap_err().to_string();
+        let e = Dataset::from_table(&t, "label", None, None)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("only one class") && e.contains("\"z\""), "{e}");
         let d = Dataset::from_table(&table(), "label", None, None).unwrap();
         let e = d.check_folds(3).unwrap_err().to_string();
-        assert!(e.contains("\"y\"") && e.contains("2 frames") && e.contains("3 folds"), "{e}");
+        assert!(
+            e.contains("\"y\"") && e.contains("2 frames") && e.contains("3 folds"),
+            "{e}"
+        );
     }
 
     #[test]
     fn relabel_drops_and_merges() {
         let d = Dataset::from_table(&table(), "label", None, Some("session")).unwrap();
-        let e = d.relabel(|c| (c == "z").then(|| c.to_string())).unwrap_err();
+        let e = d
+            .relabel(|c| (c == "z").then(|| c.to_string()))
+            .unwrap_err();
         assert!(matches!(e, LearnError::SingleClass { .. }));
-        let r = d.relabel(|c| Some(if c == "z" { "a".into() } else { c.to_string() })).unwrap();
+        let r = d
+            .relabel(|c| Some(if c == "z" { "a".into() } else { c.to_string() }))
+            .unwrap();
         assert_eq!(r.classes, ["a", "y"]);
         assert_eq!(r.y, [0, 1, 0, 1]);
     }

@@ -91,9 +91,16 @@ pub fn plan(raw: RawExperiment, path: &Path) -> Result<ExperimentPlan, LearnErro
     let labels = match raw.labels.as_deref().unwrap_or("five") {
         "five" => LabelMap::Five,
         "three" => LabelMap::Three,
-        other => return Err(cfg(format!("labels = {other:?}: expected \"five\" or \"three\""))),
+        other => {
+            return Err(cfg(format!(
+                "labels = {other:?}: expected \"five\" or \"three\""
+            )))
+        }
     };
-    let (feature_set, features) = match raw.features.unwrap_or(FeatureSel::Named("multimodal".into())) {
+    let (feature_set, features) = match raw
+        .features
+        .unwrap_or(FeatureSel::Named("multimodal".into()))
+    {
         FeatureSel::Named(n) => {
             let set = catalogue().set(&n).ok_or_else(|| {
                 cfg(format!(
@@ -102,15 +109,22 @@ pub fn plan(raw: RawExperiment, path: &Path) -> Result<ExperimentPlan, LearnErro
             })?;
             (n, set.iter().map(|f| f.name.clone()).collect())
         }
-        FeatureSel::List(l) if l.is_empty() => return Err(cfg("features = []: the feature set is empty".into())),
+        FeatureSel::List(l) if l.is_empty() => {
+            return Err(cfg("features = []: the feature set is empty".into()))
+        }
         FeatureSel::List(l) => ("list".to_string(), l),
     };
     raw.model.check().map_err(|e| cfg(e.to_string()))?;
     raw.folds.check().map_err(|e| cfg(e.to_string()))?;
-    let name = raw
-        .name
-        .unwrap_or_else(|| path.file_stem().and_then(|s| s.to_str()).unwrap_or("experiment").to_string());
-    let output = raw.output.unwrap_or_else(|| PathBuf::from("results").join(format!("{name}.json")));
+    let name = raw.name.unwrap_or_else(|| {
+        path.file_stem()
+            .and_then(|s| s.to_str())
+            .unwrap_or("experiment")
+            .to_string()
+    });
+    let output = raw
+        .output
+        .unwrap_or_else(|| PathBuf::from("results").join(format!("{name}.json")));
     Ok(ExperimentPlan {
         name,
         input: raw.input,
@@ -130,7 +144,12 @@ impl ExperimentPlan {
     /// Reads the corpus and builds the dataset with the label map applied.
     pub fn dataset(&self) -> Result<Dataset, LearnError> {
         let table = crate::table::Table::read(&self.input)?;
-        let d = Dataset::from_table(&table, &self.class, Some(&self.features), self.group.as_deref())?;
+        let d = Dataset::from_table(
+            &table,
+            &self.class,
+            Some(&self.features),
+            self.group.as_deref(),
+        )?;
         apply_labels(&d, self.labels)
     }
 
@@ -141,7 +160,12 @@ impl ExperimentPlan {
             ("input".to_string(), self.input.display().to_string()),
             (
                 "labels".to_string(),
-                if self.labels == LabelMap::Five { "five" } else { "three" }.to_string(),
+                if self.labels == LabelMap::Five {
+                    "five"
+                } else {
+                    "three"
+                }
+                .to_string(),
             ),
             ("feature_set".to_string(), self.feature_set.clone()),
         ])
@@ -160,7 +184,11 @@ pub fn apply_labels(d: &Dataset, map: LabelMap) -> Result<Dataset, LearnError> {
             format!("class {bad:?} is not one of engage's five labels"),
         ));
     }
-    d.relabel(|c| Label::parse(c).and_then(Label::three_class).map(|l| l.as_str().to_string()))
+    d.relabel(|c| {
+        Label::parse(c)
+            .and_then(Label::three_class)
+            .map(|l| l.as_str().to_string())
+    })
 }
 
 #[cfg(test)]
@@ -177,26 +205,57 @@ mod tests {
         let plan = plan(raw, p).unwrap();
         assert_eq!(plan.name, "svm_multimodal");
         assert_eq!(plan.output, PathBuf::from("results/svm_multimodal.json"));
-        assert_eq!(plan.features, ["cible_x", "cible_y", "cible_dx", "cible_dy", "cible_dist"]);
-        assert_eq!((plan.class.as_str(), plan.seed, plan.folds.k), ("label", 4, 5));
+        assert_eq!(
+            plan.features,
+            ["cible_x", "cible_y", "cible_dx", "cible_dy", "cible_dist"]
+        );
+        assert_eq!(
+            (plan.class.as_str(), plan.seed, plan.folds.k),
+            ("label", 4, 5)
+        );
         let bad = |t: &str| plan_str(t).unwrap_err().to_string();
         assert!(bad("input = \"x\"\nmodle = 1\n[model]\nkind = \"svm\"").contains("modle"));
         assert!(bad("input = \"x\"\nlabels = \"four\"\n[model]\nkind = \"svm\"").contains("four"));
-        assert!(bad("input = \"x\"\nfeatures = \"most\"\n[model]\nkind = \"svm\"").contains("most"));
+        assert!(
+            bad("input = \"x\"\nfeatures = \"most\"\n[model]\nkind = \"svm\"").contains("most")
+        );
         assert!(bad("input = \"x\"\nfeatures = []\n[model]\nkind = \"svm\"").contains("empty"));
         assert!(bad("input = \"x\"\n[model]\nkind = \"svm\"\nc = 0").contains("svm.c"));
-        let labels: Vec<String> = ["interact", "leave_interact", "no_one", "will_interact", "someone_around"]
-            .iter()
-            .map(|s| s.to_string())
-            .collect();
-        let d = Dataset::new(vec![0.0, 1.0, 2.0, 3.0, 4.0], 1, &labels, vec!["f".into()], None).unwrap();
+        let labels: Vec<String> = [
+            "interact",
+            "leave_interact",
+            "no_one",
+            "will_interact",
+            "someone_around",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+        let d = Dataset::new(
+            vec![0.0, 1.0, 2.0, 3.0, 4.0],
+            1,
+            &labels,
+            vec!["f".into()],
+            None,
+        )
+        .unwrap();
         let t = apply_labels(&d, LabelMap::Three).unwrap();
         assert_eq!(t.classes, ["no_one", "someone_around", "will_interact"]);
         assert_eq!(t.n_rows, 4);
         assert_eq!(t.x, [1.0, 2.0, 3.0, 4.0]);
         assert_eq!(t.y, [1, 0, 2, 1]);
-        let odd = Dataset::new(vec![0.0, 1.0], 1, &["x".into(), "y".into()], vec!["f".into()], None).unwrap();
-        assert!(apply_labels(&odd, LabelMap::Three).unwrap_err().to_string().contains("\"x\""));
+        let odd = Dataset::new(
+            vec![0.0, 1.0],
+            1,
+            &["x".into(), "y".into()],
+            vec!["f".into()],
+            None,
+        )
+        .unwrap();
+        assert!(apply_labels(&odd, LabelMap::Three)
+            .unwrap_err()
+            .to_string()
+            .contains("\"x\""));
     }
 
     fn plan_str(t: &str) -> Result<ExperimentPlan, LearnError> {

@@ -90,7 +90,13 @@ pub struct Folds {
 }
 
 /// Makes folds for class indices `y` (and groups for the grouped kinds).
-pub fn make_folds(y: &[usize], n_classes: usize, groups: Option<&[String]>, spec: &FoldSpec, seed: u64) -> Result<Folds, LearnError> {
+pub fn make_folds(
+    y: &[usize],
+    n_classes: usize,
+    groups: Option<&[String]>,
+    spec: &FoldSpec,
+    seed: u64,
+) -> Result<Folds, LearnError> {
     spec.check()?;
     let n = y.len();
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
@@ -109,8 +115,14 @@ pub fn make_folds(y: &[usize], n_classes: usize, groups: Option<&[String]>, spec
                 }
             }
             let alloc = match spec.kind {
-                FoldKind::Paper => per_class.iter().map(|idx| vec![idx.len() / spec.k; spec.k]).collect::<Vec<_>>(),
-                _ => stratified_allocation(&per_class.iter().map(Vec::len).collect::<Vec<_>>(), spec.k),
+                FoldKind::Paper => per_class
+                    .iter()
+                    .map(|idx| vec![idx.len() / spec.k; spec.k])
+                    .collect::<Vec<_>>(),
+                _ => stratified_allocation(
+                    &per_class.iter().map(Vec::len).collect::<Vec<_>>(),
+                    spec.k,
+                ),
             };
             for (idx, counts) in per_class.iter().zip(&alloc) {
                 let mut idx = idx.clone();
@@ -126,7 +138,9 @@ pub fn make_folds(y: &[usize], n_classes: usize, groups: Option<&[String]>, spec
             spec.k
         }
         FoldKind::GroupKfold | FoldKind::LeaveOneGroupOut => {
-            let groups = groups.ok_or_else(|| LearnError::Fold(format!("{} folds need a group column", spec.kind.as_str())))?;
+            let groups = groups.ok_or_else(|| {
+                LearnError::Fold(format!("{} folds need a group column", spec.kind.as_str()))
+            })?;
             let mut members: BTreeMap<&str, Vec<usize>> = BTreeMap::new();
             for (i, g) in groups.iter().enumerate() {
                 members.entry(g.as_str()).or_default().push(i);
@@ -151,7 +165,11 @@ pub fn make_folds(y: &[usize], n_classes: usize, groups: Option<&[String]>, spec
                 names.len()
             } else {
                 if names.len() < spec.k {
-                    return Err(LearnError::Fold(format!("{} groups, fewer than {} folds", names.len(), spec.k)));
+                    return Err(LearnError::Fold(format!(
+                        "{} groups, fewer than {} folds",
+                        names.len(),
+                        spec.k
+                    )));
                 }
                 names.sort_by(|a, b| members[b].len().cmp(&members[a].len()).then(a.cmp(b)));
                 let mut load = vec![0usize; spec.k];
@@ -206,7 +224,13 @@ pub fn make_folds(y: &[usize], n_classes: usize, groups: Option<&[String]>, spec
 }
 
 /// Keeps at most `max` of `train`, each class in proportion (at least one row per class).
-fn cap_train(train: &mut Vec<usize>, y: &[usize], n_classes: usize, max: usize, rng: &mut ChaCha8Rng) {
+fn cap_train(
+    train: &mut Vec<usize>,
+    y: &[usize],
+    n_classes: usize,
+    max: usize,
+    rng: &mut ChaCha8Rng,
+) {
     let n = train.len();
     if n <= max {
         return;
@@ -289,7 +313,11 @@ mod tests {
     use super::*;
 
     fn labels(counts: &[usize]) -> Vec<usize> {
-        counts.iter().enumerate().flat_map(|(c, &n)| std::iter::repeat_n(c, n)).collect()
+        counts
+            .iter()
+            .enumerate()
+            .flat_map(|(c, &n)| std::iter::repeat_n(c, n))
+            .collect()
     }
 
     #[test]
@@ -309,11 +337,18 @@ mod tests {
         for fold in &f.folds {
             assert_eq!((fold.train.len(), fold.test.len()), (63, 7));
             let y = labels(&counts);
-            let per: Vec<usize> = (0..3).map(|c| fold.test.iter().filter(|&&i| y[i] == c).count()).collect();
+            let per: Vec<usize> = (0..3)
+                .map(|c| fold.test.iter().filter(|&&i| y[i] == c).count())
+                .collect();
             assert_eq!(per, [2, 1, 4]);
         }
         // The tests partition the used rows.
-        let mut all: Vec<usize> = f.folds.iter().flat_map(|x| x.test.clone()).chain(f.let_aside.clone()).collect();
+        let mut all: Vec<usize> = f
+            .folds
+            .iter()
+            .flat_map(|x| x.test.clone())
+            .chain(f.let_aside.clone())
+            .collect();
         all.sort();
         assert_eq!(all, (0..80).collect::<Vec<_>>());
         // The per-class remainder is at most k - 1 rows per class: with the paper's five
@@ -337,7 +372,10 @@ mod tests {
         assert_eq!(three.iter().sum::<usize>(), 124_282);
         let sizes = stratified_fold_sizes(&three, 10);
         assert_eq!(sizes.iter().filter(|s| s.test == 12_429).count(), 2);
-        assert!(sizes.iter().filter(|s| s.test == 12_428).all(|s| s.train == 111_854));
+        assert!(sizes
+            .iter()
+            .filter(|s| s.test == 12_428)
+            .all(|s| s.train == 111_854));
         // Equal parts would make train exactly 9 x test; the paper's 140,292 is 9 x 15,588,
         // not 9 x 15,587, which is why its pair comes from unequal folds.
         assert_eq!(140_292 % 9, 0);
@@ -379,14 +417,20 @@ mod tests {
         )
         .unwrap();
         for (a, b) in capped.folds.iter().zip(&f.folds) {
-            assert!(a.train.len() <= 20 && a.train.len() >= 17, "{}", a.train.len());
+            assert!(
+                a.train.len() <= 20 && a.train.len() >= 17,
+                "{}",
+                a.train.len()
+            );
             assert!(a.train.iter().all(|i| b.train.contains(i)));
             assert_eq!(a.test, b.test);
         }
         // Seeded: same seed same folds, another seed other folds.
         assert_eq!(make_folds(&y, 3, None, &spec, 1).unwrap(), f);
         assert_ne!(make_folds(&y, 3, None, &spec, 2).unwrap(), f);
-        let e = make_folds(&labels(&[5, 30]), 2, None, &spec, 0).unwrap_err().to_string();
+        let e = make_folds(&labels(&[5, 30]), 2, None, &spec, 0)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("5 rows") && e.contains("10 folds"), "{e}");
     }
 
@@ -404,7 +448,13 @@ mod tests {
         };
         let f = make_folds(&y, 2, Some(&g), &spec, 0).unwrap();
         // d (4) -> fold 0, a (3) -> fold 1, b (2) -> fold 1 (3 < 4)? no: loads 4,3 -> b to 1 -> 4,5; c -> 0.
-        assert_eq!(f.test_groups, vec![vec!["c".to_string(), "d".into()], vec!["a".into(), "b".into()]]);
+        assert_eq!(
+            f.test_groups,
+            vec![
+                vec!["c".to_string(), "d".into()],
+                vec!["a".into(), "b".into()]
+            ]
+        );
         assert_eq!(f.folds[0].test, vec![5, 6, 7, 8, 9]);
         let spec = FoldSpec {
             kind: FoldKind::LeaveOneGroupOut,
@@ -415,9 +465,15 @@ mod tests {
         assert_eq!(f.folds.len(), 4);
         assert_eq!(f.folds[1].test, vec![3, 4]);
         assert_eq!(f.folds[1].train.len(), 8);
-        let nums: Vec<String> = ["10", "2", "2", "10"].iter().map(|s| s.to_string()).collect();
+        let nums: Vec<String> = ["10", "2", "2", "10"]
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
         let f = make_folds(&[0, 1, 0, 1], 2, Some(&nums), &spec, 0).unwrap();
-        assert_eq!(f.test_groups, vec![vec!["2".to_string()], vec!["10".to_string()]]);
+        assert_eq!(
+            f.test_groups,
+            vec![vec!["2".to_string()], vec!["10".to_string()]]
+        );
         assert!(make_folds(&y, 2, None, &spec, 0).is_err());
     }
 }

@@ -80,8 +80,16 @@ impl Metrics {
                 let tp = m[c][c] as f64;
                 let support: u64 = m[c].iter().sum();
                 let predicted: u64 = m.iter().map(|r| r[c]).sum();
-                let precision = if predicted > 0 { tp / predicted as f64 } else { 0.0 };
-                let recall = if support > 0 { tp / support as f64 } else { 0.0 };
+                let precision = if predicted > 0 {
+                    tp / predicted as f64
+                } else {
+                    0.0
+                };
+                let recall = if support > 0 {
+                    tp / support as f64
+                } else {
+                    0.0
+                };
                 let f1 = if precision + recall > 0.0 {
                     2.0 * precision * recall / (precision + recall)
                 } else {
@@ -115,7 +123,11 @@ impl Metrics {
         let weighted_avg = avg(&|c| c.support as f64);
         let correct: u64 = (0..k).map(|i| m[i][i]).sum();
         Metrics {
-            accuracy: if n > 0 { correct as f64 / n as f64 } else { 0.0 },
+            accuracy: if n > 0 {
+                correct as f64 / n as f64
+            } else {
+                0.0
+            },
             kappa: kappa_of(m),
             per_class,
             macro_avg,

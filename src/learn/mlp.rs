@@ -80,7 +80,11 @@ impl MlpParams {
     #[allow(clippy::neg_cmp_op_on_partial_ord)]
     pub fn check(&self) -> Result<(), LearnError> {
         if !(self.learning_rate > 0.0) {
-            return Err(bad("mlp.learning_rate", self.learning_rate, "must be positive"));
+            return Err(bad(
+                "mlp.learning_rate",
+                self.learning_rate,
+                "must be positive",
+            ));
         }
         if !(0.0..1.0).contains(&self.momentum) {
             return Err(bad("mlp.momentum", self.momentum, "must be in [0, 1)"));
@@ -92,10 +96,18 @@ impl MlpParams {
             return Err(bad("mlp.batch_size", 0, "must be at least 1"));
         }
         if self.hidden.contains(&0) {
-            return Err(bad("mlp.hidden", format!("{:?}", self.hidden), "layer sizes must be at least 1"));
+            return Err(bad(
+                "mlp.hidden",
+                format!("{:?}", self.hidden),
+                "layer sizes must be at least 1",
+            ));
         }
         if !(0.0..0.9).contains(&self.validation_fraction) {
-            return Err(bad("mlp.validation_fraction", self.validation_fraction, "must be in [0, 0.9)"));
+            return Err(bad(
+                "mlp.validation_fraction",
+                self.validation_fraction,
+                "must be in [0, 0.9)",
+            ));
         }
         if !(self.init_range > 0.0) || !(self.adam_learning_rate > 0.0) {
             return Err(bad(
@@ -192,7 +204,13 @@ impl MlpModel {
 }
 
 /// Trains on row-major `x` (already scaled), `d` wide, classes `y` in `0..n_classes`.
-pub fn train(x: &[f64], d: usize, y: &[usize], n_classes: usize, p: &MlpParams) -> Result<MlpModel, LearnError> {
+pub fn train(
+    x: &[f64],
+    d: usize,
+    y: &[usize],
+    n_classes: usize,
+    p: &MlpParams,
+) -> Result<MlpModel, LearnError> {
     p.check()?;
     let n = y.len();
     let hidden = if p.hidden.is_empty() {
@@ -217,7 +235,10 @@ pub fn train(x: &[f64], d: usize, y: &[usize], n_classes: usize, p: &MlpParams) 
             b: (0..s[1]).map(|_| rng.gen_range(-r..r)).collect(),
         })
         .collect();
-    let mut model = MlpModel { layers, epochs_run: 0 };
+    let mut model = MlpModel {
+        layers,
+        epochs_run: 0,
+    };
     // Weka takes the validation rows from the front of the shuffled data.
     let n_val = if p.validation_fraction > 0.0 {
         ((p.validation_fraction * n as f64) as usize).clamp(1, n - 1)
@@ -227,8 +248,12 @@ pub fn train(x: &[f64], d: usize, y: &[usize], n_classes: usize, p: &MlpParams) 
     let val: Vec<usize> = order[..n_val].to_vec();
     let mut train_idx: Vec<usize> = order[n_val..].to_vec();
     // Steps (momentum or Adam moments) and accumulated gradients, shaped like the weights.
-    let zeros =
-        |m: &MlpModel| -> Vec<(Vec<f64>, Vec<f64>)> { m.layers.iter().map(|l| (vec![0.0; l.w.len()], vec![0.0; l.b.len()])).collect() };
+    let zeros = |m: &MlpModel| -> Vec<(Vec<f64>, Vec<f64>)> {
+        m.layers
+            .iter()
+            .map(|l| (vec![0.0; l.w.len()], vec![0.0; l.b.len()]))
+            .collect()
+    };
     let mut step = zeros(&model);
     let mut second = zeros(&model);
     let mut grad = zeros(&model);
@@ -253,7 +278,10 @@ pub fn train(x: &[f64], d: usize, y: &[usize], n_classes: usize, p: &MlpParams) 
                         let g = p.learning_rate * dl;
                         sb[o] = g + p.momentum * sb[o];
                         l.b[o] += sb[o];
-                        let (w, s) = (&mut l.w[o * l.inp..(o + 1) * l.inp], &mut sw[o * l.inp..(o + 1) * l.inp]);
+                        let (w, s) = (
+                            &mut l.w[o * l.inp..(o + 1) * l.inp],
+                            &mut sw[o * l.inp..(o + 1) * l.inp],
+                        );
                         for ((w, s), &v) in w.iter_mut().zip(s.iter_mut()).zip(a) {
                             *s = g * v + p.momentum * *s;
                             *w += *s;
@@ -305,7 +333,8 @@ pub fn train(x: &[f64], d: usize, y: &[usize], n_classes: usize, p: &MlpParams) 
                                 let gk = g[k] * scale;
                                 s[k] = b1 * s[k] + (1.0 - b1) * gk;
                                 v[k] = b2 * v[k] + (1.0 - b2) * gk * gk;
-                                w[k] += p.adam_learning_rate * (s[k] / c1) / ((v[k] / c2).sqrt() + 1e-8);
+                                w[k] += p.adam_learning_rate * (s[k] / c1)
+                                    / ((v[k] / c2).sqrt() + 1e-8);
                                 g[k] = 0.0;
                             }
                         }
@@ -350,7 +379,9 @@ fn backward(m: &MlpModel, acts: &[Vec<f64>], class: usize, deltas: &mut [Vec<f64
         let (cur, nd) = (&mut lo[li], &hi[0]);
         for (h, dh) in cur.iter_mut().enumerate() {
             let a = acts[li + 1][h];
-            let s: f64 = (0..next.out).map(|o| next.w[o * next.inp + h] * nd[o]).sum();
+            let s: f64 = (0..next.out)
+                .map(|o| next.w[o * next.inp + h] * nd[o])
+                .sum();
             *dh = a * (1.0 - a) * s;
         }
     }
@@ -409,7 +440,14 @@ mod tests {
             }
         }
         let n = y.len();
-        let acc = |m: &MlpModel| m.predict(&x, n).iter().zip(&y).filter(|(u, v)| u == v).count() as f64 / n as f64;
+        let acc = |m: &MlpModel| {
+            m.predict(&x, n)
+                .iter()
+                .zip(&y)
+                .filter(|(u, v)| u == v)
+                .count() as f64
+                / n as f64
+        };
         let weka = train(
             &x,
             2,
@@ -422,7 +460,10 @@ mod tests {
         )
         .unwrap();
         assert!(acc(&weka) > 0.97, "{}", acc(&weka));
-        assert_eq!(weka.layers[0].out, 2, "(2 attributes + 2 classes) / 2 hidden units");
+        assert_eq!(
+            weka.layers[0].out, 2,
+            "(2 attributes + 2 classes) / 2 hidden units"
+        );
         let mb = train(
             &x,
             2,

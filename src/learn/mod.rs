@@ -17,7 +17,8 @@ pub mod svm;
 
 pub use anticipation::{anticipation, AnticipationParams, AnticipationReport};
 pub use crossval::{
-    cross_validate, cross_validate_fold, cross_validate_with_predictions, merge_reports, CvReport, ModelSpec, OofPredictions,
+    cross_validate, cross_validate_fold, cross_validate_with_predictions, merge_reports, CvReport,
+    ModelSpec, OofPredictions,
 };
 pub use dataset::Dataset;
 pub use experiment::{load_experiment, ExperimentPlan, LabelMap};
@@ -36,7 +37,10 @@ pub enum LearnError {
     #[error(transparent)]
     Table(#[from] crate::table::TableError),
     #[error("{source_path}: feature column {column:?} is text, not numbers")]
-    TextFeature { source_path: PathBuf, column: String },
+    TextFeature {
+        source_path: PathBuf,
+        column: String,
+    },
     #[error("{source_path}: feature {column:?} has a non-finite value {value} at row {row} (rows counted from 0)")]
     NonFinite {
         source_path: PathBuf,
@@ -45,7 +49,11 @@ pub enum LearnError {
         value: f64,
     },
     #[error("class {class:?} has {count} frames, fewer than the {folds} folds")]
-    TooFewFrames { class: String, count: usize, folds: usize },
+    TooFewFrames {
+        class: String,
+        count: usize,
+        folds: usize,
+    },
     #[error("only one class ({class:?}) in the data: classification needs at least two")]
     SingleClass { class: String },
     #[error("the feature set is empty")]
@@ -53,7 +61,11 @@ pub enum LearnError {
     #[error("no rows to learn from")]
     NoRows,
     #[error("{name} = {value}: {why}")]
-    Param { name: &'static str, value: String, why: String },
+    Param {
+        name: &'static str,
+        value: String,
+        why: String,
+    },
     #[error("folds: {0}")]
     Fold(String),
     #[error("merging partial reports: {0}")]
@@ -61,7 +73,10 @@ pub enum LearnError {
     #[error("{path}: {detail}")]
     Config { path: PathBuf, detail: String },
     #[error("{path}: {source}")]
-    Io { path: PathBuf, source: std::io::Error },
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
 }
 
 /// A classifier trained on one fold: predicts class indices of the dataset it came from.

@@ -16,7 +16,11 @@ pub struct CdrError {
 
 impl fmt::Display for CdrError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "CDR decode failed at byte {}: {}", self.offset, self.what)
+        write!(
+            f,
+            "CDR decode failed at byte {}: {}",
+            self.offset, self.what
+        )
     }
 }
 
@@ -101,7 +105,10 @@ impl<'a> CdrReader<'a> {
         if payload.len() < 4 {
             return Err(CdrError {
                 offset: 0,
-                what: format!("payload of {} bytes has no encapsulation header", payload.len()),
+                what: format!(
+                    "payload of {} bytes has no encapsulation header",
+                    payload.len()
+                ),
             });
         }
         if payload[1] != 0x01 {
@@ -113,11 +120,17 @@ impl<'a> CdrReader<'a> {
                 ),
             });
         }
-        Ok(Self { data: &payload[4..], pos: 0 })
+        Ok(Self {
+            data: &payload[4..],
+            pos: 0,
+        })
     }
 
     fn err(&self, what: impl Into<String>) -> CdrError {
-        CdrError { offset: self.pos, what: what.into() }
+        CdrError {
+            offset: self.pos,
+            what: what.into(),
+        }
     }
 
     fn align(&mut self, n: usize) {
@@ -141,23 +154,33 @@ impl<'a> CdrReader<'a> {
     }
     pub fn u16(&mut self) -> Result<u16, CdrError> {
         self.align(2);
-        Ok(u16::from_le_bytes(self.take(2, "uint16")?.try_into().unwrap()))
+        Ok(u16::from_le_bytes(
+            self.take(2, "uint16")?.try_into().unwrap(),
+        ))
     }
     pub fn u32(&mut self) -> Result<u32, CdrError> {
         self.align(4);
-        Ok(u32::from_le_bytes(self.take(4, "uint32")?.try_into().unwrap()))
+        Ok(u32::from_le_bytes(
+            self.take(4, "uint32")?.try_into().unwrap(),
+        ))
     }
     pub fn i32(&mut self) -> Result<i32, CdrError> {
         self.align(4);
-        Ok(i32::from_le_bytes(self.take(4, "int32")?.try_into().unwrap()))
+        Ok(i32::from_le_bytes(
+            self.take(4, "int32")?.try_into().unwrap(),
+        ))
     }
     pub fn f32(&mut self) -> Result<f32, CdrError> {
         self.align(4);
-        Ok(f32::from_le_bytes(self.take(4, "float32")?.try_into().unwrap()))
+        Ok(f32::from_le_bytes(
+            self.take(4, "float32")?.try_into().unwrap(),
+        ))
     }
     pub fn f64(&mut self) -> Result<f64, CdrError> {
         self.align(8);
-        Ok(f64::from_le_bytes(self.take(8, "float64")?.try_into().unwrap()))
+        Ok(f64::from_le_bytes(
+            self.take(8, "float64")?.try_into().unwrap(),
+        ))
     }
     pub fn string(&mut self) -> Result<String, CdrError> {
         let n = self.u32()? as usize;
@@ -171,8 +194,15 @@ impl<'a> CdrReader<'a> {
     }
     pub fn f32_seq(&mut self) -> Result<Vec<f32>, CdrError> {
         let n = self.u32()? as usize;
-        let raw = self.take(n.checked_mul(4).ok_or_else(|| self.err("length overflow"))?, "float32[]")?;
-        Ok(raw.chunks_exact(4).map(|c| f32::from_le_bytes(c.try_into().unwrap())).collect())
+        let raw = self.take(
+            n.checked_mul(4)
+                .ok_or_else(|| self.err("length overflow"))?,
+            "float32[]",
+        )?;
+        Ok(raw
+            .chunks_exact(4)
+            .map(|c| f32::from_le_bytes(c.try_into().unwrap()))
+            .collect())
     }
     pub fn seq_len(&mut self, max: usize) -> Result<usize, CdrError> {
         let n = self.u32()? as usize;

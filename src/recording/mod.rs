@@ -23,27 +23,56 @@ pub use writer::{RecordingWriter, WriterOptions};
 #[derive(Debug, thiserror::Error)]
 pub enum RecordingError {
     #[error("{path}: {source}")]
-    Io { path: PathBuf, source: std::io::Error },
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
     #[error("{path}: MCAP error: {source}")]
-    Mcap { path: PathBuf, source: mcap::McapError },
+    Mcap {
+        path: PathBuf,
+        source: mcap::McapError,
+    },
     #[error("{path}: {detail}")]
     Corrupt { path: PathBuf, detail: String },
     #[error("{path}: required channel {topic} is missing")]
     MissingChannel { path: PathBuf, topic: String },
     #[error("{path}: channel {topic} carries {found}, expected {expected}")]
-    UnknownSchema { path: PathBuf, topic: String, found: String, expected: String },
+    UnknownSchema {
+        path: PathBuf,
+        topic: String,
+        found: String,
+        expected: String,
+    },
     #[error("{path}: channel {topic}, message {index} (log time {:.3} s): {source}", *log_time_nanos as f64 / 1e9)]
-    Decode { path: PathBuf, topic: String, index: usize, log_time_nanos: i64, source: cdr::CdrError },
+    Decode {
+        path: PathBuf,
+        topic: String,
+        index: usize,
+        log_time_nanos: i64,
+        source: cdr::CdrError,
+    },
     #[error("{path}: channel {topic}, message {index}: stamp {:.3} s is before the previous one ({:.3} s)", *time_nanos as f64 / 1e9, *previous_nanos as f64 / 1e9)]
-    Unsorted { path: PathBuf, topic: String, index: usize, time_nanos: i64, previous_nanos: i64 },
+    Unsorted {
+        path: PathBuf,
+        topic: String,
+        index: usize,
+        time_nanos: i64,
+        previous_nanos: i64,
+    },
 }
 
 impl RecordingError {
     pub(crate) fn io(path: &Path, source: std::io::Error) -> Self {
-        Self::Io { path: path.to_path_buf(), source }
+        Self::Io {
+            path: path.to_path_buf(),
+            source,
+        }
     }
     pub(crate) fn mcap(path: &Path, source: mcap::McapError) -> Self {
-        Self::Mcap { path: path.to_path_buf(), source }
+        Self::Mcap {
+            path: path.to_path_buf(),
+            source,
+        }
     }
 }
 

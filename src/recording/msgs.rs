@@ -78,7 +78,8 @@ pub trait RosMessage: Sized {
     fn decode(payload: &[u8]) -> Result<Self, CdrError>;
 }
 
-const SEP: &str = "================================================================================\n";
+const SEP: &str =
+    "================================================================================\n";
 
 fn with_deps(main: &str, deps: &[(&str, &str)]) -> String {
     let mut s = main.to_string();
@@ -93,8 +94,10 @@ fn with_deps(main: &str, deps: &[(&str, &str)]) -> String {
 }
 
 const TIME_DEF: (&str, &str) = ("builtin_interfaces/Time", "int32 sec\nuint32 nanosec\n");
-const HEADER_DEF: (&str, &str) =
-    ("std_msgs/Header", "builtin_interfaces/Time stamp\nstring frame_id\n");
+const HEADER_DEF: (&str, &str) = (
+    "std_msgs/Header",
+    "builtin_interfaces/Time stamp\nstring frame_id\n",
+);
 
 /// `std_msgs/Header`: a stamp in nanoseconds on the clock of the sensor that made it.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -105,7 +108,10 @@ pub struct Header {
 
 impl Header {
     pub fn new(stamp_nanos: i64, frame_id: &str) -> Self {
-        Self { stamp_nanos, frame_id: frame_id.to_string() }
+        Self {
+            stamp_nanos,
+            frame_id: frame_id.to_string(),
+        }
     }
     fn write(&self, w: &mut CdrWriter) {
         let sec = self.stamp_nanos.div_euclid(1_000_000_000);
@@ -118,7 +124,10 @@ impl Header {
         let sec = r.i32()? as i64;
         let nsec = r.u32()? as i64;
         let frame_id = r.string()?;
-        Ok(Self { stamp_nanos: sec * 1_000_000_000 + nsec, frame_id })
+        Ok(Self {
+            stamp_nanos: sec * 1_000_000_000 + nsec,
+            frame_id,
+        })
     }
 }
 
@@ -277,7 +286,11 @@ impl RosMessage for Skeletons {
                 j.z = r.f32()?;
                 j.state = r.u8()?;
             }
-            bodies.push(Body { tracking_id, tracking_state, joints });
+            bodies.push(Body {
+                tracking_id,
+                tracking_state,
+                joints,
+            });
         }
         Ok(Self { header, bodies })
     }
@@ -339,7 +352,10 @@ pub struct CompressedImage {
 impl RosMessage for CompressedImage {
     const SCHEMA_NAME: &'static str = "sensor_msgs/msg/CompressedImage";
     fn definition() -> String {
-        with_deps("std_msgs/Header header\nstring format\nuint8[] data\n", &[HEADER_DEF, TIME_DEF])
+        with_deps(
+            "std_msgs/Header header\nstring format\nuint8[] data\n",
+            &[HEADER_DEF, TIME_DEF],
+        )
     }
     fn encode(&self) -> Vec<u8> {
         let mut w = CdrWriter::new();
@@ -350,7 +366,11 @@ impl RosMessage for CompressedImage {
     }
     fn decode(payload: &[u8]) -> Result<Self, CdrError> {
         let mut r = CdrReader::new(payload)?;
-        Ok(Self { header: Header::read(&mut r)?, format: r.string()?, data: r.bytes()? })
+        Ok(Self {
+            header: Header::read(&mut r)?,
+            format: r.string()?,
+            data: r.bytes()?,
+        })
     }
 }
 
@@ -367,7 +387,11 @@ impl RosMessage for AudioDataStamped {
     fn definition() -> String {
         with_deps(
             "std_msgs/Header header\naudio_common_msgs/AudioData audio\n",
-            &[("audio_common_msgs/AudioData", "uint8[] data\n"), HEADER_DEF, TIME_DEF],
+            &[
+                ("audio_common_msgs/AudioData", "uint8[] data\n"),
+                HEADER_DEF,
+                TIME_DEF,
+            ],
         )
     }
     fn encode(&self) -> Vec<u8> {
@@ -378,7 +402,10 @@ impl RosMessage for AudioDataStamped {
     }
     fn decode(payload: &[u8]) -> Result<Self, CdrError> {
         let mut r = CdrReader::new(payload)?;
-        Ok(Self { header: Header::read(&mut r)?, data: r.bytes()? })
+        Ok(Self {
+            header: Header::read(&mut r)?,
+            data: r.bytes()?,
+        })
     }
 }
 
@@ -486,7 +513,11 @@ impl RosMessage for Touch {
     }
     fn decode(payload: &[u8]) -> Result<Self, CdrError> {
         let mut r = CdrReader::new(payload)?;
-        Ok(Self { header: Header::read(&mut r)?, x: r.f32()?, y: r.f32()? })
+        Ok(Self {
+            header: Header::read(&mut r)?,
+            x: r.f32()?,
+            y: r.f32()?,
+        })
     }
 }
 
@@ -499,7 +530,10 @@ pub struct Transform {
 
 impl Default for Transform {
     fn default() -> Self {
-        Self { translation: [0.0; 3], rotation: [0.0, 0.0, 0.0, 1.0] }
+        Self {
+            translation: [0.0; 3],
+            rotation: [0.0, 0.0, 0.0, 1.0],
+        }
     }
 }
 
@@ -507,7 +541,10 @@ impl Transform {
     /// A transform from a translation and a rotation about z (yaw, radians).
     pub fn from_xyz_yaw(translation: [f64; 3], yaw_rad: f64) -> Self {
         let h = yaw_rad / 2.0;
-        Self { translation, rotation: [0.0, 0.0, h.sin(), h.cos()] }
+        Self {
+            translation,
+            rotation: [0.0, 0.0, h.sin(), h.cos()],
+        }
     }
     /// Rotation about z, radians.
     pub fn yaw(&self) -> f64 {
@@ -525,7 +562,11 @@ impl Transform {
         // v' = v + 2w (q x v) + 2 q x (q x v)
         let q = [qx, qy, qz];
         let cross = |a: [f64; 3], b: [f64; 3]| {
-            [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+            [
+                a[1] * b[2] - a[2] * b[1],
+                a[2] * b[0] - a[0] * b[2],
+                a[0] * b[1] - a[1] * b[0],
+            ]
         };
         let t = cross(q, p).map(|c| 2.0 * c);
         let u = cross(q, t);
@@ -552,8 +593,10 @@ pub struct TfMessage {
 }
 
 const VECTOR3_DEF: (&str, &str) = ("geometry_msgs/Vector3", "float64 x\nfloat64 y\nfloat64 z\n");
-const QUAT_DEF: (&str, &str) =
-    ("geometry_msgs/Quaternion", "float64 x 0\nfloat64 y 0\nfloat64 z 0\nfloat64 w 1\n");
+const QUAT_DEF: (&str, &str) = (
+    "geometry_msgs/Quaternion",
+    "float64 x 0\nfloat64 y 0\nfloat64 z 0\nfloat64 w 1\n",
+);
 
 fn write_f64s(w: &mut CdrWriter, v: &[f64]) {
     for &x in v {
@@ -613,7 +656,10 @@ impl RosMessage for TfMessage {
             transforms.push(TransformStamped {
                 header,
                 child_frame_id,
-                transform: Transform { translation, rotation },
+                transform: Transform {
+                    translation,
+                    rotation,
+                },
             });
         }
         Ok(Self { transforms })
@@ -669,7 +715,15 @@ impl RosMessage for Odometry {
         let _ = read_f64s::<36>(&mut r)?;
         let twist = read_f64s::<6>(&mut r)?;
         let _ = read_f64s::<36>(&mut r)?;
-        Ok(Self { header, child_frame_id, pose: Transform { translation, rotation }, twist })
+        Ok(Self {
+            header,
+            child_frame_id,
+            pose: Transform {
+                translation,
+                rotation,
+            },
+            twist,
+        })
     }
 }
 
@@ -698,9 +752,21 @@ mod tests {
             ranges: vec![1.0, f32::NAN.min(2.0), 3.5],
             ..Default::default()
         });
-        let mut body = Body { tracking_id: 7, tracking_state: 2, ..Default::default() };
-        body.joints[3] = Joint { x: 0.1, y: 0.5, z: 2.0, state: 2 };
-        round_trip(Skeletons { header: Header::new(33_000_000, "kinect"), bodies: vec![body] });
+        let mut body = Body {
+            tracking_id: 7,
+            tracking_state: 2,
+            ..Default::default()
+        };
+        body.joints[3] = Joint {
+            x: 0.1,
+            y: 0.5,
+            z: 2.0,
+            state: 2,
+        };
+        round_trip(Skeletons {
+            header: Header::new(33_000_000, "kinect"),
+            bodies: vec![body],
+        });
         round_trip(Image {
             header: Header::new(5, "rgb"),
             height: 2,

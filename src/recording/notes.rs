@@ -112,7 +112,8 @@ pub fn to_csv(notes: &[Note]) -> String {
     for n in notes {
         let (event, arg) = n.event.columns();
         let t = format!("{:.3}", n.time_nanos as f64 / 1e9);
-        w.write_record([t.as_str(), &n.participant, event, &arg, &n.text]).expect("in-memory write");
+        w.write_record([t.as_str(), &n.participant, event, &arg, &n.text])
+            .expect("in-memory write");
     }
     String::from_utf8(w.into_inner().expect("in-memory flush")).expect("utf-8 csv")
 }
@@ -124,9 +125,18 @@ pub fn parse_csv(
     source: &Path,
     session: Option<(i64, i64)>,
 ) -> Result<Vec<Note>, NotesError> {
-    let err = |line: usize, message: String| NotesError { path: source.to_path_buf(), line, message };
-    let mut r = csv::ReaderBuilder::new().flexible(false).from_reader(text.as_bytes());
-    let header = r.headers().map_err(|e| err(1, format!("unreadable header: {e}")))?.clone();
+    let err = |line: usize, message: String| NotesError {
+        path: source.to_path_buf(),
+        line,
+        message,
+    };
+    let mut r = csv::ReaderBuilder::new()
+        .flexible(false)
+        .from_reader(text.as_bytes());
+    let header = r
+        .headers()
+        .map_err(|e| err(1, format!("unreadable header: {e}")))?
+        .clone();
     let cols: Vec<&str> = header.iter().collect();
     if cols != HEADER {
         return Err(err(1, format!("header is {cols:?}, expected {HEADER:?}")));
@@ -152,7 +162,10 @@ pub fn parse_csv(
         };
         let task = || {
             Task::parse(arg).ok_or_else(|| {
-                err(line, format!("task {arg:?} is not interact, sink, cross, cards or sit"))
+                err(
+                    line,
+                    format!("task {arg:?} is not interact, sink, cross, cards or sit"),
+                )
             })
         };
         let event = match rec[2].trim() {
@@ -197,8 +210,11 @@ pub fn parse_csv(
 
 /// Reads a notes file from disk.
 pub fn read_file(path: &Path, session: Option<(i64, i64)>) -> Result<Vec<Note>, NotesError> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| NotesError { path: path.to_path_buf(), line: 0, message: e.to_string() })?;
+    let text = std::fs::read_to_string(path).map_err(|e| NotesError {
+        path: path.to_path_buf(),
+        line: 0,
+        message: e.to_string(),
+    })?;
     parse_csv(&text, path, session)
 }
 
@@ -209,20 +225,48 @@ mod tests {
     #[test]
     fn notes_round_trip_and_errors_name_the_line() {
         let notes = vec![
-            Note { time_nanos: 10_000_000_000, participant: String::new(), event: NoteEvent::SessionStart, text: String::new() },
-            Note { time_nanos: 12_500_000_000, participant: "P03".into(), event: NoteEvent::Enter(Door::B), text: "by B, with coat".into() },
-            Note { time_nanos: 20_000_000_000, participant: "P03".into(), event: NoteEvent::TaskAsked(Task::Interact), text: String::new() },
+            Note {
+                time_nanos: 10_000_000_000,
+                participant: String::new(),
+                event: NoteEvent::SessionStart,
+                text: String::new(),
+            },
+            Note {
+                time_nanos: 12_500_000_000,
+                participant: "P03".into(),
+                event: NoteEvent::Enter(Door::B),
+                text: "by B, with coat".into(),
+            },
+            Note {
+                time_nanos: 20_000_000_000,
+                participant: "P03".into(),
+                event: NoteEvent::TaskAsked(Task::Interact),
+                text: String::new(),
+            },
         ];
         let csv = to_csv(&notes);
-        let back = parse_csv(&csv, Path::new("n.csv"), Some((10_000_000_000, 30_000_000_000))).unwrap();
+        let back = parse_csv(
+            &csv,
+            Path::new("n.csv"),
+            Some((10_000_000_000, 30_000_000_000)),
+        )
+        .unwrap();
         assert_eq!(back, notes);
 
         let bad = csv.replace("task_asked", "dance");
         let e = parse_csv(&bad, Path::new("n.csv"), None).unwrap_err();
         assert_eq!(e.line, 4);
-        assert!(e.to_string().contains("n.csv:4: unknown event \"dance\""), "{e}");
+        assert!(
+            e.to_string().contains("n.csv:4: unknown event \"dance\""),
+            "{e}"
+        );
 
-        let e = parse_csv(&csv, Path::new("n.csv"), Some((15_000_000_000, 30_000_000_000))).unwrap_err();
+        let e = parse_csv(
+            &csv,
+            Path::new("n.csv"),
+            Some((15_000_000_000, 30_000_000_000)),
+        )
+        .unwrap_err();
         assert_eq!(e.line, 2);
         assert!(e.message.contains("outside the session"));
     }

@@ -91,7 +91,10 @@ impl Recording {
             let md = mcap::read::metadata(&map, idx).map_err(|e| RecordingError::mcap(path, e))?;
             if md.name == SESSION_METADATA {
                 session = SessionInfo::from_metadata(&md.metadata).map_err(|detail| {
-                    RecordingError::Corrupt { path: path.to_path_buf(), detail }
+                    RecordingError::Corrupt {
+                        path: path.to_path_buf(),
+                        detail,
+                    }
                 })?;
             } else if md.name == NOTES_METADATA {
                 notes_csv = md.metadata.get("csv").cloned();
@@ -106,7 +109,14 @@ impl Recording {
                 .unwrap_or_default();
             channels.insert(ch.topic.clone(), (name, enc, ch.message_encoding.clone()));
         }
-        Ok(Self { path: path.to_path_buf(), map, topics: topics.clone(), session, notes_csv, channels })
+        Ok(Self {
+            path: path.to_path_buf(),
+            map,
+            topics: topics.clone(),
+            session,
+            notes_csv,
+            channels,
+        })
     }
 
     pub fn path(&self) -> &Path {
@@ -144,7 +154,8 @@ impl Recording {
                 },
             );
         }
-        let stream = mcap::MessageStream::new(&self.map).map_err(|e| RecordingError::mcap(&self.path, e))?;
+        let stream =
+            mcap::MessageStream::new(&self.map).map_err(|e| RecordingError::mcap(&self.path, e))?;
         for m in stream {
             let m = m.map_err(|e| RecordingError::mcap(&self.path, e))?;
             if let Some(c) = out.get_mut(&m.channel.topic) {
@@ -158,14 +169,21 @@ impl Recording {
     }
 
     /// Every message of the given topics, in file order, in one pass over the file.
-    pub fn read_raw(&self, topics: &[&str]) -> Result<HashMap<String, Vec<RawMessage>>, RecordingError> {
+    pub fn read_raw(
+        &self,
+        topics: &[&str],
+    ) -> Result<HashMap<String, Vec<RawMessage>>, RecordingError> {
         let mut out: HashMap<String, Vec<RawMessage>> =
             topics.iter().map(|t| (t.to_string(), Vec::new())).collect();
-        let stream = mcap::MessageStream::new(&self.map).map_err(|e| RecordingError::mcap(&self.path, e))?;
+        let stream =
+            mcap::MessageStream::new(&self.map).map_err(|e| RecordingError::mcap(&self.path, e))?;
         for m in stream {
             let m = m.map_err(|e| RecordingError::mcap(&self.path, e))?;
             if let Some(v) = out.get_mut(&m.channel.topic) {
-                v.push(RawMessage { log_time_nanos: m.log_time as i64, data: m.data.into_owned() });
+                v.push(RawMessage {
+                    log_time_nanos: m.log_time as i64,
+                    data: m.data.into_owned(),
+                });
             }
         }
         Ok(out)
@@ -180,7 +198,11 @@ impl Recording {
         stamp_of: impl Fn(&T) -> i64,
     ) -> Result<Vec<Stamped<T>>, RecordingError> {
         self.expect_schema(topic, T::SCHEMA_NAME)?;
-        let offset = if self.topics.on_kinect_clock(topic) { self.session.kinect_clock_offset_nanos } else { 0 };
+        let offset = if self.topics.on_kinect_clock(topic) {
+            self.session.kinect_clock_offset_nanos
+        } else {
+            0
+        };
         let mut out = Vec::with_capacity(raw.len());
         let mut prev = i64::MIN;
         for (index, r) in raw.iter().enumerate() {
@@ -223,7 +245,10 @@ impl Recording {
 
     fn expect_schema(&self, topic: &str, expected: &str) -> Result<(), RecordingError> {
         match self.channels.get(topic) {
-            None => Err(RecordingError::MissingChannel { path: self.path.clone(), topic: topic.into() }),
+            None => Err(RecordingError::MissingChannel {
+                path: self.path.clone(),
+                topic: topic.into(),
+            }),
             Some((name, _, enc)) if name == expected && enc == "cdr" => Ok(()),
             Some((name, _, enc)) => Err(RecordingError::UnknownSchema {
                 path: self.path.clone(),
@@ -235,23 +260,37 @@ impl Recording {
     }
 
     /// Laser scans from `raw`, accepting ROS 2 CDR and ROS 1 encodings.
-    pub fn decode_laser(&self, raw: &[RawMessage]) -> Result<Vec<Stamped<LaserScan>>, RecordingError> {
+    pub fn decode_laser(
+        &self,
+        raw: &[RawMessage],
+    ) -> Result<Vec<Stamped<LaserScan>>, RecordingError> {
         let topic = self.topics.laser.clone();
         match self.channels.get(&topic) {
-            Some((name, _, enc)) if enc == "ros1" && (name == "sensor_msgs/LaserScan" || name == LaserScan::SCHEMA_NAME) => {
+            Some((name, _, enc))
+                if enc == "ros1"
+                    && (name == "sensor_msgs/LaserScan" || name == LaserScan::SCHEMA_NAME) =>
+            {
                 let mut out = Vec::with_capacity(raw.len());
                 let mut prev = i64::MIN;
                 for (index, r) in raw.iter().enumerate() {
-                    let msg = ros1::decode_laser_scan(&r.data).map_err(|source| RecordingError::Decode {
-                        path: self.path.clone(),
-                        topic: topic.clone(),
-                        index,
-                        log_time_nanos: r.log_time_nanos,
-                        source,
+                    let msg = ros1::decode_laser_scan(&r.data).map_err(|source| {
+                        RecordingError::Decode {
+                            path: self.path.clone(),
+                            topic: topic.clone(),
+                            index,
+                            log_time_nanos: r.log_time_nanos,
+                            source,
+                        }
                     })?;
                     let t = msg.header.stamp_nanos;
                     if t < prev {
-                        return Err(RecordingError::Unsorted { path: self.path.clone(), topic: topic.clone(), index, time_nanos: t, previous_nanos: prev });
+                        return Err(RecordingError::Unsorted {
+                            path: self.path.clone(),
+                            topic: topic.clone(),
+                            index,
+                            time_nanos: t,
+                            previous_nanos: prev,
+                        });
                     }
                     prev = t;
                     out.push(Stamped { time_nanos: t, msg });
@@ -266,7 +305,10 @@ impl Recording {
     pub fn laser_scans(&self) -> Result<Vec<Stamped<LaserScan>>, RecordingError> {
         let topic = self.topics.laser.clone();
         if !self.has_topic(&topic) {
-            return Err(RecordingError::MissingChannel { path: self.path.clone(), topic });
+            return Err(RecordingError::MissingChannel {
+                path: self.path.clone(),
+                topic,
+            });
         }
         let mut raw = self.read_raw(&[&topic])?;
         self.decode_laser(&raw.remove(&topic).unwrap_or_default())
@@ -287,6 +329,8 @@ impl Recording {
     pub fn notes(&self) -> Option<Result<Vec<Note>, notes::NotesError>> {
         let span = (self.session.end_nanos > self.session.start_nanos)
             .then_some((self.session.start_nanos, self.session.end_nanos));
-        self.notes_csv.as_ref().map(|csv| notes::parse_csv(csv, &self.path, span))
+        self.notes_csv
+            .as_ref()
+            .map(|csv| notes::parse_csv(csv, &self.path, span))
     }
 }

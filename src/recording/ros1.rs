@@ -14,7 +14,10 @@ impl<'a> Ros1Reader<'a> {
         if self.pos + n > self.data.len() {
             return Err(CdrError {
                 offset: self.pos,
-                what: format!("{what}: needs {n} bytes, {} left", self.data.len() - self.pos),
+                what: format!(
+                    "{what}: needs {n} bytes, {} left",
+                    self.data.len() - self.pos
+                ),
             });
         }
         let s = &self.data[self.pos..self.pos + n];
@@ -22,10 +25,14 @@ impl<'a> Ros1Reader<'a> {
         Ok(s)
     }
     fn u32(&mut self) -> Result<u32, CdrError> {
-        Ok(u32::from_le_bytes(self.take(4, "uint32")?.try_into().unwrap()))
+        Ok(u32::from_le_bytes(
+            self.take(4, "uint32")?.try_into().unwrap(),
+        ))
     }
     fn f32(&mut self) -> Result<f32, CdrError> {
-        Ok(f32::from_le_bytes(self.take(4, "float32")?.try_into().unwrap()))
+        Ok(f32::from_le_bytes(
+            self.take(4, "float32")?.try_into().unwrap(),
+        ))
     }
     fn string(&mut self) -> Result<String, CdrError> {
         let n = self.u32()? as usize;
@@ -35,19 +42,28 @@ impl<'a> Ros1Reader<'a> {
     fn f32_seq(&mut self) -> Result<Vec<f32>, CdrError> {
         let n = self.u32()? as usize;
         let raw = self.take(n * 4, "float32[]")?;
-        Ok(raw.chunks_exact(4).map(|c| f32::from_le_bytes(c.try_into().unwrap())).collect())
+        Ok(raw
+            .chunks_exact(4)
+            .map(|c| f32::from_le_bytes(c.try_into().unwrap()))
+            .collect())
     }
 }
 
 /// Decodes a ROS 1 `sensor_msgs/LaserScan`.
 pub fn decode_laser_scan(payload: &[u8]) -> Result<LaserScan, CdrError> {
-    let mut r = Ros1Reader { data: payload, pos: 0 };
+    let mut r = Ros1Reader {
+        data: payload,
+        pos: 0,
+    };
     let _seq = r.u32()?;
     let sec = r.u32()? as i64;
     let nsec = r.u32()? as i64;
     let frame_id = r.string()?;
     Ok(LaserScan {
-        header: Header { stamp_nanos: sec * 1_000_000_000 + nsec, frame_id },
+        header: Header {
+            stamp_nanos: sec * 1_000_000_000 + nsec,
+            frame_id,
+        },
         angle_min: r.f32()?,
         angle_max: r.f32()?,
         angle_increment: r.f32()?,
@@ -68,7 +84,15 @@ pub fn encode_laser_scan(m: &LaserScan) -> Vec<u8> {
     b.extend_from_slice(&(m.header.stamp_nanos.rem_euclid(1_000_000_000) as u32).to_le_bytes());
     b.extend_from_slice(&(m.header.frame_id.len() as u32).to_le_bytes());
     b.extend_from_slice(m.header.frame_id.as_bytes());
-    for v in [m.angle_min, m.angle_max, m.angle_increment, m.time_increment, m.scan_time, m.range_min, m.range_max] {
+    for v in [
+        m.angle_min,
+        m.angle_max,
+        m.angle_increment,
+        m.time_increment,
+        m.scan_time,
+        m.range_min,
+        m.range_max,
+    ] {
         b.extend_from_slice(&v.to_le_bytes());
     }
     for seq in [&m.ranges, &m.intensities] {

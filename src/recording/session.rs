@@ -30,7 +30,10 @@ impl SessionInfo {
         m.insert("session_id".into(), self.session_id.clone());
         m.insert("scenario".into(), self.scenario.to_string());
         m.insert("participants".into(), self.participants.join(","));
-        m.insert("kinect_clock_offset_nanos".into(), self.kinect_clock_offset_nanos.to_string());
+        m.insert(
+            "kinect_clock_offset_nanos".into(),
+            self.kinect_clock_offset_nanos.to_string(),
+        );
         m.insert("start_nanos".into(), self.start_nanos.to_string());
         m.insert("end_nanos".into(), self.end_nanos.to_string());
         m
@@ -39,13 +42,15 @@ impl SessionInfo {
     /// Reads the record back; a missing key keeps its default, a malformed number is an error
     /// naming the key.
     pub fn from_metadata(m: &BTreeMap<String, String>) -> Result<Self, String> {
-        fn num<T: std::str::FromStr>(m: &BTreeMap<String, String>, k: &str) -> Result<T, String>
-        where
-            T: Default,
-        {
+        fn num<T: std::str::FromStr + Default>(
+            m: &BTreeMap<String, String>,
+            k: &str,
+        ) -> Result<T, String> {
             match m.get(k) {
                 None => Ok(T::default()),
-                Some(v) => v.parse().map_err(|_| format!("metadata key {k}={v:?} is not a number")),
+                Some(v) => v
+                    .parse()
+                    .map_err(|_| format!("metadata key {k}={v:?} is not a number")),
             }
         }
         Ok(Self {
@@ -53,7 +58,12 @@ impl SessionInfo {
             scenario: num(m, "scenario")?,
             participants: m
                 .get("participants")
-                .map(|p| p.split(',').filter(|s| !s.is_empty()).map(String::from).collect())
+                .map(|p| {
+                    p.split(',')
+                        .filter(|s| !s.is_empty())
+                        .map(String::from)
+                        .collect()
+                })
                 .unwrap_or_default(),
             kinect_clock_offset_nanos: num(m, "kinect_clock_offset_nanos")?,
             start_nanos: num(m, "start_nanos")?,

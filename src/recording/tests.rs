@@ -39,7 +39,10 @@ fn write_sample(path: &std::path::Path) {
         let t = 10_000_000_000 + i * 80_000_000;
         w.write(&topics.laser, t, &scan(t, 541)).unwrap();
         // Kinect stamps are relative: robot time t is kinect time t - offset
-        let k = Skeletons { header: Header::new(t - 5_000_000_000, "kinect"), bodies: vec![] };
+        let k = Skeletons {
+            header: Header::new(t - 5_000_000_000, "kinect"),
+            bodies: vec![],
+        };
         w.write(&topics.skeletons, t, &k).unwrap();
     }
     w.finish().unwrap();
@@ -56,8 +59,14 @@ fn written_recording_reads_back_on_the_robot_clock() {
     let scans = rec.laser_scans().unwrap();
     assert_eq!(scans.len(), 10);
     assert_eq!(scans[3].msg, scan(10_240_000_000, 541));
-    let sk = rec.read::<Skeletons>("/kinect/skeletons", |m| m.header.stamp_nanos).unwrap().unwrap();
-    assert_eq!(sk[0].time_nanos, 10_000_000_000, "kinect clock shifted by the offset");
+    let sk = rec
+        .read::<Skeletons>("/kinect/skeletons", |m| m.header.stamp_nanos)
+        .unwrap()
+        .unwrap();
+    assert_eq!(
+        sk[0].time_nanos, 10_000_000_000,
+        "kinect clock shifted by the offset"
+    );
     let ch = rec.channels().unwrap();
     assert_eq!(ch.len(), 2);
     assert_eq!(ch[0].topic, "/kinect/skeletons");
@@ -75,11 +84,19 @@ fn truncated_recording_is_a_clear_error() {
     let bytes = std::fs::read(&path).unwrap();
     let cut = dir.path().join("cut.mcap");
     std::fs::write(&cut, &bytes[..bytes.len() / 2]).unwrap();
-    let err = Recording::open(&cut, &Topics::default()).err().expect("truncated file must fail");
+    let err = Recording::open(&cut, &Topics::default())
+        .err()
+        .expect("truncated file must fail");
     let msg = err.to_string();
-    assert!(msg.contains("cut.mcap") && msg.contains("truncated"), "{msg}");
+    assert!(
+        msg.contains("cut.mcap") && msg.contains("truncated"),
+        "{msg}"
+    );
     std::fs::write(&cut, b"hello world, not mcap").unwrap();
-    let msg = Recording::open(&cut, &Topics::default()).err().unwrap().to_string();
+    let msg = Recording::open(&cut, &Topics::default())
+        .err()
+        .unwrap()
+        .to_string();
     assert!(msg.contains("bad magic"), "{msg}");
 }
 
@@ -89,16 +106,37 @@ fn wrong_schema_and_bad_payload_are_named() {
     let path = dir.path().join("odd.mcap");
     let mut w = RecordingWriter::create(&path, &WriterOptions::default()).unwrap();
     // a Touch on the laser topic
-    w.write("/scan", 1, &Touch { header: Header::new(1, "tablet"), x: 0.5, y: 0.5 }).unwrap();
+    w.write(
+        "/scan",
+        1,
+        &Touch {
+            header: Header::new(1, "tablet"),
+            x: 0.5,
+            y: 0.5,
+        },
+    )
+    .unwrap();
     w.finish().unwrap();
     let rec = Recording::open(&path, &Topics::default()).unwrap();
     let msg = rec.laser_scans().unwrap_err().to_string();
-    assert!(msg.contains("/scan") && msg.contains("engage_msgs/msg/Touch"), "{msg}");
-    assert!(rec.read::<Skeletons>("/kinect/skeletons", |m| m.header.stamp_nanos).unwrap().is_none());
+    assert!(
+        msg.contains("/scan") && msg.contains("engage_msgs/msg/Touch"),
+        "{msg}"
+    );
+    assert!(rec
+        .read::<Skeletons>("/kinect/skeletons", |m| m.header.stamp_nanos)
+        .unwrap()
+        .is_none());
 
     // a Touch decoded as a Skeletons payload: decode error with topic and index
-    let raw = vec![RawMessage { log_time_nanos: 7, data: vec![0, 1, 0, 0, 1] }];
-    let e = rec.decode::<Touch>("/scan", &raw, |m| m.header.stamp_nanos).unwrap_err().to_string();
+    let raw = vec![RawMessage {
+        log_time_nanos: 7,
+        data: vec![0, 1, 0, 0, 1],
+    }];
+    let e = rec
+        .decode::<Touch>("/scan", &raw, |m| m.header.stamp_nanos)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("message 0") && e.contains("/scan"), "{e}");
 }
 
@@ -112,7 +150,10 @@ fn unsorted_stamps_are_an_error() {
     w.finish().unwrap();
     let rec = Recording::open(&path, &Topics::default()).unwrap();
     let e = rec.laser_scans().unwrap_err().to_string();
-    assert!(e.contains("message 1") && e.contains("before the previous"), "{e}");
+    assert!(
+        e.contains("message 1") && e.contains("before the previous"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -120,12 +161,29 @@ fn ros1_laser_scans_read_too() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("r1.mcap");
     let file = std::io::BufWriter::new(std::fs::File::create(&path).unwrap());
-    let mut w = mcap::WriteOptions::new().profile("ros1").create(file).unwrap();
-    let schema = w.add_schema("sensor_msgs/LaserScan", "ros1msg", ros1::LASER_SCAN_DEF.as_bytes()).unwrap();
-    let ch = w.add_channel(schema, "/scan", "ros1", &Default::default()).unwrap();
+    let mut w = mcap::WriteOptions::new()
+        .profile("ros1")
+        .create(file)
+        .unwrap();
+    let schema = w
+        .add_schema(
+            "sensor_msgs/LaserScan",
+            "ros1msg",
+            ros1::LASER_SCAN_DEF.as_bytes(),
+        )
+        .unwrap();
+    let ch = w
+        .add_channel(schema, "/scan", "ros1", &Default::default())
+        .unwrap();
     let s = scan(1_000_000_000, 30);
-    let header = mcap::records::MessageHeader { channel_id: ch, sequence: 1, log_time: 1_000_000_000, publish_time: 1_000_000_000 };
-    w.write_to_known_channel(&header, &ros1::encode_laser_scan(&s)).unwrap();
+    let header = mcap::records::MessageHeader {
+        channel_id: ch,
+        sequence: 1,
+        log_time: 1_000_000_000,
+        publish_time: 1_000_000_000,
+    };
+    w.write_to_known_channel(&header, &ros1::encode_laser_scan(&s))
+        .unwrap();
     w.finish().unwrap();
     drop(w);
     let rec = Recording::open(&path, &Topics::default()).unwrap();

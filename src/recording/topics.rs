@@ -50,9 +50,15 @@ impl Default for Topics {
 impl Topics {
     /// Topics whose header stamps are on the Kinect's relative clock.
     pub fn on_kinect_clock(&self, topic: &str) -> bool {
-        [&self.skeletons, &self.rgb, &self.rgb_compressed, &self.audio, &self.sound_source]
-            .iter()
-            .any(|t| t.as_str() == topic)
+        [
+            &self.skeletons,
+            &self.rgb,
+            &self.rgb_compressed,
+            &self.audio,
+            &self.sound_source,
+        ]
+        .iter()
+        .any(|t| t.as_str() == topic)
     }
 }
 

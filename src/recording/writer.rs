@@ -26,7 +26,10 @@ pub struct WriterOptions {
 
 impl Default for WriterOptions {
     fn default() -> Self {
-        Self { chunk_size: 4 << 20, zstd_level: 3 }
+        Self {
+            chunk_size: 4 << 20,
+            zstd_level: 3,
+        }
     }
 }
 
@@ -41,7 +44,10 @@ pub struct RecordingWriter {
 impl RecordingWriter {
     /// Starts a recording that will be at `path` once finished.
     pub fn create(path: &Path, options: &WriterOptions) -> Result<Self, RecordingError> {
-        let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+        let dir = path
+            .parent()
+            .filter(|p| !p.as_os_str().is_empty())
+            .unwrap_or(Path::new("."));
         std::fs::create_dir_all(dir).map_err(|e| RecordingError::io(dir, e))?;
         let tmp = tempfile::Builder::new()
             .prefix(".engage-")
@@ -56,7 +62,12 @@ impl RecordingWriter {
             .chunk_size(Some(options.chunk_size))
             .create(BufWriter::new(tmp))
             .map_err(|e| RecordingError::mcap(path, e))?;
-        Ok(Self { inner, path: path.to_path_buf(), channels: HashMap::new(), sequences: HashMap::new() })
+        Ok(Self {
+            inner,
+            path: path.to_path_buf(),
+            channels: HashMap::new(),
+            sequences: HashMap::new(),
+        })
     }
 
     fn channel<T: RosMessage>(&mut self, topic: &str) -> Result<u16, RecordingError> {
@@ -99,7 +110,10 @@ impl RecordingWriter {
     /// Writes the session metadata record.
     pub fn write_session(&mut self, info: &SessionInfo) -> Result<(), RecordingError> {
         self.inner
-            .write_metadata(&Metadata { name: SESSION_METADATA.into(), metadata: info.to_metadata() })
+            .write_metadata(&Metadata {
+                name: SESSION_METADATA.into(),
+                metadata: info.to_metadata(),
+            })
             .map_err(|e| RecordingError::mcap(&self.path, e))
     }
 
@@ -108,17 +122,27 @@ impl RecordingWriter {
         let mut m = BTreeMap::new();
         m.insert("csv".to_string(), notes::to_csv(notes));
         self.inner
-            .write_metadata(&Metadata { name: NOTES_METADATA.into(), metadata: m })
+            .write_metadata(&Metadata {
+                name: NOTES_METADATA.into(),
+                metadata: m,
+            })
             .map_err(|e| RecordingError::mcap(&self.path, e))
     }
 
     /// Writes the summary and indexes and moves the file into place.
     pub fn finish(mut self) -> Result<PathBuf, RecordingError> {
-        self.inner.finish().map_err(|e| RecordingError::mcap(&self.path, e))?;
+        self.inner
+            .finish()
+            .map_err(|e| RecordingError::mcap(&self.path, e))?;
         let buf = self.inner.into_inner();
-        let tmp = buf.into_inner().map_err(|e| RecordingError::io(&self.path, e.into_error()))?;
-        tmp.as_file().sync_all().map_err(|e| RecordingError::io(&self.path, e))?;
-        tmp.persist(&self.path).map_err(|e| RecordingError::io(&self.path, e.error))?;
+        let tmp = buf
+            .into_inner()
+            .map_err(|e| RecordingError::io(&self.path, e.into_error()))?;
+        tmp.as_file()
+            .sync_all()
+            .map_err(|e| RecordingError::io(&self.path, e))?;
+        tmp.persist(&self.path)
+            .map_err(|e| RecordingError::io(&self.path, e.error))?;
         Ok(self.path)
     }
 }

@@ -56,7 +56,10 @@ const W: u32 = 800;
 const H: u32 = 500;
 
 fn fig_err(name: &str, e: impl std::fmt::Display) -> ReportError {
-    ReportError::Figure { name: name.to_string(), detail: e.to_string() }
+    ReportError::Figure {
+        name: name.to_string(),
+        detail: e.to_string(),
+    }
 }
 
 fn bounds(values: impl Iterator<Item = f64>) -> (f64, f64) {
@@ -81,15 +84,27 @@ impl LineChart {
         {
             let root = SVGBackend::with_string(&mut out, (W, H)).into_drawing_area();
             root.fill(&WHITE).map_err(|e| fig_err(&self.title, e))?;
-            let (x0, x1) = bounds(self.series.iter().flat_map(|s| s.points.iter().map(|p| p.0)));
+            let (x0, x1) = bounds(
+                self.series
+                    .iter()
+                    .flat_map(|s| s.points.iter().map(|p| p.0)),
+            );
             let (y0, y1) = self.y_range.unwrap_or_else(|| {
-                let (a, b) = bounds(self.series.iter().flat_map(|s| s.points.iter().map(|p| p.1)));
+                let (a, b) = bounds(
+                    self.series
+                        .iter()
+                        .flat_map(|s| s.points.iter().map(|p| p.1)),
+                );
                 let pad = (b - a) * 0.05;
                 (a - pad, b + pad)
             });
             let tx = |x: f64| -> f64 {
                 let v = if self.log_x { x.max(1e-9).log10() } else { x };
-                if self.reverse_x { -v } else { v }
+                if self.reverse_x {
+                    -v
+                } else {
+                    v
+                }
             };
             let (a, b) = (tx(x0), tx(x1));
             let (xa, xb) = if a <= b { (a, b) } else { (b, a) };
@@ -97,7 +112,11 @@ impl LineChart {
             let reverse = self.reverse_x;
             let untx = move |v: f64| -> f64 {
                 let v = if reverse { -v } else { v };
-                if log_x { 10f64.powf(v) } else { v }
+                if log_x {
+                    10f64.powf(v)
+                } else {
+                    v
+                }
             };
             let mut chart = ChartBuilder::on(&root)
                 .caption(&self.title, ("sans-serif", 22))
@@ -112,7 +131,11 @@ impl LineChart {
                 .y_desc(&self.y_label)
                 .x_label_formatter(&|v| {
                     let x = untx(*v);
-                    if x.abs() >= 100.0 || (x - x.round()).abs() < 1e-6 { format!("{:.0}", x) } else { format!("{x:.2}") }
+                    if x.abs() >= 100.0 || (x - x.round()).abs() < 1e-6 {
+                        format!("{:.0}", x)
+                    } else {
+                        format!("{x:.2}")
+                    }
                 })
                 .draw()
                 .map_err(|e| fig_err(&self.title, e))?;
@@ -159,7 +182,13 @@ impl BarChart {
         {
             let root = SVGBackend::with_string(&mut out, (W, H)).into_drawing_area();
             root.fill(&WHITE).map_err(|e| fig_err(&self.title, e))?;
-            let ymax = self.series.iter().flat_map(|s| s.1.iter().copied()).fold(0.0f64, f64::max).max(1e-9) * 1.15;
+            let ymax = self
+                .series
+                .iter()
+                .flat_map(|s| s.1.iter().copied())
+                .fold(0.0f64, f64::max)
+                .max(1e-9)
+                * 1.15;
             let nc = self.categories.len().max(1);
             let ns = self.series.len().max(1);
             let mut chart = ChartBuilder::on(&root)
@@ -176,7 +205,11 @@ impl BarChart {
                 .x_labels(nc * 2 + 1)
                 .x_label_formatter(&|v| {
                     let i = (*v - 0.5).round();
-                    if (*v - 0.5 - i).abs() < 0.01 && i >= 0.0 { cats.get(i as usize).cloned().unwrap_or_default() } else { String::new() }
+                    if (*v - 0.5 - i).abs() < 0.01 && i >= 0.0 {
+                        cats.get(i as usize).cloned().unwrap_or_default()
+                    } else {
+                        String::new()
+                    }
                 })
                 .y_desc(&self.y_label)
                 .draw()
@@ -191,11 +224,17 @@ impl BarChart {
                     }))
                     .map_err(|e| fig_err(&self.title, e))?
                     .label(name.clone())
-                    .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 12, y + 5)], color.filled()));
+                    .legend(move |(x, y)| {
+                        Rectangle::new([(x, y - 5), (x + 12, y + 5)], color.filled())
+                    });
                 for (ci, &v) in vals.iter().enumerate() {
                     let x = ci as f64 + 0.1 + si as f64 * width;
                     chart
-                        .draw_series(std::iter::once(Text::new(format!("{v:.1}"), (x, v + ymax * 0.02), ("sans-serif", 13))))
+                        .draw_series(std::iter::once(Text::new(
+                            format!("{v:.1}"),
+                            (x, v + ymax * 0.02),
+                            ("sans-serif", 13),
+                        )))
                         .map_err(|e| fig_err(&self.title, e))?;
                 }
             }
@@ -226,12 +265,21 @@ fn fontdb() -> Arc<resvg::usvg::fontdb::Database> {
 
 /// Rasterises an SVG document to PNG bytes with the embedded font.
 pub fn svg_to_png(svg: &str) -> Result<Vec<u8>, ReportError> {
-    let opt = resvg::usvg::Options { font_family: "DejaVu Sans".into(), fontdb: fontdb(), ..Default::default() };
+    let opt = resvg::usvg::Options {
+        font_family: "DejaVu Sans".into(),
+        fontdb: fontdb(),
+        ..Default::default()
+    };
     let tree = resvg::usvg::Tree::from_str(svg, &opt).map_err(|e| fig_err("svg", e))?;
     let size = tree.size().to_int_size();
-    let mut pixmap = resvg::tiny_skia::Pixmap::new(size.width(), size.height()).ok_or_else(|| fig_err("svg", "empty size"))?;
+    let mut pixmap = resvg::tiny_skia::Pixmap::new(size.width(), size.height())
+        .ok_or_else(|| fig_err("svg", "empty size"))?;
     pixmap.fill(resvg::tiny_skia::Color::WHITE);
-    resvg::render(&tree, resvg::tiny_skia::Transform::default(), &mut pixmap.as_mut());
+    resvg::render(
+        &tree,
+        resvg::tiny_skia::Transform::default(),
+        &mut pixmap.as_mut(),
+    );
     pixmap.encode_png().map_err(|e| fig_err("png", e))
 }
 
@@ -246,8 +294,18 @@ mod tests {
             x_label: "features".into(),
             y_label: "precision".into(),
             series: vec![
-                Series { name: "all".into(), points: (1..=32).map(|k| (k as f64, 0.5 + k as f64 / 100.0)).collect(), reference: false },
-                Series { name: "telemeter".into(), points: vec![(1.0, 0.6), (32.0, 0.6)], reference: true },
+                Series {
+                    name: "all".into(),
+                    points: (1..=32)
+                        .map(|k| (k as f64, 0.5 + k as f64 / 100.0))
+                        .collect(),
+                    reference: false,
+                },
+                Series {
+                    name: "telemeter".into(),
+                    points: vec![(1.0, 0.6), (32.0, 0.6)],
+                    reference: true,
+                },
             ],
             y_range: Some((0.0, 1.0)),
             log_x: false,
@@ -260,7 +318,10 @@ mod tests {
         assert_eq!((img.width(), img.height()), (W, H));
         // text was drawn: some dark pixels exist in the title band
         let rgb = img.to_rgb8();
-        let dark = (0..W).flat_map(|x| (5..35).map(move |y| (x, y))).filter(|&(x, y)| rgb.get_pixel(x, y)[0] < 100).count();
+        let dark = (0..W)
+            .flat_map(|x| (5..35).map(move |y| (x, y)))
+            .filter(|&(x, y)| rgb.get_pixel(x, y)[0] < 100)
+            .count();
         assert!(dark > 50, "title text rendered ({dark} dark pixels)");
     }
 

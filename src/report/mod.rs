@@ -13,7 +13,10 @@ pub use table::ReportTable;
 #[derive(Debug, thiserror::Error)]
 pub enum ReportError {
     #[error("{path}: {source}")]
-    Io { path: std::path::PathBuf, source: std::io::Error },
+    Io {
+        path: std::path::PathBuf,
+        source: std::io::Error,
+    },
     #[error("figure {name}: {detail}")]
     Figure { name: String, detail: String },
 }

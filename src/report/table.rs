@@ -51,10 +51,17 @@ impl ReportTable {
     pub fn to_markdown(&self) -> String {
         let mut s = String::new();
         s.push_str(&format!("| {} |\n", self.header.join(" | ")));
-        s.push_str(&format!("|{}\n", self.header.iter().map(|_| "---|").collect::<String>()));
+        s.push_str(&format!(
+            "|{}\n",
+            self.header.iter().map(|_| "---|").collect::<String>()
+        ));
         for (i, r) in self.rows.iter().enumerate() {
             if let Some((_, g)) = self.groups.iter().find(|(at, _)| *at == i) {
-                s.push_str(&format!("| *{}* |{}\n", g, " |".repeat(self.header.len() - 1)));
+                s.push_str(&format!(
+                    "| *{}* |{}\n",
+                    g,
+                    " |".repeat(self.header.len() - 1)
+                ));
             }
             let cells: Vec<String> = if self.highlight.contains(&i) {
                 r.iter().map(|c| format!("**{c}**")).collect()
@@ -73,19 +80,32 @@ impl ReportTable {
         s.push_str("% requires \\usepackage[table]{xcolor}\n");
         s.push_str("\\begin{table}[htbp]\n\\centering\n");
         s.push_str(&format!("\\caption{{{}}}\n", latex_escape(&self.caption)));
-        s.push_str(&format!("\\label{{tab:{}}}\n", latex_escape(&self.name).replace('\\', "")));
-        s.push_str(&format!("\\begin{{tabular}}{{{}}}\n\\hline\n", vec!["c"; ncol].join(" ")));
+        s.push_str(&format!(
+            "\\label{{tab:{}}}\n",
+            latex_escape(&self.name).replace('\\', "")
+        ));
+        s.push_str(&format!(
+            "\\begin{{tabular}}{{{}}}\n\\hline\n",
+            vec!["c"; ncol].join(" ")
+        ));
         let head: Vec<String> = self.header.iter().map(|h| latex_escape(h)).collect();
         s.push_str(&format!("{} \\\\ \\hline\n", head.join(" & ")));
         for (i, r) in self.rows.iter().enumerate() {
             if let Some((_, g)) = self.groups.iter().find(|(at, _)| *at == i) {
-                s.push_str(&format!("\\multicolumn{{{ncol}}}{{c}}{{\\textbf{{{}}}}} \\\\ \\hline\n", latex_escape(g)));
+                s.push_str(&format!(
+                    "\\multicolumn{{{ncol}}}{{c}}{{\\textbf{{{}}}}} \\\\ \\hline\n",
+                    latex_escape(g)
+                ));
             }
             let cells: Vec<String> = r
                 .iter()
                 .map(|c| {
                     let e = latex_escape(c);
-                    if self.highlight.contains(&i) { format!("\\cellcolor{{yellow}}{e}") } else { e }
+                    if self.highlight.contains(&i) {
+                        format!("\\cellcolor{{yellow}}{e}")
+                    } else {
+                        e
+                    }
                 })
                 .collect();
             s.push_str(&format!("{} \\\\\n", cells.join(" & ")));
@@ -133,12 +153,18 @@ pub fn check_latex(text: &str) -> Result<(), String> {
         let mut rest = line;
         while let Some(p) = rest.find("\\begin{") {
             let after = &rest[p + 7..];
-            let end = after.find('}').ok_or(format!("line {}: unterminated \\begin", ln + 1))?;
+            let end = after
+                .find('}')
+                .ok_or(format!("line {}: unterminated \\begin", ln + 1))?;
             let env = &after[..end];
             if env == "tabular" {
                 let spec = after[end + 1..].trim_start_matches('{');
                 let spec = spec.split('}').next().unwrap_or("");
-                ncols = Some(spec.chars().filter(|c| matches!(c, 'c' | 'l' | 'r' | 'p')).count());
+                ncols = Some(
+                    spec.chars()
+                        .filter(|c| matches!(c, 'c' | 'l' | 'r' | 'p'))
+                        .count(),
+                );
             }
             stack.push(env.to_string());
             rest = &after[end..];
@@ -146,11 +172,19 @@ pub fn check_latex(text: &str) -> Result<(), String> {
         let mut rest = line;
         while let Some(p) = rest.find("\\end{") {
             let after = &rest[p + 5..];
-            let end = after.find('}').ok_or(format!("line {}: unterminated \\end", ln + 1))?;
+            let end = after
+                .find('}')
+                .ok_or(format!("line {}: unterminated \\end", ln + 1))?;
             let env = &after[..end];
             match stack.pop() {
                 Some(open) if open == env => {}
-                other => return Err(format!("line {}: \\end{{{env}}} closes {:?}", ln + 1, other)),
+                other => {
+                    return Err(format!(
+                        "line {}: \\end{{{env}}} closes {:?}",
+                        ln + 1,
+                        other
+                    ))
+                }
             }
             if env == "tabular" {
                 ncols = None;
@@ -165,7 +199,10 @@ pub fn check_latex(text: &str) -> Result<(), String> {
                 let body = line.split("\\\\").next().unwrap_or("");
                 let cells = body.replace("\\&", "").matches('&').count() + 1;
                 if cells != n {
-                    return Err(format!("line {}: {cells} cells, the tabular has {n} columns", ln + 1));
+                    return Err(format!(
+                        "line {}: {cells} cells, the tabular has {n} columns",
+                        ln + 1
+                    ));
                 }
             }
         }
@@ -181,7 +218,11 @@ mod tests {
     use super::*;
 
     fn sample() -> ReportTable {
-        let mut t = ReportTable::new("svm_5class", "Results of SVM 5-class classification", &["Class", "Precision", "Recall"]);
+        let mut t = ReportTable::new(
+            "svm_5class",
+            "Results of SVM 5-class classification",
+            &["Class", "Precision", "Recall"],
+        );
         t.groups.push((0, "Telemeters condition".into()));
         t.push_row(vec!["no_one".into(), "0.95".into(), "1.00".into()]);
         t.push_row(vec!["will_interact".into(), "0.91".into(), "0.77".into()]);
@@ -192,7 +233,10 @@ mod tests {
     #[test]
     fn latex_has_the_papers_layout_and_parses() {
         let l = sample().to_latex();
-        assert!(l.contains("\\cellcolor{yellow}will\\_interact & \\cellcolor{yellow}0.91"), "{l}");
+        assert!(
+            l.contains("\\cellcolor{yellow}will\\_interact & \\cellcolor{yellow}0.91"),
+            "{l}"
+        );
         check_latex(&l).unwrap();
         assert!(check_latex("\\begin{tabular}{c c}\na & b & c \\\\\n\\end{tabular}").is_err());
         assert!(check_latex("\\begin{table}{").is_err());
@@ -202,7 +246,10 @@ mod tests {
     fn markdown_and_csv() {
         let t = sample();
         let md = t.to_markdown();
-        assert!(md.contains("| **will_interact** | **0.91** | **0.77** |"), "{md}");
+        assert!(
+            md.contains("| **will_interact** | **0.91** | **0.77** |"),
+            "{md}"
+        );
         assert_eq!(t.to_csv().lines().count(), 3);
     }
 }

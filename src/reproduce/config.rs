@@ -58,7 +58,10 @@ fn default_corpus_dir() -> PathBuf {
 
 impl Default for CorpusSection {
     fn default() -> Self {
-        Self { dir: default_corpus_dir(), simulate: None }
+        Self {
+            dir: default_corpus_dir(),
+            simulate: None,
+        }
     }
 }
 
@@ -119,7 +122,14 @@ pub struct MrmrSection {
 
 impl Default for MrmrSection {
     fn default() -> Self {
-        Self { method: "miq".into(), threshold: 1.0, curve_max_k: 32, curve_folds: 10, curve_max_train: 0, top_full: 20 }
+        Self {
+            method: "miq".into(),
+            threshold: 1.0,
+            curve_max_k: 32,
+            curve_folds: 10,
+            curve_max_train: 0,
+            top_full: 20,
+        }
     }
 }
 
@@ -189,7 +199,8 @@ fn load_value(path: &Path, depth: usize) -> Result<toml::Value, String> {
         return Err(format!("{}: `base` chain too deep", path.display()));
     }
     let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let mut value: toml::Value = toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut value: toml::Value =
+        toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
     let base = value.as_table_mut().and_then(|t| t.remove("base"));
     match base {
         None => Ok(value),
@@ -199,7 +210,10 @@ fn load_value(path: &Path, depth: usize) -> Result<toml::Value, String> {
             merge(&mut merged, value);
             Ok(merged)
         }
-        Some(other) => Err(format!("{}: base = {other} must be a file name", path.display())),
+        Some(other) => Err(format!(
+            "{}: base = {other} must be a file name",
+            path.display()
+        )),
     }
 }
 
@@ -233,8 +247,11 @@ impl ReproduceConfig {
     /// merged key by key over the base's.
     pub fn load(path: &Path) -> Result<Self, String> {
         let value = load_value(path, 0)?;
-        let cfg: Self = value.try_into().map_err(|e| format!("{}: {e}", path.display()))?;
-        cfg.check().map_err(|e| format!("{}: {e}", path.display()))?;
+        let cfg: Self = value
+            .try_into()
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+        cfg.check()
+            .map_err(|e| format!("{}: {e}", path.display()))?;
         Ok(cfg)
     }
 
@@ -244,16 +261,25 @@ impl ReproduceConfig {
             return Err(format!("cv.folds = {} must be at least 2", self.cv.folds));
         }
         if !["paper", "stratified", "group"].contains(&self.cv.fold_kind.as_str()) {
-            return Err(format!("cv.fold_kind = {:?} must be paper, stratified or group", self.cv.fold_kind));
+            return Err(format!(
+                "cv.fold_kind = {:?} must be paper, stratified or group",
+                self.cv.fold_kind
+            ));
         }
         if !(self.cv.svm_c > 0.0) {
             return Err(format!("cv.svm_c = {} must be positive", self.cv.svm_c));
         }
         if !["miq", "mid", "fcq", "fcd"].contains(&self.mrmr.method.as_str()) {
-            return Err(format!("mrmr.method = {:?} must be miq, mid, fcq or fcd", self.mrmr.method));
+            return Err(format!(
+                "mrmr.method = {:?} must be miq, mid, fcq or fcd",
+                self.mrmr.method
+            ));
         }
         if self.mrmr.curve_max_k == 0 || self.mrmr.curve_max_k > 32 {
-            return Err(format!("mrmr.curve_max_k = {} must be in 1..=32", self.mrmr.curve_max_k));
+            return Err(format!(
+                "mrmr.curve_max_k = {} must be in 1..=32",
+                self.mrmr.curve_max_k
+            ));
         }
         if self.kmeans.k_min < 2 || self.kmeans.k_max < self.kmeans.k_min || self.kmeans.grid == 0 {
             return Err(format!(
@@ -262,21 +288,33 @@ impl ReproduceConfig {
             ));
         }
         if self.kmeans.classes.len() != 2 {
-            return Err(format!("kmeans.classes = {:?} must name two classes", self.kmeans.classes));
+            return Err(format!(
+                "kmeans.classes = {:?} must name two classes",
+                self.kmeans.classes
+            ));
         }
         if !["top7", "multimodal"].contains(&self.kmeans.features.as_str()) {
-            return Err(format!("kmeans.features = {:?} must be top7 or multimodal", self.kmeans.features));
+            return Err(format!(
+                "kmeans.features = {:?} must be top7 or multimodal",
+                self.kmeans.features
+            ));
         }
         Ok(())
     }
 
     /// The k values of the k-means grid: log-spaced, distinct, sorted.
     pub fn kmeans_grid(&self) -> Vec<usize> {
-        let (a, b, n) = (self.kmeans.k_min as f64, self.kmeans.k_max as f64, self.kmeans.grid);
+        let (a, b, n) = (
+            self.kmeans.k_min as f64,
+            self.kmeans.k_max as f64,
+            self.kmeans.grid,
+        );
         let mut v: Vec<usize> = if n == 1 {
             vec![self.kmeans.k_max]
         } else {
-            (0..n).map(|i| (a * (b / a).powf(i as f64 / (n - 1) as f64)).round() as usize).collect()
+            (0..n)
+                .map(|i| (a * (b / a).powf(i as f64 / (n - 1) as f64)).round() as usize)
+                .collect()
         };
         v.sort_unstable();
         v.dedup();
@@ -290,20 +328,34 @@ mod tests {
 
     #[test]
     fn shipped_configs_parse_and_check() {
-        for f in ["paper.toml", "ci.toml", "dataset.toml", "first.toml", "mrmr.toml", "kmeans.toml", "second.toml", "beyond.toml"] {
-            let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("experiments").join(f);
+        for f in [
+            "paper.toml",
+            "ci.toml",
+            "dataset.toml",
+            "first.toml",
+            "mrmr.toml",
+            "kmeans.toml",
+            "second.toml",
+            "beyond.toml",
+        ] {
+            let p = Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("experiments")
+                .join(f);
             ReproduceConfig::load(&p).unwrap();
         }
     }
 
     #[test]
     fn unknown_keys_and_bad_values_are_named() {
-        let e = toml::from_str::<ReproduceConfig>("sed = 1").unwrap_err().to_string();
+        let e = toml::from_str::<ReproduceConfig>("sed = 1")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("sed"), "{e}");
         let mut c: ReproduceConfig = toml::from_str("").unwrap();
         c.cv.folds = 1;
         assert!(c.check().unwrap_err().contains("cv.folds = 1"));
-        let c: ReproduceConfig = toml::from_str("[kmeans]\nk_min = 2\nk_max = 1500\ngrid = 5").unwrap();
+        let c: ReproduceConfig =
+            toml::from_str("[kmeans]\nk_min = 2\nk_max = 1500\ngrid = 5").unwrap();
         assert_eq!(c.kmeans_grid(), vec![2, 10, 55, 287, 1500]);
     }
 }

@@ -45,9 +45,15 @@ pub fn dataset_numbers(corpus: &Table, folds: usize) -> Result<DatasetNumbers, R
     let participants = corpus.texts("participants")?;
     let targets = corpus.texts("target_participant")?;
     let scenario = corpus.numbers("scenario")?;
-    let mut counts5: BTreeMap<String, usize> = Label::ALL.iter().map(|l| (l.as_str().to_string(), 0)).collect();
-    let mut counts3: BTreeMap<String, usize> =
-        Label::ALL.iter().filter_map(|l| l.three_class()).map(|l| (l.as_str().to_string(), 0)).collect();
+    let mut counts5: BTreeMap<String, usize> = Label::ALL
+        .iter()
+        .map(|l| (l.as_str().to_string(), 0))
+        .collect();
+    let mut counts3: BTreeMap<String, usize> = Label::ALL
+        .iter()
+        .filter_map(|l| l.three_class())
+        .map(|l| (l.as_str().to_string(), 0))
+        .collect();
     let mut session_scenario: BTreeMap<&str, i64> = BTreeMap::new();
     let mut people_by_scenario: BTreeMap<i64, BTreeSet<&str>> = BTreeMap::new();
     let mut everyone: BTreeSet<&str> = BTreeSet::new();
@@ -66,7 +72,8 @@ pub fn dataset_numbers(corpus: &Table, folds: usize) -> Result<DatasetNumbers, R
             people_by_scenario.entry(sc).or_default().insert(p);
         }
         // an interaction starts where an interact run starts within a session
-        let starts = l == "interact" && (i == 0 || labels[i - 1] != "interact" || sessions[i - 1] != sessions[i]);
+        let starts = l == "interact"
+            && (i == 0 || labels[i - 1] != "interact" || sessions[i - 1] != sessions[i]);
         if starts {
             interactions += 1;
         }
@@ -109,11 +116,40 @@ mod tests {
     #[test]
     fn numbers_of_a_tiny_corpus() {
         let mut t = Table::new();
-        let labels = ["no_one", "will_interact", "interact", "interact", "leave_interact", "someone_around", "interact"];
-        t.push("session", Column::Str(["a", "a", "a", "a", "a", "b", "b"].map(String::from).to_vec()));
+        let labels = [
+            "no_one",
+            "will_interact",
+            "interact",
+            "interact",
+            "leave_interact",
+            "someone_around",
+            "interact",
+        ];
+        t.push(
+            "session",
+            Column::Str(
+                ["a", "a", "a", "a", "a", "b", "b"]
+                    .map(String::from)
+                    .to_vec(),
+            ),
+        );
         t.push("label", Column::Str(labels.map(String::from).to_vec()));
-        t.push("participants", Column::Str(["", "P1", "P1", "P1", "P1", "P1,P2", "P1,P2"].map(String::from).to_vec()));
-        t.push("target_participant", Column::Str(["", "P1", "P1", "P1", "P1", "", "P2"].map(String::from).to_vec()));
+        t.push(
+            "participants",
+            Column::Str(
+                ["", "P1", "P1", "P1", "P1", "P1,P2", "P1,P2"]
+                    .map(String::from)
+                    .to_vec(),
+            ),
+        );
+        t.push(
+            "target_participant",
+            Column::Str(
+                ["", "P1", "P1", "P1", "P1", "", "P2"]
+                    .map(String::from)
+                    .to_vec(),
+            ),
+        );
         t.push("scenario", Column::Int(vec![1, 1, 1, 1, 1, 2, 2]));
         let n = dataset_numbers(&t, 2).unwrap();
         assert_eq!(n.frames, 7);

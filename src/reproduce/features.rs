@@ -16,13 +16,32 @@ use crate::select::separation::{separation_sweep, SeparationParams};
 use crate::select::FeatureMatrix;
 
 fn names(set: &str) -> Vec<String> {
-    catalogue().set(set).expect("known set").iter().map(|f| f.name.clone()).collect()
+    catalogue()
+        .set(set)
+        .expect("known set")
+        .iter()
+        .map(|f| f.name.clone())
+        .collect()
 }
 
-fn mrmr(run: &Run, feats: &[String], labels_three: bool, k: usize) -> Result<Vec<Ranked>, ReproduceError> {
+fn mrmr(
+    run: &Run,
+    feats: &[String],
+    labels_three: bool,
+    k: usize,
+) -> Result<Vec<Ranked>, ReproduceError> {
     let mut m = FeatureMatrix::from_table(&run.corpus, "label", Some(feats))?;
     if labels_three {
-        let keep: Vec<String> = ["will_interact", "leave_interact", "no_one", "someone_around"].iter().filter(|c| m.labels.contains(&c.to_string())).map(|c| c.to_string()).collect();
+        let keep: Vec<String> = [
+            "will_interact",
+            "leave_interact",
+            "no_one",
+            "someone_around",
+        ]
+        .iter()
+        .filter(|c| m.labels.contains(&c.to_string()))
+        .map(|c| c.to_string())
+        .collect();
         m = m.only_classes(&keep)?;
         // leave_interact becomes someone_around in the 3-class corpus
         let leave = m.labels.iter().position(|l| l == "leave_interact");
@@ -35,25 +54,63 @@ fn mrmr(run: &Run, feats: &[String], labels_three: bool, k: usize) -> Result<Vec
             }
         }
     }
-    let method: Method = run.cfg.mrmr.method.parse().map_err(ReproduceError::Config)?;
-    let params = MrmrParams { threshold: Some(run.cfg.mrmr.threshold), ..MrmrParams::default() };
-    Ok(rank(&m.column_refs(), &m.names, &m.classes, method, k.min(feats.len()), &params)?)
+    let method: Method = run
+        .cfg
+        .mrmr
+        .method
+        .parse()
+        .map_err(ReproduceError::Config)?;
+    let params = MrmrParams {
+        threshold: Some(run.cfg.mrmr.threshold),
+        ..MrmrParams::default()
+    };
+    Ok(rank(
+        &m.column_refs(),
+        &m.names,
+        &m.classes,
+        method,
+        k.min(feats.len()),
+        &params,
+    )?)
 }
 
-fn svm_point(run: &mut Run, feats: &[String], label: &str) -> Result<(f64, f64, f64, f64), ReproduceError> {
+fn svm_point(
+    run: &mut Run,
+    feats: &[String],
+    label: &str,
+) -> Result<(f64, f64, f64, f64), ReproduceError> {
     let d = Dataset::from_table(&run.corpus, "label", Some(feats), Some("session"))?;
-    let spec = FoldSpec { kind: FoldKind::Paper, k: run.cfg.mrmr.curve_folds, max_train: run.cfg.mrmr.curve_max_train };
+    let spec = FoldSpec {
+        kind: FoldKind::Paper,
+        k: run.cfg.mrmr.curve_folds,
+        max_train: run.cfg.mrmr.curve_max_train,
+    };
     let model = ModelSpec::Svm(SvmParams {
         c: run.cfg.cv.svm_c,
-        gamma: run.cfg.cv.svm_gamma.parse().map_err(ReproduceError::Config)?,
+        gamma: run
+            .cfg
+            .cv
+            .svm_gamma
+            .parse()
+            .map_err(ReproduceError::Config)?,
         ..SvmParams::default()
     });
     let r = learn::cross_validate(&d, &model, &spec, run.cfg.seed, &|_| {})?;
     for f in &r.folds {
-        run.fits.push(FitRecord { model: "svm".into(), n_train: f.train_size, n_test: f.test_size, n_features: d.n_cols, seconds: f.train_seconds + f.predict_seconds });
+        run.fits.push(FitRecord {
+            model: "svm".into(),
+            n_train: f.train_size,
+            n_test: f.test_size,
+            n_features: d.n_cols,
+            seconds: f.train_seconds + f.predict_seconds,
+        });
     }
     run.tick(label.to_string());
-    let w = r.pooled.per_class.iter().find(|c| c.class == "will_interact");
+    let w = r
+        .pooled
+        .per_class
+        .iter()
+        .find(|c| c.class == "will_interact");
     Ok((
         r.pooled.weighted_avg.precision,
         r.pooled.weighted_avg.recall,
@@ -69,7 +126,21 @@ pub fn mrmr32(run: &mut Run) -> Result<(), ReproduceError> {
     let ranked = mrmr(run, &mm, false, 32)?;
     run.tick("ranking");
     let cat = catalogue();
-    let mut t = ReportTable::new("mrmr32", &format!("MRMR ({}) output on the 32 features, next to the paper's order", run.cfg.mrmr.method.to_uppercase()), &["Order", "Short name", "Unit", "Score", "Paper order", "Paper's feature at this rank"]);
+    let mut t = ReportTable::new(
+        "mrmr32",
+        &format!(
+            "MRMR ({}) output on the 32 features, next to the paper's order",
+            run.cfg.mrmr.method.to_uppercase()
+        ),
+        &[
+            "Order",
+            "Short name",
+            "Unit",
+            "Score",
+            "Paper order",
+            "Paper's feature at this rank",
+        ],
+    );
     for (i, r) in ranked.iter().enumerate() {
         let f = &cat.features[cat.index_of(&r.name).expect("catalogue feature")];
         t.push_row(vec![
@@ -83,7 +154,10 @@ pub fn mrmr32(run: &mut Run) -> Result<(), ReproduceError> {
     }
     let top: Vec<String> = ranked.iter().map(|r| r.name.clone()).collect();
     let top7: Vec<String> = top.iter().take(7).cloned().collect();
-    let shared = top7.iter().filter(|n| paper::MRMR_TOP7.contains(&n.as_str())).count();
+    let shared = top7
+        .iter()
+        .filter(|n| paper::MRMR_TOP7.contains(&n.as_str()))
+        .count();
     let mut body = run.out.table(t);
     body.push_str(&format!(
         "\nThis run's seven highest-ranked features: {}. The paper's: {}. {shared} of the seven are shared.\n\n",
@@ -103,18 +177,54 @@ pub fn mrmr32(run: &mut Run) -> Result<(), ReproduceError> {
     for (k, (p, r, wp, wr)) in &points {
         curve.push_row(vec![k.to_string(), f2(*p), f2(*r), f2(*wp), f2(*wr)]);
     }
-    curve.push_row(vec!["telemeter (5)".into(), f2(tel.0), f2(tel.1), f2(tel.2), f2(tel.3)]);
+    curve.push_row(vec![
+        "telemeter (5)".into(),
+        f2(tel.0),
+        f2(tel.1),
+        f2(tel.2),
+        f2(tel.3),
+    ]);
     curve.highlight.push(curve.rows.len() - 1);
-    let series = |sel: &dyn Fn(&(f64, f64, f64, f64)) -> f64, tsel: f64, what: &str| -> Vec<Series> {
-        vec![
-            Series { name: format!("{what}, all events"), points: points.iter().map(|(k, p)| (*k as f64, sel(p))).collect(), reference: false },
-            Series { name: format!("{what}, will_interact"), points: points.iter().map(|(k, p)| (*k as f64, if what == "precision" { p.2 } else { p.3 })).collect(), reference: false },
-            Series { name: "telemeter condition, all events".into(), points: vec![(1.0, tsel), (kmax as f64, tsel)], reference: true },
-            Series { name: "telemeter condition, will_interact".into(), points: vec![(1.0, if what == "precision" { tel.2 } else { tel.3 }), (kmax as f64, if what == "precision" { tel.2 } else { tel.3 })], reference: true },
-        ]
-    };
+    let series =
+        |sel: &dyn Fn(&(f64, f64, f64, f64)) -> f64, tsel: f64, what: &str| -> Vec<Series> {
+            vec![
+                Series {
+                    name: format!("{what}, all events"),
+                    points: points.iter().map(|(k, p)| (*k as f64, sel(p))).collect(),
+                    reference: false,
+                },
+                Series {
+                    name: format!("{what}, will_interact"),
+                    points: points
+                        .iter()
+                        .map(|(k, p)| (*k as f64, if what == "precision" { p.2 } else { p.3 }))
+                        .collect(),
+                    reference: false,
+                },
+                Series {
+                    name: "telemeter condition, all events".into(),
+                    points: vec![(1.0, tsel), (kmax as f64, tsel)],
+                    reference: true,
+                },
+                Series {
+                    name: "telemeter condition, will_interact".into(),
+                    points: vec![
+                        (1.0, if what == "precision" { tel.2 } else { tel.3 }),
+                        (kmax as f64, if what == "precision" { tel.2 } else { tel.3 }),
+                    ],
+                    reference: true,
+                },
+            ]
+        };
     let chart = |what: &str, s: Vec<Series>| LineChart {
-        title: format!("{} with the decreasing number of multimodal features", if what == "precision" { "Precision" } else { "Recall" }),
+        title: format!(
+            "{} with the decreasing number of multimodal features",
+            if what == "precision" {
+                "Precision"
+            } else {
+                "Recall"
+            }
+        ),
         x_label: "number of MRMR features".into(),
         y_label: what.into(),
         series: s,
@@ -137,19 +247,43 @@ pub fn mrmr99(run: &mut Run) -> Result<(), ReproduceError> {
     let n = run.cfg.mrmr.top_full;
     let ranked = mrmr(run, &full, true, n)?;
     run.tick("ranking");
-    let mut t = ReportTable::new("mrmr99", &format!("MRMR ({}) over all 99 features, 3 classes: the top {n}", run.cfg.mrmr.method.to_uppercase()), &["Order", "Feature", "Group", "Score"]);
+    let mut t = ReportTable::new(
+        "mrmr99",
+        &format!(
+            "MRMR ({}) over all 99 features, 3 classes: the top {n}",
+            run.cfg.mrmr.method.to_uppercase()
+        ),
+        &["Order", "Feature", "Group", "Score"],
+    );
     let cat = catalogue();
     for (i, r) in ranked.iter().enumerate() {
         let f = &cat.features[cat.index_of(&r.name).expect("catalogue feature")];
-        t.push_row(vec![(i + 1).to_string(), r.name.clone(), format!("{:?}", f.group), format!("{:.4}", r.score)]);
+        t.push_row(vec![
+            (i + 1).to_string(),
+            r.name.clone(),
+            format!("{:?}", f.group),
+            format!("{:.4}", r.score),
+        ]);
     }
     let mut body = run.out.table(t);
-    body.push_str(&format!("\nThe paper: {}. Here the top feature is {}.\n", paper::MRMR99_CLAIM, ranked.first().map_or("–", |r| r.name.as_str())));
+    body.push_str(&format!(
+        "\nThe paper: {}. Here the top feature is {}.\n",
+        paper::MRMR99_CLAIM,
+        ranked.first().map_or("–", |r| r.name.as_str())
+    ));
     run.out.result("mrmr99", &ranked);
-    let prev = run.out.sections.iter().position(|s| s.title.starts_with("Second experiment"));
+    let prev = run
+        .out
+        .sections
+        .iter()
+        .position(|s| s.title.starts_with("Second experiment"));
     match prev {
-        Some(i) => run.out.sections[i].body.push_str(&format!("\n### MRMR over all 99 features\n\n{body}")),
-        None => run.out.section("Second experiment: MRMR over all 99 features", body),
+        Some(i) => run.out.sections[i]
+            .body
+            .push_str(&format!("\n### MRMR over all 99 features\n\n{body}")),
+        None => run
+            .out
+            .section("Second experiment: MRMR over all 99 features", body),
     }
     Ok(())
 }
@@ -158,7 +292,10 @@ pub fn kmeans(run: &mut Run) -> Result<(), ReproduceError> {
     let cfg = &run.cfg.kmeans;
     let feats: Vec<String> = match cfg.features.as_str() {
         "multimodal" => names("multimodal"),
-        _ => run.top7.clone().unwrap_or_else(|| paper::MRMR_TOP7.iter().map(|s| s.to_string()).collect()),
+        _ => run
+            .top7
+            .clone()
+            .unwrap_or_else(|| paper::MRMR_TOP7.iter().map(|s| s.to_string()).collect()),
     };
     let mut m = FeatureMatrix::from_table(&run.corpus, "label", Some(&feats))?;
     let classes = [cfg.classes[0].clone(), cfg.classes[1].clone()];
@@ -168,7 +305,11 @@ pub fn kmeans(run: &mut Run) -> Result<(), ReproduceError> {
         rows.shuffle(&mut ChaCha8Rng::seed_from_u64(run.cfg.seed));
         rows.truncate(cfg.max_frames);
         rows.sort_unstable();
-        m.columns = m.columns.iter().map(|c| rows.iter().map(|&r| c[r]).collect()).collect();
+        m.columns = m
+            .columns
+            .iter()
+            .map(|c| rows.iter().map(|&r| c[r]).collect())
+            .collect();
         m.classes = rows.iter().map(|&r| m.classes[r]).collect();
     }
     // standardised features: the 7 features have different units (m, m/s, px, rad)
@@ -180,28 +321,60 @@ pub fn kmeans(run: &mut Run) -> Result<(), ReproduceError> {
             c.iter_mut().for_each(|x| *x = (*x - mean) / sd);
         }
     }
-    let distinct = crate::select::kmeans::Points::from_columns(&m.column_refs(), &m.names)?.distinct();
+    let distinct =
+        crate::select::kmeans::Points::from_columns(&m.column_refs(), &m.names)?.distinct();
     let mut ks = run.cfg.kmeans_grid();
     let dropped: Vec<usize> = ks.iter().copied().filter(|&k| k > distinct).collect();
     ks.retain(|&k| k <= distinct);
     run.stage("kmeans", ks.len());
-    let mut params = SeparationParams { classes: classes.clone(), ..SeparationParams::default() };
+    let mut params = SeparationParams {
+        classes: classes.clone(),
+        ..SeparationParams::default()
+    };
     params.kmeans.seed = run.cfg.seed;
     let on_event = run.on_event;
-    let rows = separation_sweep(&m, &ks, &params, &|r| on_event(super::Event::Tick(format!("k = {}", r.k))))?;
+    let rows = separation_sweep(&m, &ks, &params, &|r| {
+        on_event(super::Event::Tick(format!("k = {}", r.k)))
+    })?;
     let mut t = ReportTable::new("kmeans", &format!("k-means on {} ({} frames of {} and {}): how the two classes distribute over the clusters", feats.join(", "), m.classes.len(), classes[0], classes[1]), &["k", "Clusters used", "Frames in dominated clusters (≥ 90%)", &format!("… of {}", classes[0]), &format!("… of {}", classes[1]), "NMI", "Cramér's V"]);
     for r in &rows {
         let x = &r.measures;
-        t.push_row(vec![r.k.to_string(), x.clusters_used.to_string(), f2(x.dominated_share), f2(x.dominated_share_a), f2(x.dominated_share_b), format!("{:.3}", x.nmi), format!("{:.3}", x.cramers_v)]);
+        t.push_row(vec![
+            r.k.to_string(),
+            x.clusters_used.to_string(),
+            f2(x.dominated_share),
+            f2(x.dominated_share_a),
+            f2(x.dominated_share_b),
+            format!("{:.3}", x.nmi),
+            format!("{:.3}", x.cramers_v),
+        ]);
     }
     let chart = LineChart {
         title: format!("Separation of {} and {} by k-means", classes[0], classes[1]),
         x_label: "k (clusters)".into(),
         y_label: "measure".into(),
         series: vec![
-            Series { name: "share of frames in dominated clusters".into(), points: rows.iter().map(|r| (r.k as f64, r.measures.dominated_share)).collect(), reference: false },
-            Series { name: "normalised mutual information".into(), points: rows.iter().map(|r| (r.k as f64, r.measures.nmi)).collect(), reference: false },
-            Series { name: "Cramér's V".into(), points: rows.iter().map(|r| (r.k as f64, r.measures.cramers_v)).collect(), reference: false },
+            Series {
+                name: "share of frames in dominated clusters".into(),
+                points: rows
+                    .iter()
+                    .map(|r| (r.k as f64, r.measures.dominated_share))
+                    .collect(),
+                reference: false,
+            },
+            Series {
+                name: "normalised mutual information".into(),
+                points: rows.iter().map(|r| (r.k as f64, r.measures.nmi)).collect(),
+                reference: false,
+            },
+            Series {
+                name: "Cramér's V".into(),
+                points: rows
+                    .iter()
+                    .map(|r| (r.k as f64, r.measures.cramers_v))
+                    .collect(),
+                reference: false,
+            },
         ],
         y_range: Some((0.0, 1.0)),
         log_x: true,
@@ -209,12 +382,17 @@ pub fn kmeans(run: &mut Run) -> Result<(), ReproduceError> {
     };
     let mut body = format!("Features z-scored; k-means++ seeding (seed {}), Lloyd iterations with bounds, one initialisation per k.\n\n", run.cfg.seed);
     body.push_str(&run.out.table(t));
-    body.push_str(&run.out.figure("kmeans_separation", "Cluster/class separation of leave_interact and someone_around against k", chart.to_svg()?));
+    body.push_str(&run.out.figure(
+        "kmeans_separation",
+        "Cluster/class separation of leave_interact and someone_around against k",
+        chart.to_svg()?,
+    ));
     if !dropped.is_empty() {
         body.push_str(&format!("\nk = {dropped:?} exceed the {distinct} distinct points of this corpus and were not run.\n"));
     }
     body.push_str(&format!("\nThe paper: {}. A clustering separates the two classes when most frames sit in dominated clusters and NMI and Cramér's V are high; the share of dominated clusters grows with k by itself as clusters get small, so it is read against NMI and Cramér's V.\n", paper::KMEANS_CLAIM));
     run.out.result("kmeans", &rows);
-    run.out.section("k-means check of leave_interact vs someone_around", body);
+    run.out
+        .section("k-means check of leave_interact vs someone_around", body);
     Ok(())
 }

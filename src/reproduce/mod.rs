@@ -23,7 +23,10 @@ use output::Output;
 #[derive(Debug, thiserror::Error)]
 pub enum ReproduceError {
     #[error("{path}: {source}")]
-    Io { path: PathBuf, source: std::io::Error },
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
     #[error("{0}")]
     Config(String),
     #[error("{0} has no recordings and the config names no simulation to make them")]
@@ -117,22 +120,37 @@ fn has_recordings(dir: &Path) -> bool {
 }
 
 /// Runs the configured experiments and writes the report; returns where it is.
-pub fn run(cfg: &ReproduceConfig, opts: &RunOptions, on_event: &(dyn Fn(Event) + Sync)) -> Result<RunSummary, ReproduceError> {
+pub fn run(
+    cfg: &ReproduceConfig,
+    opts: &RunOptions,
+    on_event: &(dyn Fn(Event) + Sync),
+) -> Result<RunSummary, ReproduceError> {
     cfg.check().map_err(ReproduceError::Config)?;
     let start = Instant::now();
     let out_dir = opts.out.clone().unwrap_or_else(|| cfg.out.clone());
-    let corpus_dir = opts.corpus.clone().unwrap_or_else(|| cfg.corpus.dir.clone());
+    let corpus_dir = opts
+        .corpus
+        .clone()
+        .unwrap_or_else(|| cfg.corpus.dir.clone());
     let mut timings = Vec::new();
     let mut simulated = None;
 
     if !has_recordings(&corpus_dir) {
-        let Some(sim_path) = cfg.corpus.simulate.as_ref().filter(|_| opts.corpus.is_none()) else {
+        let Some(sim_path) = cfg
+            .corpus
+            .simulate
+            .as_ref()
+            .filter(|_| opts.corpus.is_none())
+        else {
             return Err(ReproduceError::NoCorpus(corpus_dir));
         };
         let t = Instant::now();
         let sim = crate::simulate::SimConfig::load(sim_path)?;
         let plan = crate::simulate::plan_corpus(&sim)?;
-        on_event(Event::Stage { name: "simulate", total: plan.sessions.len() });
+        on_event(Event::Stage {
+            name: "simulate",
+            total: plan.sessions.len(),
+        });
         let summary = crate::simulate::run(&sim, None, &corpus_dir, &|done, _| {
             if done > 0 {
                 on_event(Event::Tick(format!("{done} sessions")));
@@ -144,25 +162,52 @@ pub fn run(cfg: &ReproduceConfig, opts: &RunOptions, on_event: &(dyn Fn(Event) +
 
     let t = Instant::now();
     let n = extract::corpus_recordings(&corpus_dir)?.len();
-    on_event(Event::Stage { name: "extract", total: n });
-    let job = CorpusJob { corpus: corpus_dir.clone(), ..Default::default() };
-    let extracted = extract::extract_corpus(&job, &cfg.extract, &|s| on_event(Event::Tick(s.to_string())))?;
+    on_event(Event::Stage {
+        name: "extract",
+        total: n,
+    });
+    let job = CorpusJob {
+        corpus: corpus_dir.clone(),
+        ..Default::default()
+    };
+    let extracted = extract::extract_corpus(&job, &cfg.extract, &|s| {
+        on_event(Event::Tick(s.to_string()))
+    })?;
     timings.push(("extract".to_string(), t.elapsed().as_secs_f64()));
 
     let t = Instant::now();
     let params: crate::labels::LabelParams = match &cfg.label {
         None => Default::default(),
-        Some(v) => v.clone().try_into().map_err(|e| ReproduceError::Config(format!("[label]: {e}")))?,
+        Some(v) => v
+            .clone()
+            .try_into()
+            .map_err(|e| ReproduceError::Config(format!("[label]: {e}")))?,
     };
-    on_event(Event::Stage { name: "label", total: n });
+    on_event(Event::Stage {
+        name: "label",
+        total: n,
+    });
     let tick = |s: &str| on_event(Event::Tick(s.to_string()));
-    let opts_l = crate::labels::LabelOptions { params, progress: Some(&tick), ..Default::default() };
+    let opts_l = crate::labels::LabelOptions {
+        params,
+        progress: Some(&tick),
+        ..Default::default()
+    };
     let labeled = crate::labels::label_corpus_with(&corpus_dir, &opts_l)?;
     let warnings = labeled.unresolved();
     timings.push(("label".to_string(), t.elapsed().as_secs_f64()));
 
     let corpus = Table::read(&labeled.out)?;
-    let mut run = Run { cfg, corpus, out: Output::default(), on_event, timings, top7: None, fits: Vec::new(), svm_oof: Vec::new() };
+    let mut run = Run {
+        cfg,
+        corpus,
+        out: Output::default(),
+        on_event,
+        timings,
+        top7: None,
+        fits: Vec::new(),
+        svm_oof: Vec::new(),
+    };
     let mut order = cfg.run.clone();
     order.sort();
     order.dedup();
@@ -180,12 +225,17 @@ pub fn run(cfg: &ReproduceConfig, opts: &RunOptions, on_event: &(dyn Fn(Event) +
             Experiment::Grouped => classify::grouped(&mut run)?,
             Experiment::Anticipation => classify::anticipation(&mut run)?,
         }
-        run.timings.push((format!("{exp:?}").to_lowercase(), t.elapsed().as_secs_f64()));
+        run.timings
+            .push((format!("{exp:?}").to_lowercase(), t.elapsed().as_secs_f64()));
     }
     let total = start.elapsed().as_secs_f64();
     run.timings.push(("total".to_string(), total));
     let preamble = sections::preamble(cfg, &corpus_dir, simulated.as_ref(), &extracted, &labeled);
     let appendix = sections::appendix(cfg, &run.timings, &run.fits);
     let report = run.out.write(&out_dir, &preamble, &appendix)?;
-    Ok(RunSummary { report, timings: run.timings, warnings })
+    Ok(RunSummary {
+        report,
+        timings: run.timings,
+        warnings,
+    })
 }

@@ -47,23 +47,44 @@ impl Output {
 
     /// Adds a figure and returns the Markdown that shows it.
     pub fn figure(&mut self, name: &str, caption: &str, svg: String) -> String {
-        self.figures.push(Figure { name: name.into(), svg });
+        self.figures.push(Figure {
+            name: name.into(),
+            svg,
+        });
         format!("![{caption}](figures/{name}.png)\n\n*{caption}* — [SVG](figures/{name}.svg)\n")
     }
 
     pub fn result<T: Serialize>(&mut self, name: &str, value: &T) {
-        self.results.push((name.into(), serde_json::to_value(value).expect("results serialise")));
+        self.results.push((
+            name.into(),
+            serde_json::to_value(value).expect("results serialise"),
+        ));
     }
 
     pub fn section(&mut self, title: &str, body: String) {
-        self.sections.push(Section { title: title.into(), body });
+        self.sections.push(Section {
+            title: title.into(),
+            body,
+        });
     }
 
     /// Writes every file under `dir`; REPORT.md last, so its presence means a complete run.
-    pub fn write(&self, dir: &Path, preamble: &str, appendix: &str) -> Result<PathBuf, ReproduceError> {
-        let io = |p: &Path, e: std::io::Error| ReproduceError::Io { path: p.to_path_buf(), source: e };
+    pub fn write(
+        &self,
+        dir: &Path,
+        preamble: &str,
+        appendix: &str,
+    ) -> Result<PathBuf, ReproduceError> {
+        let io = |p: &Path, e: std::io::Error| ReproduceError::Io {
+            path: p.to_path_buf(),
+            source: e,
+        };
         for t in &self.tables {
-            for (ext, text) in [("md", t.to_markdown()), ("tex", t.to_latex()), ("csv", t.to_csv())] {
+            for (ext, text) in [
+                ("md", t.to_markdown()),
+                ("tex", t.to_latex()),
+                ("csv", t.to_csv()),
+            ] {
                 let p = dir.join("tables").join(format!("{}.{ext}", t.name));
                 write_bytes_atomic(&p, text.as_bytes()).map_err(|e| io(&p, e))?;
             }

@@ -48,7 +48,13 @@ pub const SVM_THREE_CLASS: PrRows = &[
 ];
 
 /// The class order of the paper's 5-class tables.
-pub const CLASS_ORDER_5: [&str; 5] = ["no_one", "will_interact", "interact", "leave_interact", "someone_around"];
+pub const CLASS_ORDER_5: [&str; 5] = [
+    "no_one",
+    "will_interact",
+    "interact",
+    "leave_interact",
+    "someone_around",
+];
 /// The class order of the paper's 3-class table.
 pub const CLASS_ORDER_3: [&str; 3] = ["will_interact", "no_one", "someone_around"];
 
@@ -66,7 +72,15 @@ pub const FOLD_5: (usize, usize, usize) = (140_292, 15_587, 2_321);
 pub const FOLD_3: (usize, usize) = (111_854, 12_428);
 
 /// The first seven features of the paper's MRMR ranking (its "7 selected features").
-pub const MRMR_TOP7: [&str; 7] = ["shoulderPose_rot", "cible_dx", "cible_y", "face_size", "face_x", "beam", "angle"];
+pub const MRMR_TOP7: [&str; 7] = [
+    "shoulderPose_rot",
+    "cible_dx",
+    "cible_y",
+    "face_size",
+    "face_x",
+    "beam",
+    "angle",
+];
 
 /// What the paper says of its MRMR curve: precision drops at 6 features and is stable from
 /// 32 down to 7.

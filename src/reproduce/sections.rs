@@ -41,7 +41,10 @@ pub fn preamble(
         extracted.len(), frames, labeled.rows, labeled.unresolved(), corpus_dir.display()
     ));
     if !cfg.note.trim().is_empty() {
-        s.push_str(&format!("**What this configuration shortens.** {}\n\n", cfg.note.trim().replace('\n', " ")));
+        s.push_str(&format!(
+            "**What this configuration shortens.** {}\n\n",
+            cfg.note.trim().replace('\n', " ")
+        ));
     }
     s.push_str("Every table is also written as LaTeX (the paper's layout, the `will_interact` row highlighted) and CSV in `tables/`, every figure as SVG and PNG in `figures/`, and every number with its configuration as JSON in `results/`.\n");
     s
@@ -50,43 +53,136 @@ pub fn preamble(
 pub fn dataset(run: &mut Run) -> Result<(), ReproduceError> {
     run.stage("dataset", 1);
     let n = dataset_numbers(&run.corpus, run.cfg.cv.folds)?;
-    let mut t = ReportTable::new("dataset", "The dataset in numbers, this run and the paper", &["Measure", "This run", "Paper"]);
+    let mut t = ReportTable::new(
+        "dataset",
+        "The dataset in numbers, this run and the paper",
+        &["Measure", "This run", "Paper"],
+    );
     let rows: Vec<(&str, String, String)> = vec![
-        ("frames (80 ms)", n.frames.to_string(), paper::FRAMES.to_string()),
+        (
+            "frames (80 ms)",
+            n.frames.to_string(),
+            paper::FRAMES.to_string(),
+        ),
         ("recording time", hms(n.duration_s), paper::DURATION.into()),
-        ("sessions (scenario 1 / 2)", format!("{} ({} / {})", n.sessions, n.sessions_per_scenario.get(&1).unwrap_or(&0), n.sessions_per_scenario.get(&2).unwrap_or(&0)), "–".into()),
-        ("participants", n.participants.to_string(), paper::PARTICIPANTS.to_string()),
-        ("interactions", n.interactions.to_string(), paper::INTERACTIONS.to_string()),
-        ("participants who interacted", n.interacting_participants.to_string(), paper::INTERACTING_PARTICIPANTS.to_string()),
-        ("participants in both scenarios", n.participants_in_both_scenarios.to_string(), paper::BOTH_SCENARIOS.to_string()),
-        ("frames, 3-class corpus", n.frames3.to_string(), paper::FRAMES_THREE_CLASS.to_string()),
-        ("fold train / test / let aside, 5 classes", format!("{} / {} / {}", n.fold5.train, n.fold5.test, n.fold5.let_aside), format!("{} / {} / {}", paper::FOLD_5.0, paper::FOLD_5.1, paper::FOLD_5.2)),
-        ("fold train / test / let aside, 3 classes", format!("{} / {} / {}", n.fold3.train, n.fold3.test, n.fold3.let_aside), format!("{} / {} / 0", paper::FOLD_3.0, paper::FOLD_3.1)),
+        (
+            "sessions (scenario 1 / 2)",
+            format!(
+                "{} ({} / {})",
+                n.sessions,
+                n.sessions_per_scenario.get(&1).unwrap_or(&0),
+                n.sessions_per_scenario.get(&2).unwrap_or(&0)
+            ),
+            "–".into(),
+        ),
+        (
+            "participants",
+            n.participants.to_string(),
+            paper::PARTICIPANTS.to_string(),
+        ),
+        (
+            "interactions",
+            n.interactions.to_string(),
+            paper::INTERACTIONS.to_string(),
+        ),
+        (
+            "participants who interacted",
+            n.interacting_participants.to_string(),
+            paper::INTERACTING_PARTICIPANTS.to_string(),
+        ),
+        (
+            "participants in both scenarios",
+            n.participants_in_both_scenarios.to_string(),
+            paper::BOTH_SCENARIOS.to_string(),
+        ),
+        (
+            "frames, 3-class corpus",
+            n.frames3.to_string(),
+            paper::FRAMES_THREE_CLASS.to_string(),
+        ),
+        (
+            "fold train / test / let aside, 5 classes",
+            format!(
+                "{} / {} / {}",
+                n.fold5.train, n.fold5.test, n.fold5.let_aside
+            ),
+            format!(
+                "{} / {} / {}",
+                paper::FOLD_5.0,
+                paper::FOLD_5.1,
+                paper::FOLD_5.2
+            ),
+        ),
+        (
+            "fold train / test / let aside, 3 classes",
+            format!(
+                "{} / {} / {}",
+                n.fold3.train, n.fold3.test, n.fold3.let_aside
+            ),
+            format!("{} / {} / 0", paper::FOLD_3.0, paper::FOLD_3.1),
+        ),
     ];
     for (a, b, c) in rows {
         t.push_row(vec![a.into(), b, c]);
     }
     let mut body = run.out.table(t);
     body.push_str("\nThe paper's fold sizes are not all consistent with one rule: 140,292 + 15,587 + 2,321 = 158,200, but 140,292 is not 9 × 15,587. engage's paper-faithful folds split each class into k equal parts and let the remainders aside; the let-aside count is reported with every classification.\n\n");
-    let pct = |m: &std::collections::BTreeMap<String, usize>, total: usize| -> (Vec<String>, Vec<f64>) {
-        let order: Vec<&str> = paper::CLASS_ORDER_5.iter().copied().filter(|c| m.contains_key(*c)).collect();
-        (order.iter().map(|s| s.to_string()).collect(), order.iter().map(|c| 100.0 * m[*c] as f64 / total.max(1) as f64).collect())
-    };
+    let pct =
+        |m: &std::collections::BTreeMap<String, usize>, total: usize| -> (Vec<String>, Vec<f64>) {
+            let order: Vec<&str> = paper::CLASS_ORDER_5
+                .iter()
+                .copied()
+                .filter(|c| m.contains_key(*c))
+                .collect();
+            (
+                order.iter().map(|s| s.to_string()).collect(),
+                order
+                    .iter()
+                    .map(|c| 100.0 * m[*c] as f64 / total.max(1) as f64)
+                    .collect(),
+            )
+        };
     let (c5, v5) = pct(&n.counts5, n.frames);
-    let mut shares = ReportTable::new("class_shares", "Percentage of frames per class (5 classes, then 3 classes)", &["Class", "5 classes (%)", "3 classes (%)"]);
+    let mut shares = ReportTable::new(
+        "class_shares",
+        "Percentage of frames per class (5 classes, then 3 classes)",
+        &["Class", "5 classes (%)", "3 classes (%)"],
+    );
     for (i, c) in c5.iter().enumerate() {
-        let three = n.counts3.get(c).map(|&k| format!("{:.1}", 100.0 * k as f64 / n.frames3.max(1) as f64)).unwrap_or_else(|| "–".into());
+        let three = n
+            .counts3
+            .get(c)
+            .map(|&k| format!("{:.1}", 100.0 * k as f64 / n.frames3.max(1) as f64))
+            .unwrap_or_else(|| "–".into());
         shares.push_row(vec![c.clone(), format!("{:.1}", v5[i]), three]);
         if c == "will_interact" {
             shares.highlight.push(i);
         }
     }
     body.push_str(&run.out.table(shares));
-    let chart5 = BarChart { title: "Percentage of each class in the dataset".into(), y_label: "% of frames".into(), categories: c5.clone(), series: vec![("5 classes".into(), v5)] };
-    body.push_str(&run.out.figure("class_shares_5", "Percentage of each class in the dataset (the paper's first chart)", chart5.to_svg()?));
+    let chart5 = BarChart {
+        title: "Percentage of each class in the dataset".into(),
+        y_label: "% of frames".into(),
+        categories: c5.clone(),
+        series: vec![("5 classes".into(), v5)],
+    };
+    body.push_str(&run.out.figure(
+        "class_shares_5",
+        "Percentage of each class in the dataset (the paper's first chart)",
+        chart5.to_svg()?,
+    ));
     let (c3, v3) = pct(&n.counts3, n.frames3);
-    let chart3 = BarChart { title: "Percentage of frames per event, 3 classes".into(), y_label: "% of frames".into(), categories: c3, series: vec![("3 classes".into(), v3)] };
-    body.push_str(&run.out.figure("class_shares_3", "Percentage of frames per event with 3-classes labeling (the paper's second chart)", chart3.to_svg()?));
+    let chart3 = BarChart {
+        title: "Percentage of frames per event, 3 classes".into(),
+        y_label: "% of frames".into(),
+        categories: c3,
+        series: vec![("3 classes".into(), v3)],
+    };
+    body.push_str(&run.out.figure(
+        "class_shares_3",
+        "Percentage of frames per event with 3-classes labeling (the paper's second chart)",
+        chart3.to_svg()?,
+    ));
     body.push_str("\nThe paper's two class-distribution charts are images without numbers in its source, so only this run's shares are shown.\n");
     run.out.result("dataset", &n);
     run.out.section("The dataset in numbers", body);
@@ -118,8 +214,16 @@ pub fn appendix(cfg: &ReproduceConfig, timings: &[(String, f64)], fits: &[FitRec
     for (k, v) in timings {
         s.push_str(&format!("| {k} | {v:.1} |\n"));
     }
-    let svm_s: f64 = fits.iter().filter(|f| f.model == "svm").map(|f| f.seconds).sum();
-    let mlp_s: f64 = fits.iter().filter(|f| f.model != "svm").map(|f| f.seconds).sum();
+    let svm_s: f64 = fits
+        .iter()
+        .filter(|f| f.model == "svm")
+        .map(|f| f.seconds)
+        .sum();
+    let mlp_s: f64 = fits
+        .iter()
+        .filter(|f| f.model != "svm")
+        .map(|f| f.seconds)
+        .sum();
     let (svc, weka) = estimate_other_tools(fits);
     s.push_str(&format!(
         "\n**The same fits with other tools.** This run made {} SVM fits ({:.0} s in engage) and {} MLP fits ({:.0} s). From per-fit times measured on a 2-core machine like this one (scikit-learn's SVC: 132 s to fit 80,000 × 32 frames, 40 s to predict 20,000; Weka's MultilayerPerceptron: 50 s for 16,000 frames), scaled to each fit's size (SVM fit as n², prediction as n_test × n_train, MLP linearly), the same fits would take about {} with scikit-learn and {} with Weka.\n",
@@ -127,6 +231,10 @@ pub fn appendix(cfg: &ReproduceConfig, timings: &[(String, f64)], fits: &[FitRec
         fits.iter().filter(|f| f.model != "svm").count(), mlp_s,
         hms(svc), hms(weka)
     ));
-    s.push_str(&format!("\nConfig (seed {}):\n\n```toml\n{}```\n", cfg.seed, toml::to_string(cfg).unwrap_or_default()));
+    s.push_str(&format!(
+        "\nConfig (seed {}):\n\n```toml\n{}```\n",
+        cfg.seed,
+        toml::to_string(cfg).unwrap_or_default()
+    ));
     s
 }

@@ -19,7 +19,12 @@ pub enum SensorError {
     Recording(#[from] RecordingError),
     /// Input that no documented skip covers: names the file, the channel and the time.
     #[error("{path}: channel {topic} at {:.3} s: {detail}", *time_nanos as f64 / 1e9)]
-    BadInput { path: PathBuf, topic: String, time_nanos: i64, detail: String },
+    BadInput {
+        path: PathBuf,
+        topic: String,
+        time_nanos: i64,
+        detail: String,
+    },
     #[error("{0}")]
     Config(String),
 }

@@ -287,7 +287,10 @@ fn the_paper_plan_has_the_paper_numbers() {
     for s in &plan.sessions {
         for e in &s.episodes {
             let play = (e.last_touch - e.first_touch) as f64 / 1e9;
-            assert!((cfg.plan.play_min_s..=cfg.plan.play_max_s).contains(&play), "{play}");
+            assert!(
+                (cfg.plan.play_min_s..=cfg.plan.play_max_s).contains(&play),
+                "{play}"
+            );
             assert!(e.decide < e.first_touch && e.last_touch < e.leave_end);
             let p = s.people.iter().find(|p| p.id == e.person).unwrap();
             let n = p

@@ -20,7 +20,10 @@ pub struct Rows {
 
 impl Rows {
     pub fn new(x: Vec<f32>, d: usize) -> Self {
-        let norms = x.chunks_exact(d).map(|r| r.iter().map(|v| v * v).sum()).collect();
+        let norms = x
+            .chunks_exact(d)
+            .map(|r| r.iter().map(|v| v * v).sum())
+            .collect();
         Self { x, d, norms }
     }
 
@@ -63,13 +66,29 @@ impl Rows {
 
     pub fn eval(&self, k: KernelFn, i: usize, j: usize) -> f32 {
         let mut o = [0f32];
-        kernel_row(k, self.row(i), self.norms[i], self.row(j), &self.norms[j..j + 1], self.d, &mut o);
+        kernel_row(
+            k,
+            self.row(i),
+            self.norms[i],
+            self.row(j),
+            &self.norms[j..j + 1],
+            self.d,
+            &mut o,
+        );
         o[0]
     }
 }
 
 /// `out[t] = K(q, rows[t])` for a query row `q` with squared norm `qn`.
-pub fn kernel_row(k: KernelFn, q: &[f32], qn: f32, rows: &[f32], norms: &[f32], d: usize, out: &mut [f32]) {
+pub fn kernel_row(
+    k: KernelFn,
+    q: &[f32],
+    qn: f32,
+    rows: &[f32],
+    norms: &[f32],
+    d: usize,
+    out: &mut [f32],
+) {
     #[cfg(target_arch = "x86_64")]
     {
         if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
@@ -118,10 +137,16 @@ pub fn exp_neg(x: f32) -> f32 {
     let x = x.clamp(-87.0, 0.0);
     let n = (x * std::f32::consts::LOG2_E + 0.5).floor();
     let r = x - n * 0.693_359_4 - n * -2.121_944_4e-4;
-    let p = ((((1.987_569_1e-4 * r + 1.398_2e-3) * r + 8.333_452e-3) * r + 4.166_579_6e-2) * r + 0.166_666_65) * r + 0.5;
+    let p = ((((1.987_569_1e-4 * r + 1.398_2e-3) * r + 8.333_452e-3) * r + 4.166_579_6e-2) * r
+        + 0.166_666_65)
+        * r
+        + 0.5;
     let e = p * r * r + r + 1.0;
     // 2^n from the low mantissa bits of (n + 127 + 1.5 * 2^23).
-    let bits = ((n + 127.0 + 12_582_912.0).to_bits().wrapping_sub(0x4B40_0000)) << 23;
+    let bits = ((n + 127.0 + 12_582_912.0)
+        .to_bits()
+        .wrapping_sub(0x4B40_0000))
+        << 23;
     e * f32::from_bits(bits)
 }
 
@@ -138,7 +163,15 @@ mod avx2 {
     }
 
     #[target_feature(enable = "avx2,fma")]
-    pub unsafe fn kernel_row(k: KernelFn, q: &[f32], qn: f32, rows: &[f32], norms: &[f32], d: usize, out: &mut [f32]) {
+    pub unsafe fn kernel_row(
+        k: KernelFn,
+        q: &[f32],
+        qn: f32,
+        rows: &[f32],
+        norms: &[f32],
+        d: usize,
+        out: &mut [f32],
+    ) {
         let n = out.len();
         let chunks = d / 8;
         let tail = chunks * 8;
@@ -147,8 +180,18 @@ mod avx2 {
         let mut j = 0;
         // Four rows at a time: four independent FMA chains.
         while j + 4 <= n {
-            let (r0, r1, r2, r3) = (rp.add(j * d), rp.add((j + 1) * d), rp.add((j + 2) * d), rp.add((j + 3) * d));
-            let (mut a0, mut a1, mut a2, mut a3) = (_mm256_setzero_ps(), _mm256_setzero_ps(), _mm256_setzero_ps(), _mm256_setzero_ps());
+            let (r0, r1, r2, r3) = (
+                rp.add(j * d),
+                rp.add((j + 1) * d),
+                rp.add((j + 2) * d),
+                rp.add((j + 3) * d),
+            );
+            let (mut a0, mut a1, mut a2, mut a3) = (
+                _mm256_setzero_ps(),
+                _mm256_setzero_ps(),
+                _mm256_setzero_ps(),
+                _mm256_setzero_ps(),
+            );
             for c in 0..chunks {
                 let qv = _mm256_loadu_ps(qp.add(c * 8));
                 a0 = _mm256_fmadd_ps(qv, _mm256_loadu_ps(r0.add(c * 8)), a0);
@@ -171,7 +214,11 @@ mod avx2 {
             let r = rp.add(j * d);
             let mut a = _mm256_setzero_ps();
             for c in 0..chunks {
-                a = _mm256_fmadd_ps(_mm256_loadu_ps(qp.add(c * 8)), _mm256_loadu_ps(r.add(c * 8)), a);
+                a = _mm256_fmadd_ps(
+                    _mm256_loadu_ps(qp.add(c * 8)),
+                    _mm256_loadu_ps(r.add(c * 8)),
+                    a,
+                );
             }
             let mut s = hsum(a);
             for t in tail..d {
@@ -203,7 +250,9 @@ mod tests {
     #[test]
     fn rbf_and_linear_columns() {
         let d = 11;
-        let x: Vec<f32> = (0..7 * d).map(|i| ((i * 37 % 19) as f32 - 9.0) / 7.0).collect();
+        let x: Vec<f32> = (0..7 * d)
+            .map(|i| ((i * 37 % 19) as f32 - 9.0) / 7.0)
+            .collect();
         let rows = Rows::new(x.clone(), d);
         let g = 0.3f32;
         let mut out = vec![0f32; 6];
@@ -215,7 +264,11 @@ mod tests {
         }
         let mut lin = vec![0f32; 7];
         rows.column(KernelFn::Linear, 0, 0, &mut lin);
-        let dot: f32 = x[..d].iter().zip(&x[3 * d..4 * d]).map(|(u, v)| u * v).sum();
+        let dot: f32 = x[..d]
+            .iter()
+            .zip(&x[3 * d..4 * d])
+            .map(|(u, v)| u * v)
+            .sum();
         assert!((lin[3] - dot).abs() < 1e-5);
         let mut s = rows.clone();
         s.swap(1, 5);

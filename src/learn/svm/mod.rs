@@ -132,10 +132,18 @@ impl SvmParams {
             return Err(bad("svm.cache_mb", self.cache_mb, "must be positive"));
         }
         if self.class_weight != "uniform" && self.class_weight != "balanced" {
-            return Err(bad("svm.class_weight", &self.class_weight, "expected uniform or balanced"));
+            return Err(bad(
+                "svm.class_weight",
+                &self.class_weight,
+                "expected uniform or balanced",
+            ));
         }
         if let Some((k, v)) = self.class_weights.iter().find(|(_, v)| !(**v > 0.0)) {
-            return Err(bad("svm.class_weights", format!("{k} = {v}"), "weights must be positive"));
+            return Err(bad(
+                "svm.class_weights",
+                format!("{k} = {v}"),
+                "weights must be positive",
+            ));
         }
         Ok(())
     }
@@ -159,7 +167,9 @@ impl SvmParams {
                         }
                     }
                 };
-                KernelFn::Rbf { gamma: gamma as f32 }
+                KernelFn::Rbf {
+                    gamma: gamma as f32,
+                }
             }
         }
     }
@@ -186,7 +196,14 @@ pub struct SvmModel {
 }
 
 /// Trains on row-major `x` (already scaled) with class indices `y` in `0..n_classes`.
-pub fn train(x: &[f64], d: usize, y: &[usize], n_classes: usize, classes: &[String], p: &SvmParams) -> Result<SvmModel, LearnError> {
+pub fn train(
+    x: &[f64],
+    d: usize,
+    y: &[usize],
+    n_classes: usize,
+    classes: &[String],
+    p: &SvmParams,
+) -> Result<SvmModel, LearnError> {
     p.check()?;
     let k = p.kernel_fn(x, d);
     let n = y.len();
@@ -212,7 +229,9 @@ pub fn train(x: &[f64], d: usize, y: &[usize], n_classes: usize, classes: &[Stri
         })?;
         weight[c] *= w;
     }
-    let present: Vec<usize> = (0..n_classes).filter(|&c| !by_class[c].is_empty()).collect();
+    let present: Vec<usize> = (0..n_classes)
+        .filter(|&c| !by_class[c].is_empty())
+        .collect();
     let pairs: Vec<(usize, usize)> = present
         .iter()
         .enumerate()
@@ -228,9 +247,24 @@ pub fn train(x: &[f64], d: usize, y: &[usize], n_classes: usize, classes: &[Stri
             for &i in &idx {
                 rows.extend(x[i * d..(i + 1) * d].iter().map(|&v| v as f32));
             }
-            let yy: Vec<i8> = idx.iter().map(|&i| if y[i] == a { 1 } else { -1 }).collect();
-            let cc: Vec<f64> = yy.iter().map(|&s| p.c * if s == 1 { weight[a] } else { weight[b] }).collect();
-            let sol = smo::solve(Rows::new(rows, d), &yy, &cc, k, p.tol, p.shrinking, cache_bytes, p.max_iter);
+            let yy: Vec<i8> = idx
+                .iter()
+                .map(|&i| if y[i] == a { 1 } else { -1 })
+                .collect();
+            let cc: Vec<f64> = yy
+                .iter()
+                .map(|&s| p.c * if s == 1 { weight[a] } else { weight[b] })
+                .collect();
+            let sol = smo::solve(
+                Rows::new(rows, d),
+                &yy,
+                &cc,
+                k,
+                p.tol,
+                p.shrinking,
+                cache_bytes,
+                p.max_iter,
+            );
             (a, b, idx, sol, yy)
         })
         .collect();
@@ -283,13 +317,27 @@ impl SvmModel {
         self.kvalues(&q, &mut kv);
         self.pairs
             .iter()
-            .map(|p| p.coef.iter().map(|&(s, a)| a as f64 * kv[s] as f64).sum::<f64>() - p.rho)
+            .map(|p| {
+                p.coef
+                    .iter()
+                    .map(|&(s, a)| a as f64 * kv[s] as f64)
+                    .sum::<f64>()
+                    - p.rho
+            })
             .collect()
     }
 
     fn kvalues(&self, q: &[f32], kv: &mut [f32]) {
         let qn = q.iter().map(|v| v * v).sum();
-        kernel::kernel_row(self.kernel, q, qn, &self.sv.x, &self.sv.norms, self.sv.d, kv);
+        kernel::kernel_row(
+            self.kernel,
+            q,
+            qn,
+            &self.sv.x,
+            &self.sv.norms,
+            self.sv.d,
+            kv,
+        );
     }
 
     /// libsvm's vote: a positive decision value votes for the pair's first class.
@@ -298,7 +346,13 @@ impl SvmModel {
         let _ = n_rows;
         x.par_chunks(d)
             .map_init(
-                || (vec![0f32; self.sv.len()], vec![0f32; d], vec![0u32; self.n_classes]),
+                || {
+                    (
+                        vec![0f32; self.sv.len()],
+                        vec![0f32; d],
+                        vec![0u32; self.n_classes],
+                    )
+                },
                 |(kv, q, votes), row| {
                     for (a, &b) in q.iter_mut().zip(row) {
                         *a = b as f32;
@@ -306,7 +360,12 @@ impl SvmModel {
                     self.kvalues(q, kv);
                     votes.iter_mut().for_each(|v| *v = 0);
                     for p in &self.pairs {
-                        let s: f64 = p.coef.iter().map(|&(s, a)| a as f64 * kv[s] as f64).sum::<f64>() - p.rho;
+                        let s: f64 = p
+                            .coef
+                            .iter()
+                            .map(|&(s, a)| a as f64 * kv[s] as f64)
+                            .sum::<f64>()
+                            - p.rho;
                         votes[if s > 0.0 { p.first } else { p.second }] += 1;
                     }
                     let mut best = 0;

@@ -175,13 +175,19 @@ impl Solver {
                     continue;
                 }
                 gmax2 = gmax2.max(self.g[t]);
-                (gmax + self.g[t], self.qd[i] + self.qd[t] - 2.0 * yi * qi[t] as f64)
+                (
+                    gmax + self.g[t],
+                    self.qd[i] + self.qd[t] - 2.0 * yi * qi[t] as f64,
+                )
             } else {
                 if self.status[t] == UPPER {
                     continue;
                 }
                 gmax2 = gmax2.max(-self.g[t]);
-                (gmax - self.g[t], self.qd[i] + self.qd[t] + 2.0 * yi * qi[t] as f64)
+                (
+                    gmax - self.g[t],
+                    self.qd[i] + self.qd[t] + 2.0 * yi * qi[t] as f64,
+                )
             };
             if grad_diff > 0.0 {
                 let obj = -(grad_diff * grad_diff) / if quad > 0.0 { quad } else { TAU };

@@ -26,7 +26,10 @@ fn linear_hard_margin_by_hand() {
     let mut coef = pm.coef.clone();
     coef.sort_by_key(|c| c.0);
     // Support vectors in row order: (2,0) then (0,0).
-    assert!((coef[0].1 - 0.5).abs() < 1e-5 && (coef[1].1 + 0.5).abs() < 1e-5, "{coef:?}");
+    assert!(
+        (coef[0].1 - 0.5).abs() < 1e-5 && (coef[1].1 + 0.5).abs() < 1e-5,
+        "{coef:?}"
+    );
     assert!((m.decision_values(&[1.0, 5.0])[0]).abs() < 1e-5);
     assert!((m.decision_values(&[2.5, -3.0])[0] - 1.5).abs() < 1e-5);
     assert_eq!(m.predict(&[4.0, 0.0, -2.0, 0.0], 2), vec![0, 1]);
@@ -99,7 +102,11 @@ fn shrinking_and_small_cache_give_the_same_solution() {
     for i in 0..300 {
         let c = i % 3;
         let t = i as f64 * 0.618;
-        x.extend([c as f64 + (t * 7.1).sin(), (t * 3.3).cos() + 0.5 * c as f64, (t * 1.7).sin()]);
+        x.extend([
+            c as f64 + (t * 7.1).sin(),
+            (t * 3.3).cos() + 0.5 * c as f64,
+            (t * 1.7).sin(),
+        ]);
         y.push(c);
     }
     let base = SvmParams {

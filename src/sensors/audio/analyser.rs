@@ -49,7 +49,11 @@ impl AudioAnalyser {
     /// `geometry`: the array for localisation; `None`, or a channel count different from
     /// its microphone count, gives speech decisions only ([`Self::localization_disabled`]
     /// says why).
-    pub fn new(format: PcmFormat, geometry: Option<&ArrayGeometry>, params: &AudioParams) -> Result<Self, AudioError> {
+    pub fn new(
+        format: PcmFormat,
+        geometry: Option<&ArrayGeometry>,
+        params: &AudioParams,
+    ) -> Result<Self, AudioError> {
         params.check().map_err(AudioError::Params)?;
         if format.channels == 0 {
             return Err(AudioError::Format("0 channels".into()));
@@ -76,7 +80,8 @@ impl AudioAnalyser {
             ),
             Some(g) => (Some(Localizer::new(g, &params.ssl, format.sample_rate)?), None),
         };
-        let window_frames = ((params.window_ms * format.sample_rate as f64 / 1000.0).round() as usize).max(1);
+        let window_frames =
+            ((params.window_ms * format.sample_rate as f64 / 1000.0).round() as usize).max(1);
         Ok(Self {
             format,
             sad,
@@ -105,7 +110,9 @@ impl AudioAnalyser {
     pub fn push(&mut self, start_nanos: i64, samples: &[i16]) {
         let c = self.format.channels;
         debug_assert_eq!(samples.len() % c, 0);
-        let expected = self.run_start.map(|s| s + self.format.nanos(self.run_frames));
+        let expected = self
+            .run_start
+            .map(|s| s + self.format.nanos(self.run_frames));
         if expected.is_none_or(|e| (start_nanos - e).abs() > self.max_jitter_nanos) {
             self.run_start = Some(start_nanos);
             self.run_frames = 0;
@@ -123,9 +130,17 @@ impl AudioAnalyser {
         let n = self.sad.frame_len() * c;
         let mut used = 0;
         while used + n <= self.sad_buf.len() {
-            mono_frame(&self.sad_buf[used..used + n], c, self.sad_channel, &mut self.mono);
+            mono_frame(
+                &self.sad_buf[used..used + n],
+                c,
+                self.sad_channel,
+                &mut self.mono,
+            );
             let speech = self.sad.decide(&self.mono);
-            let t = run_start + self.format.nanos(self.sad_done * self.sad.frame_len() as u64);
+            let t = run_start
+                + self
+                    .format
+                    .nanos(self.sad_done * self.sad.frame_len() as u64);
             if self.out.sad.last().is_some_and(|&(last, _)| t <= last) {
                 self.out.dropped_outputs += 1;
             } else {
@@ -143,7 +158,12 @@ impl AudioAnalyser {
             while used + n <= self.ssl_buf.len() {
                 let d = ssl.locate(&self.ssl_buf[used..used + n]);
                 let t = run_start + self.format.nanos(self.ssl_done * self.window_frames as u64);
-                if self.out.directions.last().is_some_and(|&(last, _)| t <= last) {
+                if self
+                    .out
+                    .directions
+                    .last()
+                    .is_some_and(|&(last, _)| t <= last)
+                {
                     self.out.dropped_outputs += 1;
                 } else {
                     self.out.directions.push((t, d));

@@ -69,7 +69,10 @@ impl ArrayGeometry {
     pub fn kinect_v1() -> Self {
         Self {
             name: "kinect".into(),
-            mics: [0.113, -0.036, -0.076, -0.113].iter().map(|&x| Mic { x, y: 0.0, z: 0.0 }).collect(),
+            mics: [0.113, -0.036, -0.076, -0.113]
+                .iter()
+                .map(|&x| Mic { x, y: 0.0, z: 0.0 })
+                .collect(),
         }
     }
 
@@ -77,19 +80,27 @@ impl ArrayGeometry {
     pub fn from_toml_file(path: &Path) -> Result<Self, AudioError> {
         let text = std::fs::read_to_string(path)
             .map_err(|e| AudioError::Geometry(format!("{}: {e}", path.display())))?;
-        let g: Self = toml::from_str(&text).map_err(|e| AudioError::Geometry(format!("{}: {e}", path.display())))?;
-        g.check().map_err(|e| AudioError::Geometry(format!("{}: {e}", path.display())))?;
+        let g: Self = toml::from_str(&text)
+            .map_err(|e| AudioError::Geometry(format!("{}: {e}", path.display())))?;
+        g.check()
+            .map_err(|e| AudioError::Geometry(format!("{}: {e}", path.display())))?;
         Ok(g)
     }
 
     /// At least two microphones, finite positions, not all in one horizontal point.
     pub fn check(&self) -> Result<(), String> {
         if self.mics.len() < 2 {
-            return Err(format!("the array needs at least 2 microphones, has {}", self.mics.len()));
+            return Err(format!(
+                "the array needs at least 2 microphones, has {}",
+                self.mics.len()
+            ));
         }
         for (i, m) in self.mics.iter().enumerate() {
             if !(m.x.is_finite() && m.y.is_finite() && m.z.is_finite()) {
-                return Err(format!("microphone {i} has a non-finite position ({}, {}, {})", m.x, m.y, m.z));
+                return Err(format!(
+                    "microphone {i} has a non-finite position ({}, {}, {})",
+                    m.x, m.y, m.z
+                ));
             }
         }
         if self.aperture_m() < 1e-3 {
@@ -113,7 +124,10 @@ impl ArrayGeometry {
     /// which azimuths the array resolves.
     pub fn coverage(&self) -> Coverage {
         let n = self.mics.len() as f64;
-        let (mx, mz) = (self.mics.iter().map(|m| m.x).sum::<f64>() / n, self.mics.iter().map(|m| m.z).sum::<f64>() / n);
+        let (mx, mz) = (
+            self.mics.iter().map(|m| m.x).sum::<f64>() / n,
+            self.mics.iter().map(|m| m.z).sum::<f64>() / n,
+        );
         let (mut sxx, mut sxz, mut szz) = (0.0, 0.0, 0.0);
         for m in &self.mics {
             let (dx, dz) = (m.x - mx, m.z - mz);
@@ -124,20 +138,33 @@ impl ArrayGeometry {
         // principal axis of the 2×2 scatter matrix
         let angle = 0.5 * (2.0 * sxz).atan2(sxx - szz);
         let (ax, az) = (angle.cos(), angle.sin());
-        let off_axis = self.mics.iter().map(|m| ((m.x - mx) * az - (m.z - mz) * ax).abs()).fold(0.0, f64::max);
+        let off_axis = self
+            .mics
+            .iter()
+            .map(|m| ((m.x - mx) * az - (m.z - mz) * ax).abs())
+            .fold(0.0, f64::max);
         if off_axis > 1e-3 {
             return Coverage::FullCircle;
         }
         // canonical axis direction: toward +z, or +x when the axis is along x
-        let (ax, az) = if az < -1e-12 || (az.abs() <= 1e-12 && ax < 0.0) { (-ax, -az) } else { (ax, az) };
+        let (ax, az) = if az < -1e-12 || (az.abs() <= 1e-12 && ax < 0.0) {
+            (-ax, -az)
+        } else {
+            (ax, az)
+        };
         let axis_az = ax.atan2(az); // azimuth of the axis direction
-        Coverage::HalfCircle { start_rad: axis_az - std::f64::consts::PI }
+        Coverage::HalfCircle {
+            start_rad: axis_az - std::f64::consts::PI,
+        }
     }
 
     /// Arrival time of a far-field wave from azimuth `theta_rad` at each microphone,
     /// relative to the array origin, seconds (negative = earlier than the origin).
     pub fn arrival_s(&self, theta_rad: f64) -> Vec<f64> {
         let (ux, uz) = (theta_rad.sin(), theta_rad.cos());
-        self.mics.iter().map(|m| -(m.x * ux + m.z * uz) / SPEED_OF_SOUND_MPS).collect()
+        self.mics
+            .iter()
+            .map(|m| -(m.x * ux + m.z * uz) / SPEED_OF_SOUND_MPS)
+            .collect()
     }
 }

@@ -106,10 +106,16 @@ impl AudioParams {
         self.ssl.check()?;
         self.geometry.check()?;
         if !(self.window_ms >= 10.0 && self.window_ms <= 10_000.0) {
-            return Err(format!("window_ms = {} is not in 10..=10000", self.window_ms));
+            return Err(format!(
+                "window_ms = {} is not in 10..=10000",
+                self.window_ms
+            ));
         }
         if !(self.max_jitter_ms >= 0.0 && self.max_jitter_ms <= 1000.0) {
-            return Err(format!("max_jitter_ms = {} is not in 0..=1000", self.max_jitter_ms));
+            return Err(format!(
+                "max_jitter_ms = {} is not in 0..=1000",
+                self.max_jitter_ms
+            ));
         }
         Ok(())
     }
@@ -136,19 +142,24 @@ impl AudioExtractor {
         reports: &[crate::recording::Stamped<SoundSource>],
     ) -> Result<(SensorStream, SensorStream), AudioError> {
         let mut sad = SensorStream::new("sad", &["sad_event"], &[]);
-        let mut src = SensorStream::new("sound_source", &["beam", "angle", "source_confidence"], &[]);
+        let mut src =
+            SensorStream::new("sound_source", &["beam", "angle", "source_confidence"], &[]);
         let mut localised = false;
         let mut why_not = None;
         if !blocks.is_empty() {
             let format = format.unwrap_or(PcmFormat::KINECT);
-            let geometry = (self.params.source != SourceChoice::SdkReport).then_some(&self.params.geometry);
+            let geometry =
+                (self.params.source != SourceChoice::SdkReport).then_some(&self.params.geometry);
             let mut a = AudioAnalyser::new(format, geometry, &self.params)?;
             for b in blocks {
                 match decode_s16le(&b.msg.data, format.channels) {
                     Ok(s) => a.push(b.time_nanos, &s),
                     Err(e) => {
                         for s in [&mut sad, &mut src] {
-                            s.skipped.push(Skip { time_nanos: b.time_nanos, reason: e.to_string() });
+                            s.skipped.push(Skip {
+                                time_nanos: b.time_nanos,
+                                reason: e.to_string(),
+                            });
                         }
                     }
                 }
@@ -156,7 +167,11 @@ impl AudioExtractor {
             why_not = a.localization_disabled().map(String::from);
             localised = why_not.is_none();
             let out = a.finish();
-            sad.samples = out.sad.iter().map(|&(t, s)| scene(t, vec![s as u8 as f64])).collect();
+            sad.samples = out
+                .sad
+                .iter()
+                .map(|&(t, s)| scene(t, vec![s as u8 as f64]))
+                .collect();
             if localised {
                 src.samples = out
                     .directions
@@ -170,12 +185,22 @@ impl AudioExtractor {
                 .iter()
                 .map(|r| {
                     let m = &r.msg;
-                    scene(r.time_nanos, vec![m.beam_angle as f64, wrap(m.source_angle as f64), (m.confidence as f64).clamp(0.0, 1.0)])
+                    scene(
+                        r.time_nanos,
+                        vec![
+                            m.beam_angle as f64,
+                            wrap(m.source_angle as f64),
+                            (m.confidence as f64).clamp(0.0, 1.0),
+                        ],
+                    )
                 })
                 .collect();
         } else if !localised {
             if let (Some(why), Some(b)) = (why_not, blocks.first()) {
-                src.skipped.push(Skip { time_nanos: b.time_nanos, reason: format!("no localisation: {why}") });
+                src.skipped.push(Skip {
+                    time_nanos: b.time_nanos,
+                    reason: format!("no localisation: {why}"),
+                });
             }
         }
         Ok((sad, src))
@@ -183,7 +208,11 @@ impl AudioExtractor {
 }
 
 fn scene(time_nanos: i64, values: Vec<f64>) -> Sample {
-    Sample { time_nanos, scene: values, people: Vec::new() }
+    Sample {
+        time_nanos,
+        scene: values,
+        people: Vec::new(),
+    }
 }
 
 impl Extractor for AudioExtractor {
@@ -192,14 +221,24 @@ impl Extractor for AudioExtractor {
     }
 
     fn topics(&self, topics: &Topics) -> Vec<String> {
-        vec![topics.audio.clone(), topics.audio_info.clone(), topics.sound_source.clone()]
+        vec![
+            topics.audio.clone(),
+            topics.audio_info.clone(),
+            topics.sound_source.clone(),
+        ]
     }
 
-    fn extract(&self, recording: &Recording, raw: &HashMap<String, Vec<RawMessage>>) -> Result<Vec<SensorStream>, SensorError> {
+    fn extract(
+        &self,
+        recording: &Recording,
+        raw: &HashMap<String, Vec<RawMessage>>,
+    ) -> Result<Vec<SensorStream>, SensorError> {
         let t = recording.topics();
         let get = |topic: &str| raw.get(topic).filter(|v| !v.is_empty());
         let blocks = match get(&t.audio) {
-            Some(m) => recording.decode(&t.audio, m, |m: &AudioDataStamped| m.header.stamp_nanos)?,
+            Some(m) => {
+                recording.decode(&t.audio, m, |m: &AudioDataStamped| m.header.stamp_nanos)?
+            }
             None => Vec::new(),
         };
         let bad = |detail: String, time_nanos: i64, topic: &str| SensorError::BadInput {
@@ -211,16 +250,23 @@ impl Extractor for AudioExtractor {
         let format = match get(&t.audio_info) {
             Some(m) => {
                 let info = recording.decode(&t.audio_info, m, |_: &AudioInfo| 0)?;
-                Some(PcmFormat::from_info(&info[0].msg).map_err(|e| bad(e.to_string(), 0, &t.audio_info))?)
+                Some(
+                    PcmFormat::from_info(&info[0].msg)
+                        .map_err(|e| bad(e.to_string(), 0, &t.audio_info))?,
+                )
             }
             None => None,
         };
         let reports = match get(&t.sound_source) {
-            Some(m) => recording.decode(&t.sound_source, m, |m: &SoundSource| m.header.stamp_nanos)?,
+            Some(m) => {
+                recording.decode(&t.sound_source, m, |m: &SoundSource| m.header.stamp_nanos)?
+            }
             None => Vec::new(),
         };
         let first = blocks.first().map_or(0, |b| b.time_nanos);
-        let (sad, src) = self.streams(&blocks, format, &reports).map_err(|e| bad(e.to_string(), first, &t.audio))?;
+        let (sad, src) = self
+            .streams(&blocks, format, &reports)
+            .map_err(|e| bad(e.to_string(), first, &t.audio))?;
         Ok(vec![sad, src])
     }
 }

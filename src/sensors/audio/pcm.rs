@@ -14,7 +14,10 @@ pub struct PcmFormat {
 
 impl PcmFormat {
     /// The Kinect v1 array's format: 4 channels at 16 kHz.
-    pub const KINECT: PcmFormat = PcmFormat { channels: 4, sample_rate: 16_000 };
+    pub const KINECT: PcmFormat = PcmFormat {
+        channels: 4,
+        sample_rate: 16_000,
+    };
 
     /// Checks an `AudioInfo`: interleaved S16LE raw PCM (`coding_format` `wave` or empty),
     /// at least one channel, a positive rate.
@@ -39,7 +42,10 @@ impl PcmFormat {
                 info.channels, info.sample_rate
             )));
         }
-        Ok(Self { channels: info.channels as usize, sample_rate: info.sample_rate })
+        Ok(Self {
+            channels: info.channels as usize,
+            sample_rate: info.sample_rate,
+        })
     }
 
     /// Duration of `frames` sample frames, nanoseconds.
@@ -53,9 +59,15 @@ impl PcmFormat {
 pub fn decode_s16le(bytes: &[u8], channels: usize) -> Result<Vec<i16>, AudioError> {
     let frame = 2 * channels.max(1);
     if bytes.len() % frame != 0 {
-        return Err(AudioError::PcmLength { bytes: bytes.len(), channels });
+        return Err(AudioError::PcmLength {
+            bytes: bytes.len(),
+            channels,
+        });
     }
-    Ok(bytes.chunks_exact(2).map(|b| i16::from_le_bytes([b[0], b[1]])).collect())
+    Ok(bytes
+        .chunks_exact(2)
+        .map(|b| i16::from_le_bytes([b[0], b[1]]))
+        .collect())
 }
 
 /// Encodes samples as S16LE bytes (the inverse of [`decode_s16le`]).

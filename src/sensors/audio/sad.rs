@@ -26,7 +26,11 @@ pub struct SadParams {
 
 impl Default for SadParams {
     fn default() -> Self {
-        Self { mode: 2, hangover_frames: 5, channel: None }
+        Self {
+            mode: 2,
+            hangover_frames: 5,
+            channel: None,
+        }
     }
 }
 
@@ -36,7 +40,10 @@ impl SadParams {
             return Err(format!("sad.mode = {} is out of range 0..=3", self.mode));
         }
         if self.hangover_frames > 1000 {
-            return Err(format!("sad.hangover_frames = {} is more than 10 s", self.hangover_frames));
+            return Err(format!(
+                "sad.hangover_frames = {} is more than 10 s",
+                self.hangover_frames
+            ));
         }
         Ok(())
     }
@@ -105,7 +112,12 @@ impl SpeechDetector {
 }
 
 /// The detector's input from one interleaved frame: one channel, or the mean of all.
-pub fn mono_frame(interleaved: &[i16], channels: usize, channel: Option<usize>, out: &mut Vec<i16>) {
+pub fn mono_frame(
+    interleaved: &[i16],
+    channels: usize,
+    channel: Option<usize>,
+    out: &mut Vec<i16>,
+) {
     out.clear();
     match channel {
         Some(c) => out.extend(interleaved.chunks_exact(channels).map(|f| f[c])),

@@ -38,26 +38,46 @@ pub struct SslParams {
 
 impl Default for SslParams {
     fn default() -> Self {
-        Self { frame_len: 512, hop: 256, interp: 4, min_freq_hz: 200.0, max_freq_hz: 4000.0, grid_deg: 1.0, min_rms: 2.0 }
+        Self {
+            frame_len: 512,
+            hop: 256,
+            interp: 4,
+            min_freq_hz: 200.0,
+            max_freq_hz: 4000.0,
+            grid_deg: 1.0,
+            min_rms: 2.0,
+        }
     }
 }
 
 impl SslParams {
     pub fn check(&self) -> Result<(), String> {
         if !self.frame_len.is_power_of_two() || !(64..=16384).contains(&self.frame_len) {
-            return Err(format!("ssl.frame_len = {} is not a power of two in 64..=16384", self.frame_len));
+            return Err(format!(
+                "ssl.frame_len = {} is not a power of two in 64..=16384",
+                self.frame_len
+            ));
         }
         if self.hop == 0 || self.hop > self.frame_len {
-            return Err(format!("ssl.hop = {} is not in 1..=frame_len ({})", self.hop, self.frame_len));
+            return Err(format!(
+                "ssl.hop = {} is not in 1..=frame_len ({})",
+                self.hop, self.frame_len
+            ));
         }
         if !(1..=32).contains(&self.interp) {
             return Err(format!("ssl.interp = {} is not in 1..=32", self.interp));
         }
         if !(self.min_freq_hz >= 0.0 && self.max_freq_hz > self.min_freq_hz) {
-            return Err(format!("ssl band {}..{} Hz is empty", self.min_freq_hz, self.max_freq_hz));
+            return Err(format!(
+                "ssl band {}..{} Hz is empty",
+                self.min_freq_hz, self.max_freq_hz
+            ));
         }
         if !(self.grid_deg > 0.0 && self.grid_deg <= 30.0) {
-            return Err(format!("ssl.grid_deg = {} is not in (0, 30]", self.grid_deg));
+            return Err(format!(
+                "ssl.grid_deg = {} is not in (0, 30]",
+                self.grid_deg
+            ));
         }
         if !(self.min_rms >= 0.0) {
             return Err(format!("ssl.min_rms = {} is negative", self.min_rms));
@@ -79,7 +99,9 @@ pub struct Direction {
 
 /// The nearest of the Kinect SDK's eleven beams, −50°..+50° in 10° steps, radians.
 pub fn nearest_beam(angle_rad: f64) -> f64 {
-    ((angle_rad.to_degrees() / 10.0).round() * 10.0).clamp(-50.0, 50.0).to_radians()
+    ((angle_rad.to_degrees() / 10.0).round() * 10.0)
+        .clamp(-50.0, 50.0)
+        .to_radians()
 }
 
 /// A localiser for one geometry and sample rate; reusable across windows.
@@ -110,7 +132,11 @@ pub struct Localizer {
 }
 
 impl Localizer {
-    pub fn new(geometry: &ArrayGeometry, params: &SslParams, sample_rate: u32) -> Result<Self, AudioError> {
+    pub fn new(
+        geometry: &ArrayGeometry,
+        params: &SslParams,
+        sample_rate: u32,
+    ) -> Result<Self, AudioError> {
         params.check().map_err(AudioError::Params)?;
         geometry.check().map_err(AudioError::Geometry)?;
         let n = params.frame_len;
@@ -135,20 +161,38 @@ impl Localizer {
         let (grid, full_circle): (Vec<f64>, bool) = match geometry.coverage() {
             Coverage::HalfCircle { start_rad } => {
                 let k = (PI / step_rad).round() as usize;
-                ((0..=k).map(|i| start_rad + PI * i as f64 / k as f64).collect(), false)
+                (
+                    (0..=k)
+                        .map(|i| start_rad + PI * i as f64 / k as f64)
+                        .collect(),
+                    false,
+                )
             }
             Coverage::FullCircle => {
                 let k = (2.0 * PI / step_rad).round() as usize;
-                ((0..k).map(|i| -PI + 2.0 * PI * (i + 1) as f64 / k as f64).collect(), true)
+                (
+                    (0..k)
+                        .map(|i| -PI + 2.0 * PI * (i + 1) as f64 / k as f64)
+                        .collect(),
+                    true,
+                )
             }
         };
-        let step_rad = if full_circle { 2.0 * PI / grid.len() as f64 } else { PI / (grid.len() - 1) as f64 };
+        let step_rad = if full_circle {
+            2.0 * PI / grid.len() as f64
+        } else {
+            PI / (grid.len() - 1) as f64
+        };
         let lag_scale = fs * params.interp as f64;
         let mut planner = FftPlanner::new();
         let fft = planner.plan_fft_forward(n);
         let ifft = planner.plan_fft_inverse(m);
-        let window = (0..n).map(|i| (0.5 - 0.5 * (2.0 * PI * i as f64 / n as f64).cos()) as f32).collect();
-        let scratch_len = fft.get_inplace_scratch_len().max(ifft.get_inplace_scratch_len());
+        let window = (0..n)
+            .map(|i| (0.5 - 0.5 * (2.0 * PI * i as f64 / n as f64).cos()) as f32)
+            .collect();
+        let scratch_len = fft
+            .get_inplace_scratch_len()
+            .max(ifft.get_inplace_scratch_len());
         let mut l = Self {
             channels,
             frame_len: n,
@@ -184,7 +228,10 @@ impl Localizer {
     /// Fractional correlation indices of every pair for azimuth `theta`.
     fn lags(&self, theta: f64) -> Vec<f32> {
         let a = self.geometry.arrival_s(theta);
-        self.pairs.iter().map(|&(i, j)| ((a[i] - a[j]) * self.lag_scale) as f32).collect()
+        self.pairs
+            .iter()
+            .map(|&(i, j)| ((a[i] - a[j]) * self.lag_scale) as f32)
+            .collect()
     }
 
     fn response_at(&self, lags: &[f32]) -> f64 {
@@ -209,7 +256,12 @@ impl Localizer {
     pub fn locate(&mut self, interleaved: &[i16]) -> Direction {
         let c = self.channels;
         let len = interleaved.len() / c;
-        let rms = (interleaved.iter().map(|&s| (s as f64) * (s as f64)).sum::<f64>() / interleaved.len().max(1) as f64).sqrt();
+        let rms = (interleaved
+            .iter()
+            .map(|&s| (s as f64) * (s as f64))
+            .sum::<f64>()
+            / interleaved.len().max(1) as f64)
+            .sqrt();
         if len < self.frame_len || rms < self.min_rms {
             return Direction::default();
         }
@@ -221,7 +273,10 @@ impl Localizer {
             for ch in 0..c {
                 let sp = &mut self.spectra[ch];
                 for (i, v) in sp.iter_mut().enumerate() {
-                    *v = Complex32::new(interleaved[(start + i) * c + ch] as f32 * self.window[i], 0.0);
+                    *v = Complex32::new(
+                        interleaved[(start + i) * c + ch] as f32 * self.window[i],
+                        0.0,
+                    );
                 }
                 self.fft.process_with_scratch(sp, &mut self.scratch);
             }
@@ -242,14 +297,21 @@ impl Localizer {
                     self.buf[k] = g / mag;
                 }
             }
-            self.ifft.process_with_scratch(&mut self.buf, &mut self.scratch);
+            self.ifft
+                .process_with_scratch(&mut self.buf, &mut self.scratch);
             for (o, v) in self.gcc[p].iter_mut().zip(self.buf.iter()) {
                 *o = v.re / nb;
             }
         }
         let np = self.pairs.len();
-        let resp: Vec<f64> = (0..self.grid.len()).map(|g| self.response_at(&self.grid_lags[g * np..(g + 1) * np])).collect();
-        let (best, &peak) = resp.iter().enumerate().fold((0, &f64::NEG_INFINITY), |a, b| if b.1 > a.1 { b } else { a });
+        let resp: Vec<f64> = (0..self.grid.len())
+            .map(|g| self.response_at(&self.grid_lags[g * np..(g + 1) * np]))
+            .collect();
+        let (best, &peak) =
+            resp.iter().enumerate().fold(
+                (0, &f64::NEG_INFINITY),
+                |a, b| if b.1 > a.1 { b } else { a },
+            );
         let mean = resp.iter().sum::<f64>() / resp.len() as f64;
         // golden-section refinement around the grid maximum
         let theta0 = self.grid[best];
@@ -276,9 +338,21 @@ impl Localizer {
                 f1 = self.response(x1);
             }
         }
-        let (theta, peak_refined) = if f1.max(f2) > peak { (if f1 > f2 { x1 } else { x2 }, f1.max(f2)) } else { (theta0, peak) };
+        let (theta, peak_refined) = if f1.max(f2) > peak {
+            (if f1 > f2 { x1 } else { x2 }, f1.max(f2))
+        } else {
+            (theta0, peak)
+        };
         let angle_rad = super::wrap(theta);
-        let confidence = if mean < 1.0 { ((peak_refined - mean) / (1.0 - mean)).clamp(0.0, 1.0) } else { 0.0 };
-        Direction { angle_rad, beam_rad: nearest_beam(angle_rad), confidence }
+        let confidence = if mean < 1.0 {
+            ((peak_refined - mean) / (1.0 - mean)).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        Direction {
+            angle_rad,
+            beam_rad: nearest_beam(angle_rad),
+            confidence,
+        }
     }
 }

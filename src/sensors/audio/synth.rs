@@ -21,7 +21,12 @@ pub fn white_noise(n: usize, std: f64, seed: u64) -> Vec<f64> {
 /// `source` as received by each microphone from azimuth `theta_rad` (far field), one
 /// vector per microphone, same length as `source`. The delays are exact fractional delays
 /// (the source is zero-padded, so nothing wraps around).
-pub fn plane_wave(source: &[f64], geometry: &ArrayGeometry, theta_rad: f64, sample_rate: u32) -> Vec<Vec<f64>> {
+pub fn plane_wave(
+    source: &[f64],
+    geometry: &ArrayGeometry,
+    theta_rad: f64,
+    sample_rate: u32,
+) -> Vec<Vec<f64>> {
     let n = source.len();
     let fs = sample_rate as f64;
     let arrivals = geometry.arrival_s(theta_rad);
@@ -46,7 +51,12 @@ pub fn plane_wave(source: &[f64], geometry: &ArrayGeometry, theta_rad: f64, samp
                     if k == len / 2 {
                         return Complex64::default();
                     }
-                    let f = if k < len / 2 { k as f64 } else { k as f64 - len as f64 } * fs / len as f64;
+                    let f = if k < len / 2 {
+                        k as f64
+                    } else {
+                        k as f64 - len as f64
+                    } * fs
+                        / len as f64;
                     x * Complex64::from_polar(1.0, -2.0 * std::f64::consts::PI * f * d)
                 })
                 .collect();
@@ -60,8 +70,9 @@ pub fn plane_wave(source: &[f64], geometry: &ArrayGeometry, theta_rad: f64, samp
 /// deviation `noise_std` to each channel; values are clamped to the 16-bit range.
 pub fn interleave_i16(channels: &[Vec<f64>], noise_std: f64, seed: u64) -> Vec<i16> {
     let n = channels.iter().map(|c| c.len()).min().unwrap_or(0);
-    let noise: Vec<Vec<f64>> =
-        (0..channels.len()).map(|c| white_noise(n, noise_std, seed.wrapping_add(c as u64 + 1))).collect();
+    let noise: Vec<Vec<f64>> = (0..channels.len())
+        .map(|c| white_noise(n, noise_std, seed.wrapping_add(c as u64 + 1)))
+        .collect();
     let mut out = Vec::with_capacity(n * channels.len());
     for i in 0..n {
         for (c, ch) in channels.iter().enumerate() {

@@ -16,7 +16,11 @@ fn angle_err_deg(a: f64, b: f64) -> f64 {
 /// 20 dB below the source.
 fn window_from(g: &ArrayGeometry, deg: f64, seed: u64) -> Vec<i16> {
     let src = white_noise(2000, 3000.0, seed);
-    interleave_i16(&plane_wave(&src, g, deg.to_radians(), FS), 300.0, seed + 100)
+    interleave_i16(
+        &plane_wave(&src, g, deg.to_radians(), FS),
+        300.0,
+        seed + 100,
+    )
 }
 
 #[test]
@@ -25,7 +29,11 @@ fn delayed_noise_at_plus_30_localises_within_3_degrees() {
     let mut l = Localizer::new(&g, &SslParams::default(), FS).unwrap();
     for seed in 0..5 {
         let d = l.locate(&window_from(&g, 30.0, seed));
-        assert!(angle_err_deg(d.angle_rad, 30f64.to_radians()) < 3.0, "seed {seed}: {:.2}°", d.angle_rad.to_degrees());
+        assert!(
+            angle_err_deg(d.angle_rad, 30f64.to_radians()) < 3.0,
+            "seed {seed}: {:.2}°",
+            d.angle_rad.to_degrees()
+        );
         assert!((d.beam_rad - 30f64.to_radians()).abs() < 1e-9);
         assert!(d.confidence > 0.5, "confidence {}", d.confidence);
     }
@@ -34,15 +42,25 @@ fn delayed_noise_at_plus_30_localises_within_3_degrees() {
 #[test]
 fn linear_array_covers_minus_90_to_90() {
     let g = ArrayGeometry::kinect_v1();
-    assert!(matches!(g.coverage(), Coverage::HalfCircle { start_rad } if (start_rad + std::f64::consts::FRAC_PI_2).abs() < 1e-9));
+    assert!(
+        matches!(g.coverage(), Coverage::HalfCircle { start_rad } if (start_rad + std::f64::consts::FRAC_PI_2).abs() < 1e-9)
+    );
     let mut l = Localizer::new(&g, &SslParams::default(), FS).unwrap();
     for (i, deg) in [-50.0, -20.0, 0.0, 10.0, 45.0].into_iter().enumerate() {
         let d = l.locate(&window_from(&g, deg, 10 + i as u64));
-        assert!(angle_err_deg(d.angle_rad, f64::to_radians(deg)) < 3.0, "{deg}°: got {:.2}°", d.angle_rad.to_degrees());
+        assert!(
+            angle_err_deg(d.angle_rad, f64::to_radians(deg)) < 3.0,
+            "{deg}°: got {:.2}°",
+            d.angle_rad.to_degrees()
+        );
     }
     // a source behind a linear array looks like its mirror image in front
     let d = l.locate(&window_from(&g, 150.0, 3));
-    assert!(angle_err_deg(d.angle_rad, 30f64.to_radians()) < 3.0, "mirror: {:.2}°", d.angle_rad.to_degrees());
+    assert!(
+        angle_err_deg(d.angle_rad, 30f64.to_radians()) < 3.0,
+        "mirror: {:.2}°",
+        d.angle_rad.to_degrees()
+    );
 }
 
 #[test]
@@ -56,7 +74,11 @@ fn planar_array_resolves_a_source_behind() {
     let mut l = Localizer::new(&g, &SslParams::default(), FS).unwrap();
     for (i, deg) in [150.0, -120.0, 180.0, 10.0].into_iter().enumerate() {
         let d = l.locate(&window_from(&g, deg, 20 + i as u64));
-        assert!(angle_err_deg(d.angle_rad, f64::to_radians(deg)) < 3.0, "{deg}°: got {:.2}°", d.angle_rad.to_degrees());
+        assert!(
+            angle_err_deg(d.angle_rad, f64::to_radians(deg)) < 3.0,
+            "{deg}°: got {:.2}°",
+            d.angle_rad.to_degrees()
+        );
     }
 }
 
@@ -69,27 +91,62 @@ fn silence_and_diffuse_noise_have_low_confidence() {
     let chans: Vec<Vec<f64>> = (0..4).map(|c| white_noise(2000, 1000.0, 50 + c)).collect();
     let d = l.locate(&interleave_i16(&chans, 0.0, 0));
     let c = l.locate(&window_from(&g, 0.0, 7));
-    assert!(d.confidence < 0.3 && c.confidence > d.confidence + 0.3, "diffuse {} vs source {}", d.confidence, c.confidence);
+    assert!(
+        d.confidence < 0.3 && c.confidence > d.confidence + 0.3,
+        "diffuse {} vs source {}",
+        d.confidence,
+        c.confidence
+    );
 }
 
 #[test]
 fn beams_are_the_sdk_steps() {
     let b = |deg: f64| nearest_beam(deg.to_radians()).to_degrees();
-    assert!((b(0.0)).abs() < 1e-9 && (b(14.0) - 10.0).abs() < 1e-9 && (b(-16.0) + 20.0).abs() < 1e-9);
+    assert!(
+        (b(0.0)).abs() < 1e-9 && (b(14.0) - 10.0).abs() < 1e-9 && (b(-16.0) + 20.0).abs() < 1e-9
+    );
     assert!((b(80.0) - 50.0).abs() < 1e-9 && (b(-170.0) + 50.0).abs() < 1e-9);
 }
 
 #[test]
 fn odd_pcm_length_is_an_error_and_a_counted_skip() {
-    assert_eq!(decode_s16le(&[0u8; 15], 4), Err(AudioError::PcmLength { bytes: 15, channels: 4 }));
-    assert_eq!(decode_s16le(&[0u8; 12], 4), Err(AudioError::PcmLength { bytes: 12, channels: 4 }));
+    assert_eq!(
+        decode_s16le(&[0u8; 15], 4),
+        Err(AudioError::PcmLength {
+            bytes: 15,
+            channels: 4
+        })
+    );
+    assert_eq!(
+        decode_s16le(&[0u8; 12], 4),
+        Err(AudioError::PcmLength {
+            bytes: 12,
+            channels: 4
+        })
+    );
     assert_eq!(decode_s16le(&[1, 0, 0xff, 0xff], 2).unwrap(), vec![1, -1]);
-    let block = |t: i64, bytes: Vec<u8>| Stamped { time_nanos: t, msg: AudioDataStamped { header: Header::new(t, "kinect"), data: bytes } };
+    let block = |t: i64, bytes: Vec<u8>| Stamped {
+        time_nanos: t,
+        msg: AudioDataStamped {
+            header: Header::new(t, "kinect"),
+            data: bytes,
+        },
+    };
     let good = pcm::encode_s16le(&vec![0i16; 1600 * 4]);
-    let blocks = vec![block(0, good.clone()), block(100_000_000, vec![0u8; 1001]), block(200_000_000, good)];
-    let (sad, src) = AudioExtractor::default().streams(&blocks, None, &[]).unwrap();
+    let blocks = vec![
+        block(0, good.clone()),
+        block(100_000_000, vec![0u8; 1001]),
+        block(200_000_000, good),
+    ];
+    let (sad, src) = AudioExtractor::default()
+        .streams(&blocks, None, &[])
+        .unwrap();
     assert_eq!(sad.skipped.len(), 1);
-    assert!(sad.skipped[0].reason.contains("1001 bytes"), "{}", sad.skipped[0].reason);
+    assert!(
+        sad.skipped[0].reason.contains("1001 bytes"),
+        "{}",
+        sad.skipped[0].reason
+    );
     assert_eq!(src.skipped.len(), 1);
     // two runs of 100 ms: 10 + 10 decisions, each run too short for a 125 ms window
     assert_eq!(sad.samples.len(), 20);
@@ -99,33 +156,77 @@ fn odd_pcm_length_is_an_error_and_a_counted_skip() {
 
 #[test]
 fn formats_and_parameters_are_checked() {
-    let info = |fmt: &str, ch: u8, rate: u32| AudioInfo { channels: ch, sample_rate: rate, sample_format: fmt.into(), bitrate: 0, coding_format: "wave".into() };
-    assert_eq!(PcmFormat::from_info(&info("S16LE", 4, 16000)).unwrap(), PcmFormat::KINECT);
+    let info = |fmt: &str, ch: u8, rate: u32| AudioInfo {
+        channels: ch,
+        sample_rate: rate,
+        sample_format: fmt.into(),
+        bitrate: 0,
+        coding_format: "wave".into(),
+    };
+    assert_eq!(
+        PcmFormat::from_info(&info("S16LE", 4, 16000)).unwrap(),
+        PcmFormat::KINECT
+    );
     assert!(PcmFormat::from_info(&info("F32LE", 4, 16000)).is_err());
     assert!(PcmFormat::from_info(&info("S16LE", 0, 16000)).is_err());
     let p = AudioParams::default();
-    let r = AudioAnalyser::new(PcmFormat { channels: 4, sample_rate: 44_100 }, Some(&p.geometry), &p);
+    let r = AudioAnalyser::new(
+        PcmFormat {
+            channels: 4,
+            sample_rate: 44_100,
+        },
+        Some(&p.geometry),
+        &p,
+    );
     assert!(matches!(r, Err(AudioError::SadRate(44_100))));
     let mut bad = AudioParams::default();
     bad.sad.mode = 4;
     assert!(bad.check().unwrap_err().contains("sad.mode = 4"));
-    assert!(ArrayGeometry { name: String::new(), mics: vec![Mic { x: 0.0, y: 0.0, z: 0.0 }] }.check().is_err());
+    assert!(ArrayGeometry {
+        name: String::new(),
+        mics: vec![Mic {
+            x: 0.0,
+            y: 0.0,
+            z: 0.0
+        }]
+    }
+    .check()
+    .is_err());
     assert!(toml::from_str::<ArrayGeometry>("[[mic]]\nx = 1\nw = 2\n").is_err());
 }
 
 #[test]
 fn mono_gives_speech_decisions_only_and_sdk_reports_fill_in() {
     let p = AudioParams::default();
-    let mono = PcmFormat { channels: 1, sample_rate: FS };
+    let mono = PcmFormat {
+        channels: 1,
+        sample_rate: FS,
+    };
     let mut a = AudioAnalyser::new(mono, Some(&p.geometry), &p).unwrap();
     assert!(a.localization_disabled().unwrap().contains("1 channel"));
     a.push(0, &vec![0i16; 16000]);
     let out = a.finish();
     assert_eq!((out.sad.len(), out.directions.len()), (100, 0));
     assert!(out.sad.iter().all(|&(_, s)| !s));
-    let blocks = vec![Stamped { time_nanos: 5, msg: AudioDataStamped { header: Header::new(5, ""), data: vec![0u8; 3200] } }];
-    let report = Stamped { time_nanos: 9, msg: SoundSource { header: Header::new(9, ""), beam_angle: 0.1745, source_angle: 0.2, confidence: 0.8 } };
-    let (sad, src) = AudioExtractor::default().streams(&blocks, Some(mono), &[report]).unwrap();
+    let blocks = vec![Stamped {
+        time_nanos: 5,
+        msg: AudioDataStamped {
+            header: Header::new(5, ""),
+            data: vec![0u8; 3200],
+        },
+    }];
+    let report = Stamped {
+        time_nanos: 9,
+        msg: SoundSource {
+            header: Header::new(9, ""),
+            beam_angle: 0.1745,
+            source_angle: 0.2,
+            confidence: 0.8,
+        },
+    };
+    let (sad, src) = AudioExtractor::default()
+        .streams(&blocks, Some(mono), &[report])
+        .unwrap();
     assert_eq!(sad.samples.len(), 10);
     assert_eq!(src.samples.len(), 1);
     assert!((src.samples[0].scene[1] - 0.2).abs() < 1e-6);
@@ -143,10 +244,16 @@ fn timeline_follows_block_stamps_across_gaps() {
     let out = a.finish();
     assert_eq!(out.runs, 2);
     let t: Vec<i64> = out.directions.iter().map(|d| d.0).collect();
-    assert_eq!(t, vec![1_000_000_000, 1_125_000_000, 5_000_000_000, 5_125_000_000]);
+    assert_eq!(
+        t,
+        vec![1_000_000_000, 1_125_000_000, 5_000_000_000, 5_125_000_000]
+    );
     assert_eq!(out.sad.len(), 50);
     assert_eq!(out.sad[25].0, 5_000_000_000);
-    assert!(out.directions.iter().all(|d| angle_err_deg(d.1.angle_rad, 0.3) < 3.0));
+    assert!(out
+        .directions
+        .iter()
+        .all(|d| angle_err_deg(d.1.angle_rad, 0.3) < 3.0));
 }
 
 /// Speech synthesised by espeak-ng at 16 kHz, or `None` with a note when it is missing.
@@ -154,8 +261,20 @@ pub(crate) fn espeak(text: &str, voice: &str) -> Option<Vec<i16>> {
     let dir = tempfile::tempdir().ok()?;
     let raw = dir.path().join("raw.wav");
     let wav = dir.path().join("speech.wav");
-    let ok = std::process::Command::new("espeak-ng").args(["-v", voice, "-w"]).arg(&raw).arg(text).status().ok()?.success()
-        && std::process::Command::new("sox").arg(&raw).args(["-r", "16000", "-c", "1", "-b", "16"]).arg(&wav).status().ok()?.success();
+    let ok = std::process::Command::new("espeak-ng")
+        .args(["-v", voice, "-w"])
+        .arg(&raw)
+        .arg(text)
+        .status()
+        .ok()?
+        .success()
+        && std::process::Command::new("sox")
+            .arg(&raw)
+            .args(["-r", "16000", "-c", "1", "-b", "16"])
+            .arg(&wav)
+            .status()
+            .ok()?
+            .success();
     if !ok {
         return None;
     }
@@ -174,13 +293,22 @@ fn synthesised_speech_in_noise_is_detected() {
     let mut sig = vec![0.0; pad];
     sig.extend(speech.iter().map(|&s| s as f64 * 0.5));
     sig.extend(std::iter::repeat_n(0.0, pad));
-    let active: Vec<usize> = (0..speech.len()).filter(|&i| speech[i].unsigned_abs() > 300).collect();
+    let active: Vec<usize> = (0..speech.len())
+        .filter(|&i| speech[i].unsigned_abs() > 300)
+        .collect();
     let (first, last) = (pad + active[0], pad + active[active.len() - 1]);
-    let speech_rms = (speech[active[0]..active[active.len() - 1]].iter().map(|&s| (s as f64 * 0.5).powi(2)).sum::<f64>()
+    let speech_rms = (speech[active[0]..active[active.len() - 1]]
+        .iter()
+        .map(|&s| (s as f64 * 0.5).powi(2))
+        .sum::<f64>()
         / (last - first) as f64)
         .sqrt();
     let p = AudioParams::default();
-    let x = interleave_i16(&plane_wave(&sig, &p.geometry, 0.4, FS), speech_rms / 10.0, 9);
+    let x = interleave_i16(
+        &plane_wave(&sig, &p.geometry, 0.4, FS),
+        speech_rms / 10.0,
+        9,
+    );
     let mut a = AudioAnalyser::new(PcmFormat::KINECT, Some(&p.geometry), &p).unwrap();
     a.push(0, &x);
     let out = a.finish();
@@ -197,7 +325,12 @@ fn synthesised_speech_in_noise_is_detected() {
     let acc = correct as f64 / out.sad.len() as f64;
     assert!(acc >= 0.9, "frame accuracy {acc:.3}");
     // and the talker's direction
-    let loud: Vec<f64> = out.directions.iter().filter(|d| d.1.confidence > 0.3).map(|d| d.1.angle_rad).collect();
+    let loud: Vec<f64> = out
+        .directions
+        .iter()
+        .filter(|d| d.1.confidence > 0.3)
+        .map(|d| d.1.angle_rad)
+        .collect();
     assert!(!loud.is_empty());
     let mut e: Vec<f64> = loud.iter().map(|&a| angle_err_deg(a, 0.4)).collect();
     e.sort_by(f64::total_cmp);

@@ -20,7 +20,9 @@ use super::{Extractor, SensorError};
 
 pub mod pose;
 
-pub use pose::{body_features, segment_rot, wrap_angle, BodyFeatures, Segment, SegmentPose, SkeletonSkip};
+pub use pose::{
+    body_features, segment_rot, wrap_angle, BodyFeatures, Segment, SegmentPose, SkeletonSkip,
+};
 
 /// Names of the 20 body-pose features in catalogue order.
 pub const POSE_COLUMNS: [&str; 20] = [
@@ -64,18 +66,12 @@ pub fn person_columns() -> Vec<String> {
 }
 
 /// Tunables of the body extractor.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 #[serde(default, deny_unknown_fields)]
 pub struct BodyParams {
     /// Also report bodies in the SDK's position-only state (only their centre is known;
     /// joints and pose take neutral values). Default `false`: only fully tracked skeletons.
     pub include_position_only: bool,
-}
-
-impl Default for BodyParams {
-    fn default() -> Self {
-        Self { include_position_only: false }
-    }
 }
 
 impl BodyParams {
@@ -122,7 +118,10 @@ fn compose_chain(chain: &[Transform]) -> Transform {
             aw * bz + ax * by - ay * bx + az * bw,
             aw * bw - ax * bx - ay * by - az * bz,
         ];
-        acc = Transform { translation, rotation };
+        acc = Transform {
+            translation,
+            rotation,
+        };
     }
     acc
 }
@@ -141,7 +140,11 @@ impl BodyExtractor {
 
     /// Turns decoded skeleton frames into the body stream; `kinect` is the Kinect's pose
     /// in the robot frame.
-    pub fn stream(&self, frames: &[crate::recording::Stamped<Skeletons>], kinect: &Transform) -> SensorStream {
+    pub fn stream(
+        &self,
+        frames: &[crate::recording::Stamped<Skeletons>],
+        kinect: &Transform,
+    ) -> SensorStream {
         let cols = person_columns();
         let cols: Vec<&str> = cols.iter().map(|s| s.as_str()).collect();
         let mut out = SensorStream::new("body", &["nb_skeletons"], &cols);
@@ -149,7 +152,9 @@ impl BodyExtractor {
             let mut people = Vec::new();
             for b in &f.msg.bodies {
                 let position_only = b.tracking_state == body_state::POSITION_ONLY;
-                if b.tracking_state != body_state::TRACKED && !(position_only && self.params.include_position_only) {
+                if b.tracking_state != body_state::TRACKED
+                    && !(position_only && self.params.include_position_only)
+                {
                     continue;
                 }
                 let feats = match body_features(b) {
@@ -172,16 +177,25 @@ impl BodyExtractor {
                 let mut values = Vec::with_capacity(cols.len());
                 values.push(b.tracking_id as f64);
                 if position_only {
-                    values.extend(std::iter::repeat(0.0).take(80));
+                    values.extend(std::iter::repeat_n(0.0, 80));
                 } else {
                     values.extend(feats.joints.iter().flatten());
                     values.extend(feats.pose_values());
                 }
                 values.push(feats.joints_inferred as f64);
                 values.push(feats.segments_inferred() as f64);
-                people.push(Person { id: b.tracking_id as i64, bearing_rad, distance_m, values });
+                people.push(Person {
+                    id: b.tracking_id as i64,
+                    bearing_rad,
+                    distance_m,
+                    values,
+                });
             }
-            out.samples.push(Sample { time_nanos: f.time_nanos, scene: vec![people.len() as f64], people });
+            out.samples.push(Sample {
+                time_nanos: f.time_nanos,
+                scene: vec![people.len() as f64],
+                people,
+            });
         }
         out
     }
@@ -196,7 +210,11 @@ impl Extractor for BodyExtractor {
         vec![topics.skeletons.clone()]
     }
 
-    fn extract(&self, recording: &Recording, raw: &HashMap<String, Vec<RawMessage>>) -> Result<Vec<SensorStream>, SensorError> {
+    fn extract(
+        &self,
+        recording: &Recording,
+        raw: &HashMap<String, Vec<RawMessage>>,
+    ) -> Result<Vec<SensorStream>, SensorError> {
         let topic = &recording.topics().skeletons;
         let empty = Vec::new();
         let msgs = raw.get(topic).unwrap_or(&empty);

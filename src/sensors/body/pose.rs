@@ -33,7 +33,12 @@ pub enum Segment {
 }
 
 impl Segment {
-    pub const ALL: [Segment; 4] = [Segment::Stance, Segment::Hip, Segment::Torso, Segment::Shoulder];
+    pub const ALL: [Segment; 4] = [
+        Segment::Stance,
+        Segment::Hip,
+        Segment::Torso,
+        Segment::Shoulder,
+    ];
 
     /// Catalogue prefix (`stancePose`, `hipPose`, `torsoPose`, `shoulderPose`).
     pub fn prefix(self) -> &'static str {
@@ -50,7 +55,10 @@ impl Segment {
     fn candidates(self) -> &'static [(&'static [usize], &'static [usize])] {
         use joint::*;
         match self {
-            Segment::Stance => &[(&[ANKLE_LEFT], &[ANKLE_RIGHT]), (&[FOOT_LEFT], &[FOOT_RIGHT])],
+            Segment::Stance => &[
+                (&[ANKLE_LEFT], &[ANKLE_RIGHT]),
+                (&[FOOT_LEFT], &[FOOT_RIGHT]),
+            ],
             Segment::Hip => &[(&[HIP_LEFT], &[HIP_RIGHT])],
             Segment::Torso => &[(&[SHOULDER_LEFT, HIP_LEFT], &[SHOULDER_RIGHT, HIP_RIGHT])],
             Segment::Shoulder => &[(&[SHOULDER_LEFT], &[SHOULDER_RIGHT])],
@@ -59,7 +67,12 @@ impl Segment {
 }
 
 /// Joints whose mean depth is `skl_dist` (the trunk and head).
-pub const DISTANCE_JOINTS: [usize; 4] = [joint::HIP_CENTER, joint::SPINE, joint::SHOULDER_CENTER, joint::HEAD];
+pub const DISTANCE_JOINTS: [usize; 4] = [
+    joint::HIP_CENTER,
+    joint::SPINE,
+    joint::SHOULDER_CENTER,
+    joint::HEAD,
+];
 
 /// One segment's pose.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -94,7 +107,12 @@ pub struct BodyFeatures {
 impl BodyFeatures {
     /// Bit mask of the segments holding an inferred joint: stance 1, hip 2, torso 4, shoulder 8.
     pub fn segments_inferred(&self) -> u32 {
-        self.segments.iter().enumerate().filter(|(_, s)| s.inferred).map(|(i, _)| 1u32 << i).sum()
+        self.segments
+            .iter()
+            .enumerate()
+            .filter(|(_, s)| s.inferred)
+            .map(|(i, _)| 1u32 << i)
+            .sum()
     }
 
     /// The 20 body-pose values in catalogue order (stancePose_x … shoulderTorque, skl_dist).
@@ -116,7 +134,11 @@ impl BodyFeatures {
         if usable(joint::HIP_CENTER) {
             return Some(self.joints[joint::HIP_CENTER]);
         }
-        let trunk: Vec<usize> = DISTANCE_JOINTS.iter().copied().filter(|&j| usable(j)).collect();
+        let trunk: Vec<usize> = DISTANCE_JOINTS
+            .iter()
+            .copied()
+            .filter(|&j| usable(j))
+            .collect();
         let any: Vec<usize> = (0..KINECT_JOINTS).filter(|&j| usable(j)).collect();
         let set = if trunk.is_empty() { any } else { trunk };
         (!set.is_empty()).then(|| mean(&self.joints, &set))
@@ -127,7 +149,12 @@ impl BodyFeatures {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SkeletonSkip {
     #[error("joint {name} has a non-finite coordinate ({x}, {y}, {z})")]
-    NonFinite { name: &'static str, x: f32, y: f32, z: f32 },
+    NonFinite {
+        name: &'static str,
+        x: f32,
+        y: f32,
+        z: f32,
+    },
 }
 
 fn mean(joints: &[[f64; 3]; KINECT_JOINTS], set: &[usize]) -> [f64; 3] {
@@ -149,7 +176,12 @@ pub fn body_features(body: &Body) -> Result<BodyFeatures, SkeletonSkip> {
     let mut joints_not_tracked = 0;
     for (i, j) in body.joints.iter().enumerate() {
         if !(j.x.is_finite() && j.y.is_finite() && j.z.is_finite()) {
-            return Err(SkeletonSkip::NonFinite { name: KINECT_JOINT_NAMES[i], x: j.x, y: j.y, z: j.z });
+            return Err(SkeletonSkip::NonFinite {
+                name: KINECT_JOINT_NAMES[i],
+                x: j.x,
+                y: j.y,
+                z: j.z,
+            });
         }
         match j.state {
             joint_state::NOT_TRACKED => joints_not_tracked += 1,
@@ -161,8 +193,14 @@ pub fn body_features(body: &Body) -> Result<BodyFeatures, SkeletonSkip> {
             }
         }
     }
-    let usable = |set: &[usize]| set.iter().all(|&j| body.joints[j].state != joint_state::NOT_TRACKED);
-    let any_inferred = |set: &[usize]| set.iter().any(|&j| body.joints[j].state == joint_state::INFERRED);
+    let usable = |set: &[usize]| {
+        set.iter()
+            .all(|&j| body.joints[j].state != joint_state::NOT_TRACKED)
+    };
+    let any_inferred = |set: &[usize]| {
+        set.iter()
+            .any(|&j| body.joints[j].state == joint_state::INFERRED)
+    };
     let mut segments = [SegmentPose::default(); 4];
     for (k, seg) in Segment::ALL.iter().enumerate() {
         for (n, (l, r)) in seg.candidates().iter().enumerate() {
@@ -186,8 +224,22 @@ pub fn body_features(body: &Body) -> Result<BodyFeatures, SkeletonSkip> {
         }
     };
     let torques = [torque(0, 1), torque(1, 2), torque(2, 3)];
-    let tracked: Vec<usize> =
-        DISTANCE_JOINTS.iter().copied().filter(|&j| body.joints[j].state == joint_state::TRACKED).collect();
-    let skl_dist = if tracked.is_empty() { 0.0 } else { mean(&joints, &tracked)[2] };
-    Ok(BodyFeatures { joints, segments, torques, skl_dist, joints_inferred, joints_not_tracked })
+    let tracked: Vec<usize> = DISTANCE_JOINTS
+        .iter()
+        .copied()
+        .filter(|&j| body.joints[j].state == joint_state::TRACKED)
+        .collect();
+    let skl_dist = if tracked.is_empty() {
+        0.0
+    } else {
+        mean(&joints, &tracked)[2]
+    };
+    Ok(BodyFeatures {
+        joints,
+        segments,
+        torques,
+        skl_dist,
+        joints_inferred,
+        joints_not_tracked,
+    })
 }

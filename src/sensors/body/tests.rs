@@ -10,7 +10,12 @@ use crate::recording::Stamped;
 /// (cos ψ, 0, sin ψ), so its `rot` must come out as ψ (the torso follows from hips and
 /// shoulders).
 fn skeleton(x: f64, z: f64, yaws: [f64; 3]) -> Body {
-    let mut j = [Joint { x: 0.0, y: 0.0, z: 0.0, state: joint_state::TRACKED }; KINECT_JOINTS];
+    let mut j = [Joint {
+        x: 0.0,
+        y: 0.0,
+        z: 0.0,
+        state: joint_state::TRACKED,
+    }; KINECT_JOINTS];
     let mut put = |i: usize, half_width: f64, y: f64, yaw: f64, side: f64| {
         j[i] = Joint {
             x: (x + side * half_width * yaw.cos()) as f32,
@@ -28,16 +33,50 @@ fn skeleton(x: f64, z: f64, yaws: [f64; 3]) -> Body {
     put(joint::HIP_RIGHT, 0.15, 0.0, hip, 1.0);
     put(joint::SHOULDER_LEFT, 0.15, 0.45, shoulder, -1.0);
     put(joint::SHOULDER_RIGHT, 0.15, 0.45, shoulder, 1.0);
-    for (i, y) in [(joint::HIP_CENTER, 0.0), (joint::SPINE, 0.2), (joint::SHOULDER_CENTER, 0.45), (joint::HEAD, 0.65)] {
-        j[i] = Joint { x: x as f32, y: y as f32, z: z as f32, state: joint_state::TRACKED };
+    for (i, y) in [
+        (joint::HIP_CENTER, 0.0),
+        (joint::SPINE, 0.2),
+        (joint::SHOULDER_CENTER, 0.45),
+        (joint::HEAD, 0.65),
+    ] {
+        j[i] = Joint {
+            x: x as f32,
+            y: y as f32,
+            z: z as f32,
+            state: joint_state::TRACKED,
+        };
     }
-    for i in [joint::ELBOW_LEFT, joint::WRIST_LEFT, joint::HAND_LEFT, joint::KNEE_LEFT] {
-        j[i] = Joint { x: (x - 0.2) as f32, y: 0.1, z: z as f32, state: joint_state::TRACKED };
+    for i in [
+        joint::ELBOW_LEFT,
+        joint::WRIST_LEFT,
+        joint::HAND_LEFT,
+        joint::KNEE_LEFT,
+    ] {
+        j[i] = Joint {
+            x: (x - 0.2) as f32,
+            y: 0.1,
+            z: z as f32,
+            state: joint_state::TRACKED,
+        };
     }
-    for i in [joint::ELBOW_RIGHT, joint::WRIST_RIGHT, joint::HAND_RIGHT, joint::KNEE_RIGHT] {
-        j[i] = Joint { x: (x + 0.2) as f32, y: 0.1, z: z as f32, state: joint_state::TRACKED };
+    for i in [
+        joint::ELBOW_RIGHT,
+        joint::WRIST_RIGHT,
+        joint::HAND_RIGHT,
+        joint::KNEE_RIGHT,
+    ] {
+        j[i] = Joint {
+            x: (x + 0.2) as f32,
+            y: 0.1,
+            z: z as f32,
+            state: joint_state::TRACKED,
+        };
     }
-    Body { tracking_id: 5, tracking_state: body_state::TRACKED, joints: j }
+    Body {
+        tracking_id: 5,
+        tracking_state: body_state::TRACKED,
+        joints: j,
+    }
 }
 
 fn close(a: f64, b: f64, tol: f64) -> bool {
@@ -48,12 +87,28 @@ fn close(a: f64, b: f64, tol: f64) -> bool {
 fn known_yaws_give_rotations_and_torques() {
     let d = std::f64::consts::PI / 180.0;
     let f = body_features(&skeleton(0.3, 2.0, [10.0 * d, 25.0 * d, 40.0 * d])).unwrap();
-    assert!(close(f.segments[0].rot, 10.0 * d, 1e-6), "stance {}", f.segments[0].rot / d);
-    assert!(close(f.segments[1].rot, 25.0 * d, 1e-6), "hip {}", f.segments[1].rot / d);
-    assert!(close(f.segments[3].rot, 40.0 * d, 1e-6), "shoulder {}", f.segments[3].rot / d);
+    assert!(
+        close(f.segments[0].rot, 10.0 * d, 1e-6),
+        "stance {}",
+        f.segments[0].rot / d
+    );
+    assert!(
+        close(f.segments[1].rot, 25.0 * d, 1e-6),
+        "hip {}",
+        f.segments[1].rot / d
+    );
+    assert!(
+        close(f.segments[3].rot, 40.0 * d, 1e-6),
+        "shoulder {}",
+        f.segments[3].rot / d
+    );
     // torso = direction of the mid-points of (shoulder, hip) pairs; hip 25°, shoulder 40°
     // at equal half-widths: the mean of the two unit directions, i.e. 32.5°.
-    assert!(close(f.segments[2].rot, 32.5 * d, 1e-6), "torso {}", f.segments[2].rot / d);
+    assert!(
+        close(f.segments[2].rot, 32.5 * d, 1e-6),
+        "torso {}",
+        f.segments[2].rot / d
+    );
     assert!(close(f.torques[0], 15.0 * d, 1e-6));
     assert!(close(f.torques[1], 7.5 * d, 1e-6));
     assert!(close(f.torques[2], 7.5 * d, 1e-6));
@@ -68,29 +123,61 @@ fn known_yaws_give_rotations_and_torques() {
 #[test]
 fn facing_the_sensor_is_zero_and_right_side_away_is_positive() {
     // right point on the sensor's left (+x), same depth: 0
-    assert!(close(segment_rot([-0.2, 0.0, 2.0], [0.2, 0.0, 2.0]), 0.0, 1e-12));
+    assert!(close(
+        segment_rot([-0.2, 0.0, 2.0], [0.2, 0.0, 2.0]),
+        0.0,
+        1e-12
+    ));
     // right point farther from the sensor: positive
     assert!(segment_rot([-0.2, 0.0, 2.0], [0.2, 0.0, 2.1]) > 0.0);
     // back to the sensor: ±π, wrapped into (−π, π]
-    assert!(close(segment_rot([0.2, 0.0, 2.0], [-0.2, 0.0, 2.0]), std::f64::consts::PI, 1e-12));
+    assert!(close(
+        segment_rot([0.2, 0.0, 2.0], [-0.2, 0.0, 2.0]),
+        std::f64::consts::PI,
+        1e-12
+    ));
 }
 
 #[test]
 fn torques_wrap_across_pi() {
     let d = std::f64::consts::PI / 180.0;
     let f = body_features(&skeleton(0.0, 2.0, [170.0 * d, -170.0 * d, -170.0 * d])).unwrap();
-    assert!(close(f.torques[0], 20.0 * d, 1e-6), "hipTorque {}", f.torques[0] / d);
-    assert!(close(wrap_angle(3.0 * std::f64::consts::PI), std::f64::consts::PI, 1e-12));
-    assert!(close(wrap_angle(-std::f64::consts::PI), std::f64::consts::PI, 1e-12));
+    assert!(
+        close(f.torques[0], 20.0 * d, 1e-6),
+        "hipTorque {}",
+        f.torques[0] / d
+    );
+    assert!(close(
+        wrap_angle(3.0 * std::f64::consts::PI),
+        std::f64::consts::PI,
+        1e-12
+    ));
+    assert!(close(
+        wrap_angle(-std::f64::consts::PI),
+        std::f64::consts::PI,
+        1e-12
+    ));
 }
 
 #[test]
 fn nan_joint_skips_the_body_and_is_counted() {
     let mut b = skeleton(0.0, 2.0, [0.0; 3]);
     b.joints[joint::WRIST_LEFT].y = f32::NAN;
-    assert!(matches!(body_features(&b), Err(SkeletonSkip::NonFinite { name: "WristLeft", .. })));
+    assert!(matches!(
+        body_features(&b),
+        Err(SkeletonSkip::NonFinite {
+            name: "WristLeft",
+            ..
+        })
+    ));
     let good = skeleton(0.5, 2.5, [0.0; 3]);
-    let frames = vec![Stamped { time_nanos: 7, msg: Skeletons { header: Header::new(0, "kinect"), bodies: vec![b, good] } }];
+    let frames = vec![Stamped {
+        time_nanos: 7,
+        msg: Skeletons {
+            header: Header::new(0, "kinect"),
+            bodies: vec![b, good],
+        },
+    }];
     let s = BodyExtractor::default().stream(&frames, &Transform::default());
     assert_eq!(s.skipped.len(), 1);
     assert!(s.skipped[0].reason.contains("WristLeft"));
@@ -113,7 +200,9 @@ fn untracked_and_inferred_joints_follow_the_policy() {
     b.joints[joint::HEAD].state = joint_state::INFERRED;
     b.joints[joint::HEAD].z = 9.0;
     let f = body_features(&b).unwrap();
-    assert!(f.segments[0].valid && f.segments[0].inferred && close(f.segments[0].rot, 20.0 * d, 1e-6));
+    assert!(
+        f.segments[0].valid && f.segments[0].inferred && close(f.segments[0].rot, 20.0 * d, 1e-6)
+    );
     assert!(!f.segments[1].valid && f.segments[1].rot == 0.0 && f.segments[1].centre == [0.0; 3]);
     assert!(!f.segments[2].valid);
     assert!(f.segments[3].valid && f.segments[3].inferred);
@@ -135,10 +224,20 @@ fn people_are_placed_in_the_robot_frame() {
         transform: Transform::from_xyz_yaw([0.1, 0.0, 1.2], std::f64::consts::FRAC_PI_2),
     }];
     let k = pose_in_robot(&tf, "kinect");
-    let frames = vec![Stamped { time_nanos: 0, msg: Skeletons { header: Header::new(0, "kinect"), bodies: vec![skeleton(0.0, 2.0, [0.0; 3])] } }];
+    let frames = vec![Stamped {
+        time_nanos: 0,
+        msg: Skeletons {
+            header: Header::new(0, "kinect"),
+            bodies: vec![skeleton(0.0, 2.0, [0.0; 3])],
+        },
+    }];
     let s = BodyExtractor::default().stream(&frames, &k);
     let p = &s.samples[0].people[0];
-    assert!(close(p.bearing_rad.unwrap(), std::f64::consts::FRAC_PI_2 - (0.1f64).atan2(2.0), 1e-6));
+    assert!(close(
+        p.bearing_rad.unwrap(),
+        std::f64::consts::FRAC_PI_2 - (0.1f64).atan2(2.0),
+        1e-6
+    ));
     assert!(close(p.distance_m.unwrap(), (0.01f64 + 4.0).sqrt(), 1e-6));
     assert_eq!(s.person_columns.len(), 1 + 60 + 20 + EXTRA_COLUMNS.len());
     assert_eq!(s.person_columns[61], "stancePose_x");
@@ -147,8 +246,16 @@ fn people_are_placed_in_the_robot_frame() {
     assert_eq!(pose_in_robot(&[], "kinect"), Transform::default());
     // chained transforms compose
     let chain = vec![
-        TransformStamped { header: Header::new(0, "head"), child_frame_id: "kinect".into(), transform: Transform::from_xyz_yaw([1.0, 0.0, 0.0], 0.0) },
-        TransformStamped { header: Header::new(0, "base_link"), child_frame_id: "head".into(), transform: Transform::from_xyz_yaw([0.0, 0.0, 1.0], std::f64::consts::FRAC_PI_2) },
+        TransformStamped {
+            header: Header::new(0, "head"),
+            child_frame_id: "kinect".into(),
+            transform: Transform::from_xyz_yaw([1.0, 0.0, 0.0], 0.0),
+        },
+        TransformStamped {
+            header: Header::new(0, "base_link"),
+            child_frame_id: "head".into(),
+            transform: Transform::from_xyz_yaw([0.0, 0.0, 1.0], std::f64::consts::FRAC_PI_2),
+        },
     ];
     let c = pose_in_robot(&chain, "kinect").apply([0.0; 3]);
     assert!(close(c[0], 0.0, 1e-12) && close(c[1], 1.0, 1e-12) && close(c[2], 1.0, 1e-12));
@@ -161,6 +268,9 @@ fn catalogue_names_match() {
     for c in &cols[..81] {
         assert!(cat.index_of(c).is_some(), "{c} not in the catalogue");
     }
-    let idx: Vec<usize> = cols[..81].iter().map(|c| cat.index_of(c).unwrap()).collect();
+    let idx: Vec<usize> = cols[..81]
+        .iter()
+        .map(|c| cat.index_of(c).unwrap())
+        .collect();
     assert!(idx.windows(2).all(|w| w[1] == w[0] + 1), "catalogue order");
 }

@@ -313,6 +313,7 @@ fn parse_f64s(doc: &Document, n: Node) -> Result<Vec<f64>, CascadeError> {
 }
 
 #[cfg(test)]
+#[allow(clippy::excessive_precision)] // values as the cascade file writes them
 mod tests {
     use super::*;
 

@@ -241,7 +241,7 @@ pub fn raw_windows(cascade: &Cascade, img: &GrayImage, p: &ScanParams) -> Vec<Re
                 (l.width + 1).saturating_sub(ww),
                 (l.height + 1).saturating_sub(wh),
             );
-            let stripe = ((szw_h / l.step + nstripes - 1) / nstripes).max(1) * l.step;
+            let stripe = (szw_h / l.step).div_ceil(nstripes).max(1) * l.step;
             let y_end = szw_h.min(stripe * nstripes);
             let win = (
                 (ww as f32 * l.scale).round_ties_even() as i32,
