@@ -114,6 +114,19 @@ impl Table {
         }
     }
 
+    /// A column as integers, exact for `Int` columns (robot-clock nanoseconds are too large
+    /// for an exact f64); numbers are rounded.
+    pub fn ints(&self, name: &str) -> Result<Vec<i64>, TableError> {
+        match self.column(name)? {
+            Column::Int(v) => Ok(v.clone()),
+            _ => Ok(self
+                .numbers(name)?
+                .iter()
+                .map(|&x| x.round() as i64)
+                .collect()),
+        }
+    }
+
     /// A column as text (numbers printed).
     pub fn texts(&self, name: &str) -> Result<Vec<String>, TableError> {
         let c = self.column(name)?;

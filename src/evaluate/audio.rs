@@ -16,7 +16,7 @@ use crate::sensors::body::{pose_in_robot, wrap_angle};
 use crate::sensors::SensorError;
 use crate::table::{Table, TableError};
 
-use super::body::{ints, sessions, ErrorStats};
+use super::body::{sessions, ErrorStats};
 
 /// Why an audio evaluation could not run.
 #[derive(Debug, thiserror::Error)]
@@ -110,8 +110,8 @@ impl Acc {
 /// Utterances of one session: (person, start, end), robot clock.
 fn utterances(t: &Table) -> Result<Vec<(String, i64, i64)>, TableError> {
     let p = t.texts("person")?;
-    let s = ints(t, "start_nanos")?;
-    let e = ints(t, "end_nanos")?;
+    let s = t.ints("start_nanos")?;
+    let e = t.ints("end_nanos")?;
     Ok((0..t.n_rows())
         .map(|i| (p[i].clone(), s[i], e[i]))
         .collect())
@@ -120,7 +120,7 @@ fn utterances(t: &Table) -> Result<Vec<(String, i64, i64)>, TableError> {
 /// A person's (x, y) robot-frame track: (time, x, y) sorted by time.
 fn track(people: &Table, person: &str) -> Result<Vec<(i64, f64, f64)>, TableError> {
     let p = people.texts("person")?;
-    let t = ints(people, "time_nanos")?;
+    let t = people.ints("time_nanos")?;
     let x = people.numbers("x_m")?;
     let y = people.numbers("y_m")?;
     let mut v: Vec<(i64, f64, f64)> = (0..people.n_rows())

@@ -82,14 +82,6 @@ pub struct BodyEvaluation {
 
 const SEGMENTS: [&str; 4] = ["stance", "hip", "torso", "shoulder"];
 
-/// An integer column (times are robot-clock nanoseconds, too large for an exact f64).
-pub fn ints(t: &Table, name: &str) -> Result<Vec<i64>, TableError> {
-    match t.column(name)? {
-        crate::table::Column::Int(v) => Ok(v.clone()),
-        _ => Ok(t.numbers(name)?.iter().map(|&x| x.round() as i64).collect()),
-    }
-}
-
 /// Sorted session ids of `DIR/recordings/*.mcap`.
 pub fn sessions(dir: &Path) -> Result<Vec<String>, std::io::Error> {
     let mut s: Vec<String> = std::fs::read_dir(dir.join("recordings"))?
@@ -157,8 +149,8 @@ pub fn evaluate_body(dir: &Path, params: &BodyParams) -> Result<BodyEvaluation, 
             return Err(BodyEvalError::MissingTruth { path: tpath });
         }
         let t = Table::read(&tpath)?;
-        let time = ints(&t, "time_nanos")?;
-        let tid = ints(&t, "tracking_id")?;
+        let time = t.ints("time_nanos")?;
+        let tid = t.ints("tracking_id")?;
         let cols = |suffix: &str| -> Result<Vec<Vec<f64>>, TableError> {
             SEGMENTS
                 .iter()
