@@ -14,7 +14,8 @@ use super::{Context, Outcome};
 
 #[derive(Debug, Args, PartialEq)]
 pub struct AudioArgs {
-    /// WAV files (8, 16, 24 or 32-bit integer or 32-bit float PCM at 8, 16, 32 or 48 kHz).
+    /// WAV files (8, 16, 24 or 32-bit integer or 32-bit float PCM, 8 kHz or more; rates other
+    /// than 8, 16, 32 or 48 kHz are converted to 16 kHz for the speech detector).
     #[arg(required = true)]
     pub files: Vec<PathBuf>,
     /// Microphone geometry: `kinect` (Kinect v1) or a TOML file of [[mic]] x, y, z in metres.

@@ -9,7 +9,7 @@
 
 use super::geometry::ArrayGeometry;
 use super::pcm::PcmFormat;
-use super::sad::{mono_frame, SpeechDetector};
+use super::sad::{mono_frame, SpeechDetector, SAD_FRAME_MS};
 use super::ssl::{Direction, Localizer};
 use super::{AudioError, AudioParams};
 
@@ -37,7 +37,7 @@ pub struct AudioAnalyser {
     max_jitter_nanos: i64,
     run_start: Option<i64>,
     run_frames: u64,
-    sad_buf: Vec<i16>,
+    sad_decisions: Vec<bool>,
     sad_done: u64,
     ssl_buf: Vec<i16>,
     ssl_done: u64,
@@ -92,7 +92,7 @@ impl AudioAnalyser {
             max_jitter_nanos: (params.max_jitter_ms * 1e6) as i64,
             run_start: None,
             run_frames: 0,
-            sad_buf: Vec::new(),
+            sad_decisions: Vec::new(),
             sad_done: 0,
             ssl_buf: Vec::new(),
             ssl_done: 0,
@@ -116,40 +116,27 @@ impl AudioAnalyser {
         if expected.is_none_or(|e| (start_nanos - e).abs() > self.max_jitter_nanos) {
             self.run_start = Some(start_nanos);
             self.run_frames = 0;
-            self.sad_buf.clear();
             self.ssl_buf.clear();
             self.sad_done = 0;
             self.ssl_done = 0;
-            self.sad.reset_hangover();
+            self.sad.reset();
             self.out.runs += 1;
         }
         let run_start = self.run_start.unwrap_or(start_nanos);
         self.run_frames += (samples.len() / c) as u64;
 
-        self.sad_buf.extend_from_slice(samples);
-        let n = self.sad.frame_len() * c;
-        let mut used = 0;
-        while used + n <= self.sad_buf.len() {
-            mono_frame(
-                &self.sad_buf[used..used + n],
-                c,
-                self.sad_channel,
-                &mut self.mono,
-            );
-            let speech = self.sad.decide(&self.mono);
-            let t = run_start
-                + self
-                    .format
-                    .nanos(self.sad_done * self.sad.frame_len() as u64);
+        mono_frame(samples, c, self.sad_channel, &mut self.mono);
+        self.sad_decisions.clear();
+        self.sad.push(&self.mono, &mut self.sad_decisions);
+        for &speech in &self.sad_decisions {
+            let t = run_start + self.sad_done as i64 * SAD_FRAME_MS as i64 * 1_000_000;
             if self.out.sad.last().is_some_and(|&(last, _)| t <= last) {
                 self.out.dropped_outputs += 1;
             } else {
                 self.out.sad.push((t, speech));
             }
             self.sad_done += 1;
-            used += n;
         }
-        self.sad_buf.drain(..used);
 
         if let Some(ssl) = self.ssl.as_mut() {
             self.ssl_buf.extend_from_slice(samples);

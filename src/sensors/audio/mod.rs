@@ -22,6 +22,7 @@ use super::{Extractor, SensorError};
 pub mod analyser;
 pub mod geometry;
 pub mod pcm;
+pub mod resample;
 pub mod sad;
 pub mod ssl;
 pub mod synth;
@@ -39,7 +40,7 @@ pub enum AudioError {
     PcmLength { bytes: usize, channels: usize },
     #[error("audio format: {0}")]
     Format(String),
-    #[error("sample rate {0} Hz is not supported by the speech detector (WebRTC VAD takes 8000, 16000, 32000 or 48000 Hz)")]
+    #[error("sample rate {0} Hz is too low for speech detection (at least 8000 Hz)")]
     SadRate(u32),
     #[error("microphone geometry: {0}")]
     Geometry(String),

@@ -1,10 +1,12 @@
 //! Speech activity detection every 10 ms with WebRTC's voice activity detector
 //! (`webrtc-vad`, libfvad), on one channel or the mean of all channels, with an optional
 //! hangover that holds a speech decision for a few frames after the detector drops it.
+//! Audio at a rate the detector does not take is converted to 16 kHz first ([`Resampler`]).
 
 use serde::{Deserialize, Serialize};
 use webrtc_vad::{SampleRate, Vad, VadMode};
 
+use super::resample::Resampler;
 use super::AudioError;
 
 /// Length of one decision, milliseconds.
@@ -52,23 +54,40 @@ impl SadParams {
 /// Sample rates WebRTC's detector accepts.
 pub const SAD_RATES: [u32; 4] = [8_000, 16_000, 32_000, 48_000];
 
-/// A running detector: 10 ms frames in, decisions out.
+/// Lowest input rate: below 8 kHz the telephone speech band is not there to detect.
+pub const MIN_SAD_RATE: u32 = 8_000;
+
+/// A running detector: mono samples in, one decision per 10 ms out.
 pub struct SpeechDetector {
     vad: Vad,
     frame_len: usize,
     hangover: usize,
     held: usize,
+    /// Conversion to 16 kHz when the input rate is not one the detector takes.
+    resampler: Option<Resampler>,
+    /// Samples at the detector's rate not yet making a whole frame.
+    pending: Vec<i16>,
+    converted: Vec<i16>,
 }
 
 impl SpeechDetector {
+    /// A detector for mono audio at `sample_rate` Hz: one of [`SAD_RATES`] directly, any
+    /// other rate from [`MIN_SAD_RATE`] up through conversion to 16 kHz.
     pub fn new(params: &SadParams, sample_rate: u32) -> Result<Self, AudioError> {
         params.check().map_err(AudioError::Params)?;
-        let rate = match sample_rate {
-            8_000 => SampleRate::Rate8kHz,
-            16_000 => SampleRate::Rate16kHz,
-            32_000 => SampleRate::Rate32kHz,
-            48_000 => SampleRate::Rate48kHz,
-            r => return Err(AudioError::SadRate(r)),
+        if sample_rate < MIN_SAD_RATE {
+            return Err(AudioError::SadRate(sample_rate));
+        }
+        let (rate, vad_rate, resampler) = match sample_rate {
+            8_000 => (SampleRate::Rate8kHz, 8_000, None),
+            16_000 => (SampleRate::Rate16kHz, 16_000, None),
+            32_000 => (SampleRate::Rate32kHz, 32_000, None),
+            48_000 => (SampleRate::Rate48kHz, 48_000, None),
+            r => (
+                SampleRate::Rate16kHz,
+                16_000,
+                Some(Resampler::new(r, 16_000)),
+            ),
         };
         let mode = match params.mode {
             0 => VadMode::Quality,
@@ -78,15 +97,48 @@ impl SpeechDetector {
         };
         Ok(Self {
             vad: Vad::new_with_rate_and_mode(rate, mode),
-            frame_len: (sample_rate / 1000 * SAD_FRAME_MS) as usize,
+            frame_len: (vad_rate / 1000 * SAD_FRAME_MS) as usize,
             hangover: params.hangover_frames,
             held: 0,
+            resampler,
+            pending: Vec::new(),
+            converted: Vec::new(),
         })
     }
 
-    /// Samples per decision.
+    /// Samples per decision at the detector's own rate (16 kHz after a conversion).
     pub fn frame_len(&self) -> usize {
         self.frame_len
+    }
+
+    /// Feeds mono samples at the input rate; appends the decision of every 10 ms frame
+    /// completed. Frame `i` since the last [`Self::reset`] covers `[10 i, 10 (i + 1))` ms.
+    pub fn push(&mut self, mono: &[i16], decisions: &mut Vec<bool>) {
+        match self.resampler.as_mut() {
+            Some(r) => {
+                self.converted.clear();
+                r.push(mono, &mut self.converted);
+                self.pending.extend_from_slice(&self.converted);
+            }
+            None => self.pending.extend_from_slice(mono),
+        }
+        let n = self.frame_len;
+        let whole = self.pending.len() / n * n;
+        let pending = std::mem::take(&mut self.pending);
+        for frame in pending[..whole].chunks_exact(n) {
+            decisions.push(self.decide(frame));
+        }
+        self.pending = pending;
+        self.pending.drain(..whole);
+    }
+
+    /// Forgets buffered audio and the hangover (after a gap in the audio).
+    pub fn reset(&mut self) {
+        self.pending.clear();
+        if let Some(r) = self.resampler.as_mut() {
+            r.reset();
+        }
+        self.held = 0;
     }
 
     /// Decision for one frame of [`Self::frame_len`] mono samples.
@@ -105,10 +157,6 @@ impl SpeechDetector {
         }
     }
 
-    /// Forgets the hangover state (after a gap in the audio).
-    pub fn reset_hangover(&mut self) {
-        self.held = 0;
-    }
 }
 
 /// The detector's input from one interleaved frame: one channel, or the mean of all.

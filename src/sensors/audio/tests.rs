@@ -178,7 +178,16 @@ fn formats_and_parameters_are_checked() {
         Some(&p.geometry),
         &p,
     );
-    assert!(matches!(r, Err(AudioError::SadRate(44_100))));
+    assert!(r.is_ok(), "44.1 kHz is converted for the detector");
+    let r = AudioAnalyser::new(
+        PcmFormat {
+            channels: 4,
+            sample_rate: 4_000,
+        },
+        Some(&p.geometry),
+        &p,
+    );
+    assert!(matches!(r, Err(AudioError::SadRate(4_000))));
     let mut bad = AudioParams::default();
     bad.sad.mode = 4;
     assert!(bad.check().unwrap_err().contains("sad.mode = 4"));
@@ -335,4 +344,50 @@ fn synthesised_speech_in_noise_is_detected() {
     let mut e: Vec<f64> = loud.iter().map(|&a| angle_err_deg(a, 0.4)).collect();
     e.sort_by(f64::total_cmp);
     assert!(e[e.len() / 2] < 3.0, "median error {:.2}°", e[e.len() / 2]);
+}
+
+#[test]
+fn speech_at_44_1_khz_gets_the_decisions_of_16_khz() {
+    let Some(speech) = espeak("Would you like to play with me for a while?", "en") else {
+        eprintln!("note: espeak-ng or sox not installed; rate conversion test skipped");
+        return;
+    };
+    let mut sig = vec![0i16; 8_000];
+    sig.extend(&speech);
+    sig.extend(std::iter::repeat_n(0i16, 8_000));
+    let noise = white_noise(sig.len(), 30.0, 4);
+    let at16: Vec<i16> = sig
+        .iter()
+        .zip(&noise)
+        .map(|(&s, &n)| (s as f64 + n).round() as i16)
+        .collect();
+    // the same audio at 44.1 kHz: pad by the converter's latency so the timelines align
+    let mut up = resample::Resampler::new(16_000, 44_100);
+    let mut at44 = Vec::new();
+    up.push(&at16, &mut at44);
+    up.push(&vec![0; up.latency() + 1], &mut at44);
+    let p = AudioParams::default();
+    let run = |rate: u32, x: &[i16]| {
+        let mut a = AudioAnalyser::new(
+            PcmFormat {
+                channels: 1,
+                sample_rate: rate,
+            },
+            None,
+            &p,
+        )
+        .unwrap();
+        a.push(0, x);
+        a.finish().sad
+    };
+    let (a, b) = (run(16_000, &at16), run(44_100, &at44));
+    let n = a.len().min(b.len());
+    assert!(n + 2 >= a.len(), "{} vs {} decisions", a.len(), b.len());
+    let speech_frames = a.iter().filter(|d| d.1).count();
+    assert!(speech_frames > 50, "{speech_frames} speech frames");
+    let same = (0..n).filter(|&i| a[i] == b[i]).count();
+    assert!(
+        same as f64 / n as f64 >= 0.97,
+        "{same} of {n} decisions agree"
+    );
 }
