@@ -2,7 +2,7 @@
 //! JPEG), as CSV or JSON, for checking the detector on one's own camera. The parameters are
 //! OpenCV's `detectMultiScale` ones; `--min-neighbors 0` prints the raw windows.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::Context as _;
 use clap::Args;
@@ -33,6 +33,32 @@ pub struct FacesArgs {
     /// Another OpenCV HAAR cascade XML file instead of the shipped frontal face cascade.
     #[arg(long)]
     pub cascade: Option<PathBuf>,
+    /// Keep the stored pixel layout of JPEGs with an EXIF orientation instead of turning them
+    /// upright (OpenCV's `imread` turns them upright unless told IMREAD_IGNORE_ORIENTATION).
+    #[arg(long)]
+    pub ignore_orientation: bool,
+}
+
+/// Decodes an image by its content (not its extension), upright as its EXIF orientation says
+/// unless `ignore_orientation`.
+fn open_image(path: &Path, ignore_orientation: bool) -> anyhow::Result<image::DynamicImage> {
+    use image::ImageDecoder as _;
+    let reader = image::ImageReader::open(path)
+        .with_context(|| format!("reading {}", path.display()))?
+        .with_guessed_format()
+        .with_context(|| format!("reading {}", path.display()))?;
+    let mut decoder = reader
+        .into_decoder()
+        .with_context(|| format!("decoding {}", path.display()))?;
+    let orientation = decoder
+        .orientation()
+        .unwrap_or(image::metadata::Orientation::NoTransforms);
+    let mut img = image::DynamicImage::from_decoder(decoder)
+        .with_context(|| format!("decoding {}", path.display()))?;
+    if !ignore_orientation {
+        img.apply_orientation(orientation);
+    }
+    Ok(img)
 }
 
 pub fn run(ctx: &Context, args: FacesArgs) -> anyhow::Result<Outcome> {
@@ -64,10 +90,10 @@ pub fn run(ctx: &Context, args: FacesArgs) -> anyhow::Result<Outcome> {
     }
     for path in &args.images {
         pb.inc(1);
-        let img = match image::open(path) {
+        let img = match open_image(path, args.ignore_orientation) {
             Ok(i) => gray_of_dynamic(&i),
             Err(e) => {
-                pb.suspend(|| eprintln!("warning: {}: {e}", path.display()));
+                pb.suspend(|| eprintln!("warning: {e:#}"));
                 warnings += 1;
                 continue;
             }

@@ -52,7 +52,9 @@ impl Resampler {
                 (2.0 * PI * cutoff * x).sin() / (2.0 * PI * cutoff * x)
             };
             // Blackman window over [-half, half]
-            let w = 0.42 + 0.5 * (PI * x / half as f64).cos() + 0.08 * (2.0 * PI * x / half as f64).cos();
+            let w = 0.42
+                + 0.5 * (PI * x / half as f64).cos()
+                + 0.08 * (2.0 * PI * x / half as f64).cos();
             table.push((2.0 * cutoff * sinc * w) as f32);
         }
         table.push(0.0);
@@ -164,7 +166,11 @@ mod tests {
         let mut r = Resampler::new(48_000, 16_000);
         let mut out = Vec::new();
         r.push(&input, &mut out);
-        assert!(rms(&out[100..]) < 10_000.0 * 0.01, "rms {}", rms(&out[100..]));
+        assert!(
+            rms(&out[100..]) < 10_000.0 * 0.01,
+            "rms {}",
+            rms(&out[100..])
+        );
     }
 
     #[test]

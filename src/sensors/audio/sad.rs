@@ -156,7 +156,6 @@ impl SpeechDetector {
             false
         }
     }
-
 }
 
 /// The detector's input from one interleaved frame: one channel, or the mean of all.
