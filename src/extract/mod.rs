@@ -40,7 +40,7 @@ pub enum ExtractError {
     },
     #[error("{0}")]
     Config(String),
-    #[error("no recordings (*.mcap) in {0}")]
+    #[error("no recordings (*.mcap or ROS 1 *.bag) in {0}")]
     Empty(PathBuf),
     #[error("session {session:?} is not in {dir} (sessions: {available})")]
     UnknownSession {
@@ -243,7 +243,7 @@ pub fn corpus_recordings(dir: &Path) -> Result<Vec<PathBuf>, ExtractError> {
             source: e,
         })?
         .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|e| e == "mcap"))
+        .filter(|p| p.extension().is_some_and(|e| e == "mcap" || e == "bag"))
         .collect();
     v.sort();
     if v.is_empty() {

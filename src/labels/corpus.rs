@@ -193,7 +193,13 @@ pub fn label_corpus_with(
 
 /// Touches (robot clock, sorted) and the session's scenario and notes from its recording.
 fn recording_inputs(corpus_dir: &Path, id: &str) -> Result<(Vec<i64>, i64, Vec<Note>), LabelError> {
-    let rec_path = corpus_dir.join("recordings").join(format!("{id}.mcap"));
+    let mcap = corpus_dir.join("recordings").join(format!("{id}.mcap"));
+    let bag = mcap.with_extension("bag");
+    let rec_path = if !mcap.exists() && bag.exists() {
+        bag
+    } else {
+        mcap
+    };
     if !rec_path.exists() {
         return Err(LabelError::MissingInput {
             session: id.into(),

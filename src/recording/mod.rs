@@ -1,7 +1,8 @@
 //! Recordings: one MCAP file per session (profile `ros2`, CDR messages, `ros2msg` schemas),
-//! as written down in `corpus-schema/recording.md`. Reading, writing, message types, clocks
-//! and the experimenter notes that ride along.
+//! as written down in `corpus-schema/recording.md`. Reading (also ROS 1 bags and ROS 1
+//! MCAPs), writing, message types, clocks and the experimenter notes that ride along.
 
+pub mod bag;
 pub mod cdr;
 pub mod msgs;
 pub mod notes;

@@ -1,16 +1,18 @@
-//! Reads an engage recording (or any ROS 2 / ROS 1 MCAP with the same message types) and
-//! puts every message on the robot clock.
+//! Reads an engage recording (or any ROS 2 / ROS 1 MCAP, or a ROS 1 bag, with the same
+//! message types) and puts every message on the robot clock.
 
 use std::collections::{BTreeMap, HashMap};
 use std::path::{Path, PathBuf};
 
 use memmap2::Mmap;
 
+use super::bag::Bag;
 use super::msgs::{LaserScan, RosMessage, TfMessage, TransformStamped};
 use super::notes::{self, Note};
+use super::ros1::ros1_type_name;
 use super::session::{SessionInfo, NOTES_METADATA, SESSION_METADATA};
 use super::topics::Topics;
-use super::{ros1, RecordingError};
+use super::RecordingError;
 
 /// One channel as `engage inspect` shows it.
 #[derive(Debug, Clone, PartialEq)]
@@ -52,10 +54,17 @@ pub struct Stamped<T> {
     pub msg: T,
 }
 
+/// What the file is.
+enum Store {
+    Mcap,
+    Bag(Bag),
+}
+
 /// An opened recording.
 pub struct Recording {
     path: PathBuf,
     map: Mmap,
+    store: Store,
     topics: Topics,
     /// Session metadata (defaults when the recording has none, e.g. a researcher's own bag).
     pub session: SessionInfo,
@@ -70,10 +79,36 @@ impl Recording {
         // SAFETY: the file is opened read-only; engage never writes a recording in place
         // (writers rename a finished temporary file), so the mapping does not change under us.
         let map = unsafe { Mmap::map(&file) }.map_err(|e| RecordingError::io(path, e))?;
+        if Bag::is_bag(&map) {
+            let bag = Bag::open(path, &map)?;
+            let channels = bag
+                .connections
+                .values()
+                .map(|c| {
+                    (
+                        c.topic.clone(),
+                        (
+                            c.msg_type.clone(),
+                            "ros1msg".to_string(),
+                            "ros1".to_string(),
+                        ),
+                    )
+                })
+                .collect();
+            return Ok(Self {
+                path: path.to_path_buf(),
+                map,
+                store: Store::Bag(bag),
+                topics: topics.clone(),
+                session: SessionInfo::default(),
+                notes_csv: None,
+                channels,
+            });
+        }
         if map.len() < 8 || &map[..8] != b"\x89MCAP0\r\n" {
             return Err(RecordingError::Corrupt {
                 path: path.to_path_buf(),
-                detail: "not an MCAP file (bad magic)".into(),
+                detail: "neither an MCAP file nor a ROS 1 bag (bad magic)".into(),
             });
         }
         let summary = mcap::Summary::read(&map)
@@ -112,6 +147,7 @@ impl Recording {
         Ok(Self {
             path: path.to_path_buf(),
             map,
+            store: Store::Mcap,
             topics: topics.clone(),
             session,
             notes_csv,
@@ -154,18 +190,32 @@ impl Recording {
                 },
             );
         }
-        let stream =
-            mcap::MessageStream::new(&self.map).map_err(|e| RecordingError::mcap(&self.path, e))?;
-        for m in stream {
-            let m = m.map_err(|e| RecordingError::mcap(&self.path, e))?;
-            if let Some(c) = out.get_mut(&m.channel.topic) {
+        self.each_message(&mut |topic, t, _| {
+            if let Some(c) = out.get_mut(topic) {
                 c.message_count += 1;
-                let t = m.log_time as i64;
                 c.first_nanos = c.first_nanos.min(t);
                 c.last_nanos = c.last_nanos.max(t);
             }
-        }
+        })?;
         Ok(out.into_values().collect())
+    }
+
+    /// Calls `f(topic, log time, payload)` on every message in file order.
+    fn each_message(&self, f: &mut dyn FnMut(&str, i64, &[u8])) -> Result<(), RecordingError> {
+        match &self.store {
+            Store::Bag(bag) => {
+                bag.for_each_message(&self.map, &mut |c, t, data| f(&c.topic, t, data))
+            }
+            Store::Mcap => {
+                let stream = mcap::MessageStream::new(&self.map)
+                    .map_err(|e| RecordingError::mcap(&self.path, e))?;
+                for m in stream {
+                    let m = m.map_err(|e| RecordingError::mcap(&self.path, e))?;
+                    f(&m.channel.topic, m.log_time as i64, &m.data);
+                }
+                Ok(())
+            }
+        }
     }
 
     /// Every message of the given topics, in file order, in one pass over the file.
@@ -175,17 +225,14 @@ impl Recording {
     ) -> Result<HashMap<String, Vec<RawMessage>>, RecordingError> {
         let mut out: HashMap<String, Vec<RawMessage>> =
             topics.iter().map(|t| (t.to_string(), Vec::new())).collect();
-        let stream =
-            mcap::MessageStream::new(&self.map).map_err(|e| RecordingError::mcap(&self.path, e))?;
-        for m in stream {
-            let m = m.map_err(|e| RecordingError::mcap(&self.path, e))?;
-            if let Some(v) = out.get_mut(&m.channel.topic) {
+        self.each_message(&mut |topic, t, data| {
+            if let Some(v) = out.get_mut(topic) {
                 v.push(RawMessage {
-                    log_time_nanos: m.log_time as i64,
-                    data: m.data.into_owned(),
+                    log_time_nanos: t,
+                    data: data.to_vec(),
                 });
             }
-        }
+        })?;
         Ok(out)
     }
 
@@ -197,7 +244,7 @@ impl Recording {
         raw: &[RawMessage],
         stamp_of: impl Fn(&T) -> i64,
     ) -> Result<Vec<Stamped<T>>, RecordingError> {
-        self.expect_schema(topic, T::SCHEMA_NAME)?;
+        let ros1 = self.expect_schema::<T>(topic)?;
         let offset = if self.topics.on_kinect_clock(topic) {
             self.session.kinect_clock_offset_nanos
         } else {
@@ -206,7 +253,12 @@ impl Recording {
         let mut out = Vec::with_capacity(raw.len());
         let mut prev = i64::MIN;
         for (index, r) in raw.iter().enumerate() {
-            let msg = T::decode(&r.data).map_err(|source| RecordingError::Decode {
+            let decoded = if ros1 {
+                T::decode_ros1(&r.data).expect("checked by expect_schema")
+            } else {
+                T::decode(&r.data)
+            };
+            let msg = decoded.map_err(|source| RecordingError::Decode {
                 path: self.path.clone(),
                 topic: topic.to_string(),
                 index,
@@ -243,18 +295,31 @@ impl Recording {
         self.decode(topic, &raw, stamp_of).map(Some)
     }
 
-    fn expect_schema(&self, topic: &str, expected: &str) -> Result<(), RecordingError> {
+    /// Checks that `topic` carries `T` in an encoding engage decodes; `true` for ROS 1.
+    fn expect_schema<T: RosMessage>(&self, topic: &str) -> Result<bool, RecordingError> {
+        let ros1_name = ros1_type_name(T::SCHEMA_NAME);
+        // a type without a ROS 1 form answers None even to an empty payload
+        let ros1_ok = T::decode_ros1(&[]).is_some();
         match self.channels.get(topic) {
             None => Err(RecordingError::MissingChannel {
                 path: self.path.clone(),
                 topic: topic.into(),
             }),
-            Some((name, _, enc)) if name == expected && enc == "cdr" => Ok(()),
+            Some((name, _, enc)) if name == T::SCHEMA_NAME && enc == "cdr" => Ok(false),
+            Some((name, _, enc))
+                if ros1_ok && enc == "ros1" && (*name == ros1_name || name == T::SCHEMA_NAME) =>
+            {
+                Ok(true)
+            }
             Some((name, _, enc)) => Err(RecordingError::UnknownSchema {
                 path: self.path.clone(),
                 topic: topic.into(),
                 found: format!("{name} ({enc})"),
-                expected: format!("{expected} (cdr)"),
+                expected: if ros1_ok {
+                    format!("{} (cdr) or {ros1_name} (ros1)", T::SCHEMA_NAME)
+                } else {
+                    format!("{} (cdr)", T::SCHEMA_NAME)
+                },
             }),
         }
     }
@@ -265,40 +330,7 @@ impl Recording {
         raw: &[RawMessage],
     ) -> Result<Vec<Stamped<LaserScan>>, RecordingError> {
         let topic = self.topics.laser.clone();
-        match self.channels.get(&topic) {
-            Some((name, _, enc))
-                if enc == "ros1"
-                    && (name == "sensor_msgs/LaserScan" || name == LaserScan::SCHEMA_NAME) =>
-            {
-                let mut out = Vec::with_capacity(raw.len());
-                let mut prev = i64::MIN;
-                for (index, r) in raw.iter().enumerate() {
-                    let msg = ros1::decode_laser_scan(&r.data).map_err(|source| {
-                        RecordingError::Decode {
-                            path: self.path.clone(),
-                            topic: topic.clone(),
-                            index,
-                            log_time_nanos: r.log_time_nanos,
-                            source,
-                        }
-                    })?;
-                    let t = msg.header.stamp_nanos;
-                    if t < prev {
-                        return Err(RecordingError::Unsorted {
-                            path: self.path.clone(),
-                            topic: topic.clone(),
-                            index,
-                            time_nanos: t,
-                            previous_nanos: prev,
-                        });
-                    }
-                    prev = t;
-                    out.push(Stamped { time_nanos: t, msg });
-                }
-                Ok(out)
-            }
-            _ => self.decode(&topic, raw, |m: &LaserScan| m.header.stamp_nanos),
-        }
+        self.decode(&topic, raw, |m: &LaserScan| m.header.stamp_nanos)
     }
 
     /// All laser scans of the recording.

@@ -192,3 +192,88 @@ fn ros1_laser_scans_read_too() {
     assert_eq!(scans[0].msg.ranges, s.ranges);
     assert_eq!(scans[0].time_nanos, 1_000_000_000);
 }
+
+fn test_bag(compression: &'static str) -> Vec<u8> {
+    let mut w = bag::BagWriter::new(compression, 4);
+    let laser = w.connection("/scan", "sensor_msgs/LaserScan", ros1::LASER_SCAN_DEF);
+    let tf = w.connection("/tf_static", "tf2_msgs/TFMessage", "");
+    let odom = w.connection("/odom", "nav_msgs/Odometry", "");
+    let static_tf = TfMessage {
+        transforms: vec![TransformStamped {
+            header: Header::new(0, "base_link"),
+            child_frame_id: "laser".into(),
+            transform: Transform {
+                translation: [0.12, 0.0, 0.2],
+                rotation: [0.0, 0.0, 0.0, 1.0],
+            },
+        }],
+    };
+    w.message(tf, 1_000_000_000, ros1::encode_tf_message(&static_tf));
+    for i in 0..10 {
+        let t = 1_000_000_000 + i * 80_000_000;
+        w.message(laser, t + 1_000, ros1::encode_laser_scan(&scan(t, 271)));
+        let o = Odometry {
+            header: Header::new(t, "odom"),
+            child_frame_id: "base_link".into(),
+            pose: Transform {
+                translation: [0.01 * i as f64, 0.0, 0.0],
+                rotation: [0.0, 0.0, 0.0, 1.0],
+            },
+            twist: [0.125, 0.0, 0.0, 0.0, 0.0, 0.0],
+        };
+        w.message(odom, t + 2_000, ros1::encode_odometry(&o));
+    }
+    w.finish()
+}
+
+#[test]
+fn ros1_bags_read_directly_plain_bz2_and_lz4() {
+    let dir = tempfile::tempdir().unwrap();
+    for compression in ["none", "bz2", "lz4"] {
+        let path = dir.path().join(format!("walk_{compression}.bag"));
+        std::fs::write(&path, test_bag(compression)).unwrap();
+        let rec = Recording::open(&path, &Topics::default()).unwrap();
+        let scans = rec.laser_scans().unwrap();
+        assert_eq!(scans.len(), 10, "{compression}");
+        assert_eq!(scans[3].time_nanos, 1_240_000_000);
+        assert_eq!(scans[3].msg.ranges, scan(0, 271).ranges);
+        let tf = rec.static_transforms().unwrap();
+        assert_eq!(tf.len(), 1);
+        assert_eq!(tf[0].child_frame_id, "laser");
+        assert_eq!(tf[0].transform.translation, [0.12, 0.0, 0.2]);
+        let odom = rec
+            .read::<Odometry>("/odom", |m| m.header.stamp_nanos)
+            .unwrap()
+            .unwrap();
+        assert_eq!(odom[9].msg.pose.translation[0], 0.09);
+        let ch = rec.channels().unwrap();
+        let scan_ch = ch.iter().find(|c| c.topic == "/scan").unwrap();
+        assert_eq!(scan_ch.message_count, 10);
+        assert_eq!(scan_ch.schema_name, "sensor_msgs/LaserScan");
+        assert_eq!(scan_ch.message_encoding, "ros1");
+        assert_eq!(scan_ch.first_nanos, 1_000_001_000);
+        // a type with no ROS 1 form is refused by name
+        let e = rec
+            .read::<Skeletons>("/scan", |m| m.header.stamp_nanos)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("sensor_msgs/LaserScan (ros1)"), "{e}");
+    }
+}
+
+#[test]
+fn a_cut_bag_is_an_error_naming_the_byte() {
+    let dir = tempfile::tempdir().unwrap();
+    let bytes = test_bag("lz4");
+    let path = dir.path().join("cut.bag");
+    // cut inside the chunks: the index is gone too
+    std::fs::write(&path, &bytes[..bytes.len() * 2 / 3]).unwrap();
+    let e = match Recording::open(&path, &Topics::default()) {
+        Err(e) => e.to_string(),
+        Ok(rec) => rec.laser_scans().unwrap_err().to_string(),
+    };
+    assert!(
+        e.contains("cut.bag") && e.contains("ROS 1 bag, byte"),
+        "{e}"
+    );
+}

@@ -36,6 +36,9 @@ impl RosMessage for AudioDataStamped {
             data: r.bytes()?,
         })
     }
+    fn decode_ros1(payload: &[u8]) -> Option<Result<Self, CdrError>> {
+        Some(crate::recording::ros1::decode_audio_data_stamped(payload))
+    }
 }
 
 /// `audio_common_msgs/msg/AudioInfo`: format of the PCM on the audio channel.
@@ -74,5 +77,8 @@ impl RosMessage for AudioInfo {
             bitrate: r.u32()?,
             coding_format: r.string()?,
         })
+    }
+    fn decode_ros1(payload: &[u8]) -> Option<Result<Self, CdrError>> {
+        Some(crate::recording::ros1::decode_audio_info(payload))
     }
 }

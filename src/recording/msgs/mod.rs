@@ -25,6 +25,11 @@ pub trait RosMessage: Sized {
     fn definition() -> String;
     fn encode(&self) -> Vec<u8>;
     fn decode(payload: &[u8]) -> Result<Self, CdrError>;
+    /// Decodes the ROS 1 serialisation (a ROS 1 bag, or MCAP profile `ros1`); `None` for
+    /// types that have no ROS 1 form.
+    fn decode_ros1(_payload: &[u8]) -> Option<Result<Self, CdrError>> {
+        None
+    }
 }
 
 const SEP: &str =

@@ -180,6 +180,9 @@ impl RosMessage for TfMessage {
         }
         Ok(Self { transforms })
     }
+    fn decode_ros1(payload: &[u8]) -> Option<Result<Self, CdrError>> {
+        Some(crate::recording::ros1::decode_tf_message(payload))
+    }
 }
 
 /// `nav_msgs/msg/Odometry` (covariances are carried but unused).
@@ -240,5 +243,8 @@ impl RosMessage for Odometry {
             },
             twist,
         })
+    }
+    fn decode_ros1(payload: &[u8]) -> Option<Result<Self, CdrError>> {
+        Some(crate::recording::ros1::decode_odometry(payload))
     }
 }

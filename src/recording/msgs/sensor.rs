@@ -66,6 +66,9 @@ impl RosMessage for LaserScan {
             intensities: r.f32_seq()?,
         })
     }
+    fn decode_ros1(payload: &[u8]) -> Option<Result<Self, CdrError>> {
+        Some(crate::recording::ros1::decode_laser_scan(payload))
+    }
 }
 
 /// `sensor_msgs/msg/Image`.
@@ -111,6 +114,9 @@ impl RosMessage for Image {
             data: r.bytes()?,
         })
     }
+    fn decode_ros1(payload: &[u8]) -> Option<Result<Self, CdrError>> {
+        Some(crate::recording::ros1::decode_image(payload))
+    }
 }
 
 /// `sensor_msgs/msg/CompressedImage` (`format` is `jpeg` or `png`).
@@ -143,5 +149,8 @@ impl RosMessage for CompressedImage {
             format: r.string()?,
             data: r.bytes()?,
         })
+    }
+    fn decode_ros1(payload: &[u8]) -> Option<Result<Self, CdrError>> {
+        Some(crate::recording::ros1::decode_compressed_image(payload))
     }
 }
