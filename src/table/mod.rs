@@ -1,6 +1,12 @@
-//! Tables in and out: CSV and Parquet files as named numeric or text columns. Every
-//! command that takes `--input TABLE` reads through here; every Parquet engage writes
-//! (frames, corpus, streams, truth) goes out through here.
+//! Tables in and out: CSV, Parquet, Weka ARFF and libsvm files as named numeric or text
+//! columns. Every command that takes `--input TABLE` reads through here; every Parquet
+//! engage writes (frames, corpus, streams, truth) goes out through here.
+
+mod arff;
+mod svmlight;
+
+pub use arff::read_arff;
+pub use svmlight::read_svmlight;
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -133,7 +139,9 @@ impl Table {
         Ok((0..c.len()).map(|i| c.text(i)).collect())
     }
 
-    /// Reads `.csv` or `.parquet` by extension.
+    /// Reads a table: `.parquet`, `.csv`, `.tsv`, `.arff` (Weka) or `.svm`/`.libsvm`
+    /// (libsvm) by extension; any other name by its content (ARFF when it opens with `%` or
+    /// `@`, libsvm when its first row is `label index:value ...`, else CSV).
     pub fn read(path: &Path) -> Result<Self, TableError> {
         let ext = path
             .extension()
@@ -142,13 +150,16 @@ impl Table {
             .to_ascii_lowercase();
         let mut t = match ext.as_str() {
             "parquet" | "pq" => read_parquet(path)?,
-            "csv" | "tsv" | "txt" => read_csv(path, if ext == "tsv" { b'\t' } else { b',' })?,
-            _ => {
-                return Err(TableError::Format {
-                    path: path.to_path_buf(),
-                    detail: "unknown table format: expected .csv, .tsv or .parquet".into(),
-                })
-            }
+            "csv" | "txt" => read_csv(path, b',')?,
+            "tsv" => read_csv(path, b'\t')?,
+            "arff" => read_arff(path)?,
+            "svm" | "libsvm" | "svmlight" => read_svmlight(path)?,
+            _ => match sniff(path)? {
+                Sniffed::Parquet => read_parquet(path)?,
+                Sniffed::Arff => read_arff(path)?,
+                Sniffed::Svmlight => read_svmlight(path)?,
+                Sniffed::Csv => read_csv(path, b',')?,
+            },
         };
         t.source = path.to_path_buf();
         Ok(t)
@@ -236,6 +247,42 @@ impl Table {
             source: e,
         })
     }
+}
+
+enum Sniffed {
+    Parquet,
+    Arff,
+    Svmlight,
+    Csv,
+}
+
+/// The format of a table file without a known extension, from its first bytes.
+fn sniff(path: &Path) -> Result<Sniffed, TableError> {
+    use std::io::Read;
+    let mut head = vec![0u8; 4096];
+    let n = std::fs::File::open(path)
+        .and_then(|mut f| f.read(&mut head))
+        .map_err(|e| TableError::Io {
+            path: path.to_path_buf(),
+            source: e,
+        })?;
+    head.truncate(n);
+    if head.starts_with(b"PAR1") {
+        return Ok(Sniffed::Parquet);
+    }
+    let text = String::from_utf8_lossy(&head);
+    let first = text
+        .lines()
+        .map(str::trim)
+        .find(|l| !l.is_empty())
+        .unwrap_or("");
+    if first.starts_with('%') || first.starts_with('@') {
+        return Ok(Sniffed::Arff);
+    }
+    let mut parts = first.split_whitespace();
+    let svm = parts.next().is_some_and(|l| l.parse::<f64>().is_ok())
+        && parts.next().is_some_and(|p| p.contains(':'));
+    Ok(if svm { Sniffed::Svmlight } else { Sniffed::Csv })
 }
 
 fn read_csv(path: &Path, delimiter: u8) -> Result<Table, TableError> {
@@ -501,5 +548,34 @@ mod tests {
         std::fs::write(&p, "a,b\n1,2\n3\n").unwrap();
         let e = Table::read(&p).unwrap_err().to_string();
         assert!(e.contains("bad.csv") && e.contains("line 3"), "{e}");
+    }
+}
+
+#[cfg(test)]
+mod format_tests {
+    use super::*;
+
+    #[test]
+    fn files_without_a_known_extension_are_read_by_content() {
+        let dir = tempfile::tempdir().unwrap();
+        let svm = dir.path().join("heart_scale");
+        std::fs::write(&svm, "+1 1:0.7 2:1\n-1 2:-0.5\n").unwrap();
+        let arff = dir.path().join("weather.data");
+        std::fs::write(
+            &arff,
+            "@relation w\n@attribute t numeric\n@attribute play {yes,no}\n@data\n85,no\n",
+        )
+        .unwrap();
+        let csv = dir.path().join("table.dat");
+        std::fs::write(&csv, "a,label\n1,x\n2,y\n").unwrap();
+        assert_eq!(Table::read(&svm).unwrap().names, ["label", "f1", "f2"]);
+        assert_eq!(Table::read(&arff).unwrap().names, ["t", "play"]);
+        let t = Table::read(&csv).unwrap();
+        assert_eq!(t.numbers("a").unwrap(), [1.0, 2.0]);
+        let mut p = Table::new();
+        p.push("v", Column::Num(vec![0.5]));
+        let pq = dir.path().join("frames.bin");
+        p.write_parquet(&pq).unwrap();
+        assert_eq!(Table::read(&pq).unwrap().numbers("v").unwrap(), [0.5]);
     }
 }
