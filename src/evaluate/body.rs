@@ -10,7 +10,7 @@ use serde::Serialize;
 
 use crate::recording::msgs::{Skeletons, Transform};
 use crate::recording::{Recording, RecordingError, Topics};
-use crate::sensors::body::{body_features, wrap_angle, BodyExtractor, BodyParams};
+use crate::sensors::body::{body_features_with, wrap_angle, BodyExtractor, BodyParams};
 use crate::sensors::SensorError;
 use crate::table::{Table, TableError};
 
@@ -163,7 +163,7 @@ pub fn evaluate_body(dir: &Path, params: &BodyParams) -> Result<BodyEvaluation, 
                 unmatched += 1;
                 continue;
             };
-            let Ok(f) = body_features(&frames[fi].msg.bodies[bi]) else {
+            let Ok(f) = body_features_with(&frames[fi].msg.bodies[bi], &params.stance) else {
                 continue;
             };
             matched += 1;

@@ -1,9 +1,11 @@
-//! Sound-source localisation by SRP-PHAT: per window, the PHAT-weighted cross-spectrum of
-//! every microphone pair, averaged over short frames, turned into an interpolated
-//! generalised cross-correlation by an inverse FFT; the steered response power of an
-//! azimuth is the mean over pairs of those correlations at the pair's far-field delay.
-//! The azimuth is the maximum over a grid refined by golden-section search; the confidence
-//! is how far that peak stands above the mean response (see `corpus-schema/audio.md`).
+//! Sound-source localisation by SRP-PHAT: per window, the cross-spectrum of every
+//! microphone pair, averaged over short frames, less the stationary noise's cross-spectrum,
+//! PHAT-normalised and weighted per bin by the Wiener gains against a minimum-statistics
+//! noise floor, turned into an interpolated generalised cross-correlation by an inverse
+//! FFT; the steered response power of an azimuth is the mean over pairs of those
+//! correlations at the pair's far-field delay. The azimuth is the maximum over a grid
+//! refined by golden-section search on the exact response; the confidence is how far that
+//! peak stands above the mean response (see `corpus-schema/audio.md`).
 
 use std::f64::consts::PI;
 use std::sync::Arc;
@@ -34,6 +36,34 @@ pub struct SslParams {
     /// Windows whose RMS over all channels is below this (in 16-bit units) report the
     /// neutral direction with confidence 0. Default 2.
     pub min_rms: f64,
+    /// Weight each frequency bin of a pair by the product of the two channels' Wiener
+    /// gains `max(0, 1 − N/P)` against a tracked stationary noise floor N (minimum
+    /// statistics), instead of weighting every bin alike. Bins where the noise dominates —
+    /// between the harmonics of voiced speech, and at low frequencies where diffuse room
+    /// noise is coherent across a small array and so points to broadside — then no longer
+    /// pull the peak toward 0°. Default `true`.
+    pub noise_weighting: bool,
+    /// Windows over which the noise floor is the minimum of the per-window mean power, per
+    /// channel and bin. Default 16 (2 s at the 125 ms window): longer than a word, so the
+    /// minimum falls in the pauses of continuous speech.
+    pub noise_windows: usize,
+    /// Factor from that minimum to the mean noise power. Default 2 (the minimum of 16
+    /// averages of ~6 overlapping periodograms is about half their mean).
+    pub noise_floor_factor: f64,
+    /// Weight every bin keeps on top of its Wiener gain, so that windows with no bin above
+    /// the noise fall back to plain PHAT. Default 0.01.
+    pub noise_weight_floor: f64,
+    /// Subtract the stationary noise's cross-spectrum from each pair's cross-spectrum
+    /// before the PHAT normalisation. The noise cross-spectrum is averaged (factor
+    /// `noise_csd_smoothing` per window) over the bins where every channel is within
+    /// `noise_only_ratio` of its noise floor. This removes the part of a coherent noise
+    /// field (diffuse low-frequency noise, a fan) that survives in bins shared with speech.
+    /// Default `true`; needs `noise_weighting`.
+    pub noise_csd_subtraction: bool,
+    /// Default 0.9 (time constant ~1.2 s at 125 ms windows).
+    pub noise_csd_smoothing: f64,
+    /// Default 2 (a bin at most 3 dB above the noise floor counts as noise only).
+    pub noise_only_ratio: f64,
 }
 
 impl Default for SslParams {
@@ -46,6 +76,13 @@ impl Default for SslParams {
             max_freq_hz: 4000.0,
             grid_deg: 1.0,
             min_rms: 2.0,
+            noise_weighting: true,
+            noise_windows: 16,
+            noise_floor_factor: 2.0,
+            noise_weight_floor: 0.01,
+            noise_csd_subtraction: true,
+            noise_csd_smoothing: 0.9,
+            noise_only_ratio: 2.0,
         }
     }
 }
@@ -82,6 +119,36 @@ impl SslParams {
         if !(self.min_rms >= 0.0) {
             return Err(format!("ssl.min_rms = {} is negative", self.min_rms));
         }
+        if !(1..=1000).contains(&self.noise_windows) {
+            return Err(format!(
+                "ssl.noise_windows = {} is not in 1..=1000",
+                self.noise_windows
+            ));
+        }
+        if !(self.noise_floor_factor >= 1.0 && self.noise_floor_factor <= 100.0) {
+            return Err(format!(
+                "ssl.noise_floor_factor = {} is not in 1..=100",
+                self.noise_floor_factor
+            ));
+        }
+        if !(0.0..1.0).contains(&self.noise_csd_smoothing) {
+            return Err(format!(
+                "ssl.noise_csd_smoothing = {} is not in [0, 1)",
+                self.noise_csd_smoothing
+            ));
+        }
+        if !(self.noise_only_ratio >= 1.0 && self.noise_only_ratio <= 100.0) {
+            return Err(format!(
+                "ssl.noise_only_ratio = {} is not in 1..=100",
+                self.noise_only_ratio
+            ));
+        }
+        if !(self.noise_weight_floor > 0.0 && self.noise_weight_floor <= 1.0) {
+            return Err(format!(
+                "ssl.noise_weight_floor = {} is not in (0, 1]",
+                self.noise_weight_floor
+            ));
+        }
         Ok(())
     }
 }
@@ -104,7 +171,88 @@ pub fn nearest_beam(angle_rad: f64) -> f64 {
         .to_radians()
 }
 
-/// A localiser for one geometry and sample rate; reusable across windows.
+/// The stationary noise floor of each channel and bin (minimum statistics over the last
+/// windows) and the Wiener gains of the current window against it.
+struct NoiseFloor {
+    /// Per-window mean power, per channel and band bin, newest last.
+    history: std::collections::VecDeque<Vec<Vec<f32>>>,
+    windows: usize,
+    factor: f32,
+    floor: f32,
+    /// The current window's summed power (scratch, then kept in the history).
+    power: Vec<Vec<f32>>,
+    gain: Vec<Vec<f32>>,
+    /// The noise floor of the current window, per channel and bin.
+    floor_power: Vec<Vec<f32>>,
+    /// Noise cross-spectrum per pair and bin (per-frame scale), when subtracted.
+    csd: Option<Vec<Vec<Complex32>>>,
+    csd_smoothing: f32,
+    noise_only_ratio: f32,
+}
+
+impl NoiseFloor {
+    /// Enters the current window's power into the history and computes its gains.
+    fn update(&mut self, frames: usize) {
+        let scale = 1.0 / frames.max(1) as f32;
+        self.power
+            .iter_mut()
+            .for_each(|p| p.iter_mut().for_each(|v| *v *= scale));
+        let mut slot = if self.history.len() == self.windows {
+            self.history.pop_front().unwrap_or_default()
+        } else {
+            Vec::new()
+        };
+        slot.clone_from(&self.power);
+        self.history.push_back(slot);
+        for (ch, gains) in self.gain.iter_mut().enumerate() {
+            for (b, g) in gains.iter_mut().enumerate() {
+                let now = self.power[ch][b];
+                let min = self
+                    .history
+                    .iter()
+                    .map(|w| w[ch][b])
+                    .fold(f32::INFINITY, f32::min);
+                let floor = self.factor * min;
+                self.floor_power[ch][b] = floor;
+                *g = if now > 0.0 {
+                    (1.0 - floor / now).max(0.0)
+                } else {
+                    0.0
+                };
+            }
+        }
+    }
+
+    /// Updates the noise cross-spectra with the noise-only bins of this window's
+    /// cross-spectra `cross` (summed over `frames`), then subtracts them from `cross`.
+    fn subtract_csd(
+        &mut self,
+        pairs: &[(usize, usize)],
+        cross: &mut [Vec<Complex32>],
+        frames: usize,
+    ) {
+        let Some(csd) = self.csd.as_mut() else {
+            return;
+        };
+        let n = frames.max(1) as f32;
+        let a = self.csd_smoothing;
+        for b in 0..self.power[0].len() {
+            let noise_only = (0..self.power.len())
+                .all(|ch| self.power[ch][b] <= self.noise_only_ratio * self.floor_power[ch][b]);
+            for (p, _) in pairs.iter().enumerate() {
+                let g = cross[p][b] / n;
+                if noise_only {
+                    csd[p][b] = csd[p][b] * a + g * (1.0 - a);
+                }
+                cross[p][b] = g - csd[p][b];
+            }
+        }
+    }
+}
+
+/// A localiser for one geometry and sample rate; reusable across windows. With
+/// [`SslParams::noise_weighting`] it keeps a noise floor across windows, so feed it the
+/// windows of one stream in time order.
 pub struct Localizer {
     channels: usize,
     frame_len: usize,
@@ -123,6 +271,12 @@ pub struct Localizer {
     geometry: ArrayGeometry,
     lag_scale: f64,
     min_rms: f64,
+    noise: Option<NoiseFloor>,
+    /// The weighted, normalised PHAT spectrum of each pair over the band (for the exact
+    /// response used in the refinement).
+    phat: Vec<Vec<Complex32>>,
+    /// Angular frequency step between FFT bins, rad/s.
+    bin_step_rad: f64,
     // scratch
     spectra: Vec<Vec<Complex32>>,
     cross: Vec<Vec<Complex32>>,
@@ -210,6 +364,22 @@ impl Localizer {
             geometry: geometry.clone(),
             lag_scale,
             min_rms: params.min_rms,
+            noise: params.noise_weighting.then(|| NoiseFloor {
+                history: std::collections::VecDeque::new(),
+                windows: params.noise_windows,
+                factor: params.noise_floor_factor as f32,
+                floor: params.noise_weight_floor as f32,
+                power: vec![vec![0.0; hi + 1 - lo]; channels],
+                gain: vec![vec![1.0; hi + 1 - lo]; channels],
+                floor_power: vec![vec![0.0; hi + 1 - lo]; channels],
+                csd: params
+                    .noise_csd_subtraction
+                    .then(|| vec![vec![Complex32::default(); hi + 1 - lo]; pairs.len()]),
+                csd_smoothing: params.noise_csd_smoothing as f32,
+                noise_only_ratio: params.noise_only_ratio as f32,
+            }),
+            phat: vec![vec![Complex32::default(); hi + 1 - lo]; pairs.len()],
+            bin_step_rad: 2.0 * PI * fs / n as f64,
             spectra: vec![vec![Complex32::default(); n]; channels],
             cross: vec![vec![Complex32::default(); hi + 1 - lo]; pairs.len()],
             buf: vec![Complex32::default(); m],
@@ -247,8 +417,28 @@ impl Localizer {
         (s / lags.len() as f32) as f64
     }
 
+    /// The steered response at `theta` evaluated exactly from the PHAT spectra (no lag
+    /// interpolation): `mean_p Σ_k Re(Ĝ_p(k) e^{jω_k τ_p})`.
     fn response(&self, theta: f64) -> f64 {
-        self.response_at(&self.lags(theta))
+        let a = self.geometry.arrival_s(theta);
+        let lo = self.bins.start as f64;
+        let mut s = 0.0;
+        for (p, &(i, j)) in self.pairs.iter().enumerate() {
+            let tau = a[i] - a[j];
+            let (mut re, mut im) = (
+                (lo * self.bin_step_rad * tau).cos(),
+                (lo * self.bin_step_rad * tau).sin(),
+            );
+            let (sr, si) = (
+                (self.bin_step_rad * tau).cos(),
+                (self.bin_step_rad * tau).sin(),
+            );
+            for g in &self.phat[p] {
+                s += g.re as f64 * re - g.im as f64 * im;
+                (re, im) = (re * sr - im * si, re * si + im * sr);
+            }
+        }
+        s / self.pairs.len() as f64
     }
 
     /// Direction of the dominant source in one window of interleaved samples (any length
@@ -268,8 +458,15 @@ impl Localizer {
         for x in self.cross.iter_mut() {
             x.iter_mut().for_each(|v| *v = Complex32::default());
         }
+        if let Some(nf) = self.noise.as_mut() {
+            nf.power
+                .iter_mut()
+                .for_each(|p| p.iter_mut().for_each(|v| *v = 0.0));
+        }
         let mut start = 0;
+        let mut frames = 0;
         while start + self.frame_len <= len {
+            frames += 1;
             for ch in 0..c {
                 let sp = &mut self.spectra[ch];
                 for (i, v) in sp.iter_mut().enumerate() {
@@ -279,6 +476,11 @@ impl Localizer {
                     );
                 }
                 self.fft.process_with_scratch(sp, &mut self.scratch);
+                if let Some(nf) = self.noise.as_mut() {
+                    for (k, p) in self.bins.clone().zip(nf.power[ch].iter_mut()) {
+                        *p += sp[k].norm_sqr();
+                    }
+                }
             }
             for (p, &(i, j)) in self.pairs.iter().enumerate() {
                 let (xi, xj) = (&self.spectra[i], &self.spectra[j]);
@@ -288,26 +490,41 @@ impl Localizer {
             }
             start += self.hop;
         }
-        let nb = self.bins.len() as f32;
-        for p in 0..self.pairs.len() {
+        if let Some(nf) = self.noise.as_mut() {
+            nf.update(frames);
+            nf.subtract_csd(&self.pairs, &mut self.cross, frames);
+        }
+        for (p, &(i, j)) in self.pairs.iter().enumerate() {
             self.buf.iter_mut().for_each(|v| *v = Complex32::default());
-            for (k, g) in self.bins.clone().zip(self.cross[p].iter()) {
+            let mut total = 0.0f32;
+            for (b, (k, g)) in self.bins.clone().zip(self.cross[p].iter()).enumerate() {
+                let w = match &self.noise {
+                    Some(nf) => nf.floor + nf.gain[i][b] * nf.gain[j][b],
+                    None => 1.0,
+                };
                 let mag = g.norm();
                 if mag > 1e-20 {
-                    self.buf[k] = g / mag;
+                    self.buf[k] = g * (w / mag);
+                    total += w;
+                } else {
+                    self.buf[k] = Complex32::default();
                 }
+            }
+            let norm = if total > 0.0 { 1.0 / total } else { 0.0 };
+            for (k, ph) in self.bins.clone().zip(self.phat[p].iter_mut()) {
+                *ph = self.buf[k] * norm;
             }
             self.ifft
                 .process_with_scratch(&mut self.buf, &mut self.scratch);
             for (o, v) in self.gcc[p].iter_mut().zip(self.buf.iter()) {
-                *o = v.re / nb;
+                *o = v.re * norm;
             }
         }
         let np = self.pairs.len();
         let resp: Vec<f64> = (0..self.grid.len())
             .map(|g| self.response_at(&self.grid_lags[g * np..(g + 1) * np]))
             .collect();
-        let (best, &peak) =
+        let (best, _) =
             resp.iter().enumerate().fold(
                 (0, &f64::NEG_INFINITY),
                 |a, b| if b.1 > a.1 { b } else { a },
@@ -338,10 +555,11 @@ impl Localizer {
                 f1 = self.response(x1);
             }
         }
-        let (theta, peak_refined) = if f1.max(f2) > peak {
+        let f0 = self.response(theta0);
+        let (theta, peak_refined) = if f1.max(f2) > f0 {
             (if f1 > f2 { x1 } else { x2 }, f1.max(f2))
         } else {
-            (theta0, peak)
+            (theta0, f0)
         };
         let angle_rad = super::wrap(theta);
         let confidence = if mean < 1.0 {

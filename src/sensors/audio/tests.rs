@@ -336,3 +336,94 @@ fn synthesised_speech_in_noise_is_detected() {
     e.sort_by(f64::total_cmp);
     assert!(e[e.len() / 2] < 3.0, "median error {:.2}°", e[e.len() / 2]);
 }
+
+/// A 2-D diffuse noise field on `g`: independent low-pass noise arriving from 24
+/// directions 15° apart, `rms` per channel. Where it dominates a bin (between the
+/// harmonics of voiced speech, at low frequencies) plain PHAT follows the noise.
+fn diffuse_noise(g: &ArrayGeometry, n: usize, rms: f64, seed: u64) -> Vec<Vec<f64>> {
+    let mut out = vec![vec![0.0; n]; g.mics.len()];
+    for k in 0..24 {
+        let mut lp = 0.0;
+        let src: Vec<f64> = white_noise(n, 1.0, seed * 100 + k)
+            .into_iter()
+            .map(|w| {
+                lp = 0.97 * lp + 0.24 * w;
+                lp * rms / 24f64.sqrt()
+            })
+            .collect();
+        let th = (k as f64 * 15.0).to_radians();
+        for (o, c) in out.iter_mut().zip(plane_wave(&src, g, th, FS)) {
+            o.iter_mut().zip(c).for_each(|(a, b)| *a += b);
+        }
+    }
+    out
+}
+
+/// Median signed error (degrees) over the windows after the first second of a voiced
+/// talker (synthetic speech, exact far-field delays) at `deg` in diffuse noise.
+fn talker_in_diffuse_noise(deg: f64, p: &SslParams) -> f64 {
+    use rand::SeedableRng;
+    let g = ArrayGeometry::kinect_v1();
+    let n = FS as usize * 4;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(deg.abs() as u64 + 3);
+    let mut speech = vec![0.0; FS as usize];
+    speech.extend(
+        crate::simulate::audio::synth_utterance(n - FS as usize, 120.0, &mut rng)
+            .iter()
+            .map(|&v| v as f64 * 700.0),
+    );
+    let noise = diffuse_noise(&g, n, 40.0, deg.abs() as u64);
+    let chans: Vec<Vec<f64>> = plane_wave(&speech, &g, deg.to_radians(), FS)
+        .iter()
+        .zip(&noise)
+        .map(|(s, v)| s.iter().zip(v).map(|(a, b)| a + b).collect())
+        .collect();
+    let x = interleave_i16(&chans, 20.0, 1);
+    let mut l = Localizer::new(&g, p, FS).unwrap();
+    let mut e: Vec<f64> = x
+        .chunks_exact(2000 * 4)
+        .map(|w| l.locate(w).angle_rad.to_degrees() - deg)
+        .skip(8)
+        .collect();
+    e.sort_by(f64::total_cmp);
+    e[e.len() / 2]
+}
+
+#[test]
+fn noise_weighting_keeps_a_talker_in_diffuse_noise_within_1_degree() {
+    let plain = SslParams {
+        noise_weighting: false,
+        noise_csd_subtraction: false,
+        ..SslParams::default()
+    };
+    let mut worst_plain: f64 = 0.0;
+    for deg in [
+        -50.0, -40.0, -30.0, -20.0, -10.0, 0.0, 10.0, 20.0, 30.0, 40.0, 50.0,
+    ] {
+        let b = talker_in_diffuse_noise(deg, &SslParams::default());
+        let b0 = talker_in_diffuse_noise(deg, &plain);
+        eprintln!("{deg:5.1}°: bias {b:6.2}° (plain PHAT {b0:6.2}°)");
+        assert!(b.abs() < 1.0, "{deg}°: bias {b:.2}°");
+        worst_plain = worst_plain.max(b0.abs());
+    }
+    // the same signals with every bin weighted alike stray further
+    assert!(worst_plain > 2.0, "plain PHAT worst bias {worst_plain:.2}°");
+}
+
+#[test]
+fn exact_far_field_sources_have_no_bias() {
+    let g = ArrayGeometry::kinect_v1();
+    let mut l = Localizer::new(&g, &SslParams::default(), FS).unwrap();
+    for k in 0..=20 {
+        let deg = -50.0 + 5.0 * k as f64;
+        // the middle of a longer signal: every channel sees the same stretch of the source
+        let src = white_noise(6000, 3000.0, k);
+        let x = interleave_i16(&plane_wave(&src, &g, f64::to_radians(deg), FS), 0.0, 1);
+        let d = l.locate(&x[2000 * 4..4000 * 4]);
+        assert!(
+            (d.angle_rad.to_degrees() - deg).abs() < 0.3,
+            "{deg}°: {:.3}°",
+            d.angle_rad.to_degrees()
+        );
+    }
+}

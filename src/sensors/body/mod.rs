@@ -21,7 +21,8 @@ use super::{Extractor, SensorError};
 pub mod pose;
 
 pub use pose::{
-    body_features, segment_rot, wrap_angle, BodyFeatures, Segment, SegmentPose, SkeletonSkip,
+    body_features, body_features_with, segment_rot, wrap_angle, BodyFeatures, Segment, SegmentPose,
+    SkeletonSkip, StanceParams,
 };
 
 /// Names of the 20 body-pose features in catalogue order.
@@ -72,12 +73,13 @@ pub struct BodyParams {
     /// Also report bodies in the SDK's position-only state (only their centre is known;
     /// joints and pose take neutral values). Default `false`: only fully tracked skeletons.
     pub include_position_only: bool,
+    /// The stance when the ankles are not both tracked ([`StanceParams`]).
+    pub stance: StanceParams,
 }
 
 impl BodyParams {
-    /// Nothing to check today; kept so every params struct is validated the same way.
     pub fn check(&self) -> Result<(), SensorError> {
-        Ok(())
+        self.stance.check().map_err(SensorError::Config)
     }
 }
 
@@ -157,7 +159,7 @@ impl BodyExtractor {
                 {
                     continue;
                 }
-                let feats = match body_features(b) {
+                let feats = match body_features_with(b, &self.params.stance) {
                     Ok(x) => x,
                     Err(e) => {
                         out.skipped.push(Skip {

@@ -4,7 +4,69 @@
 
 use std::f64::consts::PI;
 
+use serde::{Deserialize, Serialize};
+
 use crate::recording::msgs::{joint, joint_state, Body, KINECT_JOINTS};
+
+/// How the stance is estimated when the Kinect does not track both ankles (the feet leave
+/// the view below the sensor when a person comes closer than about 2.8 m to a Kinect at
+/// head height, and are hidden under a table): see `corpus-schema/body.md`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct StanceParams {
+    /// Combine every estimate of the stance line (ankles, feet, ankles extrapolated along
+    /// the thighs, the hips as a prior) weighted by their nominal errors. `false`: the
+    /// ankles as reported, else the feet. Default `true`.
+    pub combine: bool,
+    /// Nominal error of a TRACKED joint, metres. Default 0.02.
+    pub tracked_sd_m: f64,
+    /// Nominal error of an INFERRED joint, metres. Default 0.10 (the SDK's guess of a joint
+    /// it cannot see; a foot's guess is off by about its length).
+    pub inferred_sd_m: f64,
+    /// How far the feet typically turn from the hips, radians: the spread of the hips'
+    /// rotation as a prior for the stance's. Default 0.35 (20°).
+    pub hip_twist_sd_rad: f64,
+    /// Shank over thigh length, to extrapolate an ankle from its hip and knee:
+    /// `ankle = knee + ratio · (knee − hip)`. Default 1.0 (knee at mid-leg).
+    pub shank_thigh_ratio: f64,
+}
+
+impl Default for StanceParams {
+    fn default() -> Self {
+        Self {
+            combine: true,
+            tracked_sd_m: 0.02,
+            inferred_sd_m: 0.10,
+            hip_twist_sd_rad: 0.35,
+            shank_thigh_ratio: 1.0,
+        }
+    }
+}
+
+impl StanceParams {
+    pub fn check(&self) -> Result<(), String> {
+        let pos = |v: f64| v.is_finite() && v > 0.0;
+        if !(pos(self.tracked_sd_m) && pos(self.inferred_sd_m)) {
+            return Err(format!(
+                "body.stance tracked_sd_m = {} / inferred_sd_m = {} must be > 0",
+                self.tracked_sd_m, self.inferred_sd_m
+            ));
+        }
+        if !(pos(self.hip_twist_sd_rad) && self.hip_twist_sd_rad <= PI) {
+            return Err(format!(
+                "body.stance.hip_twist_sd_rad = {} is not in (0, π]",
+                self.hip_twist_sd_rad
+            ));
+        }
+        if !(self.shank_thigh_ratio.is_finite() && (0.3..=3.0).contains(&self.shank_thigh_ratio)) {
+            return Err(format!(
+                "body.stance.shank_thigh_ratio = {} is not in 0.3..=3",
+                self.shank_thigh_ratio
+            ));
+        }
+        Ok(())
+    }
+}
 
 /// Wraps an angle to (−π, π].
 pub fn wrap_angle(a: f64) -> f64 {
@@ -167,9 +229,113 @@ fn mean(joints: &[[f64; 3]; KINECT_JOINTS], set: &[usize]) -> [f64; 3] {
     m.map(|v| v / set.len() as f64)
 }
 
-/// Computes the features of one body. Not-tracked joints are unusable; inferred joints
-/// are used and flag their segment; a non-finite coordinate anywhere skips the body.
+/// The stance when an ankle is not tracked: the inverse-variance weighted mean of the
+/// available estimates of the left-to-right stance vector and of its centre (the ankles,
+/// the feet for the vector only, the ankles extrapolated from hip and knee), then the
+/// hips' rotation as a prior on the rotation. `None` when no leg joint is usable.
+fn combined_stance(
+    body: &Body,
+    joints: &[[f64; 3]; KINECT_JOINTS],
+    hip: &SegmentPose,
+    p: &StanceParams,
+) -> Option<SegmentPose> {
+    use joint::*;
+    let var = |j: usize| match body.joints[j].state {
+        joint_state::TRACKED => Some(p.tracked_sd_m.powi(2)),
+        joint_state::INFERRED => Some(p.inferred_sd_m.powi(2)),
+        _ => None,
+    };
+    // (left point, right point, variance of one point, usable for the centre)
+    let mut est: Vec<([f64; 3], [f64; 3], f64, bool)> = Vec::new();
+    if let (Some(a), Some(b)) = (var(ANKLE_LEFT), var(ANKLE_RIGHT)) {
+        est.push((joints[ANKLE_LEFT], joints[ANKLE_RIGHT], (a + b) / 2.0, true));
+    }
+    // the feet are the ankles shifted forward by the same amount: same line, not centre
+    if let (Some(a), Some(b)) = (var(FOOT_LEFT), var(FOOT_RIGHT)) {
+        est.push((joints[FOOT_LEFT], joints[FOOT_RIGHT], (a + b) / 2.0, false));
+    }
+    let r = p.shank_thigh_ratio;
+    let thigh = |h: usize, k: usize| -> Option<([f64; 3], f64)> {
+        let (vh, vk) = (var(h)?, var(k)?);
+        let d = [0, 1, 2].map(|i| joints[k][i] - joints[h][i]);
+        let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+        if len < 1e-3 {
+            return None;
+        }
+        if -d[1] / len > std::f64::consts::FRAC_1_SQRT_2 {
+            // a straight leg (thigh within 45° of vertical): on past the knee
+            let a = [0, 1, 2].map(|i| joints[k][i] + r * d[i]);
+            Some((a, (1.0 + r).powi(2) * vk + r * r * vh))
+        } else {
+            // a bent leg (sitting): the shank hangs below the knee
+            let k3 = joints[k];
+            Some(([k3[0], k3[1] - r * len, k3[2]], vk + r * r * (vk + vh)))
+        }
+    };
+    if let (Some((l, vl)), Some((rr, vr))) =
+        (thigh(HIP_LEFT, KNEE_LEFT), thigh(HIP_RIGHT, KNEE_RIGHT))
+    {
+        est.push((l, rr, (vl + vr) / 2.0, true));
+    }
+    if est.is_empty() {
+        return None;
+    }
+    let (mut vx, mut vz, mut wv) = (0.0, 0.0, 0.0);
+    let (mut c, mut wc) = ([0.0; 3], 0.0);
+    for (l, rr, v, centre) in &est {
+        let w = 1.0 / v;
+        vx += w * (rr[0] - l[0]);
+        vz += w * (rr[2] - l[2]);
+        wv += w;
+        if *centre {
+            for i in 0..3 {
+                c[i] += w * (l[i] + rr[i]) / 2.0;
+            }
+            wc += w;
+        }
+    }
+    let (vx, vz) = (vx / wv, vz / wv);
+    let centre = if wc > 0.0 {
+        c.map(|x| x / wc)
+    } else {
+        // feet only: their midpoint, a foot length ahead of the ankles
+        let (l, rr, _, _) = est[0];
+        [0, 1, 2].map(|i| (l[i] + rr[i]) / 2.0)
+    };
+    // angular variance of the measured line: the variance of the difference of two points
+    // (2 v / wv-weighted) over the squared length of the line
+    let len2 = (vx * vx + vz * vz).max(1e-6);
+    let var_meas = 2.0 / wv / len2;
+    let mut rot = vz.atan2(vx);
+    if hip.valid {
+        let var_prior = p.hip_twist_sd_rad.powi(2);
+        let (wm, wp) = (1.0 / var_meas, 1.0 / var_prior);
+        let (s, co) = (
+            wm * rot.sin() + wp * hip.rot.sin(),
+            wm * rot.cos() + wp * hip.rot.cos(),
+        );
+        rot = s.atan2(co);
+    }
+    Some(SegmentPose {
+        centre,
+        rot: wrap_angle(rot),
+        valid: true,
+        inferred: true,
+    })
+}
+
+/// Computes the features of one body with the default [`StanceParams`].
 pub fn body_features(body: &Body) -> Result<BodyFeatures, SkeletonSkip> {
+    body_features_with(body, &StanceParams::default())
+}
+
+/// Computes the features of one body. Not-tracked joints are unusable; inferred joints
+/// are used and flag their segment; a non-finite coordinate anywhere skips the body. The
+/// stance follows `stance` when an ankle is not tracked.
+pub fn body_features_with(
+    body: &Body,
+    stance: &StanceParams,
+) -> Result<BodyFeatures, SkeletonSkip> {
     use crate::recording::msgs::KINECT_JOINT_NAMES;
     let mut joints = [[0.0; 3]; KINECT_JOINTS];
     let mut joints_inferred = 0;
@@ -214,6 +380,14 @@ pub fn body_features(body: &Body) -> Result<BodyFeatures, SkeletonSkip> {
                 };
                 break;
             }
+        }
+    }
+    let ankles_tracked = [joint::ANKLE_LEFT, joint::ANKLE_RIGHT]
+        .iter()
+        .all(|&j| body.joints[j].state == joint_state::TRACKED);
+    if stance.combine && !ankles_tracked {
+        if let Some(s) = combined_stance(body, &joints, &segments[1], stance) {
+            segments[0] = s;
         }
     }
     let torque = |a: usize, b: usize| {

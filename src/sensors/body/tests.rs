@@ -274,3 +274,106 @@ fn catalogue_names_match() {
         .collect();
     assert!(idx.windows(2).all(|w| w[1] == w[0] + 1), "catalogue order");
 }
+
+/// A person 2.2 m from the sensor, stance and hips turned by `yaw`, straight legs (knee
+/// halfway between hip and ankle), with the Kinect's errors: 1.5 cm on tracked joints,
+/// 10 cm on the inferred ankles and feet.
+fn noisy_standing(yaw: f64, rng: &mut rand_chacha::ChaCha8Rng) -> Body {
+    use rand_distr::{Distribution, Normal};
+    let mut b = skeleton(0.2, 2.2, [yaw, yaw, yaw]);
+    for (knee, hip, ankle) in [
+        (joint::KNEE_LEFT, joint::HIP_LEFT, joint::ANKLE_LEFT),
+        (joint::KNEE_RIGHT, joint::HIP_RIGHT, joint::ANKLE_RIGHT),
+    ] {
+        let (h, a) = (b.joints[hip], b.joints[ankle]);
+        b.joints[knee] = Joint {
+            x: (h.x + a.x) / 2.0,
+            y: (h.y + a.y) / 2.0,
+            z: (h.z + a.z) / 2.0,
+            state: joint_state::TRACKED,
+        };
+    }
+    let tracked = Normal::new(0.0, 0.015).unwrap();
+    let inferred = Normal::new(0.0, 0.10).unwrap();
+    for (i, j) in b.joints.iter_mut().enumerate() {
+        let feet = matches!(
+            i,
+            joint::ANKLE_LEFT | joint::ANKLE_RIGHT | joint::FOOT_LEFT | joint::FOOT_RIGHT
+        );
+        let n = if feet { &inferred } else { &tracked };
+        j.x += n.sample(rng) as f32;
+        j.y += n.sample(rng) as f32;
+        j.z += n.sample(rng) as f32;
+        if feet {
+            j.state = joint_state::INFERRED;
+        }
+    }
+    b
+}
+
+#[test]
+fn stance_with_inferred_ankles_stays_within_5_degrees() {
+    use rand::SeedableRng;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(4);
+    let raw = StanceParams {
+        combine: false,
+        ..StanceParams::default()
+    };
+    let (mut combined, mut reported) = (Vec::new(), Vec::new());
+    for k in 0..400 {
+        let yaw = (-40.0 + 0.2 * k as f64).to_radians();
+        let b = noisy_standing(yaw, &mut rng);
+        let f = body_features(&b).unwrap();
+        assert!(f.segments[0].valid && f.segments[0].inferred);
+        combined.push(wrap_angle(f.segments[0].rot - yaw).abs().to_degrees());
+        let r = body_features_with(&b, &raw).unwrap();
+        reported.push(wrap_angle(r.segments[0].rot - yaw).abs().to_degrees());
+        // the centre stays near the true ankles' midpoint (0.2, -0.9, 2.2)
+        let c = f.segments[0].centre;
+        assert!((c[0] - 0.2).hypot(c[2] - 2.2) < 0.15, "{c:?}");
+    }
+    let median = |mut v: Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v[v.len() / 2]
+    };
+    let (mc, mr) = (median(combined), median(reported));
+    assert!(mc <= 5.0, "combined stance median error {mc:.2}°");
+    assert!(mr > 10.0, "the inferred ankles alone: {mr:.2}°");
+}
+
+#[test]
+fn sitting_legs_hang_below_the_knees() {
+    // thighs horizontal toward the sensor, knees 0.4 m in front of the hips, shanks
+    // vertical: the extrapolated ankles are under the knees, not 0.4 m further on
+    let d = std::f64::consts::PI / 180.0;
+    let mut b = skeleton(0.0, 2.5, [30.0 * d, 30.0 * d, 30.0 * d]);
+    for (knee, hip) in [
+        (joint::KNEE_LEFT, joint::HIP_LEFT),
+        (joint::KNEE_RIGHT, joint::HIP_RIGHT),
+    ] {
+        let h = b.joints[hip];
+        b.joints[knee] = Joint {
+            x: h.x,
+            y: h.y,
+            z: h.z - 0.4,
+            state: joint_state::TRACKED,
+        };
+    }
+    for i in [
+        joint::ANKLE_LEFT,
+        joint::ANKLE_RIGHT,
+        joint::FOOT_LEFT,
+        joint::FOOT_RIGHT,
+    ] {
+        b.joints[i].state = joint_state::NOT_TRACKED;
+    }
+    let f = body_features(&b).unwrap();
+    let s = f.segments[0];
+    assert!(s.valid && s.inferred);
+    assert!(close(s.rot, 30.0 * d, 1e-4), "{}", s.rot / d);
+    assert!(
+        close(s.centre[2], 2.1, 1e-4) && close(s.centre[1], -0.4, 1e-4),
+        "{:?}",
+        s.centre
+    );
+}
