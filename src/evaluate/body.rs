@@ -10,7 +10,7 @@ use serde::Serialize;
 
 use crate::recording::msgs::{Skeletons, Transform};
 use crate::recording::{Recording, RecordingError, Topics};
-use crate::sensors::body::{body_features_with, wrap_angle, BodyExtractor, BodyParams};
+use crate::sensors::body::{wrap_angle, BodyExtractor, BodyParams};
 use crate::sensors::SensorError;
 use crate::table::{Table, TableError};
 
@@ -121,6 +121,7 @@ pub fn evaluate_body(dir: &Path, params: &BodyParams) -> Result<BodyEvaluation, 
             .read::<Skeletons>(&topic, |m| m.header.stamp_nanos)?
             .unwrap_or_default();
         let stream = ex.stream(&frames, &Transform::default());
+        let all = ex.frame_features(&frames);
         skipped += stream.skipped.len() as u64;
         // tracking id -> (time, frame index, body index), sorted by time
         let mut by_id: HashMap<i64, Vec<(i64, usize, usize)>> = HashMap::new();
@@ -163,7 +164,7 @@ pub fn evaluate_body(dir: &Path, params: &BodyParams) -> Result<BodyEvaluation, 
                 unmatched += 1;
                 continue;
             };
-            let Ok(f) = body_features_with(&frames[fi].msg.bodies[bi], &params.stance) else {
+            let Some(Ok(f)) = &all[fi][bi] else {
                 continue;
             };
             matched += 1;

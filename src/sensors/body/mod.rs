@@ -21,8 +21,8 @@ use super::{Extractor, SensorError};
 pub mod pose;
 
 pub use pose::{
-    body_features, body_features_with, segment_rot, wrap_angle, BodyFeatures, Segment, SegmentPose,
-    SkeletonSkip, StanceParams,
+    body_features, body_features_with, segment_rot, smooth_stances, wrap_angle, BodyFeatures,
+    Segment, SegmentPose, SkeletonSkip, StanceEvidence, StanceParams,
 };
 
 /// Names of the 20 body-pose features in catalogue order.
@@ -140,6 +140,67 @@ impl BodyExtractor {
         Ok(Self { params })
     }
 
+    /// Whether a body in `state` becomes a person.
+    fn reported(&self, state: u8) -> bool {
+        state == body_state::TRACKED
+            || (state == body_state::POSITION_ONLY && self.params.include_position_only)
+    }
+
+    /// The features of every reported body, `[frame][body]` as in `frames` (`None` for a
+    /// body that is not reported), combined stances pooled over each tracking id's frames.
+    pub fn frame_features(
+        &self,
+        frames: &[crate::recording::Stamped<Skeletons>],
+    ) -> Vec<Vec<Option<Result<BodyFeatures, SkeletonSkip>>>> {
+        let mut out: Vec<Vec<Option<Result<BodyFeatures, SkeletonSkip>>>> = frames
+            .iter()
+            .map(|f| {
+                f.msg
+                    .bodies
+                    .iter()
+                    .map(|b| {
+                        self.reported(b.tracking_state)
+                            .then(|| body_features_with(b, &self.params.stance))
+                    })
+                    .collect()
+            })
+            .collect();
+        // tracking id -> (frame, body) in time order
+        let mut tracks: HashMap<u32, Vec<(usize, usize)>> = HashMap::new();
+        for (fi, f) in frames.iter().enumerate() {
+            for (bi, b) in f.msg.bodies.iter().enumerate() {
+                if matches!(out[fi][bi], Some(Ok(_))) {
+                    tracks.entry(b.tracking_id).or_default().push((fi, bi));
+                }
+            }
+        }
+        let mut ids: Vec<u32> = tracks.keys().copied().collect();
+        ids.sort_unstable();
+        for id in ids {
+            let mut members = tracks.remove(&id).unwrap_or_default();
+            members.sort_by_key(|&(fi, _)| frames[fi].time_nanos);
+            let times: Vec<i64> = members
+                .iter()
+                .map(|&(fi, _)| frames[fi].time_nanos)
+                .collect();
+            // disjoint mutable borrows of the members' features
+            let mut refs: Vec<(usize, &mut BodyFeatures)> = Vec::with_capacity(members.len());
+            let order: HashMap<(usize, usize), usize> =
+                members.iter().enumerate().map(|(k, &m)| (m, k)).collect();
+            for (fi, row) in out.iter_mut().enumerate() {
+                for (bi, slot) in row.iter_mut().enumerate() {
+                    if let (Some(&k), Some(Ok(f))) = (order.get(&(fi, bi)), slot.as_mut()) {
+                        refs.push((k, f));
+                    }
+                }
+            }
+            refs.sort_by_key(|r| r.0);
+            let mut feats: Vec<&mut BodyFeatures> = refs.into_iter().map(|r| r.1).collect();
+            smooth_stances(&mut feats, &times, &self.params.stance);
+        }
+        out
+    }
+
     /// Turns decoded skeleton frames into the body stream; `kinect` is the Kinect's pose
     /// in the robot frame.
     pub fn stream(
@@ -150,18 +211,15 @@ impl BodyExtractor {
         let cols = person_columns();
         let cols: Vec<&str> = cols.iter().map(|s| s.as_str()).collect();
         let mut out = SensorStream::new("body", &["nb_skeletons"], &cols);
-        for f in frames {
+        let all = self.frame_features(frames);
+        for (f, feats_row) in frames.iter().zip(all) {
             let mut people = Vec::new();
-            for b in &f.msg.bodies {
+            for (b, feats) in f.msg.bodies.iter().zip(feats_row) {
                 let position_only = b.tracking_state == body_state::POSITION_ONLY;
-                if b.tracking_state != body_state::TRACKED
-                    && !(position_only && self.params.include_position_only)
-                {
-                    continue;
-                }
-                let feats = match body_features_with(b, &self.params.stance) {
-                    Ok(x) => x,
-                    Err(e) => {
+                let feats = match feats {
+                    None => continue,
+                    Some(Ok(x)) => x,
+                    Some(Err(e)) => {
                         out.skipped.push(Skip {
                             time_nanos: f.time_nanos,
                             reason: format!("skeleton {}: {e}", b.tracking_id),

@@ -29,6 +29,10 @@ pub struct StanceParams {
     /// Shank over thigh length, to extrapolate an ankle from its hip and knee:
     /// `ankle = knee + ratio · (knee − hip)`. Default 1.0 (knee at mid-leg).
     pub shank_thigh_ratio: f64,
+    /// A combined stance also pools the evidence of the same skeleton's frames within
+    /// ± this many milliseconds (0: each frame alone). Default 100 (±3 frames at 30 Hz),
+    /// well under the half second of a step, so a walking person's stance is followed.
+    pub smoothing_ms: f64,
 }
 
 impl Default for StanceParams {
@@ -39,6 +43,7 @@ impl Default for StanceParams {
             inferred_sd_m: 0.10,
             hip_twist_sd_rad: 0.35,
             shank_thigh_ratio: 1.0,
+            smoothing_ms: 100.0,
         }
     }
 }
@@ -56,6 +61,12 @@ impl StanceParams {
             return Err(format!(
                 "body.stance.hip_twist_sd_rad = {} is not in (0, π]",
                 self.hip_twist_sd_rad
+            ));
+        }
+        if !(self.smoothing_ms.is_finite() && (0.0..=2000.0).contains(&self.smoothing_ms)) {
+            return Err(format!(
+                "body.stance.smoothing_ms = {} is not in 0..=2000",
+                self.smoothing_ms
             ));
         }
         if !(self.shank_thigh_ratio.is_finite() && (0.3..=3.0).contains(&self.shank_thigh_ratio)) {
@@ -164,6 +175,9 @@ pub struct BodyFeatures {
     pub joints_inferred: usize,
     /// Number of joints reported as not tracked.
     pub joints_not_tracked: usize,
+    /// This frame's evidence of a combined stance (ankles not both tracked), for pooling
+    /// over frames with [`smooth_stances`].
+    pub stance_evidence: Option<StanceEvidence>,
 }
 
 impl BodyFeatures {
@@ -233,12 +247,11 @@ fn mean(joints: &[[f64; 3]; KINECT_JOINTS], set: &[usize]) -> [f64; 3] {
 /// available estimates of the left-to-right stance vector and of its centre (the ankles,
 /// the feet for the vector only, the ankles extrapolated from hip and knee), then the
 /// hips' rotation as a prior on the rotation. `None` when no leg joint is usable.
-fn combined_stance(
+fn stance_evidence(
     body: &Body,
     joints: &[[f64; 3]; KINECT_JOINTS],
-    hip: &SegmentPose,
     p: &StanceParams,
-) -> Option<SegmentPose> {
+) -> Option<StanceEvidence> {
     use joint::*;
     let var = |j: usize| match body.joints[j].state {
         joint_state::TRACKED => Some(p.tracked_sd_m.powi(2)),
@@ -294,34 +307,108 @@ fn combined_stance(
             wc += w;
         }
     }
-    let (vx, vz) = (vx / wv, vz / wv);
-    let centre = if wc > 0.0 {
-        c.map(|x| x / wc)
-    } else {
-        // feet only: their midpoint, a foot length ahead of the ankles
+    let fallback = {
         let (l, rr, _, _) = est[0];
         [0, 1, 2].map(|i| (l[i] + rr[i]) / 2.0)
     };
-    // angular variance of the measured line: the variance of the difference of two points
-    // (2 v / wv-weighted) over the squared length of the line
-    let len2 = (vx * vx + vz * vz).max(1e-6);
-    let var_meas = 2.0 / wv / len2;
-    let mut rot = vz.atan2(vx);
-    if hip.valid {
-        let var_prior = p.hip_twist_sd_rad.powi(2);
-        let (wm, wp) = (1.0 / var_meas, 1.0 / var_prior);
-        let (s, co) = (
-            wm * rot.sin() + wp * hip.rot.sin(),
-            wm * rot.cos() + wp * hip.rot.cos(),
-        );
-        rot = s.atan2(co);
-    }
-    Some(SegmentPose {
-        centre,
-        rot: wrap_angle(rot),
-        valid: true,
-        inferred: true,
+    Some(StanceEvidence {
+        v: [vx, vz],
+        wv,
+        c,
+        wc,
+        fallback,
     })
+}
+
+/// Weighted sums of stance estimates (one frame's, or pooled over frames).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StanceEvidence {
+    /// Σ w (R − L), x and z.
+    pub v: [f64; 2],
+    /// Σ w over the direction estimates, 1/m².
+    pub wv: f64,
+    /// Σ w (L + R) / 2 over the centre estimates.
+    pub c: [f64; 3],
+    pub wc: f64,
+    /// The centre when no estimate gives one (feet only: their midpoint).
+    pub fallback: [f64; 3],
+}
+
+impl StanceEvidence {
+    fn add(&mut self, o: &StanceEvidence) {
+        self.v[0] += o.v[0];
+        self.v[1] += o.v[1];
+        self.wv += o.wv;
+        for i in 0..3 {
+            self.c[i] += o.c[i];
+        }
+        self.wc += o.wc;
+    }
+
+    /// The stance segment from this evidence and the hips' rotation as the prior.
+    pub fn pose(&self, hip: &SegmentPose, p: &StanceParams) -> SegmentPose {
+        let (vx, vz) = (self.v[0] / self.wv, self.v[1] / self.wv);
+        let centre = if self.wc > 0.0 {
+            self.c.map(|x| x / self.wc)
+        } else {
+            self.fallback
+        };
+        // angular variance of the measured line: the variance of the difference of two
+        // points (2 / Σw) over the squared length of the line
+        let len2 = (vx * vx + vz * vz).max(1e-6);
+        let var_meas = 2.0 / self.wv / len2;
+        let mut rot = vz.atan2(vx);
+        if hip.valid {
+            let var_prior = p.hip_twist_sd_rad.powi(2);
+            let (wm, wp) = (1.0 / var_meas, 1.0 / var_prior);
+            let (s, co) = (
+                wm * rot.sin() + wp * hip.rot.sin(),
+                wm * rot.cos() + wp * hip.rot.cos(),
+            );
+            rot = s.atan2(co);
+        }
+        SegmentPose {
+            centre,
+            rot: wrap_angle(rot),
+            valid: true,
+            inferred: true,
+        }
+    }
+}
+
+/// Pools the stance evidence of one skeleton's frames (`times` in nanoseconds, sorted,
+/// one per entry of `feats`) within ± `StanceParams::smoothing_ms` and recomputes each
+/// combined stance and its `hipTorque`. Frames with both ankles tracked are left alone.
+pub fn smooth_stances(feats: &mut [&mut BodyFeatures], times: &[i64], p: &StanceParams) {
+    let half = (p.smoothing_ms * 1e6) as i64;
+    if half == 0 || feats.len() < 2 {
+        return;
+    }
+    let ev: Vec<Option<StanceEvidence>> = feats.iter().map(|f| f.stance_evidence).collect();
+    let mut lo = 0;
+    for i in 0..feats.len() {
+        let Some(mut sum) = ev[i] else { continue };
+        while times[i] - times[lo] > half {
+            lo += 1;
+        }
+        for j in lo..feats.len() {
+            if times[j] - times[i] > half {
+                break;
+            }
+            if j != i {
+                if let Some(e) = &ev[j] {
+                    sum.add(e);
+                }
+            }
+        }
+        let f = &mut *feats[i];
+        f.segments[0] = sum.pose(&f.segments[1], p);
+        f.torques[0] = if f.segments[1].valid {
+            wrap_angle(f.segments[1].rot - f.segments[0].rot)
+        } else {
+            0.0
+        };
+    }
 }
 
 /// Computes the features of one body with the default [`StanceParams`].
@@ -385,10 +472,13 @@ pub fn body_features_with(
     let ankles_tracked = [joint::ANKLE_LEFT, joint::ANKLE_RIGHT]
         .iter()
         .all(|&j| body.joints[j].state == joint_state::TRACKED);
-    if stance.combine && !ankles_tracked {
-        if let Some(s) = combined_stance(body, &joints, &segments[1], stance) {
-            segments[0] = s;
-        }
+    let stance_evidence = if stance.combine && !ankles_tracked {
+        stance_evidence(body, &joints, stance)
+    } else {
+        None
+    };
+    if let Some(e) = &stance_evidence {
+        segments[0] = e.pose(&segments[1], stance);
     }
     let torque = |a: usize, b: usize| {
         if segments[a].valid && segments[b].valid {
@@ -415,5 +505,6 @@ pub fn body_features_with(
         skl_dist,
         joints_inferred,
         joints_not_tracked,
+        stance_evidence,
     })
 }
