@@ -413,9 +413,10 @@ fn noise_weighting_keeps_a_talker_in_diffuse_noise_within_1_degree() {
 #[test]
 fn exact_far_field_sources_have_no_bias() {
     let g = ArrayGeometry::kinect_v1();
-    let mut l = Localizer::new(&g, &SslParams::default(), FS).unwrap();
     for k in 0..=20 {
         let deg = -50.0 + 5.0 * k as f64;
+        // a fresh localiser: a stationary source heard for a while counts as noise
+        let mut l = Localizer::new(&g, &SslParams::default(), FS).unwrap();
         // the middle of a longer signal: every channel sees the same stretch of the source
         let src = white_noise(6000, 3000.0, k);
         let x = interleave_i16(&plane_wave(&src, &g, f64::to_radians(deg), FS), 0.0, 1);
