@@ -4,7 +4,80 @@
 
 use std::f64::consts::PI;
 
+use serde::{Deserialize, Serialize};
+
 use crate::recording::msgs::{joint, joint_state, Body, KINECT_JOINTS};
+
+/// How the stance is estimated when the Kinect does not track both ankles (the feet leave
+/// the view below the sensor when a person comes closer than about 2.8 m to a Kinect at
+/// head height, and are hidden under a table): see `corpus-schema/body.md`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct StanceParams {
+    /// Combine every estimate of the stance line (ankles, feet, ankles extrapolated along
+    /// the thighs, the hips as a prior) weighted by their nominal errors. `false`: the
+    /// ankles as reported, else the feet. Default `true`.
+    pub combine: bool,
+    /// Nominal error of a TRACKED joint, metres. Default 0.02.
+    pub tracked_sd_m: f64,
+    /// Nominal error of an INFERRED joint, metres. Default 0.10 (the SDK's guess of a joint
+    /// it cannot see; a foot's guess is off by about its length).
+    pub inferred_sd_m: f64,
+    /// How far the feet typically turn from the hips, radians: the spread of the hips'
+    /// rotation as a prior for the stance's. Default 0.35 (20°).
+    pub hip_twist_sd_rad: f64,
+    /// Shank over thigh length, to extrapolate an ankle from its hip and knee:
+    /// `ankle = knee + ratio · (knee − hip)`. Default 1.0 (knee at mid-leg).
+    pub shank_thigh_ratio: f64,
+    /// A combined stance also pools the evidence of the same skeleton's frames within
+    /// ± this many milliseconds (0: each frame alone). Default 100 (±3 frames at 30 Hz),
+    /// well under the half second of a step, so a walking person's stance is followed.
+    pub smoothing_ms: f64,
+}
+
+impl Default for StanceParams {
+    fn default() -> Self {
+        Self {
+            combine: true,
+            tracked_sd_m: 0.02,
+            inferred_sd_m: 0.10,
+            hip_twist_sd_rad: 0.35,
+            shank_thigh_ratio: 1.0,
+            smoothing_ms: 100.0,
+        }
+    }
+}
+
+impl StanceParams {
+    pub fn check(&self) -> Result<(), String> {
+        let pos = |v: f64| v.is_finite() && v > 0.0;
+        if !(pos(self.tracked_sd_m) && pos(self.inferred_sd_m)) {
+            return Err(format!(
+                "body.stance tracked_sd_m = {} / inferred_sd_m = {} must be > 0",
+                self.tracked_sd_m, self.inferred_sd_m
+            ));
+        }
+        if !(pos(self.hip_twist_sd_rad) && self.hip_twist_sd_rad <= PI) {
+            return Err(format!(
+                "body.stance.hip_twist_sd_rad = {} is not in (0, π]",
+                self.hip_twist_sd_rad
+            ));
+        }
+        if !(self.smoothing_ms.is_finite() && (0.0..=2000.0).contains(&self.smoothing_ms)) {
+            return Err(format!(
+                "body.stance.smoothing_ms = {} is not in 0..=2000",
+                self.smoothing_ms
+            ));
+        }
+        if !(self.shank_thigh_ratio.is_finite() && (0.3..=3.0).contains(&self.shank_thigh_ratio)) {
+            return Err(format!(
+                "body.stance.shank_thigh_ratio = {} is not in 0.3..=3",
+                self.shank_thigh_ratio
+            ));
+        }
+        Ok(())
+    }
+}
 
 /// Wraps an angle to (−π, π].
 pub fn wrap_angle(a: f64) -> f64 {
@@ -102,6 +175,9 @@ pub struct BodyFeatures {
     pub joints_inferred: usize,
     /// Number of joints reported as not tracked.
     pub joints_not_tracked: usize,
+    /// This frame's evidence of a combined stance (ankles not both tracked), for pooling
+    /// over frames with [`smooth_stances`].
+    pub stance_evidence: Option<StanceEvidence>,
 }
 
 impl BodyFeatures {
@@ -167,9 +243,186 @@ fn mean(joints: &[[f64; 3]; KINECT_JOINTS], set: &[usize]) -> [f64; 3] {
     m.map(|v| v / set.len() as f64)
 }
 
-/// Computes the features of one body. Not-tracked joints are unusable; inferred joints
-/// are used and flag their segment; a non-finite coordinate anywhere skips the body.
+/// The stance when an ankle is not tracked: the inverse-variance weighted mean of the
+/// available estimates of the left-to-right stance vector and of its centre (the ankles,
+/// the feet for the vector only, the ankles extrapolated from hip and knee), then the
+/// hips' rotation as a prior on the rotation. `None` when no leg joint is usable.
+fn stance_evidence(
+    body: &Body,
+    joints: &[[f64; 3]; KINECT_JOINTS],
+    p: &StanceParams,
+) -> Option<StanceEvidence> {
+    use joint::*;
+    let var = |j: usize| match body.joints[j].state {
+        joint_state::TRACKED => Some(p.tracked_sd_m.powi(2)),
+        joint_state::INFERRED => Some(p.inferred_sd_m.powi(2)),
+        _ => None,
+    };
+    // (left point, right point, variance of one point, usable for the centre)
+    let mut est: Vec<([f64; 3], [f64; 3], f64, bool)> = Vec::new();
+    if let (Some(a), Some(b)) = (var(ANKLE_LEFT), var(ANKLE_RIGHT)) {
+        est.push((joints[ANKLE_LEFT], joints[ANKLE_RIGHT], (a + b) / 2.0, true));
+    }
+    // the feet are the ankles shifted forward by the same amount: same line, not centre
+    if let (Some(a), Some(b)) = (var(FOOT_LEFT), var(FOOT_RIGHT)) {
+        est.push((joints[FOOT_LEFT], joints[FOOT_RIGHT], (a + b) / 2.0, false));
+    }
+    let r = p.shank_thigh_ratio;
+    let thigh = |h: usize, k: usize| -> Option<([f64; 3], f64)> {
+        let (vh, vk) = (var(h)?, var(k)?);
+        let d = [0, 1, 2].map(|i| joints[k][i] - joints[h][i]);
+        let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+        if len < 1e-3 {
+            return None;
+        }
+        if -d[1] / len > std::f64::consts::FRAC_1_SQRT_2 {
+            // a straight leg (thigh within 45° of vertical): on past the knee
+            let a = [0, 1, 2].map(|i| joints[k][i] + r * d[i]);
+            Some((a, (1.0 + r).powi(2) * vk + r * r * vh))
+        } else {
+            // a bent leg (sitting): the shank hangs below the knee
+            let k3 = joints[k];
+            Some(([k3[0], k3[1] - r * len, k3[2]], vk + r * r * (vk + vh)))
+        }
+    };
+    if let (Some((l, vl)), Some((rr, vr))) =
+        (thigh(HIP_LEFT, KNEE_LEFT), thigh(HIP_RIGHT, KNEE_RIGHT))
+    {
+        est.push((l, rr, (vl + vr) / 2.0, true));
+    }
+    if est.is_empty() {
+        return None;
+    }
+    let (mut vx, mut vz, mut wv) = (0.0, 0.0, 0.0);
+    let (mut c, mut wc) = ([0.0; 3], 0.0);
+    for (l, rr, v, centre) in &est {
+        let w = 1.0 / v;
+        vx += w * (rr[0] - l[0]);
+        vz += w * (rr[2] - l[2]);
+        wv += w;
+        if *centre {
+            for i in 0..3 {
+                c[i] += w * (l[i] + rr[i]) / 2.0;
+            }
+            wc += w;
+        }
+    }
+    let fallback = {
+        let (l, rr, _, _) = est[0];
+        [0, 1, 2].map(|i| (l[i] + rr[i]) / 2.0)
+    };
+    Some(StanceEvidence {
+        v: [vx, vz],
+        wv,
+        c,
+        wc,
+        fallback,
+    })
+}
+
+/// Weighted sums of stance estimates (one frame's, or pooled over frames).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StanceEvidence {
+    /// Σ w (R − L), x and z.
+    pub v: [f64; 2],
+    /// Σ w over the direction estimates, 1/m².
+    pub wv: f64,
+    /// Σ w (L + R) / 2 over the centre estimates.
+    pub c: [f64; 3],
+    pub wc: f64,
+    /// The centre when no estimate gives one (feet only: their midpoint).
+    pub fallback: [f64; 3],
+}
+
+impl StanceEvidence {
+    fn add(&mut self, o: &StanceEvidence) {
+        self.v[0] += o.v[0];
+        self.v[1] += o.v[1];
+        self.wv += o.wv;
+        for i in 0..3 {
+            self.c[i] += o.c[i];
+        }
+        self.wc += o.wc;
+    }
+
+    /// The stance segment from this evidence and the hips' rotation as the prior.
+    pub fn pose(&self, hip: &SegmentPose, p: &StanceParams) -> SegmentPose {
+        let (vx, vz) = (self.v[0] / self.wv, self.v[1] / self.wv);
+        let centre = if self.wc > 0.0 {
+            self.c.map(|x| x / self.wc)
+        } else {
+            self.fallback
+        };
+        // angular variance of the measured line: the variance of the difference of two
+        // points (2 / Σw) over the squared length of the line
+        let len2 = (vx * vx + vz * vz).max(1e-6);
+        let var_meas = 2.0 / self.wv / len2;
+        let mut rot = vz.atan2(vx);
+        if hip.valid {
+            let var_prior = p.hip_twist_sd_rad.powi(2);
+            let (wm, wp) = (1.0 / var_meas, 1.0 / var_prior);
+            let (s, co) = (
+                wm * rot.sin() + wp * hip.rot.sin(),
+                wm * rot.cos() + wp * hip.rot.cos(),
+            );
+            rot = s.atan2(co);
+        }
+        SegmentPose {
+            centre,
+            rot: wrap_angle(rot),
+            valid: true,
+            inferred: true,
+        }
+    }
+}
+
+/// Pools the stance evidence of one skeleton's frames (`times` in nanoseconds, sorted,
+/// one per entry of `feats`) within ± `StanceParams::smoothing_ms` and recomputes each
+/// combined stance and its `hipTorque`. Frames with both ankles tracked are left alone.
+pub fn smooth_stances(feats: &mut [&mut BodyFeatures], times: &[i64], p: &StanceParams) {
+    let half = (p.smoothing_ms * 1e6) as i64;
+    if half == 0 || feats.len() < 2 {
+        return;
+    }
+    let ev: Vec<Option<StanceEvidence>> = feats.iter().map(|f| f.stance_evidence).collect();
+    let mut lo = 0;
+    for i in 0..feats.len() {
+        let Some(mut sum) = ev[i] else { continue };
+        while times[i] - times[lo] > half {
+            lo += 1;
+        }
+        for j in lo..feats.len() {
+            if times[j] - times[i] > half {
+                break;
+            }
+            if j != i {
+                if let Some(e) = &ev[j] {
+                    sum.add(e);
+                }
+            }
+        }
+        let f = &mut *feats[i];
+        f.segments[0] = sum.pose(&f.segments[1], p);
+        f.torques[0] = if f.segments[1].valid {
+            wrap_angle(f.segments[1].rot - f.segments[0].rot)
+        } else {
+            0.0
+        };
+    }
+}
+
+/// Computes the features of one body with the default [`StanceParams`].
 pub fn body_features(body: &Body) -> Result<BodyFeatures, SkeletonSkip> {
+    body_features_with(body, &StanceParams::default())
+}
+
+/// Computes the features of one body. Not-tracked joints are unusable; inferred joints
+/// are used and flag their segment; a non-finite coordinate anywhere skips the body. The
+/// stance follows `stance` when an ankle is not tracked.
+pub fn body_features_with(
+    body: &Body,
+    stance: &StanceParams,
+) -> Result<BodyFeatures, SkeletonSkip> {
     use crate::recording::msgs::KINECT_JOINT_NAMES;
     let mut joints = [[0.0; 3]; KINECT_JOINTS];
     let mut joints_inferred = 0;
@@ -216,6 +469,17 @@ pub fn body_features(body: &Body) -> Result<BodyFeatures, SkeletonSkip> {
             }
         }
     }
+    let ankles_tracked = [joint::ANKLE_LEFT, joint::ANKLE_RIGHT]
+        .iter()
+        .all(|&j| body.joints[j].state == joint_state::TRACKED);
+    let stance_evidence = if stance.combine && !ankles_tracked {
+        stance_evidence(body, &joints, stance)
+    } else {
+        None
+    };
+    if let Some(e) = &stance_evidence {
+        segments[0] = e.pose(&segments[1], stance);
+    }
     let torque = |a: usize, b: usize| {
         if segments[a].valid && segments[b].valid {
             wrap_angle(segments[b].rot - segments[a].rot)
@@ -241,5 +505,6 @@ pub fn body_features(body: &Body) -> Result<BodyFeatures, SkeletonSkip> {
         skl_dist,
         joints_inferred,
         joints_not_tracked,
+        stance_evidence,
     })
 }
