@@ -169,6 +169,7 @@ mod tests {
                 min_size: 40,
                 max_size: None,
                 cascade: None,
+                ignore_orientation: false,
             })
         );
         assert!(crate::cli::Cli::try_parse_from(["engage", "faces"]).is_err());

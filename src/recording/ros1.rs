@@ -312,7 +312,7 @@ mod tests {
                 child_frame_id: "laser".into(),
                 transform: Transform {
                     translation: [0.1, -0.02, 0.2],
-                    rotation: [0.0, 0.0, 0.7071, 0.7071],
+                    rotation: [0.0, 0.0, 0.6, 0.8],
                 },
             }],
         };
