@@ -6,6 +6,9 @@
 //! - a return that agrees with the background (within the margin) moves it by a running mean;
 //! - returns farther than the background on `bg_reveal_scans` consecutive scans replace it
 //!   (something that stood there left, e.g. a person present when the recording started);
+//!   a beam with no return at all opens only after `bg_open_reveal_secs` of consecutive
+//!   open readings, because a missing return is far more often a dropout (a dark, shiny or
+//!   grazing surface) than a sign that the scene behind changed;
 //! - foreground that nobody tracked owns and that stays `bg_absorb_secs` becomes background
 //!   (a moved chair). Beams that a tracked pedestrian owns restart that clock at every scan,
 //!   so a person who stops, stands or sits for minutes is never absorbed while tracked.
@@ -96,6 +99,9 @@ pub struct Background {
     /// Since when the beam has been unowned foreground (i64::MIN: not foreground).
     fg_since: Vec<i64>,
     far_count: Vec<u32>,
+    /// Since when the beam has read open in a row while its background is a return
+    /// (i64::MIN: not open).
+    open_since: Vec<i64>,
     /// Laser to odometry map when the model was last aligned.
     laser_to_odom: Affine2,
     scratch: Vec<f32>,
@@ -109,6 +115,7 @@ impl Background {
             bg: vec![f32::NAN; n],
             fg_since: vec![i64::MIN; n],
             far_count: vec![0; n],
+            open_since: vec![i64::MIN; n],
             laser_to_odom,
             scratch: Vec::new(),
         }
@@ -146,24 +153,25 @@ impl Background {
     /// tracked pedestrian (never absorbed).
     pub fn update(&mut self, scan: &LaserScan, time_nanos: i64, owned: &[bool], p: &LaserParams) {
         let absorb_nanos = (p.bg_absorb_secs * 1e9) as i64;
+        let open_nanos = (p.bg_open_reveal_secs * 1e9) as i64;
         for i in 0..self.bg.len() {
             let b = self.bg[i];
             match reading(scan.ranges[i], scan.range_min, scan.range_max) {
                 Reading::Invalid => {}
                 Reading::Open => {
                     self.fg_since[i] = i64::MIN;
+                    self.far_count[i] = 0;
                     if b.is_nan() || b.is_infinite() {
                         self.bg[i] = f32::INFINITY;
-                        self.far_count[i] = 0;
-                    } else {
-                        self.far_count[i] += 1;
-                        if self.far_count[i] >= p.bg_reveal_scans {
-                            self.bg[i] = f32::INFINITY;
-                            self.far_count[i] = 0;
-                        }
+                    } else if self.open_since[i] == i64::MIN {
+                        self.open_since[i] = time_nanos;
+                    } else if time_nanos - self.open_since[i] >= open_nanos {
+                        self.bg[i] = f32::INFINITY;
+                        self.open_since[i] = i64::MIN;
                     }
                 }
                 Reading::Hit(r) => {
+                    self.open_since[i] = i64::MIN;
                     if b.is_nan() {
                         self.bg[i] = r;
                         continue;
@@ -244,6 +252,7 @@ impl Background {
         }
         self.scratch = std::mem::replace(&mut self.bg, new);
         self.far_count.iter_mut().for_each(|c| *c = 0);
+        self.open_since.iter_mut().for_each(|c| *c = i64::MIN);
         self.laser_to_odom = *laser_to_odom;
     }
 }

@@ -36,6 +36,12 @@ pub struct LaserParams {
     /// Consecutive scans with a return farther than the background (beyond the margin) after
     /// which the background recedes to it (an object left). Default 2.
     pub bg_reveal_scans: u32,
+    /// A beam whose background is a return opens (its background becomes "nothing in range")
+    /// only after reading no return for this long without interruption. Lasers drop returns
+    /// on dark, shiny or grazing surfaces (and drivers report those as +inf or `range_max`),
+    /// so isolated open readings say nothing about the scene; someone who walks out of a beam
+    /// with nothing behind within range leaves it open for good. Default 1.0 s.
+    pub bg_open_reveal_secs: f64,
 
     // --- feet detection ---
     /// Minimum distance between successive points that splits a cluster. Default 0.10 m.
@@ -124,6 +130,7 @@ impl Default for LaserParams {
             bg_learn_rate: 0.05,
             bg_absorb_secs: 20.0,
             bg_reveal_scans: 2,
+            bg_open_reveal_secs: 1.0,
             cluster_jump_m: 0.10,
             cluster_jump_beams: 3.0,
             cluster_max_gap_beams: 1,
@@ -166,6 +173,7 @@ impl LaserParams {
         let positive = [
             ("bg_margin_m", self.bg_margin_m),
             ("bg_absorb_secs", self.bg_absorb_secs),
+            ("bg_open_reveal_secs", self.bg_open_reveal_secs),
             ("cluster_jump_m", self.cluster_jump_m),
             ("foot_max_width_m", self.foot_max_width_m),
             ("max_range_m", self.max_range_m),
