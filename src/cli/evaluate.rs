@@ -294,7 +294,7 @@ fn run_laser(_ctx: &Context, args: LaserEvalArgs) -> anyhow::Result<Outcome> {
         ev.gate_m
     );
     println!(
-        "\n{:<16} {:>8} {:>8} {:>7} {:>7} {:>6} {:>7} {:>9} {:>8} {:>9} {:>9}",
+        "\n{:<16} {:>8} {:>8} {:>7} {:>7} {:>6} {:>7} {:>9} {:>6} {:>8} {:>9} {:>9}",
         "",
         "scans",
         "objects",
@@ -303,13 +303,14 @@ fn run_laser(_ctx: &Context, args: LaserEvalArgs) -> anyhow::Result<Outcome> {
         "idsw",
         "tracks",
         "idsw/trk",
+        "re-id",
         "MOTA",
         "pos RMSE",
         "spd RMSE"
     );
     let row = |name: &str, s: &LaserScores| {
         println!(
-            "{:<16} {:>8} {:>8} {:>7} {:>7} {:>6} {:>7} {:>9.3} {:>8.3} {:>8.3}m {:>6.3}m/s",
+            "{:<16} {:>8} {:>8} {:>7} {:>7} {:>6} {:>7} {:>9.3} {:>6} {:>8.3} {:>8.3}m {:>6.3}m/s",
             name,
             s.scans,
             s.objects,
@@ -318,6 +319,7 @@ fn run_laser(_ctx: &Context, args: LaserEvalArgs) -> anyhow::Result<Outcome> {
             s.id_switches,
             s.true_tracks,
             s.id_switches_per_true_track,
+            s.reentry_new_ids,
             s.mota,
             s.position_rmse_m,
             s.speed_rmse_mps

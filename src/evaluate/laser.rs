@@ -7,7 +7,10 @@
 //! `radius_m` of the robot count as objects (misses, identity switches, errors), and only
 //! unmatched tracks within that radius count as false positives. MOTA = 1 − (misses + false
 //! positives + identity switches) / objects. Identity switches are also given per true
-//! trajectory (a session's person).
+//! trajectory: one stay of a person in the room. A person who leaves the room (no truth row
+//! for more than [`REENTRY_GAP_NANOS`]) and comes back later starts a new trajectory, since
+//! nothing the laser measures links the two stays; a different track id after such a return
+//! is counted apart (`reentry_new_ids`), not as a switch.
 
 use std::collections::{BTreeMap, HashMap};
 use std::path::{Path, PathBuf};
@@ -41,6 +44,10 @@ pub enum LaserEvalError {
     },
 }
 
+/// A person absent from the truth (out of the room) for longer than this who comes back
+/// starts a new true trajectory. Shorter absences (a step into a doorway) keep it.
+pub const REENTRY_GAP_NANOS: i64 = 1_000_000_000;
+
 /// A true person at one scan time.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TruePerson {
@@ -59,9 +66,13 @@ pub struct LaserScores {
     pub matched: u64,
     pub misses: u64,
     pub false_positives: u64,
+    /// Changes of the matched track id within a true trajectory.
     pub id_switches: u64,
-    /// True trajectories (session, person) seen within the radius at least once.
+    /// True trajectories (a person's stays in the room) seen within the radius at least once.
     pub true_tracks: u64,
+    /// People matched, after leaving the room and coming back, to another id than before they
+    /// left (not identity switches: see the module doc).
+    pub reentry_new_ids: u64,
     pub id_switches_per_true_track: f64,
     pub mota: f64,
     /// Over matched pairs within the radius.
@@ -88,6 +99,7 @@ impl Tally {
         a.false_positives += b.false_positives;
         a.id_switches += b.id_switches;
         a.true_tracks += b.true_tracks;
+        a.reentry_new_ids += b.reentry_new_ids;
         a.skipped_scans += b.skipped_scans;
         self.pos_sq += o.pos_sq;
         self.vel_sq += o.vel_sq;
@@ -191,10 +203,24 @@ fn tally_stream(stream: &SensorStream, truth: &[TruePerson], radius_m: f64, gate
     let mut t = Tally::default();
     t.s.scans = stream.samples.len() as u64;
     t.s.skipped_scans = stream.skipped.len() as u64;
+    // Per person: the last matched track id in the current trajectory, the one before the
+    // person last left the room, the trajectory index and the last time in the truth.
     let mut last: HashMap<String, i64> = HashMap::new();
+    let mut before_leaving: HashMap<String, i64> = HashMap::new();
+    let mut stay: HashMap<String, (u32, i64)> = HashMap::new();
     let mut prev: HashMap<String, i64> = HashMap::new();
-    let mut seen_inside: Vec<String> = Vec::new();
-    for (gts, tracks) in by_time.values() {
+    let mut seen_inside: Vec<(String, u32)> = Vec::new();
+    for (&time, (gts, tracks)) in &by_time {
+        for g in gts {
+            let e = stay.entry(g.person.clone()).or_insert((0, time));
+            if time - e.1 > REENTRY_GAP_NANOS {
+                e.0 += 1;
+                if let Some(id) = last.remove(&g.person) {
+                    before_leaving.insert(g.person.clone(), id);
+                }
+            }
+            e.1 = time;
+        }
         let d = |g: &TruePerson, k: usize| {
             ((tracks[k].1[0] - g.pos[0]).powi(2) + (tracks[k].1[1] - g.pos[1]).powi(2)).sqrt()
         };
@@ -237,8 +263,9 @@ fn tally_stream(stream: &SensorStream, truth: &[TruePerson], radius_m: f64, gate
             if (g.pos[0].powi(2) + g.pos[1].powi(2)).sqrt() > radius_m {
                 continue;
             }
-            if !seen_inside.contains(&g.person) {
-                seen_inside.push(g.person.clone());
+            let key = (g.person.clone(), stay[&g.person].0);
+            if !seen_inside.contains(&key) {
+                seen_inside.push(key);
             }
             t.s.objects += 1;
             let Some(k) = m[gi] else {
@@ -257,6 +284,13 @@ fn tally_stream(stream: &SensorStream, truth: &[TruePerson], radius_m: f64, gate
             }
             if last.get(&g.person).is_some_and(|&l| l != id) {
                 t.s.id_switches += 1;
+            }
+            if !last.contains_key(&g.person) {
+                if let Some(old) = before_leaving.remove(&g.person) {
+                    if old != id {
+                        t.s.reentry_new_ids += 1;
+                    }
+                }
             }
             last.insert(g.person.clone(), id);
         }
@@ -440,6 +474,31 @@ mod tests {
         assert_eq!(s.true_tracks, 1);
         assert_eq!(s.id_switches_per_true_track, 1.0);
         assert_eq!(s.speed_rmse_mps, 0.0);
+    }
+
+    #[test]
+    fn leaving_the_room_starts_a_new_trajectory() {
+        // A: track 1, then out of the room for 5 s, back with track 2 (a new trajectory, not a
+        // switch); then track 3 after a gap of 0.5 s only (a switch).
+        let s = |k: i64| k * 80_000_000;
+        let truth = vec![
+            tp(s(0), "A", 1.0, 0.0),
+            tp(s(1), "A", 1.0, 0.0),
+            tp(s(70), "A", 1.0, 0.0),
+            tp(s(71), "A", 1.0, 0.0),
+            tp(s(78), "A", 1.0, 0.0),
+        ];
+        let st = stream(vec![
+            (s(0), vec![(1, 1.0, 0.0)]),
+            (s(1), vec![(1, 1.0, 0.0)]),
+            (s(70), vec![(2, 1.0, 0.0)]),
+            (s(71), vec![(2, 1.0, 0.0)]),
+            (s(78), vec![(3, 1.0, 0.0)]),
+        ]);
+        let r = score_stream(&st, &truth, 4.0, 0.5);
+        assert_eq!((r.true_tracks, r.id_switches, r.reentry_new_ids), (2, 1, 1));
+        assert!((r.mota - (1.0 - 1.0 / 5.0)).abs() < 1e-12);
+        assert_eq!(r.id_switches_per_true_track, 0.5);
     }
 
     #[test]

@@ -119,10 +119,10 @@ impl FeetDetector {
     }
 
     fn finish(&self, c: &Cluster, inc: f64, p: &LaserParams, out: &mut Vec<FootDetection>) {
-        if c.n < p.foot_min_points as usize {
+        let mean_r = c.sum_r / c.n as f64;
+        if c.n < min_points(p, mean_r, inc) {
             return;
         }
-        let mean_r = c.sum_r / c.n as f64;
         let width = dist(c.first_pt, c.last_pt) + mean_r * inc;
         if width < p.foot_min_width_m || width > p.foot_max_width_m {
             return;
@@ -141,6 +141,14 @@ impl FeetDetector {
             width_m: width,
         });
     }
+}
+
+/// Returns a foot cluster needs at `range`: `foot_min_points`, but no more than the beams a
+/// shin of `shin_radius_m` intercepts there (at 6 m a 10 cm shin spans one 0.5° beam), and at
+/// least one.
+pub fn min_points(p: &LaserParams, range: f64, inc: f64) -> usize {
+    let across = (2.0 * p.shin_radius_m / (range * inc).max(1e-9)).floor();
+    (p.foot_min_points as usize).min(across.max(1.0) as usize)
 }
 
 fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
@@ -195,6 +203,27 @@ mod tests {
             assert!(e < 0.015, "{f:?} vs {c:?}: {e}");
             assert!(f.width_m > 0.06 && f.width_m < 0.12, "{}", f.width_m);
         }
+    }
+
+    #[test]
+    fn far_away_a_shin_one_beam_wide_is_a_foot() {
+        let p = LaserParams::default();
+        // 0.5° beams: a 10 cm shin at 6.5 m spans one beam, at 2 m about six.
+        let inc = 0.5f64.to_radians();
+        assert_eq!(min_points(&p, 6.5, inc), 1);
+        assert_eq!(min_points(&p, 2.0, inc), 2);
+        let s = scan_of(&[], 0.05, 361);
+        let mut far = s.clone();
+        far.ranges[180] = 6.5;
+        let fg: Vec<bool> = (0..361).map(|i| i == 180).collect();
+        let mut out = Vec::new();
+        FeetDetector::default().detect(&far, &fg, &p, &mut out);
+        assert_eq!(out.len(), 1, "{out:?}");
+        assert!((out[0].pos[0] - (6.5 + std::f64::consts::FRAC_PI_4 * 0.05)).abs() < 1e-9);
+        let mut near = s;
+        near.ranges[180] = 2.0;
+        FeetDetector::default().detect(&near, &fg, &p, &mut out);
+        assert!(out.is_empty(), "{out:?}");
     }
 
     #[test]

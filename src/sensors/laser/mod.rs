@@ -15,6 +15,7 @@
 pub mod assign;
 pub mod background;
 pub mod feet;
+pub mod imm;
 pub mod kalman;
 pub mod params;
 pub mod pedestrians;
@@ -118,6 +119,17 @@ impl LaserTracker {
     /// The pedestrian tracks (tracking frame) after the last scan.
     pub fn pedestrians(&self) -> &PedestrianTracker {
         &self.peds
+    }
+
+    /// The foot tracks (tracking frame) after the last scan.
+    pub fn foot_tracks(&self) -> &FootTracker {
+        &self.foot_tracks
+    }
+
+    /// The feet detected in the last scan, tracking frame (indexed like
+    /// [`tracker::FootTrack::detection`]).
+    pub fn detections(&self) -> &[[f64; 2]] {
+        &self.world
     }
 
     /// Processes one scan taken at `time_nanos` while the robot base was at `base_to_odom`

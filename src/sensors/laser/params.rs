@@ -51,7 +51,9 @@ pub struct LaserParams {
     pub cluster_jump_beams: f64,
     /// Invalid or background beams tolerated inside one cluster. Default 1.
     pub cluster_max_gap_beams: u32,
-    /// Minimum number of returns in a foot cluster. Default 2.
+    /// Minimum number of returns in a foot cluster. Default 2. Far away, where a shin of
+    /// `shin_radius_m` spans fewer beams than that, the minimum is the beams it spans (at
+    /// least one).
     pub foot_min_points: u32,
     /// Width bounds of a foot cluster (chord plus one beam footprint). Defaults 0.05 m and 0.35 m.
     pub foot_min_width_m: f64,
@@ -104,13 +106,29 @@ pub struct LaserParams {
     /// its space to the remaining foot across the walking direction is plausible).
     /// Default 0.5 m.
     pub reattach_max_m: f64,
+    /// While a pedestrian has no foot seen, the reattach reach grows by this speed times the
+    /// time since a foot was last seen: a person may set off or turn while both feet are
+    /// hidden, and brisk indoor walking stays below 2 m/s. Default 2.0 m/s.
+    pub ped_max_speed_mps: f64,
     /// A pedestrian with both feet lost coasts this long before it is deleted. Default 0.5 s.
     pub ped_grace_secs: f64,
-    /// Pedestrian Kalman filter model. Default constant acceleration.
+    /// Model of both modes of the pedestrian filter. Default constant velocity: the feet
+    /// midpoint of a walker moves at the walking speed, which changes by starting, stopping
+    /// and turning.
     pub ped_model: MotionModel,
-    /// Process noise PSD of the pedestrian filter (m²/s⁵ for constant acceleration). Low, so
-    /// that the speed follows the walk rather than the swing of each step. Default 0.3.
+    /// Process noise PSD of the *steady walking* mode (m²/s³ for constant velocity, a white
+    /// acceleration). Walking speed drifts by about 0.1–0.2 m/s over a few seconds
+    /// (q ≈ Δv²/T ≈ 0.03 m²/s³); somewhat more leaves room for gentle curves. Low enough that
+    /// the speed rides over the back-and-forth of the feet midpoint within each step (one
+    /// foot stands while the other swings). Default 0.1.
     pub ped_process_noise: f64,
+    /// Process noise PSD of the *manoeuvre* mode. Starting, stopping or turning a corner
+    /// changes velocity by up to about 1.4 m/s (walking speed; a right-angle turn) within
+    /// half a second or so: q ≈ Δv²/T ≈ 4–10 m²/s³. Default 8.
+    pub ped_manoeuvre_noise: f64,
+    /// Rate at which a pedestrian switches between steady walking and a manoeuvre (per
+    /// second; indoors people start, stop or turn every few seconds). Default 0.5 Hz.
+    pub ped_manoeuvre_rate_hz: f64,
     /// Measurement sigma of the feet midpoint when both feet are seen. Default 0.06 m.
     pub ped_meas_sigma_two_m: f64,
     /// Measurement sigma when only one foot is seen (its position stands for the midpoint).
@@ -156,9 +174,12 @@ impl Default for LaserParams {
             init_min_speed_mps: 0.20,
             direction_smoothing: 0.4,
             reattach_max_m: 0.5,
+            ped_max_speed_mps: 2.0,
             ped_grace_secs: 0.5,
-            ped_model: MotionModel::ConstantAcceleration,
-            ped_process_noise: 0.3,
+            ped_model: MotionModel::ConstantVelocity,
+            ped_process_noise: 0.1,
+            ped_manoeuvre_noise: 8.0,
+            ped_manoeuvre_rate_hz: 0.5,
             ped_meas_sigma_two_m: 0.06,
             ped_meas_sigma_one_m: 0.30,
             ped_merge_m: 0.25,
@@ -189,6 +210,8 @@ impl LaserParams {
             ("leg_space_std_m", self.leg_space_std_m),
             ("reattach_max_m", self.reattach_max_m),
             ("ped_process_noise", self.ped_process_noise),
+            ("ped_manoeuvre_noise", self.ped_manoeuvre_noise),
+            ("ped_manoeuvre_rate_hz", self.ped_manoeuvre_rate_hz),
             ("ped_meas_sigma_two_m", self.ped_meas_sigma_two_m),
             ("ped_meas_sigma_one_m", self.ped_meas_sigma_one_m),
             ("max_gap_secs", self.max_gap_secs),
@@ -206,6 +229,7 @@ impl LaserParams {
             ("leg_space_nominal_m", self.leg_space_nominal_m),
             ("leg_space_min_m", self.leg_space_min_m),
             ("init_min_speed_mps", self.init_min_speed_mps),
+            ("ped_max_speed_mps", self.ped_max_speed_mps),
             ("ped_grace_secs", self.ped_grace_secs),
             ("ped_merge_m", self.ped_merge_m),
         ];

@@ -9,12 +9,13 @@
 //!
 //! A pedestrian that loses a foot keeps going on the other and pairs a free foot back when
 //! one appears near it; with both feet lost it coasts `ped_grace_secs`, then it is deleted.
-//! Its position is the feet midpoint smoothed by its own Kalman filter (one foot seen: that
-//! foot stands for the midpoint with a larger measurement noise), with speed and acceleration.
+//! Its position is the feet midpoint smoothed by its own two-mode filter ([`Imm`]: steady
+//! walking or manoeuvre; one foot seen: that foot stands for the midpoint with a larger
+//! measurement noise), with speed and acceleration.
 
 use std::collections::VecDeque;
 
-use super::kalman::Kalman;
+use super::imm::Imm;
 use super::params::{LaserParams, MotionModel};
 use super::tracker::FootTracker;
 
@@ -23,8 +24,9 @@ use super::tracker::FootTracker;
 pub struct Pedestrian {
     /// Stable track id, from 1.
     pub id: u64,
-    /// Smooth motion filter of the feet midpoint: speed and acceleration.
-    pub kf: Kalman,
+    /// Motion filter of the feet midpoint (steady walking / manoeuvre): speed and
+    /// acceleration.
+    pub kf: Imm,
     /// Reported position: the midpoint of the two filtered feet when both are seen, else the
     /// motion filter's position.
     pub pos: [f64; 2],
@@ -104,7 +106,7 @@ impl PedestrianTracker {
             ped.kf.predict(dt);
         }
         self.prune_feet(feet, p);
-        self.reattach(feet, p);
+        self.reattach(time_nanos, feet, p);
         self.pair(time_nanos, feet, p);
         self.confirm(time_nanos, feet, p);
         for ped in &mut self.peds {
@@ -173,7 +175,7 @@ impl PedestrianTracker {
 
     /// Gives free feet seen in this scan to nearby pedestrians that miss a foot (lost, or
     /// unseen: the new foot then replaces the coasting one).
-    fn reattach(&mut self, feet: &FootTracker, p: &LaserParams) {
+    fn reattach(&mut self, time_nanos: i64, feet: &FootTracker, p: &LaserParams) {
         let owned: Vec<u64> = self
             .peds
             .iter()
@@ -195,6 +197,10 @@ impl PedestrianTracker {
             let v = ped.kf.vel();
             let moving = (v[0] * v[0] + v[1] * v[1]).sqrt() >= p.init_min_speed_mps;
             let partner = seen.first().copied();
+            // While no foot is seen the person may walk off from the filter's prediction
+            // (starting to walk, turning): the reach grows at a brisk walking speed.
+            let unseen_s = (time_nanos - ped.last_seen_nanos).max(0) as f64 / 1e9;
+            let reach = p.reattach_max_m + p.ped_max_speed_mps * unseen_s;
             for f in feet
                 .tracks
                 .iter()
@@ -206,7 +212,7 @@ impl PedestrianTracker {
                         && (!moving
                             || leg_space(q, f.kf.pos(), v).is_none_or(|s| s <= p.leg_space_max_m))
                 });
-                if d < p.reattach_max_m && fits_partner {
+                if d < reach && fits_partner {
                     pairs.push((d, k, f.id));
                 }
             }
@@ -380,9 +386,11 @@ impl PedestrianTracker {
             };
             self.peds.push(Pedestrian {
                 id: self.next_id,
-                kf: Kalman::new(
+                kf: Imm::new(
                     p.ped_model,
                     p.ped_process_noise,
+                    p.ped_manoeuvre_noise,
+                    p.ped_manoeuvre_rate_hz,
                     mid,
                     vel,
                     p.ped_meas_sigma_two_m,

@@ -222,6 +222,46 @@ fn a_person_who_stops_for_half_a_minute_stays_tracked() {
 }
 
 #[test]
+fn dropouts_reported_as_no_return_never_make_pedestrians() {
+    // Five minutes of an empty room whose laser loses 2 % of its returns and reports them as
+    // +inf: missing returns on walls and posts must not open the background (the wall would
+    // then come back as foreground and form ghost feet).
+    let mut scene = Scene::room(Vec::new());
+    scene.dropout = 0.02;
+    scene.dropout_open = true;
+    let frames = scene.render((300.0 / 0.08) as usize, 19);
+    let stream = track_scans(&scans(&scene, &frames), None, &[], &LaserParams::default()).unwrap();
+    let ghosts: usize = stream.samples.iter().map(|x| x.people.len()).sum();
+    assert_eq!(ghosts, 0);
+    // And a walker in that room is tracked as usual.
+    let mut scene = Scene::room(vec![straight_walker()]);
+    scene.dropout = 0.02;
+    scene.dropout_open = true;
+    let frames = scene.render(130, 20);
+    let stream = track_scans(&scans(&scene, &frames), None, &[], &LaserParams::default()).unwrap();
+    let s = score(&stream, &frames, 1, 4.0, 1.5);
+    assert!(s.ids[0].len() == 1 && s.false_positives == 0 && s.misses < 3, "{s:?}");
+}
+
+#[test]
+fn a_person_who_sets_off_briskly_from_standing_keeps_the_id() {
+    // Stands 10 s, then leaves at 1.6 m/s at a right angle to where they stood facing.
+    let w = Walker::new(vec![
+        (0.5, 2.5, -4.0),
+        (3.0, 2.5, -1.0),
+        (13.0, 2.5, -1.0),
+        (14.5, 0.1, -1.0),
+        (17.0, 0.1, 3.0),
+    ]);
+    let scene = Scene::room(vec![w]);
+    let frames = scene.render((17.0 / 0.08) as usize, 21);
+    let stream = track_scans(&scans(&scene, &frames), None, &[], &LaserParams::default()).unwrap();
+    let s = score(&stream, &frames, 1, 4.0, 1.5);
+    assert_eq!(s.ids[0].len(), 1, "{s:?}");
+    assert!(s.mota() > 0.9, "{s:?}");
+}
+
+#[test]
 fn bad_scans_are_counted_skips() {
     let scene = Scene::room(vec![straight_walker()]);
     let frames = scene.render(130, 15);

@@ -103,6 +103,8 @@ pub struct Scene {
     pub walkers: Vec<Walker>,
     pub noise_m: f64,
     pub dropout: f64,
+    /// Dropouts are reported as "no return" (+inf, as many drivers do) instead of NaN.
+    pub dropout_open: bool,
     pub beams: usize,
     pub angle_min: f64,
     pub angle_increment: f64,
@@ -154,6 +156,7 @@ impl Scene {
             walkers,
             noise_m: 0.01,
             dropout: 0.005,
+            dropout_open: false,
             beams: 1081,
             angle_min: -135f64.to_radians(),
             angle_increment: 0.25f64.to_radians(),
@@ -206,7 +209,11 @@ impl Scene {
                 let ranges = (0..self.beams)
                     .map(|i| {
                         if rng.gen::<f64>() < self.dropout {
-                            return f32::NAN;
+                            return if self.dropout_open {
+                                f32::INFINITY
+                            } else {
+                                f32::NAN
+                            };
                         }
                         let a = lyaw + self.angle_min + i as f64 * self.angle_increment;
                         let d = [a.cos(), a.sin()];
