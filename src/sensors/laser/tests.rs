@@ -240,7 +240,10 @@ fn dropouts_reported_as_no_return_never_make_pedestrians() {
     let frames = scene.render(130, 20);
     let stream = track_scans(&scans(&scene, &frames), None, &[], &LaserParams::default()).unwrap();
     let s = score(&stream, &frames, 1, 4.0, 1.5);
-    assert!(s.ids[0].len() == 1 && s.false_positives == 0 && s.misses < 3, "{s:?}");
+    assert!(
+        s.ids[0].len() == 1 && s.false_positives == 0 && s.misses < 3,
+        "{s:?}"
+    );
 }
 
 #[test]
