@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::Context as _;
 use clap::Args;
+use engage::sensors::face::decode::decode_image;
 use engage::sensors::face::{detect_multi_scale, extractor::gray_of_dynamic, Cascade, FaceParams};
 
 use super::{Context, Outcome};
@@ -39,26 +40,12 @@ pub struct FacesArgs {
     pub ignore_orientation: bool,
 }
 
-/// Decodes an image by its content (not its extension), upright as its EXIF orientation says
-/// unless `ignore_orientation`.
+/// Reads and decodes an image by its content (not its extension), with OpenCV's JPEG pixels,
+/// upright as its EXIF orientation says unless `ignore_orientation`.
 fn open_image(path: &Path, ignore_orientation: bool) -> anyhow::Result<image::DynamicImage> {
-    use image::ImageDecoder as _;
-    let reader = image::ImageReader::open(path)
-        .with_context(|| format!("reading {}", path.display()))?
-        .with_guessed_format()
-        .with_context(|| format!("reading {}", path.display()))?;
-    let mut decoder = reader
-        .into_decoder()
-        .with_context(|| format!("decoding {}", path.display()))?;
-    let orientation = decoder
-        .orientation()
-        .unwrap_or(image::metadata::Orientation::NoTransforms);
-    let mut img = image::DynamicImage::from_decoder(decoder)
-        .with_context(|| format!("decoding {}", path.display()))?;
-    if !ignore_orientation {
-        img.apply_orientation(orientation);
-    }
-    Ok(img)
+    let bytes = std::fs::read(path).with_context(|| format!("reading {}", path.display()))?;
+    decode_image(&bytes, !ignore_orientation)
+        .with_context(|| format!("decoding {}", path.display()))
 }
 
 pub fn run(ctx: &Context, args: FacesArgs) -> anyhow::Result<Outcome> {

@@ -10,6 +10,7 @@
 //! - [`extractor`]: the `face` extractor (features `face_x`, `face_y`, `face_size`, `nb_faces`).
 
 pub mod cascade;
+pub mod decode;
 pub mod detect;
 pub mod extractor;
 pub mod group;
