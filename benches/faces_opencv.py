@@ -68,7 +68,9 @@ def main():
         import cv2
         if hasattr(cv2, "CascadeClassifier"):
             clf = cv2.CascadeClassifier(CASCADE)
-            imgs = [cv2.imread(p, cv2.IMREAD_COLOR) for p in paths]
+            # Gray frames, as engage's side of the bench times detection on gray images.
+            imgs = [cv2.cvtColor(cv2.imread(p, cv2.IMREAD_COLOR), cv2.COLOR_BGR2GRAY)
+                    for p in paths]
             threads = cv2.getNumberOfCPUs()
             fps, _ = bench(clf, imgs, args, threads)
             fps1, cpu_fps1 = bench(clf, imgs, args, 1)

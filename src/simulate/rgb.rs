@@ -1,7 +1,9 @@
 //! The Kinect RGB camera (optional): a pinhole camera at the Kinect origin (62 degrees of
 //! horizontal view) that draws a textured room, the participants' bodies, and, when a
 //! participant faces the camera, a real face photograph (the public-domain NASA portrait of
-//! `assets/face.png`) scaled to the face's projected size with a brightness change.
+//! `assets/face.png`) scaled to the face's projected size with a brightness change, then adds
+//! the sensor's temporal noise. Each face is reported in the convention of a frontal-face
+//! detector's box (see [`SPRITE_FACE_BOX`]), with how much of it shows.
 
 use std::sync::OnceLock;
 
@@ -17,8 +19,45 @@ use crate::recording::msgs::{joint, KINECT_JOINTS};
 pub const HFOV_DEG: f64 = 62.0;
 /// Largest head-yaw offset from the camera direction at which a face is drawn frontal.
 pub const FRONTAL_DEG: f64 = 25.0;
+/// Side of the face box of a drawn head, as a fraction of the sprite side: the square a
+/// frontal-face detector (OpenCV's `haarcascade_frontalface_default`) draws on the oval face
+/// with its hair, centred on the sprite, measured as 0.89..1.01 (median 0.94) over the
+/// detections of a simulated session (sides 32 to 75 px); on the bare square portrait it is
+/// 0.80. The sprite (`sensors.face_box_m` = 0.22 m) spans 3.6 inter-pupillary distances
+/// (26.5 of 96 px), so a 63 mm adult IPD makes it 0.23 m.
+pub const SPRITE_FACE_BOX: f64 = 0.94;
+/// Share of a face box that must show the person's own head for the face to count as in the
+/// frame (less: hidden behind someone nearer), and for it to count as frontal (less: a
+/// partly hidden face, which no frontal detector is expected to find).
+pub const FACE_VISIBLE_MIN: f64 = 0.5;
+pub const FACE_FRONTAL_VISIBLE_MIN: f64 = 0.9;
+/// Temporal noise of the camera, standard deviation in grey levels (8 bits) per channel and
+/// frame: the read and shot noise of a consumer CMOS colour sensor such as the Kinect v1's in
+/// indoor light (signal-to-noise near 40 dB). Without it every frame of a still scene would
+/// be bit-identical, which no camera delivers.
+pub const SENSOR_NOISE_SD: f64 = 2.5;
+
+/// Colour of the neck (the portrait's skin tone).
+const SKIN: [u8; 3] = [190, 140, 110];
+/// Background owner of a pixel in the ownership buffer.
+const NOBODY: u16 = u16::MAX;
 
 static SPRITE: OnceLock<RgbImage> = OnceLock::new();
+static NOISE: OnceLock<Vec<i8>> = OnceLock::new();
+
+/// 65536 rounded normal samples of [`SENSOR_NOISE_SD`] (fixed seed), indexed by 16 random
+/// bits per pixel value: a frame's noise costs one ChaCha word per four values.
+fn noise_table() -> &'static [i8] {
+    NOISE.get_or_init(|| {
+        use rand::SeedableRng;
+        use rand_distr::{Distribution, Normal};
+        let mut r = ChaCha8Rng::seed_from_u64(0x5e45_0a15);
+        let n = Normal::new(0.0, SENSOR_NOISE_SD).expect("positive sd");
+        (0..1 << 16)
+            .map(|_| n.sample(&mut r).round().clamp(-127.0, 127.0) as i8)
+            .collect()
+    })
+}
 
 fn sprite() -> &'static RgbImage {
     SPRITE.get_or_init(|| {
@@ -151,9 +190,11 @@ impl Renderer {
         }
     }
 
+    #[allow(clippy::too_many_arguments)]
     fn fill_rect(
         &self,
         img: &mut [u8],
+        own: (&mut [u16], u16),
         x0: f64,
         y0: f64,
         x1: f64,
@@ -177,11 +218,22 @@ impl Renderer {
                 for ch in 0..3 {
                     img[i + ch] = (col[ch] as f64 * k).clamp(0.0, 255.0) as u8;
                 }
+                own.0[(y * w + x) as usize] = own.1;
             }
         }
     }
 
-    fn fill_ellipse(&self, img: &mut [u8], cx: f64, cy: f64, rx: f64, ry: f64, col: [u8; 3]) {
+    #[allow(clippy::too_many_arguments)]
+    fn fill_ellipse(
+        &self,
+        img: &mut [u8],
+        own: (&mut [u16], u16),
+        cx: f64,
+        cy: f64,
+        rx: f64,
+        ry: f64,
+        col: [u8; 3],
+    ) {
         let (w, h) = (self.cam.width as i64, self.cam.height as i64);
         for y in ((cy - ry).floor() as i64).max(0)..((cy + ry).ceil() as i64).min(h) {
             for x in ((cx - rx).floor() as i64).max(0)..((cx + rx).ceil() as i64).min(w) {
@@ -189,19 +241,39 @@ impl Renderer {
                 if dx * dx + dy * dy <= 1.0 {
                     let i = ((y * w + x) * 3) as usize;
                     img[i..i + 3].copy_from_slice(&col);
+                    own.0[(y * w + x) as usize] = own.1;
                 }
             }
         }
     }
 
-    /// Pastes the face sprite, bilinearly scaled to `side` pixels, centred at (cx, cy).
-    fn paste_face(&self, img: &mut [u8], cx: f64, cy: f64, side: f64, gain: f64) {
+    /// Pastes the face sprite, bilinearly scaled to `side` pixels and centred at (cx, cy),
+    /// through an oval mask (semi-axes 0.44 and 0.52 of the side, edge feathered over 0.12 of
+    /// the radius) so that the face blends into the hair drawn beneath it instead of showing
+    /// the portrait's square backdrop.
+    #[allow(clippy::too_many_arguments)]
+    fn paste_face(
+        &self,
+        img: &mut [u8],
+        own: (&mut [u16], u16),
+        cx: f64,
+        cy: f64,
+        side: f64,
+        gain: f64,
+    ) {
         let s = sprite();
         let (sw, sh) = (s.width() as f64, s.height() as f64);
         let (w, h) = (self.cam.width as i64, self.cam.height as i64);
         let (x0, y0) = (cx - side / 2.0, cy - side / 2.0);
         for y in (y0.floor() as i64).max(0)..((y0 + side).ceil() as i64).min(h) {
             for x in (x0.floor() as i64).max(0)..((x0 + side).ceil() as i64).min(w) {
+                let r = (((x as f64 + 0.5 - cx) / (0.44 * side)).powi(2)
+                    + ((y as f64 + 0.5 - cy) / (0.52 * side)).powi(2))
+                .sqrt();
+                let alpha = ((1.0 - r) / 0.12 + 0.5).clamp(0.0, 1.0);
+                if alpha <= 0.0 {
+                    continue;
+                }
                 let u = ((x as f64 + 0.5 - x0) / side * sw - 0.5).clamp(0.0, sw - 1.0);
                 let v = ((y as f64 + 0.5 - y0) / side * sh - 0.5).clamp(0.0, sh - 1.0);
                 let (ui, vi) = (u.floor() as u32, v.floor() as u32);
@@ -212,8 +284,11 @@ impl Renderer {
                     let p = |a: u32, b: u32| s.get_pixel(a, b)[ch] as f64;
                     let val = (p(ui, vi) * (1.0 - fu) + p(u1, vi) * fu) * (1.0 - fv)
                         + (p(ui, v1) * (1.0 - fu) + p(u1, v1) * fu) * fv;
-                    img[i + ch] = (val * gain).clamp(0.0, 255.0) as u8;
+                    let under = img[i + ch] as f64;
+                    img[i + ch] =
+                        (alpha * val * gain + (1.0 - alpha) * under).clamp(0.0, 255.0) as u8;
                 }
+                own.0[(y * w + x) as usize] = own.1;
             }
         }
     }
@@ -221,6 +296,7 @@ impl Renderer {
     /// Renders one frame (rgb8, row-major) and the faces in it.
     pub fn render(&self, figures: &[Figure], rng: &mut ChaCha8Rng) -> (Vec<u8>, Vec<Face>) {
         let mut img = self.background.clone();
+        let mut owner = vec![NOBODY; (self.cam.width * self.cam.height) as usize];
         let cam = &self.cam;
         let mut order: Vec<(f64, usize)> = figures
             .iter()
@@ -228,10 +304,10 @@ impl Renderer {
             .filter_map(|(i, f)| cam.project(f.joints[joint::SPINE]).map(|p| (p.2, i)))
             .collect();
         order.sort_by(|a, b| b.0.total_cmp(&a.0));
-        let mut boxes: Vec<(f64, [f64; 4])> = Vec::new();
         let mut faces = Vec::new();
         for &(depth, i) in &order {
             let fig = &figures[i];
+            let id = i as u16;
             let j = &fig.joints;
             let px = |k: usize| cam.project(j[k]);
             let (Some(sc), Some(hc), Some(head)) = (
@@ -245,6 +321,7 @@ impl Renderer {
             let feet_v = px(joint::ANKLE_LEFT).map_or(hc.1 + (hc.1 - sc.1), |a| a.1);
             self.fill_rect(
                 &mut img,
+                (&mut owner, id),
                 hc.0 - half * 0.8,
                 hc.1,
                 hc.0 + half * 0.8,
@@ -254,6 +331,7 @@ impl Renderer {
             );
             self.fill_rect(
                 &mut img,
+                (&mut owner, id),
                 sc.0 - half,
                 sc.1,
                 hc.0 + half,
@@ -264,21 +342,35 @@ impl Renderer {
             let side = cam.f * self.face_box_m / head.2;
             let to_cam =
                 (cam.origin[1] - j[joint::HEAD][1]).atan2(cam.origin[0] - j[joint::HEAD][0]);
-            let frontal = wrap(fig.body.yaw[HEAD] - to_cam).abs() < FRONTAL_DEG.to_radians();
-            if frontal {
+            let turned_to_cam = wrap(fig.body.yaw[HEAD] - to_cam).abs() < FRONTAL_DEG.to_radians();
+            // Neck from under the chin to the shoulders.
+            self.fill_rect(
+                &mut img,
+                (&mut owner, id),
+                head.0 - side * 0.17,
+                head.1 + side * 0.3,
+                head.0 + side * 0.17,
+                sc.1,
+                SKIN,
+                0.9,
+            );
+            if turned_to_cam {
                 let gain = rng.gen_range(0.75..1.2);
+                // Hair around the face: wider and taller than the face oval.
                 self.fill_ellipse(
                     &mut img,
+                    (&mut owner, id),
                     head.0,
-                    head.1 - side * 0.1,
-                    side * 0.5,
-                    side * 0.6,
+                    head.1 - side * 0.08,
+                    side * 0.56,
+                    side * 0.62,
                     [70, 50, 35],
                 );
-                self.paste_face(&mut img, head.0, head.1, side, gain);
+                self.paste_face(&mut img, (&mut owner, id), head.0, head.1, side, gain);
             } else {
                 self.fill_ellipse(
                     &mut img,
+                    (&mut owner, id),
                     head.0,
                     head.1,
                     side * 0.45,
@@ -286,42 +378,67 @@ impl Renderer {
                     [60, 45, 30],
                 );
             }
-            boxes.push((
-                depth,
-                [sc.0 - half, head.1 - side / 2.0, sc.0 + half, feet_v],
-            ));
-            let (cx, cy) = (
-                head.0 - cam.width as f64 / 2.0,
-                cam.height as f64 / 2.0 - head.1,
-            );
             let inside = head.0 >= 0.0
                 && head.0 < cam.width as f64
                 && head.1 >= 0.0
                 && head.1 < cam.height as f64;
             if inside {
                 faces.push((
-                    depth,
+                    i,
+                    head,
+                    turned_to_cam,
                     Face {
                         person: fig.person,
-                        cx_px: cx,
-                        cy_px: cy,
-                        size_px: side,
-                        frontal,
+                        cx_px: head.0 - cam.width as f64 / 2.0,
+                        cy_px: cam.height as f64 / 2.0 - head.1,
+                        size_px: side * SPRITE_FACE_BOX,
+                        frontal: false,
                     },
-                    head,
                 ));
             }
         }
-        // A face hidden behind someone nearer is not in the frame.
+        // What shows of each face once everyone nearer has been drawn over it.
         let visible = faces
             .into_iter()
-            .filter(|(d, _, h)| {
-                !boxes.iter().any(|(bd, b)| {
-                    *bd < d - 0.2 && h.0 >= b[0] && h.0 <= b[2] && h.1 >= b[1] && h.1 <= b[3]
-                })
+            .filter_map(|(i, head, turned, mut face)| {
+                let shown = self.shown_fraction(&owner, i as u16, head, face.size_px);
+                face.frontal = turned && shown >= FACE_FRONTAL_VISIBLE_MIN;
+                (shown >= FACE_VISIBLE_MIN).then_some(face)
             })
-            .map(|(_, f, _)| f)
             .collect();
+        self.add_noise(&mut img, rng);
         (img, visible)
+    }
+
+    /// Share of the in-frame pixels of the face box (side `size` centred at `head`) that
+    /// figure `id` painted last (1 when the box is wholly outside the frame).
+    fn shown_fraction(&self, owner: &[u16], id: u16, head: (f64, f64, f64), size: f64) -> f64 {
+        let (w, h) = (self.cam.width as i64, self.cam.height as i64);
+        let (x0, y0) = (head.0 - size / 2.0, head.1 - size / 2.0);
+        let (mut mine, mut all) = (0u64, 0u64);
+        for y in (y0.floor() as i64).max(0)..((y0 + size).ceil() as i64).min(h) {
+            for x in (x0.floor() as i64).max(0)..((x0 + size).ceil() as i64).min(w) {
+                all += 1;
+                mine += (owner[(y * w + x) as usize] == id) as u64;
+            }
+        }
+        if all == 0 {
+            1.0
+        } else {
+            mine as f64 / all as f64
+        }
+    }
+
+    /// Adds [`SENSOR_NOISE_SD`] noise to every value, rounded and clamped to 8 bits.
+    fn add_noise(&self, img: &mut [u8], rng: &mut ChaCha8Rng) {
+        let table = noise_table();
+        for chunk in img.chunks_mut(4) {
+            let mut bits = rng.gen::<u64>();
+            for v in chunk {
+                let n = table[(bits & 0xffff) as usize] as i16;
+                *v = (*v as i16 + n).clamp(0, 255) as u8;
+                bits >>= 16;
+            }
+        }
     }
 }

@@ -45,13 +45,13 @@ struct Level {
 /// A feature's rectangle corners as offsets from the window's top-left table entry.
 #[derive(Debug, Clone, Copy)]
 struct OptFeature {
-    ofs: [[usize; 4]; 3],
+    ofs: [[u32; 4]; 3],
     weight: [f32; 3],
 }
 
 impl OptFeature {
     fn new(f: &HaarFeature, stride: usize) -> Self {
-        let mut ofs = [[0usize; 4]; 3];
+        let mut ofs = [[0u32; 4]; 3];
         let mut weight = [0.0f32; 3];
         for (k, r) in f.rects.iter().enumerate() {
             let (x, y, w, h) = (
@@ -65,15 +65,28 @@ impl OptFeature {
                 y * stride + x + w,
                 (y + h) * stride + x,
                 (y + h) * stride + x + w,
-            ];
+            ]
+            .map(|o| o as u32);
             weight[k] = r.weight;
         }
         Self { ofs, weight }
     }
 
+    /// OpenCV's `HaarEvaluator::OptFeature::calc`: integer rectangle sums weighted in `f32`.
+    /// `t` is the table from the window's top-left entry; it must hold every offset (checked
+    /// once per window by the caller's slice of `reach` entries).
     #[inline(always)]
     fn calc(&self, t: &[i32]) -> f32 {
-        let s = |o: &[usize; 4]| (t[o[0]] - t[o[1]] - t[o[2]] + t[o[3]]) as f32;
+        let s = |o: &[u32; 4]| {
+            debug_assert!(o.iter().all(|&i| (i as usize) < t.len()));
+            // SAFETY: every offset is below `Prepared::reach` (asserted when the cascade is
+            // prepared) and `t` is a slice of exactly `reach` entries.
+            let g = |i: u32| unsafe { *t.get_unchecked(i as usize) };
+            g(o[0])
+                .wrapping_sub(g(o[1]))
+                .wrapping_sub(g(o[2]))
+                .wrapping_add(g(o[3])) as f32
+        };
         let mut v = self.weight[0] * s(&self.ofs[0]) + self.weight[1] * s(&self.ofs[1]);
         if self.weight[2] != 0.0 {
             v += self.weight[2] * s(&self.ofs[2]);
@@ -82,10 +95,23 @@ impl OptFeature {
     }
 }
 
+/// A one-node tree with its feature inlined, so that a stage is one contiguous run of
+/// memory (the shipped cascade is made of stumps only).
+#[derive(Debug, Clone, Copy)]
+struct Stump {
+    feature: OptFeature,
+    threshold: f32,
+    left: f32,
+    right: f32,
+}
+
 /// The cascade flattened for one table stride.
 struct Prepared<'a> {
     cascade: &'a Cascade,
     features: Vec<OptFeature>,
+    /// When every tree is a stump: the stumps in stage order and each stage's end index and
+    /// threshold.
+    stumps: Option<(Vec<Stump>, Vec<(usize, f64)>)>,
     /// Inner normalisation rectangle (1, 1, w-2, h-2) corners and its area.
     norm_ofs: [usize; 4],
     norm_area: f64,
@@ -99,23 +125,55 @@ impl<'a> Prepared<'a> {
             cascade.window_width as usize,
             cascade.window_height as usize,
         );
-        let features = cascade
+        let features: Vec<OptFeature> = cascade
             .features
             .iter()
             .map(|f| OptFeature::new(f, stride))
             .collect();
+        let all_stumps = cascade.stages.iter().all(|st| {
+            st.trees
+                .iter()
+                .all(|t| t.nodes.len() == 1 && t.nodes[0].left <= 0 && t.nodes[0].right <= 0)
+        });
+        let stumps = all_stumps.then(|| {
+            let (mut flat, mut ends) = (Vec::new(), Vec::new());
+            for st in &cascade.stages {
+                for t in &st.trees {
+                    let n = &t.nodes[0];
+                    flat.push(Stump {
+                        feature: features[n.feature],
+                        threshold: n.threshold,
+                        left: t.leaves[(-n.left) as usize],
+                        right: t.leaves[(-n.right) as usize],
+                    });
+                }
+                ends.push((flat.len(), st.threshold as f64));
+            }
+            (flat, ends)
+        });
         let norm_ofs = [
             stride + 1,
             stride + w - 1,
             (h - 1) * stride + 1,
             (h - 1) * stride + w - 1,
         ];
+        let reach = h * stride + w + 1;
+        // The unchecked reads of `OptFeature::calc` rely on this; the cascade loader keeps
+        // every rectangle inside the window, so it always holds.
+        assert!(
+            features
+                .iter()
+                .flat_map(|f| f.ofs.iter().flatten())
+                .all(|&o| (o as usize) < reach),
+            "a cascade rectangle leaves the {w}x{h} window"
+        );
         Self {
             cascade,
             features,
+            stumps,
             norm_ofs,
             norm_area: ((w - 2) * (h - 2)) as f64,
-            reach: h * stride + w + 1,
+            reach,
         }
     }
 
@@ -139,6 +197,23 @@ impl<'a> Prepared<'a> {
         // Windows whose standard deviation is at most 10 grey levels are not evaluated.
         if self.norm_area * inv as f64 >= 0.1 {
             return -1;
+        }
+        if let Some((stumps, ends)) = &self.stumps {
+            // OpenCV's `predictOrderedStump`: the same arithmetic as the tree walk below
+            // (the f32 value compared with the f32 threshold is the f64 comparison).
+            let mut start = 0;
+            for (k, &(end, threshold)) in ends.iter().enumerate() {
+                let mut acc = 0.0f64;
+                for st in &stumps[start..end] {
+                    let v = st.feature.calc(sum) * inv;
+                    acc += if v < st.threshold { st.left } else { st.right } as f64;
+                }
+                if acc < threshold {
+                    return -(k as i32);
+                }
+                start = end;
+            }
+            return 1;
         }
         for (k, stage) in self.cascade.stages.iter().enumerate() {
             let mut acc = 0.0f64;

@@ -74,11 +74,15 @@ pub enum FaceError {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct FaceParams {
-    /// Pyramid step between scanned scales (OpenCV `scaleFactor`). Default 1.1.
+    /// Pyramid step between scanned scales (OpenCV `scaleFactor`). Default 1.1, OpenCV's
+    /// default (the paper gives no value).
     pub scale_factor: f64,
-    /// Raw windows a face needs beyond its own (OpenCV `minNeighbors`). Default 3.
+    /// Raw windows a face needs beyond its own (OpenCV `minNeighbors`). Default 3, OpenCV's
+    /// default.
     pub min_neighbors: u32,
-    /// Smallest face box side, pixels (OpenCV `minSize`). Default 30.
+    /// Smallest face box side, pixels (OpenCV `minSize`). Default 30, the size OpenCV's own
+    /// face-detection samples pass (`facedetect.cpp`, `facedetect.py`); OpenCV's bare default
+    /// is the 24 px cascade window. At 640x480 and 62° a 30 px box is a face about 3.5 m away.
     pub min_size_px: u32,
     /// Largest face box side, pixels (OpenCV `maxSize`); absent = no limit. Default none.
     pub max_size_px: Option<u32>,
