@@ -19,13 +19,12 @@ use crate::recording::msgs::{joint, KINECT_JOINTS};
 pub const HFOV_DEG: f64 = 62.0;
 /// Largest head-yaw offset from the camera direction at which a face is drawn frontal.
 pub const FRONTAL_DEG: f64 = 25.0;
-/// Side of the face box of a drawn head, as a fraction of the sprite side: the square a
-/// frontal-face detector (OpenCV's `haarcascade_frontalface_default`) draws on the oval face
-/// with its hair, centred on the sprite, measured as 0.89..1.01 (median 0.94) over the
-/// detections of a simulated session (sides 32 to 75 px); on the bare square portrait it is
-/// 0.80. The sprite (`sensors.face_box_m` = 0.22 m) spans 3.6 inter-pupillary distances
-/// (26.5 of 96 px), so a 63 mm adult IPD makes it 0.23 m.
-pub const SPRITE_FACE_BOX: f64 = 0.94;
+/// Side of the face box on the portrait, as a fraction of the sprite side: the square a
+/// frontal-face detector (OpenCV's `haarcascade_frontalface_default`) draws on it, centred on
+/// the sprite, measured as 0.74..0.89 (mean 0.80) for sprites of 28 to 160 px. The sprite
+/// (`sensors.face_box_m` = 0.22 m) spans 3.6 inter-pupillary distances (26.5 of 96 px), so a
+/// 63 mm adult IPD makes it 0.23 m and the detector's box 0.18 m.
+pub const SPRITE_FACE_BOX: f64 = 0.80;
 /// Share of a face box that must show the person's own head for the face to count as in the
 /// frame (less: hidden behind someone nearer), and for it to count as frontal (less: a
 /// partly hidden face, which no frontal detector is expected to find).
@@ -37,8 +36,6 @@ pub const FACE_FRONTAL_VISIBLE_MIN: f64 = 0.9;
 /// be bit-identical, which no camera delivers.
 pub const SENSOR_NOISE_SD: f64 = 2.5;
 
-/// Colour of the neck (the portrait's skin tone).
-const SKIN: [u8; 3] = [190, 140, 110];
 /// Background owner of a pixel in the ownership buffer.
 const NOBODY: u16 = u16::MAX;
 
@@ -247,10 +244,7 @@ impl Renderer {
         }
     }
 
-    /// Pastes the face sprite, bilinearly scaled to `side` pixels and centred at (cx, cy),
-    /// through an oval mask (semi-axes 0.44 and 0.52 of the side, edge feathered over 0.12 of
-    /// the radius) so that the face blends into the hair drawn beneath it instead of showing
-    /// the portrait's square backdrop.
+    /// Pastes the face sprite, bilinearly scaled to `side` pixels, centred at (cx, cy).
     #[allow(clippy::too_many_arguments)]
     fn paste_face(
         &self,
@@ -267,13 +261,6 @@ impl Renderer {
         let (x0, y0) = (cx - side / 2.0, cy - side / 2.0);
         for y in (y0.floor() as i64).max(0)..((y0 + side).ceil() as i64).min(h) {
             for x in (x0.floor() as i64).max(0)..((x0 + side).ceil() as i64).min(w) {
-                let r = (((x as f64 + 0.5 - cx) / (0.44 * side)).powi(2)
-                    + ((y as f64 + 0.5 - cy) / (0.52 * side)).powi(2))
-                .sqrt();
-                let alpha = ((1.0 - r) / 0.12 + 0.5).clamp(0.0, 1.0);
-                if alpha <= 0.0 {
-                    continue;
-                }
                 let u = ((x as f64 + 0.5 - x0) / side * sw - 0.5).clamp(0.0, sw - 1.0);
                 let v = ((y as f64 + 0.5 - y0) / side * sh - 0.5).clamp(0.0, sh - 1.0);
                 let (ui, vi) = (u.floor() as u32, v.floor() as u32);
@@ -284,9 +271,7 @@ impl Renderer {
                     let p = |a: u32, b: u32| s.get_pixel(a, b)[ch] as f64;
                     let val = (p(ui, vi) * (1.0 - fu) + p(u1, vi) * fu) * (1.0 - fv)
                         + (p(ui, v1) * (1.0 - fu) + p(u1, v1) * fu) * fv;
-                    let under = img[i + ch] as f64;
-                    img[i + ch] =
-                        (alpha * val * gain + (1.0 - alpha) * under).clamp(0.0, 255.0) as u8;
+                    img[i + ch] = (val * gain).clamp(0.0, 255.0) as u8;
                 }
                 own.0[(y * w + x) as usize] = own.1;
             }
@@ -343,27 +328,15 @@ impl Renderer {
             let to_cam =
                 (cam.origin[1] - j[joint::HEAD][1]).atan2(cam.origin[0] - j[joint::HEAD][0]);
             let turned_to_cam = wrap(fig.body.yaw[HEAD] - to_cam).abs() < FRONTAL_DEG.to_radians();
-            // Neck from under the chin to the shoulders.
-            self.fill_rect(
-                &mut img,
-                (&mut owner, id),
-                head.0 - side * 0.17,
-                head.1 + side * 0.3,
-                head.0 + side * 0.17,
-                sc.1,
-                SKIN,
-                0.9,
-            );
             if turned_to_cam {
                 let gain = rng.gen_range(0.75..1.2);
-                // Hair around the face: wider and taller than the face oval.
                 self.fill_ellipse(
                     &mut img,
                     (&mut owner, id),
                     head.0,
-                    head.1 - side * 0.08,
-                    side * 0.56,
-                    side * 0.62,
+                    head.1 - side * 0.1,
+                    side * 0.5,
+                    side * 0.6,
                     [70, 50, 35],
                 );
                 self.paste_face(&mut img, (&mut owner, id), head.0, head.1, side, gain);

@@ -143,8 +143,8 @@ fn a_face_pixel_size_falls_with_distance() {
             faces[0].cy_px,
             f * head / depth
         );
-        // The detector-convention box is 0.94 of the 0.22 m sprite.
-        assert!((faces[0].size_px - f * 0.22 * 0.94 / depth).abs() < 1e-6);
+        // The detector-convention box is 0.8 of the 0.22 m sprite.
+        assert!((faces[0].size_px - f * 0.22 * 0.8 / depth).abs() < 1e-6);
         size.push(faces[0].size_px);
     }
     let ratio = size[0] / size[1];
