@@ -9,6 +9,7 @@ use clap::{Args, Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
 
 mod audio;
+mod body;
 mod completions;
 mod cv;
 mod evaluate;
@@ -73,6 +74,8 @@ pub enum Command {
     Faces(faces::FacesArgs),
     /// Print the 10 ms speech decisions and 8 Hz sound directions of WAV files.
     Audio(audio::AudioArgs),
+    /// Print the body-pose features (segments, torques, distance) of Kinect skeletons from a CSV file or a recording.
+    Body(body::BodyArgs),
     /// Join tables with the same columns (per-session or per-job outputs).
     Merge(merge::MergeArgs),
     /// Print the feature catalogue and the label set.
@@ -143,6 +146,7 @@ pub fn dispatch(ctx: &Context, command: Command) -> anyhow::Result<Outcome> {
         Command::Schema(a) => schema::run(ctx, a),
         Command::Audio(a) => audio::run(ctx, a),
         Command::Faces(a) => faces::run(ctx, a),
+        Command::Body(a) => body::run(ctx, a),
         Command::Completions(a) => completions::run(ctx, a),
         Command::Cv(a) => cv::run(ctx, a),
         Command::Evaluate(a) => evaluate::run(ctx, a),

@@ -18,8 +18,10 @@ use crate::recording::{RawMessage, Recording, Topics};
 
 use super::{Extractor, SensorError};
 
+pub mod csv;
 pub mod pose;
 
+pub use csv::{parse_skeleton_csv, read_skeleton_csv, SkeletonCsvError};
 pub use pose::{
     body_features, body_features_with, segment_rot, smooth_stances, wrap_angle, BodyFeatures,
     Segment, SegmentPose, SkeletonSkip, StanceEvidence, StanceParams,
