@@ -72,7 +72,9 @@ struct Layout {
 }
 
 fn norm(name: &str) -> String {
-    name.trim().trim_start_matches('\u{feff}').to_ascii_lowercase()
+    name.trim()
+        .trim_start_matches('\u{feff}')
+        .to_ascii_lowercase()
 }
 
 impl Layout {
@@ -198,7 +200,11 @@ pub fn parse_skeleton_csv(
                 .filter(|v| v.fract() == 0.0 && (0.0..=max).contains(v))
                 .ok_or_else(|| bad(i, expected))
         };
-        let id = whole(layout.body, u32::MAX as f64, "a tracking id (0 ..= 4294967295)")? as u32;
+        let id = whole(
+            layout.body,
+            u32::MAX as f64,
+            "a tracking id (0 ..= 4294967295)",
+        )? as u32;
         let mut body = Body {
             tracking_id: id,
             tracking_state: body_state::TRACKED,
@@ -206,9 +212,11 @@ pub fn parse_skeleton_csv(
         };
         for (j, cols) in layout.joints.iter().enumerate() {
             let state = match cols.state {
-                Some(i) if !record[i].is_empty() => {
-                    whole(i, 2.0, "a joint state (0 not tracked, 1 inferred, 2 tracked)")? as u8
-                }
+                Some(i) if !record[i].is_empty() => whole(
+                    i,
+                    2.0,
+                    "a joint state (0 not tracked, 1 inferred, 2 tracked)",
+                )? as u8,
                 _ => joint_state::TRACKED,
             };
             let mut xyz = [0f32; 3];
@@ -265,10 +273,8 @@ mod tests {
     /// A header and one row per `(time, id)` of a person at 2 m, optionally dropping or
     /// renaming a column.
     fn file(rows: &[(&str, &str)], edit: impl Fn(&mut Vec<(String, String)>)) -> String {
-        let mut cols: Vec<(String, String)> = vec![
-            ("extra".into(), "x".into()),
-            ("body".into(), String::new()),
-        ];
+        let mut cols: Vec<(String, String)> =
+            vec![("extra".into(), "x".into()), ("body".into(), String::new())];
         for (j, n) in KINECT_JOINT_NAMES.iter().enumerate() {
             let x = format!("{:.3}", j as f64 * 0.01);
             cols.push((format!("{n}_z"), "2.0".into()));
@@ -277,7 +283,11 @@ mod tests {
         }
         cols.push(("time_s".into(), String::new()));
         edit(&mut cols);
-        let mut out = cols.iter().map(|c| c.0.as_str()).collect::<Vec<_>>().join(",");
+        let mut out = cols
+            .iter()
+            .map(|c| c.0.as_str())
+            .collect::<Vec<_>>()
+            .join(",");
         out.push('\n');
         for (t, id) in rows {
             let vals: Vec<String> = cols
@@ -351,7 +361,10 @@ mod tests {
     fn errors_name_the_file_the_line_and_the_column() {
         let missing = file(&[("0", "1")], |c| c.retain(|(n, _)| n != "AnkleRight_y"));
         let e = parse(&missing).unwrap_err().to_string();
-        assert!(e.starts_with("people.csv: missing column `AnkleRight_y`"), "{e}");
+        assert!(
+            e.starts_with("people.csv: missing column `AnkleRight_y`"),
+            "{e}"
+        );
 
         let no_time = file(&[("0", "1")], |c| c.retain(|(n, _)| n != "time_s"));
         let e = parse(&no_time).unwrap_err().to_string();
@@ -360,7 +373,11 @@ mod tests {
         // third line (header, a good row, then the bad one); Head_z is column 3 + 3·3 = 12
         let mut bad = file(&[("0", "1"), ("0.1", "1")], |_| {});
         let last = bad.trim_end().rfind('\n').unwrap();
-        let row: Vec<String> = bad[last + 1..].trim_end().split(',').map(String::from).collect();
+        let row: Vec<String> = bad[last + 1..]
+            .trim_end()
+            .split(',')
+            .map(String::from)
+            .collect();
         let mut row2 = row.clone();
         row2[11] = "2.o".into();
         bad = format!("{}\n{}\n", &bad[..last], row2.join(","));
@@ -372,22 +389,37 @@ mod tests {
 
         let state = file(&[("0", "1")], |c| c.push(("Head_state".into(), "3".into())));
         let e = parse(&state).unwrap_err().to_string();
-        assert!(e.contains("line 2, column 64 (`Head_state`): `3` is not a joint state"), "{e}");
+        assert!(
+            e.contains("line 2, column 64 (`Head_state`): `3` is not a joint state"),
+            "{e}"
+        );
 
         let id = file(&[("0", "-1")], |_| {});
-        assert!(parse(&id).unwrap_err().to_string().contains("`-1` is not a tracking id"));
+        assert!(parse(&id)
+            .unwrap_err()
+            .to_string()
+            .contains("`-1` is not a tracking id"));
 
         let twice = file(&[("0.2", "5"), ("0.2", "5")], |_| {});
         let e = parse(&twice).unwrap_err().to_string();
-        assert_eq!(e, "people.csv: line 3: body 5 already appears at time_s 0.2 on line 2");
+        assert_eq!(
+            e,
+            "people.csv: line 3: body 5 already appears at time_s 0.2 on line 2"
+        );
 
         let short = format!("{}0,1,2\n", file(&[], |_| {}));
         let e = parse(&short).unwrap_err().to_string();
-        assert!(e.contains("line 2: 3 fields where the header has 63"), "{e}");
+        assert!(
+            e.contains("line 2: 3 fields where the header has 63"),
+            "{e}"
+        );
 
         let dup = file(&[], |c| c.push(("TIME_S".into(), "1".into())));
         let e = parse(&dup).unwrap_err().to_string();
-        assert!(e.contains("column `TIME_S` appears twice (columns 63 and 64)"), "{e}");
+        assert!(
+            e.contains("column `TIME_S` appears twice (columns 63 and 64)"),
+            "{e}"
+        );
 
         let e = read_skeleton_csv(Path::new("/no/such/skeletons.csv")).unwrap_err();
         assert!(e.to_string().starts_with("/no/such/skeletons.csv: "), "{e}");
