@@ -39,7 +39,94 @@ fn add(p: P2, v: P2, k: f64) -> P2 {
     [p[0] + k * v[0], p[1] + k * v[1]]
 }
 
-fn raw(p: &PersonPlan, world: &World, seg: &Segment, t: i64) -> BodyState {
+/// Largest acceleration of a pedestrian starting or stopping, m/s². Gait initiation reaches
+/// the steady speed within two or three steps (about a second), so about 1 m/s²; a walker
+/// who stops or starts instantly would be infinitely fast to accelerate.
+pub const WALK_ACCEL_MPS2: f64 = 1.0;
+/// Largest change of direction between two walks that a walker takes without slowing, rad.
+const STRAIGHT_ON_RAD: f64 = 0.35;
+/// Corners of a path are rounded over this arc length either side, m: a walker turns over
+/// about one step rather than at a point.
+const CORNER_ROUNDING_M: f64 = 0.3;
+
+/// Peak speed of a walk of `len` m at cruise `speed` from and to a standstill (lower than
+/// `speed` when the walk is too short to reach it).
+fn peak_speed(len: f64, speed: f64) -> f64 {
+    speed.min((len * WALK_ACCEL_MPS2).sqrt())
+}
+
+/// Duration, s, of a walk of `len` m at cruise `speed`, from and to a standstill.
+pub fn walk_duration(len: f64, speed: f64) -> f64 {
+    let v = peak_speed(len, speed);
+    if v <= 0.0 {
+        0.0
+    } else {
+        len / v + v / WALK_ACCEL_MPS2
+    }
+}
+
+/// Time, s, at which that walk has covered `c` m.
+pub fn walk_time_at(c: f64, len: f64, speed: f64) -> f64 {
+    let a = WALK_ACCEL_MPS2;
+    let v = peak_speed(len, speed);
+    if v <= 0.0 {
+        return 0.0;
+    }
+    let ramp = v * v / (2.0 * a);
+    let c = c.clamp(0.0, len);
+    if c < ramp {
+        (2.0 * c / a).sqrt()
+    } else if c <= len - ramp {
+        v / a + (c - ramp) / v
+    } else {
+        walk_duration(len, speed) - (2.0 * (len - c) / a).sqrt()
+    }
+}
+
+/// Arc length walked `tau` s into a walk of `len` m lasting `dur` s: speeding up from a
+/// standstill when `ramp_in`, slowing to a stop when `ramp_out` (at [`WALK_ACCEL_MPS2`]),
+/// cruising in between, and ending at `dur`.
+fn walked(tau: f64, dur: f64, len: f64, ramp_in: bool, ramp_out: bool) -> f64 {
+    if dur <= 0.0 || len <= 0.0 {
+        return len.max(0.0);
+    }
+    let a = WALK_ACCEL_MPS2;
+    let tau = tau.clamp(0.0, dur);
+    let ramps = ramp_in as u8 + ramp_out as u8;
+    // cruise speed v and ramp time r that cover len in dur
+    let (v, r) = match ramps {
+        0 => (len / dur, 0.0),
+        n => {
+            let k = if n == 2 { 4.0 } else { 2.0 };
+            let disc = (a * dur).powi(2) - k * a * len;
+            if disc >= 0.0 {
+                let v = if n == 2 {
+                    (a * dur - disc.sqrt()) / 2.0
+                } else {
+                    a * dur - disc.sqrt()
+                };
+                (v, v / a)
+            } else {
+                // too short a time for the acceleration: speed up (and down) throughout
+                let r = if n == 2 { dur / 2.0 } else { dur };
+                (2.0 * len / dur, r)
+            }
+        }
+    };
+    let (ri, ro) = (
+        if ramp_in { r } else { 0.0 },
+        if ramp_out { r } else { 0.0 },
+    );
+    if ri > 0.0 && tau < ri {
+        0.5 * v * tau * tau / ri
+    } else if ro > 0.0 && tau > dur - ro {
+        len - 0.5 * v * (dur - tau).powi(2) / ro
+    } else {
+        v * (tau - ri / 2.0)
+    }
+}
+
+fn raw(p: &PersonPlan, world: &World, seg: &Segment, t: i64, ramps: (bool, bool)) -> BodyState {
     let tr = &p.traits;
     let ts = t as f64 / SEC as f64;
     let ph0 = tr.stature_m * 37.0; // a per-person phase for idle motions
@@ -47,7 +134,9 @@ fn raw(p: &PersonPlan, world: &World, seg: &Segment, t: i64) -> BodyState {
     match &seg.act {
         Activity::Walk { path, cum, speed } => {
             let len = *cum.last().unwrap_or(&0.0);
-            let s = (((t - seg.t0) as f64 / SEC as f64) * speed).clamp(0.0, len);
+            let dur = (seg.t1 - seg.t0) as f64 / SEC as f64;
+            let _ = speed; // the planned duration already holds the speed
+            let s = walked((t - seg.t0) as f64 / SEC as f64, dur, len, ramps.0, ramps.1);
             let at = |s: f64| -> P2 {
                 let s = s.clamp(0.0, len);
                 let i = cum
@@ -64,7 +153,21 @@ fn raw(p: &PersonPlan, world: &World, seg: &Segment, t: i64) -> BodyState {
                     path[i][1] + u * (path[i + 1][1] - path[i][1]),
                 ]
             };
-            let pos = at(s);
+            // rounded corners: the mean of the path over a window that shrinks to nothing at
+            // the walk's ends, so that it still starts and ends where planned
+            let w = CORNER_ROUNDING_M.min(s).min(len - s).max(0.0);
+            let pos = if w > 1e-6 {
+                let k = 8;
+                let mut acc = [0.0, 0.0];
+                for j in -k..=k {
+                    let q = at(s + w * j as f64 / k as f64);
+                    acc[0] += q[0];
+                    acc[1] += q[1];
+                }
+                [acc[0] / (2 * k + 1) as f64, acc[1] / (2 * k + 1) as f64]
+            } else {
+                at(s)
+            };
             let (a, b) = (at(s - 0.35), at(s + 0.35));
             let h = (b[1] - a[1]).atan2(b[0] - a[0]);
             let n_steps = (len / tr.step_m).round().max(1.0);
@@ -150,11 +253,29 @@ pub fn state(p: &PersonPlan, world: &World, t: i64) -> Option<BodyState> {
     if t >= seg.t1 {
         return None;
     }
-    let mut b = raw(p, world, seg, t);
+    // a walk flows on into the next one without slowing only when the two go on nearly
+    // straight; a sharper turn, or any other activity, means slowing down to a stop
+    let flows = |a: usize, b: usize| {
+        let (sa, sb) = (&p.segments[a], &p.segments[b]);
+        match (&sa.act, &sb.act) {
+            (Activity::Walk { path: pa, .. }, Activity::Walk { path: pb, .. })
+                if sa.t1 == sb.t0 && pa.len() >= 2 && pb.len() >= 2 =>
+            {
+                let (u, v) = (pa[pa.len() - 1], pa[pa.len() - 2]);
+                let da = (u[1] - v[1]).atan2(u[0] - v[0]);
+                let db = (pb[1][1] - pb[0][1]).atan2(pb[1][0] - pb[0][0]);
+                wrap(db - da).abs() < STRAIGHT_ON_RAD
+            }
+            _ => false,
+        }
+    };
+    let ramp_in = !(i > 0 && flows(i - 1, i));
+    let ramp_out = !(i + 1 < p.segments.len() && flows(i, i + 1));
+    let mut b = raw(p, world, seg, t, (ramp_in, ramp_out));
     // Turn smoothly into a new segment instead of snapping.
     let blend = SEC * 8 / 10;
     if i > 0 && p.segments[i - 1].t1 == seg.t0 && t - seg.t0 < blend {
-        let prev = raw(p, world, &p.segments[i - 1], seg.t0 - 1);
+        let prev = raw(p, world, &p.segments[i - 1], seg.t0 - 1, (true, true));
         let u = (t - seg.t0) as f64 / blend as f64;
         let w = u * u * (3.0 - 2.0 * u);
         for k in 0..5 {

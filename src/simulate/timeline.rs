@@ -10,6 +10,7 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
 
 use super::config::{SimConfig, FRAME_NANOS};
+use super::motion::{walk_duration, walk_time_at};
 use super::plan::{
     session_seed, Activity, Attention, Episode, PersonPlan, Segment, SessionPlan, Traits, SEC,
 };
@@ -66,8 +67,12 @@ impl<'a> Tl<'a> {
         }
         let len = *cum.last().expect("non-empty");
         let t0 = self.t;
-        let dur = secs(len / self.speed);
-        let times: Vec<i64> = cum.iter().map(|c| t0 + secs(c / self.speed)).collect();
+        // from and to a standstill at a pedestrian's acceleration (`motion::walked`)
+        let dur = secs(walk_duration(len, self.speed));
+        let times: Vec<i64> = cum
+            .iter()
+            .map(|&c| t0 + secs(walk_time_at(c, len, self.speed)))
+            .collect();
         if dur > 0 {
             self.segs.push(Segment {
                 t0,
