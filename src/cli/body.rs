@@ -250,11 +250,7 @@ pub fn run(ctx: &Context, args: BodyArgs) -> anyhow::Result<Outcome> {
             }
         );
     }
-    Ok(if failed + total_skipped > 0 {
-        Outcome::Warnings(failed + total_skipped)
-    } else {
-        Outcome::Ok
-    })
+    Ok(Outcome::from_warnings(failed + total_skipped))
 }
 
 #[cfg(test)]

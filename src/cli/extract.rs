@@ -69,11 +69,7 @@ pub fn run(ctx: &Context, args: ExtractArgs) -> anyhow::Result<Outcome> {
             println!("streams in {}", s.display());
         }
         let skipped: usize = r.skipped.iter().map(|s| s.1).sum();
-        return Ok(if skipped > 0 {
-            Outcome::Warnings(skipped)
-        } else {
-            Outcome::Ok
-        });
+        return Ok(Outcome::from_warnings(skipped));
     }
     let Some(corpus) = args.corpus.clone() else {
         bail!("give --corpus DIR or --recording FILE.mcap")
@@ -117,9 +113,5 @@ pub fn run(ctx: &Context, args: ExtractArgs) -> anyhow::Result<Outcome> {
             }
         );
     }
-    Ok(if skipped > 0 {
-        Outcome::Warnings(skipped)
-    } else {
-        Outcome::Ok
-    })
+    Ok(Outcome::from_warnings(skipped))
 }

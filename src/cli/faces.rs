@@ -122,11 +122,7 @@ pub fn run(ctx: &Context, args: FacesArgs) -> anyhow::Result<Outcome> {
     if args.json {
         println!("{}", serde_json::to_string_pretty(&json)?);
     }
-    Ok(if warnings > 0 {
-        Outcome::Warnings(warnings)
-    } else {
-        Outcome::Ok
-    })
+    Ok(Outcome::from_warnings(warnings))
 }
 
 #[cfg(test)]

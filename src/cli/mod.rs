@@ -92,6 +92,17 @@ pub enum Outcome {
     Warnings(usize),
 }
 
+impl Outcome {
+    /// `Ok` when nothing was worth a warning, else `Warnings(n)`.
+    pub fn from_warnings(n: usize) -> Self {
+        if n > 0 {
+            Outcome::Warnings(n)
+        } else {
+            Outcome::Ok
+        }
+    }
+}
+
 /// What every subcommand may use: verbosity and progress reporting.
 pub struct Context {
     pub quiet: bool,

@@ -59,9 +59,5 @@ pub fn run(ctx: &Context, args: ReproduceArgs) -> anyhow::Result<Outcome> {
         eprintln!("{stage:<28} {secs:>9.1} s");
     }
     println!("report: {}", summary.report.display());
-    Ok(if summary.warnings > 0 {
-        Outcome::Warnings(summary.warnings)
-    } else {
-        Outcome::Ok
-    })
+    Ok(Outcome::from_warnings(summary.warnings))
 }
