@@ -100,11 +100,16 @@ pub fn run(ctx: &Context, args: EvaluateArgs) -> anyhow::Result<Outcome> {
     }
 }
 
+/// The whole evaluation as JSON on stdout.
+fn print_json(ev: &impl serde::Serialize) -> anyhow::Result<Outcome> {
+    println!("{}", serde_json::to_string_pretty(ev)?);
+    Ok(Outcome::Ok)
+}
+
 fn run_body(args: CorpusEvalArgs) -> anyhow::Result<Outcome> {
     let ev = engage::evaluate::body::evaluate_body(&args.corpus, &Default::default())?;
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&ev)?);
-        return Ok(Outcome::Ok);
+        return print_json(&ev);
     }
     println!(
         "body pose on {} ({} sessions): {} skeletons matched, {} truth rows unmatched, {} skipped",
@@ -135,8 +140,7 @@ fn run_body(args: CorpusEvalArgs) -> anyhow::Result<Outcome> {
 fn run_audio(args: CorpusEvalArgs) -> anyhow::Result<Outcome> {
     let ev = engage::evaluate::audio::evaluate_audio(&args.corpus, &Default::default())?;
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&ev)?);
-        return Ok(Outcome::Ok);
+        return print_json(&ev);
     }
     println!(
         "sound on {} ({} sessions)",
@@ -171,8 +175,7 @@ fn run_faces(args: FacesEvalArgs) -> anyhow::Result<Outcome> {
     };
     let ev = engage::evaluate::faces::evaluate_faces(&args.corpus, &params)?;
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&ev)?);
-        return Ok(Outcome::Ok);
+        return print_json(&ev);
     }
     println!(
         "faces on {} ({} sessions), min size {} px",
@@ -218,8 +221,7 @@ fn run_labels(args: LabelsEvalArgs) -> anyhow::Result<Outcome> {
         .unwrap_or_else(|| args.corpus.join("corpus.parquet"));
     let ev = engage::evaluate::labels::label_agreement(&path, &args.corpus.join("truth"))?;
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&ev)?);
-        return Ok(Outcome::Ok);
+        return print_json(&ev);
     }
     let o = &ev.overall;
     println!(
@@ -283,8 +285,7 @@ fn run_laser(_ctx: &Context, args: LaserEvalArgs) -> anyhow::Result<Outcome> {
         args.tracks_out.as_deref(),
     )?;
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&ev)?);
-        return Ok(Outcome::Ok);
+        return print_json(&ev);
     }
     println!(
         "laser tracking on {} ({} sessions), within {} m, gate {} m",

@@ -16,7 +16,8 @@ use crate::sensors::body::{pose_in_robot, wrap_angle};
 use crate::sensors::SensorError;
 use crate::table::{Table, TableError};
 
-use super::body::{sessions, ErrorStats};
+use super::body::ErrorStats;
+use super::sessions;
 
 /// Why an audio evaluation could not run.
 #[derive(Debug, thiserror::Error)]

@@ -82,21 +82,9 @@ pub struct BodyEvaluation {
 
 const SEGMENTS: [&str; 4] = ["stance", "hip", "torso", "shoulder"];
 
-/// Sorted session ids of `DIR/recordings/*.mcap`.
-pub fn sessions(dir: &Path) -> Result<Vec<String>, std::io::Error> {
-    let mut s: Vec<String> = std::fs::read_dir(dir.join("recordings"))?
-        .filter_map(|e| e.ok())
-        .map(|e| e.path())
-        .filter(|p| p.extension().is_some_and(|x| x == "mcap"))
-        .filter_map(|p| p.file_stem().map(|s| s.to_string_lossy().into_owned()))
-        .collect();
-    s.sort();
-    Ok(s)
-}
-
 /// Evaluates the body extractor on every session of a simulated corpus `dir`.
 pub fn evaluate_body(dir: &Path, params: &BodyParams) -> Result<BodyEvaluation, BodyEvalError> {
-    let ids = sessions(dir).map_err(|_| BodyEvalError::NoSessions {
+    let ids = super::sessions(dir).map_err(|_| BodyEvalError::NoSessions {
         dir: dir.to_path_buf(),
     })?;
     if ids.is_empty() {

@@ -183,7 +183,7 @@ pub fn score(
 
 /// Evaluates the detector on every session of a simulated corpus `dir`.
 pub fn evaluate_faces(dir: &Path, params: &FaceParams) -> Result<FaceEvaluation, FaceEvalError> {
-    let ids = crate::evaluate::body::sessions(dir).map_err(|_| FaceEvalError::NoSessions {
+    let ids = super::sessions(dir).map_err(|_| FaceEvalError::NoSessions {
         dir: dir.to_path_buf(),
     })?;
     if ids.is_empty() {

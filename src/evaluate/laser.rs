@@ -304,23 +304,6 @@ fn tally_stream(stream: &SensorStream, truth: &[TruePerson], radius_m: f64, gate
     t
 }
 
-/// Session ids of `DIR/recordings/*.mcap`, sorted.
-pub fn sessions(dir: &Path) -> Result<Vec<String>, LaserEvalError> {
-    let rec = dir.join("recordings");
-    let rd = std::fs::read_dir(&rec).map_err(|source| LaserEvalError::Io {
-        path: rec.clone(),
-        source,
-    })?;
-    let mut out: Vec<String> = rd
-        .filter_map(|e| e.ok())
-        .map(|e| e.path())
-        .filter(|p| p.extension().is_some_and(|x| x == "mcap"))
-        .filter_map(|p| p.file_stem().map(|s| s.to_string_lossy().into_owned()))
-        .collect();
-    out.sort();
-    Ok(out)
-}
-
 /// Runs the laser extractor on every session of a simulated corpus and scores it; with
 /// `tracks_out`, also writes each session's native-rate tracks to `<tracks_out>/<session>_laser.parquet`.
 pub fn evaluate_laser(
@@ -331,7 +314,10 @@ pub fn evaluate_laser(
     tracks_out: Option<&Path>,
 ) -> Result<LaserEvaluation, LaserEvalError> {
     params.check().map_err(SensorError::Config)?;
-    let ids = sessions(dir)?;
+    let ids = super::sessions(dir).map_err(|source| LaserEvalError::Io {
+        path: dir.join("recordings"),
+        source,
+    })?;
     if ids.is_empty() {
         return Err(LaserEvalError::NoSessions {
             dir: dir.to_path_buf(),

@@ -294,6 +294,27 @@ pub fn speaking(p: &PersonPlan, t: i64) -> bool {
     i > 0 && t < p.utterances[i - 1].1
 }
 
+/// Per leg: side sign (+1 left), hip, knee, ankle and foot joints, and the index into
+/// [`BodyState::legs`].
+const LEG_JOINTS: [(f64, usize, usize, usize, usize, usize); 2] = [
+    (
+        1.0,
+        joint::HIP_LEFT,
+        joint::KNEE_LEFT,
+        joint::ANKLE_LEFT,
+        joint::FOOT_LEFT,
+        0,
+    ),
+    (
+        -1.0,
+        joint::HIP_RIGHT,
+        joint::KNEE_RIGHT,
+        joint::ANKLE_RIGHT,
+        joint::FOOT_RIGHT,
+        1,
+    ),
+];
+
 /// The 20 Kinect v1 joints of a pose, robot frame (x, y, z), noise-free.
 pub fn joints(b: &BodyState, stature: f64) -> [[f64; 3]; KINECT_JOINTS] {
     let h = stature;
@@ -307,24 +328,7 @@ pub fn joints(b: &BodyState, stature: f64) -> [[f64; 3]; KINECT_JOINTS] {
         j[joint::SPINE] = p3(base, 0.47 + 0.1 * h);
         j[joint::SHOULDER_CENTER] = p3(base, 0.47 + 0.3 * h);
         j[joint::HEAD] = p3(add(base, fwd(yhead), 0.03), 0.47 + 0.41 * h);
-        for (side, hip, knee, ankle, foot, leg) in [
-            (
-                1.0,
-                joint::HIP_LEFT,
-                joint::KNEE_LEFT,
-                joint::ANKLE_LEFT,
-                joint::FOOT_LEFT,
-                0,
-            ),
-            (
-                -1.0,
-                joint::HIP_RIGHT,
-                joint::KNEE_RIGHT,
-                joint::ANKLE_RIGHT,
-                joint::FOOT_RIGHT,
-                1,
-            ),
-        ] {
+        for (side, hip, knee, ankle, foot, leg) in LEG_JOINTS {
             j[hip] = p3(add(base, left(yh), side * 0.085 * h), 0.47);
             j[knee] = p3(add(add(base, fwd(ys), 0.3 * h), left(ys), side * 0.1), 0.5);
             j[ankle] = p3(b.legs[leg], 0.08);
@@ -336,24 +340,7 @@ pub fn joints(b: &BodyState, stature: f64) -> [[f64; 3]; KINECT_JOINTS] {
         j[joint::SPINE] = p3(base, 0.62 * h);
         j[joint::SHOULDER_CENTER] = p3(base, 0.81 * h);
         j[joint::HEAD] = p3(add(base, fwd(yhead), 0.03), 0.93 * h);
-        for (side, hip, knee, ankle, foot, leg) in [
-            (
-                1.0,
-                joint::HIP_LEFT,
-                joint::KNEE_LEFT,
-                joint::ANKLE_LEFT,
-                joint::FOOT_LEFT,
-                0,
-            ),
-            (
-                -1.0,
-                joint::HIP_RIGHT,
-                joint::KNEE_RIGHT,
-                joint::ANKLE_RIGHT,
-                joint::FOOT_RIGHT,
-                1,
-            ),
-        ] {
+        for (side, hip, knee, ankle, foot, leg) in LEG_JOINTS {
             j[hip] = p3(add(base, left(yh), side * 0.085 * h), 0.52 * h);
             let hipxy = [j[hip][0], j[hip][1]];
             let knee_xy = [
