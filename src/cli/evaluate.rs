@@ -178,18 +178,28 @@ fn run_faces(args: FacesEvalArgs) -> anyhow::Result<Outcome> {
         return print_json(&ev);
     }
     println!(
-        "faces on {} ({} sessions), min size {} px",
+        "faces on {} ({} sessions), min size {} px, range check {}",
         ev.dir.display(),
         ev.sessions.len(),
-        params.min_size_px
+        params.min_size_px,
+        if params.range_check { "on" } else { "off" }
     );
     println!(
-        "\n{:<16} {:>7} {:>9} {:>6} {:>7} {:>6} {:>9} {:>9} {:>8}",
-        "", "frames", "eligible", "found", "recall", "fp", "fp/100fr", "centre px", "size err"
+        "\n{:<16} {:>7} {:>9} {:>6} {:>7} {:>6} {:>9} {:>9} {:>8} {:>8}",
+        "",
+        "frames",
+        "eligible",
+        "found",
+        "recall",
+        "fp",
+        "fp/100fr",
+        "centre px",
+        "size err",
+        "dropped"
     );
     let row = |name: &str, s: &engage::evaluate::faces::FaceScores| {
         println!(
-            "{:<16} {:>7} {:>9} {:>6} {:>7.3} {:>6} {:>9.2} {:>9.1} {:>8.3}",
+            "{:<16} {:>7} {:>9} {:>6} {:>7.3} {:>6} {:>9.2} {:>9.1} {:>8.3} {:>8}",
             name,
             s.frames,
             s.eligible_faces,
@@ -198,7 +208,8 @@ fn run_faces(args: FacesEvalArgs) -> anyhow::Result<Outcome> {
             s.false_positives,
             s.false_positives_per_100_frames,
             s.median_centre_error_px,
-            s.median_size_error
+            s.median_size_error,
+            s.range_dropped
         )
     };
     for (id, s) in &ev.sessions {

@@ -6,6 +6,8 @@
 //! first). Recall counts the faces the detector is meant to find: frontal, at least the
 //! minimum size, and wholly inside the frame. A false positive is a detection that matches no
 //! true face at all (a detection of a turned or cut face is neither a hit nor a false alarm).
+//! Detections are the extractor's: OpenCV's boxes less those the range check drops (set
+//! `range_check = false` in the parameters to score the bare cascade).
 
 use std::path::{Path, PathBuf};
 
@@ -14,6 +16,8 @@ use serde::Serialize;
 
 use crate::recording::msgs::{CompressedImage, Image};
 use crate::recording::{Recording, RecordingError, Topics};
+use crate::sensors::face::extractor::range_evidence;
+use crate::sensors::face::range::RangeIndex;
 use crate::sensors::face::{
     decode_compressed, decode_image, Detection, FaceError, FaceExtractor, FaceParams, GrayImage,
 };
@@ -50,6 +54,8 @@ pub struct FaceScores {
     pub median_size_error: f64,
     /// Frames that could not be decoded (counted skips).
     pub skipped_frames: u64,
+    /// Boxes the range check dropped (not among `detections`).
+    pub range_dropped: u64,
 }
 
 /// The evaluation of a corpus: overall and per session.
@@ -194,7 +200,7 @@ pub fn evaluate_faces(dir: &Path, params: &FaceParams) -> Result<FaceEvaluation,
     let ex = FaceExtractor::new(params.clone())?;
     let (mut all_frames, mut all_truth) = (Vec::new(), Vec::new());
     let mut sessions = Vec::new();
-    let mut skipped_all = 0;
+    let (mut skipped_all, mut dropped_all) = (0, 0);
     // Sessions are offset in time so that their frames never mix in the overall score.
     let mut offset = 0i64;
     for id in &ids {
@@ -228,6 +234,11 @@ pub fn evaluate_faces(dir: &Path, params: &FaceParams) -> Result<FaceEvaluation,
             &Topics::default(),
         )?;
         let topics = rec.topics().clone();
+        let (camera, ranges) = if params.range_check {
+            range_evidence(&rec, None)?
+        } else {
+            (Default::default(), RangeIndex::default())
+        };
         let decoded: Vec<(i64, Result<GrayImage, FaceError>)> =
             if let Some(f) = rec.read::<Image>(&topics.rgb, |m| m.header.stamp_nanos)? {
                 f.par_iter()
@@ -245,16 +256,22 @@ pub fn evaluate_faces(dir: &Path, params: &FaceParams) -> Result<FaceEvaluation,
                 Vec::new()
             };
         let skipped = decoded.iter().filter(|(_, r)| r.is_err()).count() as u64;
-        let frames: Vec<(i64, usize, usize, Vec<Detection>)> = decoded
+        let checked: Vec<((i64, usize, usize, Vec<Detection>), usize)> = decoded
             .into_par_iter()
             .filter_map(|(t, r)| {
-                r.ok()
-                    .map(|img| (t, img.width, img.height, ex.detect(&img)))
+                r.ok().map(|img| {
+                    let (found, dropped) = ex.faces(&img, camera, ranges.at(t));
+                    ((t, img.width, img.height, found), dropped)
+                })
             })
             .collect();
+        let dropped = checked.iter().map(|c| c.1 as u64).sum::<u64>();
+        let frames: Vec<_> = checked.into_iter().map(|c| c.0).collect();
         let mut s = score(&frames, &truth, params.min_size_px as f64);
         s.skipped_frames = skipped;
+        s.range_dropped = dropped;
         skipped_all += skipped;
+        dropped_all += dropped;
         sessions.push((id.clone(), s));
         let span = frames
             .iter()
@@ -269,6 +286,7 @@ pub fn evaluate_faces(dir: &Path, params: &FaceParams) -> Result<FaceEvaluation,
     }
     let mut overall = score(&all_frames, &all_truth, params.min_size_px as f64);
     overall.skipped_frames = skipped_all;
+    overall.range_dropped = dropped_all;
     Ok(FaceEvaluation {
         dir: dir.to_path_buf(),
         params: params.clone(),

@@ -101,7 +101,11 @@ pub fn extract_recording(
     }
     let mut topics: Vec<String> = enabled
         .iter()
-        .flat_map(|e| e.topics(&cfg.topics))
+        .flat_map(|e| {
+            let mut v = e.topics(&cfg.topics);
+            v.extend(e.context_topics(&cfg.topics));
+            v
+        })
         .filter(|t| rec.has_topic(t))
         .collect();
     topics.sort();

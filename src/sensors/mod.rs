@@ -36,6 +36,10 @@ pub trait Extractor: Sync {
     /// Topics this extractor reads. It runs when any of them other than `/tf_static`,
     /// `/odom` and the audio format channel is present.
     fn topics(&self, topics: &Topics) -> Vec<String>;
+    /// Other sensors' topics it also reads, which do not by themselves make it run.
+    fn context_topics(&self, _topics: &Topics) -> Vec<String> {
+        Vec::new()
+    }
     /// Runs on the raw messages of its topics (read in one pass by the caller).
     fn extract(
         &self,

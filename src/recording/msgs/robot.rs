@@ -92,6 +92,19 @@ impl Transform {
             p[2] + qw * t[2] + u[2] + self.translation[2],
         ]
     }
+    /// Inverse of [`Transform::apply`]: a point of the parent frame in the child frame.
+    pub fn apply_inverse(&self, p: [f64; 3]) -> [f64; 3] {
+        let [x, y, z, w] = self.rotation;
+        let conjugate = Transform {
+            translation: [0.0; 3],
+            rotation: [-x, -y, -z, w],
+        };
+        conjugate.apply([
+            p[0] - self.translation[0],
+            p[1] - self.translation[1],
+            p[2] - self.translation[2],
+        ])
+    }
 }
 
 /// `geometry_msgs/msg/TransformStamped`.

@@ -76,3 +76,37 @@ fn transform_yaw_rotates_points() {
     assert!((p[0] - 1.0).abs() < 1e-12 && (p[1] - 1.0).abs() < 1e-12);
     assert!((t.yaw() - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
 }
+
+#[test]
+fn transform_inverse_undoes_a_tilted_pose() {
+    // yaw 0.7 rad then pitch 0.3 rad, as a tilted camera
+    let (hy, hp) = (0.35f64, 0.15f64);
+    let (qy, qp) = (
+        [0.0, 0.0, hy.sin(), hy.cos()],
+        [0.0, hp.sin(), 0.0, hp.cos()],
+    );
+    let mul = |a: [f64; 4], b: [f64; 4]| {
+        [
+            a[3] * b[0] + a[0] * b[3] + a[1] * b[2] - a[2] * b[1],
+            a[3] * b[1] - a[0] * b[2] + a[1] * b[3] + a[2] * b[0],
+            a[3] * b[2] + a[0] * b[1] - a[1] * b[0] + a[2] * b[3],
+            a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2],
+        ]
+    };
+    let t = Transform {
+        translation: [0.2, -0.1, 1.1],
+        rotation: mul(qy, qp),
+    };
+    let p = [2.0, 0.5, -0.3];
+    let back = t.apply_inverse(t.apply(p));
+    for k in 0..3 {
+        assert!((back[k] - p[k]).abs() < 1e-12);
+    }
+    // the camera's own axis points along its yaw in the robot frame
+    let ahead = t.apply([1.0, 0.0, 0.0]);
+    assert!(((ahead[1] + 0.1).atan2(ahead[0] - 0.2) - 0.7).abs() < 1e-12);
+    assert!((ahead[2] - 1.1 + 0.3f64.sin()).abs() < 1e-12);
+    assert!((t.apply_inverse([0.2, -0.1, 1.1]))
+        .iter()
+        .all(|c| c.abs() < 1e-12));
+}

@@ -3,6 +3,8 @@
 //! and for each face `face_x`, `face_y` (pixels from the image centre, x right, y up) and
 //! `face_size` (box side), largest face first, with the face centre's bearing in the robot
 //! frame from a pinhole model of the camera turned by the `kinect` pose of `/tf_static`.
+//! Boxes too large for anything the laser or the skeletons show at their bearing are dropped
+//! (see [`super::range`]).
 
 use std::collections::HashMap;
 
@@ -11,11 +13,13 @@ use rayon::prelude::*;
 use super::cascade::Cascade;
 use super::detect::{detect_multi_scale, Detection};
 use super::pyramid::{ChannelOrder, GrayImage};
+use super::range::{plausible, CameraModel, FrameEvidence, RangeIndex};
 use super::{FaceError, FaceParams};
 use crate::frames::{Person, Sample, SensorStream, Skip};
-use crate::recording::msgs::{CompressedImage, Image};
+use crate::recording::msgs::{CompressedImage, Image, Skeletons, Transform};
 use crate::recording::topics::frame;
-use crate::recording::{RawMessage, Recording, Stamped, Topics};
+use crate::recording::{RawMessage, Recording, RecordingError, Stamped, Topics};
+use crate::sensors::body::pose_in_robot;
 use crate::sensors::{Extractor, SensorError};
 
 /// Scene and person columns of the stream.
@@ -41,42 +45,84 @@ impl FaceExtractor {
         Ok(Self { params, cascade })
     }
 
-    /// Faces of one gray frame, largest first.
+    /// Faces of one gray frame, largest first, as OpenCV finds them.
     pub fn detect(&self, img: &GrayImage) -> Vec<Detection> {
         detect_multi_scale(self.cascade, img, &self.params.scan())
     }
 
-    /// The stream of decoded frames; `camera_yaw_rad` is the camera's yaw on the robot.
-    /// Frames that cannot be used are counted skips naming why.
+    /// Faces of one gray frame taken by a camera at `camera_pose` on the robot, without the
+    /// boxes the range check drops (when it is on), and how many it dropped.
+    pub fn faces(
+        &self,
+        img: &GrayImage,
+        camera_pose: Transform,
+        seen: FrameEvidence<'_>,
+    ) -> (Vec<Detection>, usize) {
+        let mut found = self.detect(img);
+        if !self.params.range_check {
+            return (found, 0);
+        }
+        let camera = CameraModel::new(img.width, self.params.hfov_deg, camera_pose);
+        let before = found.len();
+        found.retain(|d| plausible(&d.rect, img.width, img.height, &camera, seen, &self.params));
+        let dropped = before - found.len();
+        (found, dropped)
+    }
+
+    /// The stream of decoded frames from a camera at `camera_pose` on the robot, with the
+    /// range sensors' `ranges` for the range check. Frames that cannot be used are counted
+    /// skips naming why.
     pub fn stream<F: Sync>(
         &self,
         frames: &[Stamped<F>],
         to_gray: impl Fn(&F) -> Result<GrayImage, FaceError> + Sync,
-        camera_yaw_rad: f64,
+        camera_pose: Transform,
+        ranges: &RangeIndex,
     ) -> SensorStream {
         let stride = self.params.frame_stride.max(1) as usize;
-        let results: Vec<(i64, Result<Sample, String>)> = frames
+        let results: Vec<(i64, Result<(Sample, usize), String>)> = frames
             .par_iter()
             .step_by(stride)
             .map(|f| {
                 let r = to_gray(&f.msg)
-                    .map(|img| self.sample(f.time_nanos, &img, camera_yaw_rad))
+                    .map(|img| {
+                        let (found, dropped) =
+                            self.faces(&img, camera_pose, ranges.at(f.time_nanos));
+                        (
+                            self.sample(f.time_nanos, &img, &found, camera_pose.yaw()),
+                            dropped,
+                        )
+                    })
                     .map_err(|e| e.to_string());
                 (f.time_nanos, r)
             })
             .collect();
         let mut out = SensorStream::new("face", &SCENE_COLUMNS, &PERSON_COLUMNS);
+        let mut dropped_all = 0;
         for (time_nanos, r) in results {
             match r {
-                Ok(s) => out.samples.push(s),
+                Ok((s, dropped)) => {
+                    out.samples.push(s);
+                    dropped_all += dropped;
+                }
                 Err(reason) => out.skipped.push(Skip { time_nanos, reason }),
             }
         }
+        tracing::info!(
+            frames = out.samples.len(),
+            dropped = dropped_all,
+            "face boxes too large for the range sensors dropped"
+        );
         out
     }
 
-    fn sample(&self, time_nanos: i64, img: &GrayImage, camera_yaw_rad: f64) -> Sample {
-        let faces = self.detect(img);
+    fn sample(
+        &self,
+        time_nanos: i64,
+        img: &GrayImage,
+        faces: &[Detection],
+        camera_yaw_rad: f64,
+    ) -> Sample {
         let (w, h) = (img.width as f64, img.height as f64);
         let people = faces
             .iter()
@@ -104,6 +150,40 @@ impl FaceExtractor {
             people,
         }
     }
+}
+
+/// The camera's pose on the robot (the `kinect` frame of `/tf_static`) and the laser scans and
+/// skeletons of `raw` (read from the recording when `raw` lacks them) for the range check.
+pub fn range_evidence(
+    recording: &Recording,
+    raw: Option<&HashMap<String, Vec<RawMessage>>>,
+) -> Result<(Transform, RangeIndex), RecordingError> {
+    let topics = recording.topics().clone();
+    let transforms = recording.static_transforms()?;
+    let camera = pose_in_robot(&transforms, frame::KINECT);
+    let laser = pose_in_robot(&transforms, frame::LASER);
+    let read = |topic: &str| -> Result<Vec<RawMessage>, RecordingError> {
+        if !recording.has_topic(topic) {
+            return Ok(Vec::new());
+        }
+        match raw.and_then(|r| r.get(topic)) {
+            Some(v) => Ok(v.clone()),
+            None => Ok(recording
+                .read_raw(&[topic])?
+                .remove(topic)
+                .unwrap_or_default()),
+        }
+    };
+    let scans = recording.decode_laser(&read(&topics.laser)?)?;
+    let skeletons_raw = read(&topics.skeletons)?;
+    let skeletons = if skeletons_raw.is_empty() {
+        Vec::new()
+    } else {
+        recording.decode(&topics.skeletons, &skeletons_raw, |m: &Skeletons| {
+            m.header.stamp_nanos
+        })?
+    };
+    Ok((camera, RangeIndex::new(&scans, laser, &skeletons, camera)))
 }
 
 /// Bearing in the robot frame (radians, counter-clockwise positive) of a point `face_x_px`
@@ -191,30 +271,43 @@ impl Extractor for FaceExtractor {
         vec![topics.rgb.clone(), topics.rgb_compressed.clone()]
     }
 
+    fn context_topics(&self, topics: &Topics) -> Vec<String> {
+        if self.params.range_check {
+            vec![topics.laser.clone(), topics.skeletons.clone()]
+        } else {
+            Vec::new()
+        }
+    }
+
     fn extract(
         &self,
         recording: &Recording,
         raw: &HashMap<String, Vec<RawMessage>>,
     ) -> Result<Vec<SensorStream>, SensorError> {
         let topics = recording.topics();
-        let yaw = recording
-            .static_transforms()?
-            .iter()
-            .find(|t| t.child_frame_id == frame::KINECT)
-            .map_or(0.0, |t| t.transform.yaw());
         let empty = Vec::new();
         let raw_rgb = raw.get(&topics.rgb).unwrap_or(&empty);
         let raw_jpeg = raw.get(&topics.rgb_compressed).unwrap_or(&empty);
+        let evidence = || -> Result<(Transform, RangeIndex), SensorError> {
+            if self.params.range_check {
+                Ok(range_evidence(recording, Some(raw))?)
+            } else {
+                let camera = pose_in_robot(&recording.static_transforms()?, frame::KINECT);
+                Ok((camera, RangeIndex::default()))
+            }
+        };
         let stream = if !raw_rgb.is_empty() {
             let frames =
                 recording.decode(&topics.rgb, raw_rgb, |m: &Image| m.header.stamp_nanos)?;
-            self.stream(&frames, decode_image, yaw)
+            let (camera, ranges) = evidence()?;
+            self.stream(&frames, decode_image, camera, &ranges)
         } else if !raw_jpeg.is_empty() {
             let frames =
                 recording.decode(&topics.rgb_compressed, raw_jpeg, |m: &CompressedImage| {
                     m.header.stamp_nanos
                 })?;
-            self.stream(&frames, decode_compressed, yaw)
+            let (camera, ranges) = evidence()?;
+            self.stream(&frames, decode_compressed, camera, &ranges)
         } else {
             SensorStream::new("face", &SCENE_COLUMNS, &PERSON_COLUMNS)
         };
@@ -303,7 +396,12 @@ mod tests {
                 msg: image("rgba8", 40, 40, vec![128; 6400]),
             },
         ];
-        let s = ex.stream(&frames, decode_image, 0.0);
+        let s = ex.stream(
+            &frames,
+            decode_image,
+            Transform::default(),
+            &RangeIndex::default(),
+        );
         assert_eq!(s.samples.len(), 1);
         assert_eq!(s.samples[0].scene, vec![0.0]);
         assert_eq!(s.skipped.len(), 1);

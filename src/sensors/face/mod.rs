@@ -7,6 +7,8 @@
 //! - [`pyramid`]: gray conversion and OpenCV-exact down-scaling;
 //! - [`integral`]: integral images;
 //! - [`detect`]: the multi-scale scan; [`group`]: OpenCV's neighbour grouping;
+//! - [`range`]: drops boxes too large to be a face at any distance the laser or the skeleton
+//!   tracker sees at their bearing (extraction only; `engage faces` reports what OpenCV would);
 //! - [`extractor`]: the `face` extractor (features `face_x`, `face_y`, `face_size`, `nb_faces`).
 
 pub mod cascade;
@@ -16,6 +18,7 @@ pub mod extractor;
 pub mod group;
 pub mod integral;
 pub mod pyramid;
+pub mod range;
 
 use serde::{Deserialize, Serialize};
 
@@ -91,6 +94,17 @@ pub struct FaceParams {
     pub frame_stride: u32,
     /// Horizontal field of view of the RGB camera, degrees (Kinect v1: 62). Default 62.
     pub hfov_deg: f64,
+    /// Drop boxes too large to be a face at every distance the laser and the skeletons show
+    /// at their bearing (see [`range`]). Default true.
+    pub range_check: bool,
+    /// Largest side of a real face's box, metres, for the range check. Default 0.25: the
+    /// cascade's box on an adult face is about 0.18 m (2.9 inter-pupillary distances of
+    /// 63 mm); 0.25 m allows for large heads and for faces seen slightly from below.
+    pub max_face_box_m: f64,
+    /// How much nearer a face may be than what the range sensors see below it, metres, for a
+    /// person leaning forward, seated with the legs ahead, or moving between a scan and a
+    /// frame. Default 0.5.
+    pub range_margin_m: f64,
 }
 
 impl Default for FaceParams {
@@ -102,6 +116,9 @@ impl Default for FaceParams {
             max_size_px: None,
             frame_stride: 1,
             hfov_deg: 62.0,
+            range_check: true,
+            max_face_box_m: 0.25,
+            range_margin_m: 0.5,
         }
     }
 }
@@ -131,6 +148,18 @@ impl FaceParams {
             return bad(format!(
                 "hfov_deg = {} (must be in (0, 180))",
                 self.hfov_deg
+            ));
+        }
+        if !(self.max_face_box_m > 0.0 && self.max_face_box_m.is_finite()) {
+            return bad(format!(
+                "max_face_box_m = {} (must be > 0)",
+                self.max_face_box_m
+            ));
+        }
+        if !(self.range_margin_m >= 0.0 && self.range_margin_m.is_finite()) {
+            return bad(format!(
+                "range_margin_m = {} (must be >= 0)",
+                self.range_margin_m
             ));
         }
         Ok(())
