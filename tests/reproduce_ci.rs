@@ -1,6 +1,7 @@
 //! CI reproduces the paper on a small simulated corpus (`experiments/ci.toml`) and checks
 //! the outputs: every table and figure present, rates within [0, 1], confusion matrices that
-//! sum to the fold sizes, LaTeX that parses, images that decode, and the same bytes twice.
+//! sum to the fold sizes, LaTeX that parses, images that decode, and the same bytes twice;
+//! and, on the same corpus, the face extractor's recall and false alarms against the truth.
 
 use std::path::Path;
 use std::process::Command;
@@ -176,6 +177,22 @@ fn ci_reproduction_writes_every_table_and_figure() {
         }
     }
     assert!(checked >= 10, "checked {checked} fold confusion matrices");
+
+    // the extractor's faces (range check on) against the simulator's truth
+    let faces = Command::new(env!("CARGO_BIN_EXE_engage"))
+        .args(["-q", "evaluate", "faces", "--json", "--corpus"])
+        .arg(&corpus)
+        .output()
+        .unwrap();
+    assert!(faces.status.success(), "evaluate faces: {faces:?}");
+    let v: serde_json::Value = serde_json::from_slice(&faces.stdout).unwrap();
+    let all = &v["overall"];
+    assert!(all["eligible_faces"].as_u64().unwrap() >= 20, "{all}");
+    assert!(all["recall"].as_f64().unwrap() >= 0.9, "{all}");
+    assert!(
+        all["false_positives_per_100_frames"].as_f64().unwrap() <= 1.0,
+        "{all}"
+    );
 
     // deterministic: the same config gives byte-identical tables
     let again = dir.path().join("again");
