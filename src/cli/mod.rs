@@ -18,6 +18,7 @@ mod faces;
 mod inspect;
 mod kmeans;
 mod label;
+mod laser;
 mod merge;
 mod mrmr;
 mod reproduce;
@@ -76,6 +77,8 @@ pub enum Command {
     Audio(audio::AudioArgs),
     /// Print the body-pose features (segments, torques, distance) of Kinect skeletons from a CSV file or a recording.
     Body(body::BodyArgs),
+    /// Print the pedestrians the laser tracker follows in a recording or a CARMEN log.
+    Laser(laser::LaserArgs),
     /// Join tables with the same columns (per-session or per-job outputs).
     Merge(merge::MergeArgs),
     /// Print the feature catalogue and the label set.
@@ -158,6 +161,7 @@ pub fn dispatch(ctx: &Context, command: Command) -> anyhow::Result<Outcome> {
         Command::Audio(a) => audio::run(ctx, a),
         Command::Faces(a) => faces::run(ctx, a),
         Command::Body(a) => body::run(ctx, a),
+        Command::Laser(a) => laser::run(ctx, a),
         Command::Completions(a) => completions::run(ctx, a),
         Command::Cv(a) => cv::run(ctx, a),
         Command::Evaluate(a) => evaluate::run(ctx, a),

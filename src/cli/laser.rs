@@ -1,0 +1,295 @@
+//! `engage laser FILE...`: the pedestrians the laser extractor tracks, per scan and person,
+//! as CSV or JSON, for checking the tracker on one's own scans: a recording's laser topic
+//! (MCAP or ROS 1 bag, with its `/tf_static` mount and `/odom`) or a CARMEN log
+//! (`ROBOTLASER`, `RAWLASER`, `FLASER`/`RLASER` and `ODOM` lines).
+
+use std::collections::BTreeSet;
+use std::io::Read as _;
+use std::path::{Path, PathBuf};
+
+use anyhow::Context as _;
+use clap::Args;
+use engage::frames::SensorStream;
+use engage::recording::carmen::{looks_like_carmen, read_carmen};
+use engage::recording::{Recording, Topics};
+use engage::sensors::laser::{track_scans, LaserExtractor, LaserParams, PERSON_COLUMNS};
+use engage::sensors::Extractor as _;
+
+use super::{Context, Outcome};
+
+#[derive(Debug, Args, PartialEq)]
+pub struct LaserArgs {
+    /// Recordings (.mcap, ROS 1 .bag) or CARMEN logs, told apart by their content. Output: one
+    /// row per scan and pedestrian with the catalogue's laser features (robot frame, metres,
+    /// m/s, m/s²) and the bearing in degrees (counter-clockwise from ahead).
+    #[arg(required = true)]
+    pub files: Vec<PathBuf>,
+    /// Print JSON instead of CSV.
+    #[arg(long)]
+    pub json: bool,
+    /// Laser topic of recordings.
+    #[arg(long, default_value = "/scan")]
+    pub topic: String,
+    /// Odometry topic of recordings (absent: a robot standing still).
+    #[arg(long, default_value = "/odom")]
+    pub odom_topic: String,
+    /// Static transforms of recordings (the laser's mount on the robot).
+    #[arg(long, default_value = "/tf_static")]
+    pub tf_topic: String,
+    /// The laser message of CARMEN logs (default: the first laser message of the file).
+    #[arg(long)]
+    pub carmen_laser: Option<String>,
+    /// Laser tracking parameters (TOML, the fields of `[laser]`; corpus-schema/laser.md).
+    #[arg(long)]
+    pub params: Option<PathBuf>,
+}
+
+/// The first bytes of `path`, to tell its format.
+fn head(path: &Path) -> anyhow::Result<Vec<u8>> {
+    let mut head = vec![0u8; 4096];
+    let mut f = std::fs::File::open(path).with_context(|| format!("reading {}", path.display()))?;
+    let n = f
+        .read(&mut head)
+        .with_context(|| format!("reading {}", path.display()))?;
+    head.truncate(n);
+    Ok(head)
+}
+
+/// Tracks the pedestrians of one file; also names its format.
+fn track(
+    path: &Path,
+    args: &LaserArgs,
+    params: &LaserParams,
+) -> anyhow::Result<(SensorStream, String)> {
+    let head = head(path)?;
+    if head.starts_with(b"\x89MCAP") || head.starts_with(b"#ROSBAG V2.0") {
+        let topics = Topics {
+            laser: args.topic.clone(),
+            odom: args.odom_topic.clone(),
+            tf_static: args.tf_topic.clone(),
+            ..Topics::default()
+        };
+        let rec = Recording::open(path, &topics)?;
+        if !rec.has_topic(&topics.laser) {
+            anyhow::bail!("{}: no channel {}", path.display(), topics.laser);
+        }
+        let extractor = LaserExtractor {
+            params: params.clone(),
+        };
+        let wanted: Vec<&str> = [&topics.laser, &topics.odom, &topics.tf_static]
+            .into_iter()
+            .filter(|t| rec.has_topic(t))
+            .map(String::as_str)
+            .collect();
+        let raw = rec.read_raw(&wanted)?;
+        let mut streams = extractor
+            .extract(&rec, &raw)
+            .with_context(|| format!("tracking {}", path.display()))?;
+        let format = if head.starts_with(b"\x89MCAP") {
+            "mcap"
+        } else {
+            "bag"
+        };
+        Ok((streams.remove(0), format.into()))
+    } else if looks_like_carmen(&head) {
+        let log = read_carmen(path, args.carmen_laser.as_deref())?;
+        let stream = track_scans(&log.scans, log.mount.as_ref(), &log.odom, params)
+            .with_context(|| format!("tracking {}", path.display()))?;
+        Ok((stream, format!("carmen {}", log.laser)))
+    } else {
+        anyhow::bail!(
+            "{}: neither a recording (MCAP, ROS 1 bag) nor a CARMEN log",
+            path.display()
+        )
+    }
+}
+
+fn seconds(t: i64) -> f64 {
+    t as f64 / 1e9
+}
+
+fn header() -> String {
+    let mut h = vec!["file", "time_s", "nb_pedestrians"];
+    h.extend(PERSON_COLUMNS);
+    h.push("bearing_deg");
+    h.join(",")
+}
+
+/// Rows of one stream: (time, nb_pedestrians, values..., bearing in degrees).
+fn rows(stream: &SensorStream) -> Vec<(i64, usize, Vec<f64>, f64)> {
+    stream
+        .samples
+        .iter()
+        .flat_map(|s| {
+            s.people.iter().map(move |p| {
+                (
+                    s.time_nanos,
+                    s.people.len(),
+                    p.values.clone(),
+                    p.bearing_rad.map_or(f64::NAN, f64::to_degrees),
+                )
+            })
+        })
+        .collect()
+}
+
+fn distinct_ids(stream: &SensorStream) -> usize {
+    let ids: BTreeSet<i64> = stream
+        .samples
+        .iter()
+        .flat_map(|s| s.people.iter().map(|p| p.id))
+        .collect();
+    ids.len()
+}
+
+fn json_file(path: &Path, format: &str, stream: &SensorStream) -> serde_json::Value {
+    let rows: Vec<serde_json::Value> = rows(stream)
+        .into_iter()
+        .map(|(t, n, values, bearing)| {
+            let mut m = serde_json::Map::new();
+            m.insert("time_s".into(), seconds(t).into());
+            m.insert("nb_pedestrians".into(), n.into());
+            for (name, v) in PERSON_COLUMNS.iter().zip(values) {
+                m.insert(name.to_string(), v.into());
+            }
+            m.insert("bearing_deg".into(), bearing.into());
+            m.into()
+        })
+        .collect();
+    serde_json::json!({
+        "file": path,
+        "format": format,
+        "scans": stream.samples.len() + stream.skipped.len(),
+        "pedestrians": distinct_ids(stream),
+        "skipped": stream.skipped.iter().map(|s| serde_json::json!({
+            "time_s": seconds(s.time_nanos), "reason": s.reason,
+        })).collect::<Vec<_>>(),
+        "rows": rows,
+    })
+}
+
+pub fn run(ctx: &Context, args: LaserArgs) -> anyhow::Result<Outcome> {
+    let params: LaserParams = match &args.params {
+        Some(p) => {
+            let text =
+                std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?;
+            toml::from_str(&text).with_context(|| format!("{}: laser parameters", p.display()))?
+        }
+        None => LaserParams::default(),
+    };
+    let pb = ctx.progress(args.files.len() as u64, "laser");
+    let (mut failed, mut scans, mut people, mut skipped) = (0, 0, 0, 0);
+    let mut json = Vec::new();
+    if !args.json {
+        println!("{}", header());
+    }
+    for path in &args.files {
+        pb.inc(1);
+        let (stream, format) = match track(path, &args, &params) {
+            Ok(s) => s,
+            Err(e) => {
+                pb.suspend(|| eprintln!("error: {e:#}"));
+                failed += 1;
+                continue;
+            }
+        };
+        const SHOWN: usize = 10;
+        pb.suspend(|| {
+            for s in stream.skipped.iter().take(SHOWN) {
+                eprintln!(
+                    "warning: {}: time_s {:.6}: scan skipped: {}",
+                    path.display(),
+                    seconds(s.time_nanos),
+                    s.reason
+                );
+            }
+            if stream.skipped.len() > SHOWN {
+                eprintln!(
+                    "warning: {}: {} more scans skipped",
+                    path.display(),
+                    stream.skipped.len() - SHOWN
+                );
+            }
+        });
+        scans += stream.samples.len() + stream.skipped.len();
+        people += distinct_ids(&stream);
+        skipped += stream.skipped.len();
+        if args.json {
+            json.push(json_file(path, &format, &stream));
+        } else {
+            let name = path.display().to_string().replace(',', "_");
+            let mut text = String::new();
+            for (t, n, values, bearing) in rows(&stream) {
+                text.push_str(&format!("{name},{:.6},{n}", seconds(t)));
+                for v in values {
+                    text.push_str(&format!(",{v}"));
+                }
+                text.push_str(&format!(",{bearing}\n"));
+            }
+            pb.suspend(|| print!("{text}"));
+        }
+    }
+    pb.finish_and_clear();
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&json)?);
+    }
+    if failed == args.files.len() {
+        anyhow::bail!("no file could be read");
+    }
+    if !ctx.quiet {
+        eprintln!(
+            "laser: {} file(s), {scans} scans, {people} pedestrian ids, {skipped} scans skipped{}",
+            args.files.len() - failed,
+            if failed > 0 {
+                format!(", {failed} file(s) not read")
+            } else {
+                String::new()
+            }
+        );
+    }
+    Ok(Outcome::from_warnings(failed + skipped))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cli::{Cli, Command};
+    use clap::Parser;
+
+    #[test]
+    fn parses_files_and_options() {
+        let cli = Cli::try_parse_from([
+            "engage",
+            "laser",
+            "a.bag",
+            "b.log",
+            "--json",
+            "--topic",
+            "/base_scan",
+            "--carmen-laser",
+            "FLASER",
+        ])
+        .unwrap();
+        assert_eq!(
+            cli.command,
+            Command::Laser(LaserArgs {
+                files: vec!["a.bag".into(), "b.log".into()],
+                json: true,
+                topic: "/base_scan".into(),
+                odom_topic: "/odom".into(),
+                tf_topic: "/tf_static".into(),
+                carmen_laser: Some("FLASER".into()),
+                params: None,
+            })
+        );
+        assert!(Cli::try_parse_from(["engage", "laser"]).is_err());
+    }
+
+    #[test]
+    fn csv_header_names_the_catalogue_columns() {
+        assert_eq!(
+            header(),
+            "file,time_s,nb_pedestrians,cible_id,cible_x,cible_y,cible_dx,cible_dy,cible_ddx,cible_ddy,cible_dist,feet_seen,bearing_deg"
+        );
+    }
+}
