@@ -109,7 +109,7 @@ pub fn pose_in_robot(transforms: &[TransformStamped], child: &str) -> Transform 
 }
 
 /// Composes child-to-parent transforms listed from the innermost outward.
-fn compose_chain(chain: &[Transform]) -> Transform {
+pub fn compose_chain(chain: &[Transform]) -> Transform {
     let mut acc = Transform::default();
     for t in chain {
         // acc maps child -> this transform's child frame; prepend t (outer).

@@ -58,21 +58,32 @@ pub const PERSON_COLUMNS: [&str; 9] = [
     "feet_seen",
 ];
 
-/// The laser's pose on the robot: the `/tf_static` transform whose child is the scans'
-/// frame id, else the one whose child is `laser`; `None` when absent (the laser frame is
-/// then the robot frame).
+/// The laser's pose on the robot from `/tf_static`: the transforms from the scans' frame id
+/// (else `laser`) up to `base_link` or `base_footprint`, or to the top of its chain, composed;
+/// `None` when neither frame is present (the laser frame is then the robot frame).
 pub fn laser_mount(transforms: &[TransformStamped], scan_frame_id: &str) -> Option<Transform> {
     let norm = |s: &str| s.trim_start_matches('/').to_string();
+    let parent_of = |child: &str| transforms.iter().find(|t| norm(&t.child_frame_id) == child);
     let want = norm(scan_frame_id);
-    transforms
-        .iter()
-        .find(|t| !want.is_empty() && norm(&t.child_frame_id) == want)
-        .or_else(|| {
-            transforms
-                .iter()
-                .find(|t| norm(&t.child_frame_id) == frame::LASER)
-        })
-        .map(|t| t.transform)
+    let mut cur = if !want.is_empty() && parent_of(&want).is_some() {
+        want
+    } else if parent_of(frame::LASER).is_some() {
+        frame::LASER.to_string()
+    } else {
+        return None;
+    };
+    let mut chain = Vec::new();
+    for _ in 0..16 {
+        if cur == frame::ROBOT || cur == "base_footprint" {
+            break;
+        }
+        let Some(t) = parent_of(&cur) else {
+            break;
+        };
+        chain.push(t.transform);
+        cur = norm(&t.header.frame_id);
+    }
+    Some(crate::sensors::body::compose_chain(&chain))
 }
 
 /// Scan-by-scan pedestrian tracker.

@@ -394,3 +394,44 @@ fn the_extractor_reads_a_recording() {
             .sum::<usize>()
     );
 }
+
+#[test]
+fn the_mount_composes_a_chain_of_static_transforms() {
+    let tf = |parent: &str, child: &str, t: Transform| TransformStamped {
+        header: Header::new(0, parent),
+        child_frame_id: child.into(),
+        transform: t,
+    };
+    // base_link -> laser_mount (0.3 m ahead, turned 90°) -> /hokuyo (0.1 m further along it)
+    let chain = vec![
+        tf(
+            "/laser_mount",
+            "/hokuyo",
+            Transform::from_xyz_yaw([0.1, 0.0, 0.0], 0.0),
+        ),
+        tf(
+            "base_link",
+            "laser_mount",
+            Transform::from_xyz_yaw([0.3, 0.0, 0.2], std::f64::consts::FRAC_PI_2),
+        ),
+    ];
+    let m = laser_mount(&chain, "hokuyo").unwrap();
+    assert!((m.translation[0] - 0.3).abs() < 1e-12 && (m.translation[1] - 0.1).abs() < 1e-12);
+    assert!((m.yaw() - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+    // a frame not in the tree: the conventional `laser` frame, else none
+    assert!(laser_mount(&chain, "front_scan").is_none());
+    let direct = vec![tf(
+        "base_link",
+        "laser",
+        Transform::from_xyz_yaw([0.1, 0.0, 0.2], 0.0),
+    )];
+    let m = laser_mount(&direct, "front_scan").unwrap();
+    assert!((m.translation[0] - 0.1).abs() < 1e-12);
+    // a chain that ends at base_footprint stops there
+    let footprint = vec![tf(
+        "base_footprint",
+        "laser",
+        Transform::from_xyz_yaw([0.2, 0.0, 0.2], 0.0),
+    )];
+    assert!((laser_mount(&footprint, "laser").unwrap().translation[0] - 0.2).abs() < 1e-12);
+}
