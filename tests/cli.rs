@@ -120,6 +120,54 @@ fn faces_turns_exif_rotated_photos_upright_like_opencv() {
     assert_eq!(sideways, 0, "{text}");
 }
 
+#[test]
+fn faces_reads_lossless_formats_as_opencv_does_with_the_same_boxes() {
+    // The same picture as PNG, BMP, PGM/PPM, GIF (gray, so its palette is exact) and TIFF.
+    let face = image::load_from_memory(include_bytes!(
+        "../src/sensors/face/testdata/astronaut_face_96.png"
+    ))
+    .unwrap()
+    .to_luma8();
+    let mut canvas = image::GrayImage::from_pixel(200, 180, image::Luma([120]));
+    image::imageops::overlay(&mut canvas, &face, 50, 40);
+    let dir = tempfile::tempdir().unwrap();
+    let mut boxes = Vec::new();
+    for (name, format) in [
+        ("a.png", image::ImageFormat::Png),
+        ("a.bmp", image::ImageFormat::Bmp),
+        ("a.pgm", image::ImageFormat::Pnm),
+        ("a.gif", image::ImageFormat::Gif),
+        ("a.tif", image::ImageFormat::Tiff),
+    ] {
+        let path = dir.path().join(name);
+        let img = if format == image::ImageFormat::Png || format == image::ImageFormat::Pnm {
+            image::DynamicImage::ImageLuma8(canvas.clone())
+        } else {
+            image::DynamicImage::ImageRgb8(
+                image::DynamicImage::ImageLuma8(canvas.clone()).to_rgb8(),
+            )
+        };
+        img.save_with_format(&path, format).unwrap();
+        let out = engage().arg("faces").arg(&path).output().unwrap();
+        assert!(
+            out.status.success(),
+            "{name}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let text = String::from_utf8_lossy(&out.stdout).to_string();
+        let rows: Vec<String> = text
+            .lines()
+            .skip(1)
+            .map(|l| l.split_once(',').unwrap().1.to_string())
+            .collect();
+        boxes.push((name, rows));
+    }
+    assert_eq!(boxes[0].1.len(), 1, "{boxes:?}");
+    for (name, b) in &boxes[1..] {
+        assert_eq!(b, &boxes[0].1, "{name} against PNG");
+    }
+}
+
 /// Body-local joint positions of a standing person: (person's right, up, forward) in metres
 /// and the segment whose yaw turns it (0 stance, 1 hips, 2 shoulders).
 const BODY_MODEL: [([f64; 3], usize); 20] = [

@@ -13,7 +13,7 @@ use super::{Context, Outcome};
 
 #[derive(Debug, Args, PartialEq)]
 pub struct FacesArgs {
-    /// Image files (PNG or JPEG).
+    /// Image files: JPEG, PNG, BMP, PGM/PPM/PBM, GIF or TIFF, told apart by their content.
     #[arg(required = true)]
     pub images: Vec<PathBuf>,
     /// Print JSON instead of CSV.
