@@ -9,7 +9,7 @@ use memmap2::Mmap;
 use super::bag::Bag;
 use super::msgs::{LaserScan, RosMessage, TfMessage, TransformStamped};
 use super::notes::{self, Note};
-use super::ros1::ros1_type_name;
+use super::ros1::{ros1_type_matches, ros1_type_name};
 use super::session::{SessionInfo, NOTES_METADATA, SESSION_METADATA};
 use super::topics::Topics;
 use super::RecordingError;
@@ -307,7 +307,7 @@ impl Recording {
             }),
             Some((name, _, enc)) if name == T::SCHEMA_NAME && enc == "cdr" => Ok(false),
             Some((name, _, enc))
-                if ros1_ok && enc == "ros1" && (*name == ros1_name || name == T::SCHEMA_NAME) =>
+                if ros1_ok && enc == "ros1" && ros1_type_matches(name, T::SCHEMA_NAME) =>
             {
                 Ok(true)
             }

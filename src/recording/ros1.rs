@@ -18,6 +18,15 @@ pub fn ros1_type_name(ros2: &str) -> String {
     ros2.replacen("/msg/", "/", 1)
 }
 
+/// Whether a ROS 1 channel's type `found` carries the ROS 2 type `ros2`: its ROS 1 name, the
+/// ROS 2 name itself, or an older ROS 1 type of the same layout (`tf/tfMessage`, which
+/// bags recorded with tf rather than tf2 carry on `/tf`).
+pub fn ros1_type_matches(found: &str, ros2: &str) -> bool {
+    found == ros1_type_name(ros2)
+        || found == ros2
+        || (ros2 == "tf2_msgs/msg/TFMessage" && found == "tf/tfMessage")
+}
+
 pub(crate) struct Ros1Reader<'a> {
     data: &'a [u8],
     pos: usize,
@@ -303,6 +312,15 @@ pub const LASER_SCAN_DEF: &str = "Header header\nfloat32 angle_min\nfloat32 angl
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn ros1_type_names_and_the_tf1_alias() {
+        assert!(ros1_type_matches("sensor_msgs/LaserScan", "sensor_msgs/msg/LaserScan"));
+        assert!(ros1_type_matches("sensor_msgs/msg/LaserScan", "sensor_msgs/msg/LaserScan"));
+        assert!(ros1_type_matches("tf/tfMessage", "tf2_msgs/msg/TFMessage"));
+        assert!(!ros1_type_matches("tf/tfMessage", "nav_msgs/msg/Odometry"));
+        assert!(!ros1_type_matches("sensor_msgs/MultiEchoLaserScan", "sensor_msgs/msg/LaserScan"));
+    }
 
     #[test]
     fn messages_round_trip_and_truncation_is_an_error() {
