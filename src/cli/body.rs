@@ -14,7 +14,7 @@ use engage::sensors::body::{
     read_skeleton_csv, BodyExtractor, BodyFeatures, BodyParams, Segment, POSE_COLUMNS,
 };
 
-use super::{Context, Outcome};
+use super::{finish_files, Context, Outcome};
 
 #[derive(Debug, Args, PartialEq)]
 pub struct BodyArgs {
@@ -233,23 +233,16 @@ pub fn run(ctx: &Context, args: BodyArgs) -> anyhow::Result<Outcome> {
         }
     }
     pb.finish_and_clear();
-    if args.json {
-        println!("{}", serde_json::to_string_pretty(&json)?);
-    }
-    if failed == args.files.len() {
-        anyhow::bail!("no file could be read");
-    }
-    if !ctx.quiet {
-        eprintln!(
-            "body: {} file(s), {total_frames} frames, {total_bodies} bodies, {total_skipped} skipped{}",
-            args.files.len() - failed,
-            if failed > 0 {
-                format!(", {failed} file(s) not read")
-            } else {
-                String::new()
-            }
-        );
-    }
+    finish_files(
+        ctx,
+        args.json.then_some(&json[..]),
+        args.files.len(),
+        failed,
+        &format!(
+            "body: {} file(s), {total_frames} frames, {total_bodies} bodies, {total_skipped} skipped",
+            args.files.len() - failed
+        ),
+    )?;
     Ok(Outcome::from_warnings(failed + total_skipped))
 }
 

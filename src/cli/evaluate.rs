@@ -4,12 +4,11 @@
 
 use std::path::PathBuf;
 
-use anyhow::Context as _;
 use clap::{Args, Subcommand};
 use engage::evaluate::laser::{evaluate_laser, LaserScores};
 use engage::sensors::laser::LaserParams;
 
-use super::{Context, Outcome};
+use super::{params_from_toml, Context, Outcome};
 
 #[derive(Debug, Args, PartialEq)]
 pub struct EvaluateArgs {
@@ -165,14 +164,8 @@ fn run_audio(args: CorpusEvalArgs) -> anyhow::Result<Outcome> {
 }
 
 fn run_faces(args: FacesEvalArgs) -> anyhow::Result<Outcome> {
-    let params: engage::sensors::face::FaceParams = match &args.params {
-        Some(p) => {
-            let text =
-                std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?;
-            toml::from_str(&text).with_context(|| format!("{}: face parameters", p.display()))?
-        }
-        None => Default::default(),
-    };
+    let params: engage::sensors::face::FaceParams =
+        params_from_toml(args.params.as_deref(), "face parameters")?;
     let ev = engage::evaluate::faces::evaluate_faces(&args.corpus, &params)?;
     if args.json {
         return print_json(&ev);
@@ -273,14 +266,7 @@ fn run_labels(args: LabelsEvalArgs) -> anyhow::Result<Outcome> {
 }
 
 fn run_laser(_ctx: &Context, args: LaserEvalArgs) -> anyhow::Result<Outcome> {
-    let params: LaserParams = match &args.params {
-        Some(p) => {
-            let text =
-                std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?;
-            toml::from_str(&text).with_context(|| format!("{}: laser parameters", p.display()))?
-        }
-        None => LaserParams::default(),
-    };
+    let params: LaserParams = params_from_toml(args.params.as_deref(), "laser parameters")?;
     if !(args.radius > 0.0 && args.gate > 0.0) {
         anyhow::bail!(
             "--radius {} and --gate {} must be positive",

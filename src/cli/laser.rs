@@ -15,7 +15,7 @@ use engage::recording::{Recording, Topics};
 use engage::sensors::laser::{track_scans, LaserExtractor, LaserParams, PERSON_COLUMNS};
 use engage::sensors::Extractor as _;
 
-use super::{Context, Outcome};
+use super::{finish_files, params_from_toml, Context, Outcome};
 
 #[derive(Debug, Args, PartialEq)]
 pub struct LaserArgs {
@@ -169,14 +169,7 @@ fn json_file(path: &Path, format: &str, stream: &SensorStream) -> serde_json::Va
 }
 
 pub fn run(ctx: &Context, args: LaserArgs) -> anyhow::Result<Outcome> {
-    let params: LaserParams = match &args.params {
-        Some(p) => {
-            let text =
-                std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?;
-            toml::from_str(&text).with_context(|| format!("{}: laser parameters", p.display()))?
-        }
-        None => LaserParams::default(),
-    };
+    let params: LaserParams = params_from_toml(args.params.as_deref(), "laser parameters")?;
     let pb = ctx.progress(args.files.len() as u64, "laser");
     let (mut failed, mut scans, mut people, mut skipped) = (0, 0, 0, 0);
     let mut json = Vec::new();
@@ -230,23 +223,16 @@ pub fn run(ctx: &Context, args: LaserArgs) -> anyhow::Result<Outcome> {
         }
     }
     pb.finish_and_clear();
-    if args.json {
-        println!("{}", serde_json::to_string_pretty(&json)?);
-    }
-    if failed == args.files.len() {
-        anyhow::bail!("no file could be read");
-    }
-    if !ctx.quiet {
-        eprintln!(
-            "laser: {} file(s), {scans} scans, {people} pedestrian ids, {skipped} scans skipped{}",
-            args.files.len() - failed,
-            if failed > 0 {
-                format!(", {failed} file(s) not read")
-            } else {
-                String::new()
-            }
-        );
-    }
+    finish_files(
+        ctx,
+        args.json.then_some(&json[..]),
+        args.files.len(),
+        failed,
+        &format!(
+            "laser: {} file(s), {scans} scans, {people} pedestrian ids, {skipped} scans skipped",
+            args.files.len() - failed
+        ),
+    )?;
     Ok(Outcome::from_warnings(failed + skipped))
 }
 

@@ -134,6 +134,47 @@ impl Context {
     }
 }
 
+/// Parameters of type `T` from a TOML file holding the fields of their config table, or the
+/// defaults without a file; `what` names them in errors.
+pub fn params_from_toml<T: serde::de::DeserializeOwned + Default>(
+    path: Option<&std::path::Path>,
+    what: &str,
+) -> anyhow::Result<T> {
+    use anyhow::Context as _;
+    let Some(p) = path else {
+        return Ok(T::default());
+    };
+    let text = std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?;
+    toml::from_str(&text).with_context(|| format!("{}: {what}", p.display()))
+}
+
+/// Ends a command over several input files: prints the JSON documents gathered (when there
+/// are any to print), fails when no file could be read, and otherwise reports `summary` and
+/// the files not read on stderr.
+pub fn finish_files(
+    ctx: &Context,
+    json: Option<&[serde_json::Value]>,
+    files: usize,
+    failed: usize,
+    summary: &str,
+) -> anyhow::Result<()> {
+    if let Some(j) = json {
+        println!("{}", serde_json::to_string_pretty(j)?);
+    }
+    if failed == files {
+        anyhow::bail!("no file could be read");
+    }
+    if !ctx.quiet {
+        let not_read = if failed > 0 {
+            format!(", {failed} file(s) not read")
+        } else {
+            String::new()
+        };
+        eprintln!("{summary}{not_read}");
+    }
+    Ok(())
+}
+
 pub fn init_logging(verbose: u8, quiet: bool) {
     let level = if quiet {
         "error"

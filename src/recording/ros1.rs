@@ -315,11 +315,20 @@ mod tests {
 
     #[test]
     fn ros1_type_names_and_the_tf1_alias() {
-        assert!(ros1_type_matches("sensor_msgs/LaserScan", "sensor_msgs/msg/LaserScan"));
-        assert!(ros1_type_matches("sensor_msgs/msg/LaserScan", "sensor_msgs/msg/LaserScan"));
+        assert!(ros1_type_matches(
+            "sensor_msgs/LaserScan",
+            "sensor_msgs/msg/LaserScan"
+        ));
+        assert!(ros1_type_matches(
+            "sensor_msgs/msg/LaserScan",
+            "sensor_msgs/msg/LaserScan"
+        ));
         assert!(ros1_type_matches("tf/tfMessage", "tf2_msgs/msg/TFMessage"));
         assert!(!ros1_type_matches("tf/tfMessage", "nav_msgs/msg/Odometry"));
-        assert!(!ros1_type_matches("sensor_msgs/MultiEchoLaserScan", "sensor_msgs/msg/LaserScan"));
+        assert!(!ros1_type_matches(
+            "sensor_msgs/MultiEchoLaserScan",
+            "sensor_msgs/msg/LaserScan"
+        ));
     }
 
     #[test]
