@@ -85,5 +85,21 @@ fn a_rosbags_bag_is_tracked_as_recorded() {
             "{compression}: speed {:.3}",
             mean(&dy)
         );
+        // `engage laser` on the bag reports the same track as the extractor
+        let printed = Command::new(env!("CARGO_BIN_EXE_engage"))
+            .args(["-q", "laser", "--json"])
+            .arg(&bag)
+            .output()
+            .unwrap();
+        assert!(printed.status.success(), "{printed:?}");
+        let v: serde_json::Value = serde_json::from_slice(&printed.stdout).unwrap();
+        assert_eq!(v[0]["format"], "bag");
+        assert_eq!(v[0]["pedestrians"], 1, "{compression}");
+        let rows = v[0]["rows"].as_array().unwrap();
+        assert_eq!(rows.len(), seen.len(), "{compression}");
+        for (r, &i) in rows.iter().zip(&seen) {
+            assert!((r["cible_x"].as_f64().unwrap() - x[i]).abs() < 1e-9);
+            assert!((r["cible_y"].as_f64().unwrap() - y[i]).abs() < 1e-9);
+        }
     }
 }
