@@ -19,8 +19,8 @@ pub struct InspectArgs {
 }
 
 pub fn run(_ctx: &Context, args: InspectArgs) -> anyhow::Result<Outcome> {
-    let topics = Topics::default();
-    let rec = Recording::open(&args.recording, &topics)?;
+    let rec = Recording::open(&args.recording, &Topics::default())?;
+    let topics = rec.topics().clone();
     let channels = rec
         .channels()
         .with_context(|| format!("reading {}", args.recording.display()))?;
@@ -51,6 +51,7 @@ pub fn run(_ctx: &Context, args: InspectArgs) -> anyhow::Result<Outcome> {
                 "first_s": c.first_nanos as f64 / 1e9, "last_s": c.last_nanos as f64 / 1e9, "rate_hz": c.rate_hz(),
             })).collect::<Vec<_>>(),
             "sensors": sensors.iter().map(|(n, t)| serde_json::json!({"sensor": n, "topic": t, "present": rec.has_topic(t)})).collect::<Vec<_>>(),
+            "found_by_type": rec.found_topics().iter().map(|f| serde_json::json!({"role": f.role, "default": f.default, "topic": f.found})).collect::<Vec<_>>(),
         });
         println!("{}", serde_json::to_string_pretty(&v)?);
         return Ok(Outcome::Ok);
@@ -87,8 +88,15 @@ pub fn run(_ctx: &Context, args: InspectArgs) -> anyhow::Result<Outcome> {
     }
     println!("\nsensors the extractors will find:");
     for (name, topic) in sensors {
+        let found = rec
+            .found_topics()
+            .iter()
+            .find(|f| &f.found == topic)
+            .map_or(String::new(), |f| {
+                format!(" (the one channel of its type; default {})", f.default)
+            });
         println!(
-            "  [{}] {:<34} {}",
+            "  [{}] {:<34} {}{found}",
             if rec.has_topic(topic) { "x" } else { " " },
             name,
             topic

@@ -70,6 +70,8 @@ fn track(
             ..Topics::default()
         };
         let rec = Recording::open(path, &topics)?;
+        // an absent default topic may have been found by its message type
+        let topics = rec.topics().clone();
         if !rec.has_topic(&topics.laser) {
             anyhow::bail!("{}: no channel {}", path.display(), topics.laser);
         }

@@ -81,7 +81,8 @@ pub fn extract_recording(
     let all = extractors(cfg)?;
     // An extractor runs when one of its sensor channels is present; poses, odometry and
     // the audio format only accompany them.
-    let t = &cfg.topics;
+    // the topics asked for, with absent defaults found by their message type
+    let t = &rec.topics().clone();
     let auxiliary = [&t.tf_static, &t.odom, &t.audio_info];
     let enabled: Vec<&Box<dyn Extractor>> = all
         .iter()
@@ -95,15 +96,15 @@ pub fn extract_recording(
     if !enabled.iter().any(|e| e.name() == "laser") {
         return Err(crate::recording::RecordingError::MissingChannel {
             path: path.to_path_buf(),
-            topic: cfg.topics.laser.clone(),
+            topic: t.laser.clone(),
         }
         .into());
     }
     let mut topics: Vec<String> = enabled
         .iter()
         .flat_map(|e| {
-            let mut v = e.topics(&cfg.topics);
-            v.extend(e.context_topics(&cfg.topics));
+            let mut v = e.topics(t);
+            v.extend(e.context_topics(t));
             v
         })
         .filter(|t| rec.has_topic(t))

@@ -11,7 +11,7 @@ use super::msgs::{LaserScan, RosMessage, TfMessage, TransformStamped};
 use super::notes::{self, Note};
 use super::ros1::{ros1_type_matches, ros1_type_name};
 use super::session::{SessionInfo, NOTES_METADATA, SESSION_METADATA};
-use super::topics::Topics;
+use super::topics::{FoundTopic, Topics};
 use super::RecordingError;
 
 /// One channel as `engage inspect` shows it.
@@ -60,12 +60,35 @@ enum Store {
     Bag(Bag),
 }
 
+/// `topics` with absent defaults found by message type among `channels`, logged.
+fn resolve_topics(
+    topics: &Topics,
+    channels: &BTreeMap<String, (String, String, String)>,
+) -> (Topics, Vec<FoundTopic>) {
+    let (resolved, found) = topics.resolve_by_type(
+        channels
+            .iter()
+            .map(|(t, (ty, _, _))| (t.as_str(), ty.as_str())),
+        ros1_type_matches,
+    );
+    for f in &found {
+        tracing::info!(
+            "{} topic {} absent; reading {}, the one channel of its type",
+            f.role,
+            f.default,
+            f.found
+        );
+    }
+    (resolved, found)
+}
+
 /// An opened recording.
 pub struct Recording {
     path: PathBuf,
     map: Mmap,
     store: Store,
     topics: Topics,
+    found_topics: Vec<FoundTopic>,
     /// Session metadata (defaults when the recording has none, e.g. a researcher's own bag).
     pub session: SessionInfo,
     notes_csv: Option<String>,
@@ -95,11 +118,13 @@ impl Recording {
                     )
                 })
                 .collect();
+            let (topics, found_topics) = resolve_topics(topics, &channels);
             return Ok(Self {
                 path: path.to_path_buf(),
                 map,
                 store: Store::Bag(bag),
-                topics: topics.clone(),
+                topics,
+                found_topics,
                 session: SessionInfo::default(),
                 notes_csv: None,
                 channels,
@@ -144,11 +169,13 @@ impl Recording {
                 .unwrap_or_default();
             channels.insert(ch.topic.clone(), (name, enc, ch.message_encoding.clone()));
         }
+        let (topics, found_topics) = resolve_topics(topics, &channels);
         Ok(Self {
             path: path.to_path_buf(),
             map,
             store: Store::Mcap,
-            topics: topics.clone(),
+            topics,
+            found_topics,
             session,
             notes_csv,
             channels,
@@ -159,8 +186,15 @@ impl Recording {
         &self.path
     }
 
+    /// The topics read: those asked for, with absent defaults replaced by the one channel of
+    /// their type (see [`Recording::found_topics`]).
     pub fn topics(&self) -> &Topics {
         &self.topics
+    }
+
+    /// The default topics that were absent and replaced by the one channel of their type.
+    pub fn found_topics(&self) -> &[FoundTopic] {
+        &self.found_topics
     }
 
     /// Whether the recording has a channel on `topic`.

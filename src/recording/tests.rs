@@ -194,9 +194,20 @@ fn ros1_laser_scans_read_too() {
 }
 
 fn test_bag(compression: &'static str) -> Vec<u8> {
+    test_bag_on(compression, "/scan", "/tf_static", "tf2_msgs/TFMessage")
+}
+
+/// A bag of 10 scans on `scan_topic`, the laser's mount on `tf_topic` (of `tf_type`) and
+/// odometry.
+fn test_bag_on(
+    compression: &'static str,
+    scan_topic: &str,
+    tf_topic: &str,
+    tf_type: &str,
+) -> Vec<u8> {
     let mut w = bag::BagWriter::new(compression, 4);
-    let laser = w.connection("/scan", "sensor_msgs/LaserScan", ros1::LASER_SCAN_DEF);
-    let tf = w.connection("/tf_static", "tf2_msgs/TFMessage", "");
+    let laser = w.connection(scan_topic, "sensor_msgs/LaserScan", ros1::LASER_SCAN_DEF);
+    let tf = w.connection(tf_topic, tf_type, "");
     let odom = w.connection("/odom", "nav_msgs/Odometry", "");
     let static_tf = TfMessage {
         transforms: vec![TransformStamped {
@@ -259,6 +270,34 @@ fn ros1_bags_read_directly_plain_bz2_and_lz4() {
             .to_string();
         assert!(e.contains("sensor_msgs/LaserScan (ros1)"), "{e}");
     }
+}
+
+#[test]
+fn a_bag_on_other_topics_is_read_by_message_type() {
+    // a tf1-era bag: scans on /base_scan, the mount on /tf as tf/tfMessage
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("robot.bag");
+    std::fs::write(
+        &path,
+        test_bag_on("none", "/base_scan", "/tf", "tf/tfMessage"),
+    )
+    .unwrap();
+    let rec = Recording::open(&path, &Topics::default()).unwrap();
+    assert_eq!(rec.topics().laser, "/base_scan");
+    assert_eq!(rec.topics().tf_static, "/tf");
+    let roles: Vec<&str> = rec.found_topics().iter().map(|f| f.role).collect();
+    assert_eq!(roles, ["laser", "tf_static"]);
+    assert_eq!(rec.laser_scans().unwrap().len(), 10);
+    assert_eq!(
+        rec.static_transforms().unwrap()[0].transform.translation,
+        [0.12, 0.0, 0.2]
+    );
+    // the whole extraction runs on it
+    let (frames, _, extractors) =
+        crate::extract::extract_recording(&path, &crate::extract::ExtractConfig::default())
+            .unwrap();
+    assert_eq!(extractors, ["laser"]);
+    assert!(frames.n_rows() > 0);
 }
 
 #[test]
