@@ -235,7 +235,7 @@ pub fn evaluate_faces(dir: &Path, params: &FaceParams) -> Result<FaceEvaluation,
         )?;
         let topics = rec.topics().clone();
         let (camera, ranges) = if params.range_check {
-            range_evidence(&rec, None)?
+            range_evidence(&rec, None, &params.camera_frame)?
         } else {
             (Default::default(), RangeIndex::default())
         };

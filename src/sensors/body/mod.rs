@@ -88,24 +88,24 @@ impl BodyParams {
 /// Pose of `child` in the robot frame (`base_link`), composing the static transforms up to
 /// it; identity when `child` is absent or its chain does not reach `base_link`.
 pub fn pose_in_robot(transforms: &[TransformStamped], child: &str) -> Transform {
+    find_pose_in_robot(transforms, child).unwrap_or_default()
+}
+
+/// Pose of `child` in the robot frame (`base_link`), composing the static transforms up to
+/// it; `None` when `child` is absent or its chain does not reach `base_link`.
+pub fn find_pose_in_robot(transforms: &[TransformStamped], child: &str) -> Option<Transform> {
+    let norm = |s: &str| s.trim_start_matches('/').to_string();
     let mut chain = Vec::new();
-    let mut cur = child.to_string();
+    let mut cur = norm(child);
     for _ in 0..16 {
         if cur == frame::ROBOT {
-            break;
+            return Some(compose_chain(&chain));
         }
-        match transforms.iter().find(|t| t.child_frame_id == cur) {
-            Some(t) => {
-                chain.push(t.transform);
-                cur = t.header.frame_id.clone();
-            }
-            None => return Transform::default(),
-        }
+        let t = transforms.iter().find(|t| norm(&t.child_frame_id) == cur)?;
+        chain.push(t.transform);
+        cur = norm(&t.header.frame_id);
     }
-    if cur != frame::ROBOT {
-        return Transform::default();
-    }
-    compose_chain(&chain)
+    None
 }
 
 /// Composes child-to-parent transforms listed from the innermost outward.

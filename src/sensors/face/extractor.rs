@@ -2,7 +2,8 @@
 //! mono8, or `CompressedImage` jpeg/png), detects faces and reports, per frame, `nb_faces`
 //! and for each face `face_x`, `face_y` (pixels from the image centre, x right, y up) and
 //! `face_size` (box side), largest face first, with the face centre's bearing in the robot
-//! frame from a pinhole model of the camera turned by the `kinect` pose of `/tf_static`.
+//! frame from a pinhole model of the camera turned by its pose in `/tf_static` (the
+//! `camera_frame`, `kinect` by default).
 //! Boxes too large for anything the laser or the skeletons show at their bearing are dropped
 //! (see [`super::range`]).
 
@@ -13,13 +14,12 @@ use rayon::prelude::*;
 use super::cascade::Cascade;
 use super::detect::{detect_multi_scale, Detection};
 use super::pyramid::{ChannelOrder, GrayImage};
-use super::range::{plausible, CameraModel, FrameEvidence, RangeIndex};
+use super::range::{camera_pose, plausible, CameraModel, FrameEvidence, RangeIndex};
 use super::{FaceError, FaceParams};
 use crate::frames::{Person, Sample, SensorStream, Skip};
 use crate::recording::msgs::{CompressedImage, Image, Skeletons, Transform};
-use crate::recording::topics::frame;
 use crate::recording::{RawMessage, Recording, RecordingError, Stamped, Topics};
-use crate::sensors::body::pose_in_robot;
+use crate::sensors::laser::laser_mount;
 use crate::sensors::{Extractor, SensorError};
 
 /// Scene and person columns of the stream.
@@ -152,16 +152,18 @@ impl FaceExtractor {
     }
 }
 
-/// The camera's pose on the robot (the `kinect` frame of `/tf_static`) and the laser scans and
-/// skeletons of `raw` (read from the recording when `raw` lacks them) for the range check.
+/// The camera's pose on the robot (the `camera_frame` of `/tf_static`; identity when absent)
+/// and the laser scans and skeletons of `raw` (read from the recording when `raw` lacks them)
+/// for the range check. Without the camera's pose the laser cannot be related to the image,
+/// and only the skeletons are used.
 pub fn range_evidence(
     recording: &Recording,
     raw: Option<&HashMap<String, Vec<RawMessage>>>,
+    camera_frame: &str,
 ) -> Result<(Transform, RangeIndex), RecordingError> {
     let topics = recording.topics().clone();
     let transforms = recording.static_transforms()?;
-    let camera = pose_in_robot(&transforms, frame::KINECT);
-    let laser = pose_in_robot(&transforms, frame::LASER);
+    let camera = camera_pose(&transforms, camera_frame);
     let read = |topic: &str| -> Result<Vec<RawMessage>, RecordingError> {
         if !recording.has_topic(topic) {
             return Ok(Vec::new());
@@ -174,7 +176,18 @@ pub fn range_evidence(
                 .unwrap_or_default()),
         }
     };
-    let scans = recording.decode_laser(&read(&topics.laser)?)?;
+    let scans = match camera {
+        Some(_) => recording.decode_laser(&read(&topics.laser)?)?,
+        None => {
+            tracing::info!(
+                "no pose of the camera frame {camera_frame:?} in the static transforms: \
+                 the face range check uses the skeletons only"
+            );
+            Vec::new()
+        }
+    };
+    let frame_id = scans.first().map_or("", |s| s.msg.header.frame_id.as_str());
+    let laser = laser_mount(&transforms, frame_id).unwrap_or_default();
     let skeletons_raw = read(&topics.skeletons)?;
     let skeletons = if skeletons_raw.is_empty() {
         Vec::new()
@@ -183,6 +196,7 @@ pub fn range_evidence(
             m.header.stamp_nanos
         })?
     };
+    let camera = camera.unwrap_or_default();
     Ok((camera, RangeIndex::new(&scans, laser, &skeletons, camera)))
 }
 
@@ -289,11 +303,15 @@ impl Extractor for FaceExtractor {
         let raw_rgb = raw.get(&topics.rgb).unwrap_or(&empty);
         let raw_jpeg = raw.get(&topics.rgb_compressed).unwrap_or(&empty);
         let evidence = || -> Result<(Transform, RangeIndex), SensorError> {
+            let frame = &self.params.camera_frame;
             if self.params.range_check {
-                Ok(range_evidence(recording, Some(raw))?)
+                Ok(range_evidence(recording, Some(raw), frame)?)
             } else {
-                let camera = pose_in_robot(&recording.static_transforms()?, frame::KINECT);
-                Ok((camera, RangeIndex::default()))
+                let transforms = recording.static_transforms()?;
+                Ok((
+                    camera_pose(&transforms, frame).unwrap_or_default(),
+                    RangeIndex::default(),
+                ))
             }
         };
         let stream = if !raw_rgb.is_empty() {

@@ -94,6 +94,10 @@ pub struct FaceParams {
     pub frame_stride: u32,
     /// Horizontal field of view of the RGB camera, degrees (Kinect v1: 62). Default 62.
     pub hfov_deg: f64,
+    /// The RGB camera's frame in `/tf_static`, for face bearings and the range check.
+    /// Default `kinect`; a frame whose name contains `optical` is read in the optical
+    /// convention (z forward, x right, y down), as `camera_rgb_optical_frame`.
+    pub camera_frame: String,
     /// Drop boxes too large to be a face at every distance the laser and the skeletons show
     /// at their bearing (see [`range`]). Default true.
     pub range_check: bool,
@@ -116,6 +120,7 @@ impl Default for FaceParams {
             max_size_px: None,
             frame_stride: 1,
             hfov_deg: 62.0,
+            camera_frame: crate::recording::topics::frame::KINECT.to_string(),
             range_check: true,
             max_face_box_m: 0.25,
             range_margin_m: 0.5,

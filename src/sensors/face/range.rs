@@ -14,8 +14,10 @@
 
 use crate::recording::msgs::{
     body_state, joint, joint_state, kinect_sdk_to_ros, LaserScan, Skeletons, Transform,
+    TransformStamped,
 };
 use crate::recording::Stamped;
+use crate::sensors::body::{compose_chain, find_pose_in_robot};
 
 use super::{FaceParams, Rect};
 
@@ -48,6 +50,24 @@ impl CameraModel {
     fn project(&self, p: [f64; 3]) -> Option<(f64, f64)> {
         (p[0] > 0.05).then(|| (-self.focal_px * p[1] / p[0], self.focal_px * p[2] / p[0]))
     }
+}
+
+/// The pose on the robot of the camera frame `frame` of `transforms`, in ROS body axes (x
+/// along the optical axis, y left, z up). A frame whose name contains `optical` follows
+/// REP 103's optical convention (z along the optical axis, x right, y down) and is turned
+/// into body axes. `None` when the frame's chain does not reach `base_link`.
+pub fn camera_pose(transforms: &[TransformStamped], frame: &str) -> Option<Transform> {
+    let pose = find_pose_in_robot(transforms, frame)?;
+    if !frame.contains("optical") {
+        return Some(pose);
+    }
+    // body axes in optical ones: x -> z, y -> -x, z -> -y (the inverse of the usual
+    // rpy (-90°, 0, -90°) link from a camera body to its optical frame)
+    let body_in_optical = Transform {
+        translation: [0.0; 3],
+        rotation: [0.5, -0.5, 0.5, 0.5],
+    };
+    Some(compose_chain(&[body_in_optical, pose]))
 }
 
 /// One skeleton, in the camera frame (x forward, y left, z up).
@@ -389,6 +409,44 @@ mod tests {
             bodies: &[],
         };
         assert!(plausible(&rect(0.0, 0.0, 90), W, H, &cam, seen, &p));
+    }
+
+    #[test]
+    fn optical_camera_frames_are_turned_into_body_axes() {
+        use crate::recording::msgs::Header;
+        // a camera 1.1 m up, turned 30° left; its optical frame as camera drivers publish it
+        let yaw = 30f64.to_radians();
+        // rpy (-90°, 0, -90°) = qz(-90°) qx(-90°)
+        let optical = [-0.5, 0.5, -0.5, 0.5];
+        let tf = vec![
+            TransformStamped {
+                header: Header::new(0, "base_link"),
+                child_frame_id: "camera_link".into(),
+                transform: Transform::from_xyz_yaw([0.1, 0.0, 1.1], yaw),
+            },
+            TransformStamped {
+                header: Header::new(0, "camera_link"),
+                child_frame_id: "camera_rgb_optical_frame".into(),
+                transform: Transform {
+                    translation: [0.0; 3],
+                    rotation: optical,
+                },
+            },
+        ];
+        let body = camera_pose(&tf, "camera_link").unwrap();
+        let from_optical = camera_pose(&tf, "camera_rgb_optical_frame").unwrap();
+        for p in [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.3, -0.2, 0.5]] {
+            let (a, b) = (body.apply(p), from_optical.apply(p));
+            for k in 0..3 {
+                assert!((a[k] - b[k]).abs() < 1e-12, "{p:?}: {a:?} vs {b:?}");
+            }
+        }
+        assert!((from_optical.yaw() - yaw).abs() < 1e-12);
+        // the optical frame itself: its z axis is the camera's forward axis
+        let optical_pose = find_pose_in_robot(&tf, "camera_rgb_optical_frame").unwrap();
+        let ahead = optical_pose.apply([0.0, 0.0, 1.0]);
+        assert!(((ahead[1]).atan2(ahead[0] - 0.1) - yaw).abs() < 1e-12);
+        assert!(camera_pose(&tf, "kinect").is_none());
     }
 
     #[test]
