@@ -14,7 +14,7 @@ use engage::sensors::body::{
     read_skeleton_csv, BodyExtractor, BodyFeatures, BodyParams, Segment, POSE_COLUMNS,
 };
 
-use super::{finish_files, Context, Outcome};
+use super::{finish_files, warn_skipped, Context, Outcome};
 
 #[derive(Debug, Args, PartialEq)]
 pub struct BodyArgs {
@@ -202,25 +202,18 @@ pub fn run(ctx: &Context, args: BodyArgs) -> anyhow::Result<Outcome> {
             }
         };
         let (rows, skipped) = features(&extractor, &frames);
-        const SHOWN: usize = 10;
-        pb.suspend(|| {
-            for s in skipped.iter().take(SHOWN) {
-                eprintln!(
-                    "warning: {}: time_s {:.6}: skeleton {} skipped: {}",
-                    path.display(),
+        let lines: Vec<String> = skipped
+            .iter()
+            .map(|s| {
+                format!(
+                    "time_s {:.6}: skeleton {} skipped: {}",
                     seconds(s.time_nanos),
                     s.body,
                     s.reason
-                );
-            }
-            if skipped.len() > SHOWN {
-                eprintln!(
-                    "warning: {}: {} more skeletons skipped",
-                    path.display(),
-                    skipped.len() - SHOWN
-                );
-            }
-        });
+                )
+            })
+            .collect();
+        warn_skipped(&pb, path, &lines, "skeletons");
         total_frames += frames.len();
         total_bodies += rows.len();
         total_skipped += skipped.len();

@@ -15,7 +15,7 @@ use engage::recording::{Recording, Topics};
 use engage::sensors::laser::{track_scans, LaserExtractor, LaserParams, PERSON_COLUMNS};
 use engage::sensors::Extractor as _;
 
-use super::{finish_files, params_from_toml, Context, Outcome};
+use super::{finish_files, params_from_toml, warn_skipped, Context, Outcome};
 
 #[derive(Debug, Args, PartialEq)]
 pub struct LaserArgs {
@@ -188,24 +188,18 @@ pub fn run(ctx: &Context, args: LaserArgs) -> anyhow::Result<Outcome> {
                 continue;
             }
         };
-        const SHOWN: usize = 10;
-        pb.suspend(|| {
-            for s in stream.skipped.iter().take(SHOWN) {
-                eprintln!(
-                    "warning: {}: time_s {:.6}: scan skipped: {}",
-                    path.display(),
+        let lines: Vec<String> = stream
+            .skipped
+            .iter()
+            .map(|s| {
+                format!(
+                    "time_s {:.6}: scan skipped: {}",
                     seconds(s.time_nanos),
                     s.reason
-                );
-            }
-            if stream.skipped.len() > SHOWN {
-                eprintln!(
-                    "warning: {}: {} more scans skipped",
-                    path.display(),
-                    stream.skipped.len() - SHOWN
-                );
-            }
-        });
+                )
+            })
+            .collect();
+        warn_skipped(&pb, path, &lines, "scans");
         scans += stream.samples.len() + stream.skipped.len();
         people += distinct_ids(&stream);
         skipped += stream.skipped.len();

@@ -148,6 +148,25 @@ pub fn params_from_toml<T: serde::de::DeserializeOwned + Default>(
     toml::from_str(&text).with_context(|| format!("{}: {what}", p.display()))
 }
 
+/// Warns on stderr of the first ten things of `path` that were skipped (`lines`, each a
+/// description such as `time_s 1.000000: scan skipped: ...`), then of how many more `what`
+/// were skipped.
+pub fn warn_skipped(pb: &ProgressBar, path: &std::path::Path, lines: &[String], what: &str) {
+    const SHOWN: usize = 10;
+    pb.suspend(|| {
+        for l in lines.iter().take(SHOWN) {
+            eprintln!("warning: {}: {l}", path.display());
+        }
+        if lines.len() > SHOWN {
+            eprintln!(
+                "warning: {}: {} more {what} skipped",
+                path.display(),
+                lines.len() - SHOWN
+            );
+        }
+    });
+}
+
 /// Ends a command over several input files: prints the JSON documents gathered (when there
 /// are any to print), fails when no file could be read, and otherwise reports `summary` and
 /// the files not read on stderr.
