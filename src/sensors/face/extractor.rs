@@ -7,6 +7,7 @@
 //! Boxes too large for anything the laser or the skeletons show at their bearing are dropped
 //! (see [`super::range`]).
 
+use std::borrow::Cow;
 use std::collections::HashMap;
 
 use rayon::prelude::*;
@@ -164,16 +165,19 @@ pub fn range_evidence(
     let topics = recording.topics().clone();
     let transforms = recording.static_transforms()?;
     let camera = camera_pose(&transforms, camera_frame);
-    let read = |topic: &str| -> Result<Vec<RawMessage>, RecordingError> {
+    // the messages already read for extraction are borrowed, not copied
+    let read = |topic: &str| -> Result<Cow<'_, [RawMessage]>, RecordingError> {
         if !recording.has_topic(topic) {
-            return Ok(Vec::new());
+            return Ok(Cow::Owned(Vec::new()));
         }
         match raw.and_then(|r| r.get(topic)) {
-            Some(v) => Ok(v.clone()),
-            None => Ok(recording
-                .read_raw(&[topic])?
-                .remove(topic)
-                .unwrap_or_default()),
+            Some(v) => Ok(Cow::Borrowed(v.as_slice())),
+            None => Ok(Cow::Owned(
+                recording
+                    .read_raw(&[topic])?
+                    .remove(topic)
+                    .unwrap_or_default(),
+            )),
         }
     };
     let scans = match camera {
