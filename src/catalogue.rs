@@ -53,6 +53,16 @@ pub fn catalogue() -> &'static Catalogue {
     CAT.get_or_init(|| Catalogue::parse(FEATURES_CSV).expect("corpus-schema/features.csv is valid"))
 }
 
+/// SHA-256 (hex) of the catalogue compiled into engage (`corpus-schema/features.csv`):
+/// tables and models carry it so that features of another catalogue are not mixed up.
+pub fn catalogue_hash() -> String {
+    use sha2::{Digest, Sha256};
+    Sha256::digest(FEATURES_CSV.as_bytes())
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect()
+}
+
 impl Catalogue {
     /// Parses the catalogue CSV; errors name the line.
     pub fn parse(text: &str) -> Result<Self, String> {

@@ -81,23 +81,8 @@ pub struct CvArgs {
     /// Group column (session, participant) for grouped folds.
     #[arg(long)]
     pub group: Option<String>,
-    /// SVM penalty C (default 1).
-    #[arg(long)]
-    pub c: Option<f64>,
-    /// SVM gamma: auto (1/n_features, default), scale, or a number.
-    #[arg(long)]
-    pub gamma: Option<Gamma>,
-    #[arg(long, value_enum)]
-    pub kernel: Option<KernelArg>,
-    /// SVM kernel cache per binary problem, MB (default 200).
-    #[arg(long)]
-    pub cache_mb: Option<f64>,
-    /// MLP hidden layer sizes, comma-separated (default (features + classes) / 2).
-    #[arg(long, value_delimiter = ',')]
-    pub hidden: Vec<usize>,
-    /// MLP epochs (default 500).
-    #[arg(long)]
-    pub epochs: Option<usize>,
+    #[command(flatten)]
+    pub params: ModelArgs,
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
     /// Run only fold i (0-based) and write a partial report.
@@ -115,6 +100,28 @@ pub struct CvArgs {
 pub enum KernelArg {
     Rbf,
     Linear,
+}
+
+/// The classifier's parameters on the command line (`engage cv` and `engage train`).
+#[derive(Debug, Args, PartialEq, Clone, Default)]
+pub struct ModelArgs {
+    /// SVM penalty C (default 1).
+    #[arg(long)]
+    pub c: Option<f64>,
+    /// SVM gamma: auto (1/n_features, default), scale, or a number.
+    #[arg(long)]
+    pub gamma: Option<Gamma>,
+    #[arg(long, value_enum)]
+    pub kernel: Option<KernelArg>,
+    /// SVM kernel cache per binary problem, MB (default 200).
+    #[arg(long)]
+    pub cache_mb: Option<f64>,
+    /// MLP hidden layer sizes, comma-separated (default (features + classes) / 2).
+    #[arg(long, value_delimiter = ',')]
+    pub hidden: Vec<usize>,
+    /// MLP epochs (default 500).
+    #[arg(long)]
+    pub epochs: Option<usize>,
 }
 
 pub fn run(ctx: &Context, args: CvArgs) -> anyhow::Result<Outcome> {
@@ -205,7 +212,7 @@ pub fn run(ctx: &Context, args: CvArgs) -> anyhow::Result<Outcome> {
     Ok(Outcome::Ok)
 }
 
-fn resolve_features(f: &[String]) -> Option<Vec<String>> {
+pub(super) fn resolve_features(f: &[String]) -> Option<Vec<String>> {
     match f {
         [] => None,
         [one] => Some(
@@ -219,7 +226,12 @@ fn resolve_features(f: &[String]) -> Option<Vec<String>> {
 }
 
 fn model_from_args(a: &CvArgs) -> ModelSpec {
-    match a.model.expect("clap requires --model") {
+    model_spec(a.model.expect("clap requires --model"), &a.params, a.seed)
+}
+
+/// The model spec of `--model` and its parameters (defaults for those not given).
+pub(super) fn model_spec(model: ModelArg, a: &ModelArgs, seed: u64) -> ModelSpec {
+    match model {
         ModelArg::Svm => {
             let d = SvmParams::default();
             ModelSpec::Svm(SvmParams {
@@ -238,7 +250,7 @@ fn model_from_args(a: &CvArgs) -> ModelSpec {
             ModelSpec::Mlp(MlpParams {
                 hidden: a.hidden.clone(),
                 epochs: a.epochs.unwrap_or(d.epochs),
-                seed: a.seed,
+                seed,
                 ..d
             })
         }
@@ -330,7 +342,7 @@ mod tests {
         assert_eq!(a.input, Some(PathBuf::from("t.csv")));
         assert_eq!(a.features, ["a", "b"]);
         assert_eq!(
-            (a.gamma, a.fold, a.folds, a.json),
+            (a.params.gamma, a.fold, a.folds, a.json),
             (Some(Gamma::Scale), Some(3), 10, true)
         );
         let cli = Cli::try_parse_from([

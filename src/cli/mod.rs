@@ -12,6 +12,7 @@ mod audio;
 mod body;
 mod completions;
 mod cv;
+mod detect;
 mod evaluate;
 mod extract;
 mod faces;
@@ -21,9 +22,11 @@ mod label;
 mod laser;
 mod merge;
 mod mrmr;
+mod predict;
 mod reproduce;
 mod schema;
 mod simulate;
+mod train;
 
 pub const EXIT_OK: u8 = 0;
 pub const EXIT_ERROR: u8 = 1;
@@ -63,6 +66,12 @@ pub enum Command {
     Label(label::LabelArgs),
     /// Cross-validate an SVM or MLP on a table or an experiment config (per-class precision, recall, F1).
     Cv(cv::CvArgs),
+    /// Fit an SVM or MLP on a whole table (or some sessions) and write a model file.
+    Train(train::TrainArgs),
+    /// Apply a model file to a frames or corpus table: each frame's class and per-class scores.
+    Predict(predict::PredictArgs),
+    /// Replay recordings through the extractors and a model frame by frame: will_interact onsets, leads, latency, an annotated MCAP.
+    Detect(detect::DetectArgs),
     /// Rank a table's features by minimum redundancy, maximum relevance (MID, MIQ, FCD, FCQ).
     Mrmr(mrmr::MrmrArgs),
     /// k-means over a range of k and how two classes separate over the clusters.
@@ -224,6 +233,9 @@ pub fn dispatch(ctx: &Context, command: Command) -> anyhow::Result<Outcome> {
         Command::Laser(a) => laser::run(ctx, a),
         Command::Completions(a) => completions::run(ctx, a),
         Command::Cv(a) => cv::run(ctx, a),
+        Command::Train(a) => train::run(ctx, a),
+        Command::Predict(a) => predict::run(ctx, a),
+        Command::Detect(a) => detect::run(ctx, a),
         Command::Evaluate(a) => evaluate::run(ctx, a),
         Command::Simulate(a) => simulate::run(ctx, a),
         Command::Extract(a) => extract::run(ctx, a),

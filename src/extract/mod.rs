@@ -129,6 +129,9 @@ pub fn extract_recording(
     frames
         .metadata
         .insert("engage_version".into(), env!("CARGO_PKG_VERSION").into());
+    frames
+        .metadata
+        .insert("catalogue_hash".into(), crate::catalogue::catalogue_hash());
     frames.metadata.insert("session".into(), session);
     frames
         .metadata

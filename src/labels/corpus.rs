@@ -162,6 +162,9 @@ pub fn label_corpus_with(
         .insert("engage_version".into(), env!("CARGO_PKG_VERSION").into());
     table
         .metadata
+        .insert("catalogue_hash".into(), crate::catalogue::catalogue_hash());
+    table
+        .metadata
         .insert("label_params_hash".into(), opts.params.hash());
     table.metadata.insert("label_params".into(), params_json);
     table.metadata.insert(

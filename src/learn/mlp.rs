@@ -387,6 +387,50 @@ fn backward(m: &MlpModel, acts: &[Vec<f64>], class: usize, deltas: &mut [Vec<f64
     }
 }
 
+/// The fitted weights, for saving a model and reading it back (`learn::model`).
+impl MlpModel {
+    /// Each layer as (inputs, outputs, weights `outputs x inputs` row-major, biases).
+    pub fn layers(&self) -> Vec<(usize, usize, &[f64], &[f64])> {
+        self.layers
+            .iter()
+            .map(|l| (l.inp, l.out, l.w.as_slice(), l.b.as_slice()))
+            .collect()
+    }
+
+    /// A network from layers as [`MlpModel::layers`] gives them; errors on shapes that do
+    /// not chain.
+    pub fn from_layers(
+        layers: Vec<(usize, usize, Vec<f64>, Vec<f64>)>,
+        epochs_run: usize,
+    ) -> Result<Self, LearnError> {
+        if layers.is_empty() {
+            return Err(bad("mlp.layers", 0, "a network has at least one layer"));
+        }
+        for (i, (inp, out, w, b)) in layers.iter().enumerate() {
+            if w.len() != inp * out || b.len() != *out || *inp == 0 || *out == 0 {
+                return Err(bad("mlp.layers", i, "weights and biases do not match the layer size"));
+            }
+            if i > 0 && layers[i - 1].1 != *inp {
+                return Err(bad("mlp.layers", i, "inputs differ from the previous layer's outputs"));
+            }
+        }
+        Ok(Self {
+            layers: layers
+                .into_iter()
+                .map(|(inp, out, w, b)| Layer { inp, out, w, b })
+                .collect(),
+            epochs_run,
+        })
+    }
+
+    /// The output units (one per class, in [0, 1]) for one scaled row.
+    pub fn outputs(&self, row: &[f64]) -> Vec<f64> {
+        let mut acts = self.buffers();
+        self.forward(row, &mut acts);
+        acts.pop().unwrap_or_default()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -12,6 +12,7 @@ pub mod experiment;
 pub mod folds;
 pub mod metrics;
 pub mod mlp;
+pub mod model;
 pub mod scale;
 pub mod svm;
 

@@ -107,6 +107,65 @@ impl RecordingWriter {
             .map_err(|e| RecordingError::mcap(&self.path, e))
     }
 
+    /// Copies one message of another recording as it was: its channel (topic, message
+    /// encoding) and schema (name, encoding, definition) are recreated on first use.
+    pub fn write_copied(
+        &mut self,
+        channel: &mcap::Channel,
+        log_time_nanos: u64,
+        publish_time_nanos: u64,
+        data: &[u8],
+    ) -> Result<(), RecordingError> {
+        let channel_id = match self.channels.get(&channel.topic) {
+            Some(&id) => id,
+            None => {
+                let schema = match &channel.schema {
+                    Some(s) => self
+                        .inner
+                        .add_schema(&s.name, &s.encoding, &s.data)
+                        .map_err(|e| RecordingError::mcap(&self.path, e))?,
+                    None => 0,
+                };
+                let id = self
+                    .inner
+                    .add_channel(
+                        schema,
+                        &channel.topic,
+                        &channel.message_encoding,
+                        &channel.metadata,
+                    )
+                    .map_err(|e| RecordingError::mcap(&self.path, e))?;
+                self.channels.insert(channel.topic.clone(), id);
+                id
+            }
+        };
+        let seq = self.sequences.entry(channel_id).or_insert(0);
+        *seq += 1;
+        let header = MessageHeader {
+            channel_id,
+            sequence: *seq,
+            log_time: log_time_nanos,
+            publish_time: publish_time_nanos,
+        };
+        self.inner
+            .write_to_known_channel(&header, data)
+            .map_err(|e| RecordingError::mcap(&self.path, e))
+    }
+
+    /// Writes a metadata record.
+    pub fn write_metadata(
+        &mut self,
+        name: &str,
+        metadata: BTreeMap<String, String>,
+    ) -> Result<(), RecordingError> {
+        self.inner
+            .write_metadata(&Metadata {
+                name: name.into(),
+                metadata,
+            })
+            .map_err(|e| RecordingError::mcap(&self.path, e))
+    }
+
     /// Writes the session metadata record.
     pub fn write_session(&mut self, info: &SessionInfo) -> Result<(), RecordingError> {
         self.inner

@@ -11,11 +11,13 @@ mod robot;
 mod sensor;
 #[cfg(test)]
 mod tests;
+mod viz;
 
 pub use audio::*;
 pub use kinect::*;
 pub use robot::*;
 pub use sensor::*;
+pub use viz::*;
 
 /// A message type that can live on an MCAP channel.
 pub trait RosMessage: Sized {
