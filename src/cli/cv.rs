@@ -1,14 +1,17 @@
 //! `engage cv`: cross-validate an SVM or MLP on any CSV/Parquet table or from an experiment
 //! config; `--fold i` runs one fold (a partial report), `engage cv merge` joins parts.
+//! Paths in a config resolve against the config's directory, so a config runs the same from
+//! any working directory (a cluster job's is rarely the submitter's).
 
 use std::path::{Path, PathBuf};
 
 use anyhow::Context as _;
 use clap::{Args, Subcommand, ValueEnum};
 use engage::catalogue::catalogue;
-use engage::learn::experiment::{apply_labels, LabelMap};
+use engage::learn::experiment::{apply_labels, plan, LabelMap, RawExperiment};
 use engage::learn::{
-    self, CvReport, Dataset, FoldKind, FoldSpec, Gamma, Kernel, MlpParams, ModelSpec, SvmParams,
+    self, CvReport, Dataset, FoldKind, FoldSpec, Gamma, Kernel, Metrics, MlpParams, ModelSpec,
+    SvmParams,
 };
 use engage::table::Table;
 
@@ -49,6 +52,16 @@ pub enum CvCommand {
         #[arg(long)]
         out: PathBuf,
     },
+    /// Write the tables of reports (summary and per-class, Markdown, LaTeX and CSV) to a
+    /// directory: cv_summary.{md,tex,csv}, cv_classes.{md,tex,csv}.
+    Table {
+        /// Report JSON files (each named by its file stem in the tables).
+        #[arg(required = true)]
+        reports: Vec<PathBuf>,
+        /// Output directory.
+        #[arg(long)]
+        out: PathBuf,
+    },
 }
 
 #[derive(Debug, Args, PartialEq)]
@@ -57,9 +70,9 @@ pub struct CvArgs {
     #[command(subcommand)]
     pub command: Option<CvCommand>,
     /// Experiment config (TOML); writes results/<name>.json unless --out is given.
-    #[arg(long, conflicts_with_all = ["input", "model"])]
+    #[arg(long, conflicts_with_all = ["model"])]
     pub config: Option<PathBuf>,
-    /// Table to learn from (.csv, .tsv or .parquet).
+    /// Table to learn from (.csv, .tsv or .parquet); with --config, replaces the config's input.
     #[arg(long, required_unless_present_any = ["config"])]
     pub input: Option<PathBuf>,
     /// Class column.
@@ -103,6 +116,9 @@ pub struct CvArgs {
     /// Run only fold i (0-based) and write a partial report.
     #[arg(long)]
     pub fold: Option<usize>,
+    /// Print the number of folds the run has (the array size of a cluster job) and exit.
+    #[arg(long)]
+    pub count_folds: bool,
     /// Print the report as JSON on stdout.
     #[arg(long)]
     pub json: bool,
@@ -118,23 +134,21 @@ pub enum KernelArg {
 }
 
 pub fn run(ctx: &Context, args: CvArgs) -> anyhow::Result<Outcome> {
-    if let Some(CvCommand::Merge { parts, out }) = &args.command {
-        let reports = parts
-            .iter()
-            .map(|p| -> anyhow::Result<CvReport> {
-                let text = std::fs::read_to_string(p)
-                    .with_context(|| format!("reading {}", p.display()))?;
-                serde_json::from_str(&text)
-                    .with_context(|| format!("{}: not a cv report", p.display()))
-            })
-            .collect::<anyhow::Result<Vec<_>>>()?;
-        let merged = learn::merge_reports(reports)?;
-        write_json(out, &merged)?;
-        print_summary(&merged);
-        return Ok(Outcome::Ok);
+    match &args.command {
+        Some(CvCommand::Merge { parts, out }) => return merge(parts, out),
+        Some(CvCommand::Table { reports, out }) => return tables(reports, out),
+        None => {}
     }
     let (data, model, spec, seed, source, default_out) = if let Some(cfg) = &args.config {
-        let plan = learn::load_experiment(cfg)?;
+        let mut plan = load_config(cfg)?;
+        if let Some(input) = &args.input {
+            plan.input = input.clone();
+        }
+        if args.count_folds && plan.folds.kind != FoldKind::LeaveOneGroupOut {
+            // Known from the config alone: a chained job counts before the corpus exists.
+            println!("{}", plan.folds.k);
+            return Ok(Outcome::Ok);
+        }
         let data = plan.dataset()?;
         (
             data,
@@ -183,6 +197,13 @@ pub fn run(ctx: &Context, args: CvArgs) -> anyhow::Result<Outcome> {
             None,
         )
     };
+    if args.count_folds {
+        println!(
+            "{}",
+            learn::crossval::split(&data, &spec, seed)?.folds.len()
+        );
+        return Ok(Outcome::Ok);
+    }
     let mut report = match args.fold {
         Some(f) => learn::crossval::cross_validate_fold(&data, &model, &spec, seed, f)?,
         None => {
@@ -203,6 +224,90 @@ pub fn run(ctx: &Context, args: CvArgs) -> anyhow::Result<Outcome> {
         print_summary(&report);
     }
     Ok(Outcome::Ok)
+}
+
+/// Reads an experiment config with its `input` and `output` taken relative to the config's
+/// directory (the default output, `results/<name>.json`, stays relative to the working
+/// directory).
+fn load_config(path: &Path) -> anyhow::Result<learn::ExperimentPlan> {
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let mut raw: RawExperiment = toml::from_str(&text).map_err(|e| {
+        anyhow::anyhow!(
+            "{}: {e}\n(a reproduce config such as experiments/paper.toml is run by `engage reproduce`; \
+             `engage cv --config` takes the cv configs of experiments/cv/)",
+            path.display()
+        )
+    })?;
+    let dir = path.parent().unwrap_or(Path::new(""));
+    raw.input = dir.join(&raw.input);
+    raw.output = raw.output.map(|o| dir.join(o));
+    Ok(plan(raw, path)?)
+}
+
+fn read_report(p: &Path) -> anyhow::Result<CvReport> {
+    let text = std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?;
+    serde_json::from_str(&text).with_context(|| format!("{}: not a cv report", p.display()))
+}
+
+fn tables(reports: &[PathBuf], out: &Path) -> anyhow::Result<Outcome> {
+    let named = reports
+        .iter()
+        .map(|p| {
+            let name = p
+                .file_stem()
+                .unwrap_or_default()
+                .to_string_lossy()
+                .into_owned();
+            Ok((name, read_report(p)?))
+        })
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    for t in engage::report::cv::cv_tables(&named) {
+        for (ext, text) in [
+            ("md", t.to_markdown()),
+            ("tex", t.to_latex()),
+            ("csv", t.to_csv()),
+        ] {
+            let path = out.join(format!("{}.{ext}", t.name));
+            engage::fsio::write_bytes_atomic(&path, text.as_bytes())
+                .with_context(|| format!("writing {}", path.display()))?;
+            println!("{}", path.display());
+        }
+    }
+    Ok(Outcome::Ok)
+}
+
+/// Joins partial reports; per-fold metrics are recomputed from each fold's confusion matrix,
+/// so the merged report has the same numbers, to the bit, as one run of every fold. A set
+/// missing folds is written but is a warning (exit code 3).
+fn merge(parts: &[PathBuf], out: &Path) -> anyhow::Result<Outcome> {
+    let reports = parts
+        .iter()
+        .map(|p| -> anyhow::Result<CvReport> {
+            let mut r = read_report(p)?;
+            for f in &mut r.folds {
+                f.metrics = Metrics::from_confusion(&f.metrics.confusion, &r.config.classes);
+            }
+            Ok(r)
+        })
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    let merged = learn::merge_reports(reports)?;
+    write_json(out, &merged)?;
+    print_summary(&merged);
+    let missing: Vec<String> = (0..merged.n_folds)
+        .filter(|i| !merged.folds.iter().any(|f| f.fold == *i))
+        .map(|i| i.to_string())
+        .collect();
+    if !missing.is_empty() {
+        eprintln!(
+            "warning: {} of {} folds missing (folds {}): {} is incomplete; rerun those folds with --fold and merge again",
+            missing.len(),
+            merged.n_folds,
+            missing.join(","),
+            out.display()
+        );
+    }
+    Ok(Outcome::from_warnings(missing.len()))
 }
 
 fn resolve_features(f: &[String]) -> Option<Vec<String>> {

@@ -23,6 +23,11 @@ pub struct LabelArgs {
     /// TOML with the labeling parameters (an experiment config's [label] table or the bare fields).
     #[arg(long)]
     pub params: Option<PathBuf>,
+    /// Label only this session (one job of a cluster array) into DIR/labels/<session>.parquet
+    /// (DIR/labels3/ with --three-class); `engage merge` of every session's file, in session
+    /// order, is the table `engage label --corpus DIR` writes.
+    #[arg(long)]
+    pub session: Option<String>,
     /// Output Parquet (default DIR/corpus.parquet, or DIR/corpus3.parquet with --three-class).
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -52,7 +57,10 @@ pub fn load_params(path: Option<&PathBuf>) -> anyhow::Result<LabelParams> {
 
 pub fn run(ctx: &Context, args: LabelArgs) -> anyhow::Result<Outcome> {
     let params = load_params(args.params.as_ref())?;
-    let n = labels::corpus::sessions(&args.corpus)?.len();
+    let n = match &args.session {
+        Some(_) => 1,
+        None => labels::corpus::sessions(&args.corpus)?.len(),
+    };
     let pb = ctx.progress(n as u64, "label");
     let progress = |s: &str| {
         pb.set_message(s.to_string());
@@ -63,6 +71,7 @@ pub fn run(ctx: &Context, args: LabelArgs) -> anyhow::Result<Outcome> {
         overrides: args.overrides.clone(),
         three_class: args.three_class,
         out: args.out.clone(),
+        session: args.session.clone(),
         no_review: args.no_review,
         progress: Some(&progress),
     };
@@ -140,6 +149,7 @@ mod tests {
                 three_class: true,
                 overrides: Some("o.csv".into()),
                 params: None,
+                session: None,
                 out: Some("x.parquet".into()),
                 no_review: false,
                 json: false,

@@ -29,8 +29,12 @@ pub struct LabelOptions<'a> {
     pub overrides: Option<PathBuf>,
     /// Write the 3-class corpus (interact dropped, leave_interact as someone_around).
     pub three_class: bool,
-    /// Output file; default `DIR/corpus.parquet`, or `DIR/corpus3.parquet` for three classes.
+    /// Output file; default `DIR/corpus.parquet`, or `DIR/corpus3.parquet` for three classes
+    /// (with `session`: `DIR/labels/<session>.parquet`, or `DIR/labels3/...`).
     pub out: Option<PathBuf>,
+    /// Label only this session (one job of a cluster array); the per-session tables, joined
+    /// in session order by `engage merge`, are the corpus table, byte for byte.
+    pub session: Option<String>,
     /// Skip the review sheets.
     pub no_review: bool,
     /// Called with each session id once it is labeled.
@@ -123,11 +127,26 @@ pub fn label_corpus_with(
     opts: &LabelOptions,
 ) -> Result<LabelSummary, LabelError> {
     opts.params.check()?;
-    let ids = sessions(corpus_dir)?;
+    let mut ids = sessions(corpus_dir)?;
     if ids.is_empty() {
         return Err(LabelError::NoSessions {
             dir: corpus_dir.to_path_buf(),
         });
+    }
+    if let Some(one) = &opts.session {
+        if !ids.contains(one) {
+            return Err(LabelError::MissingInput {
+                session: one.clone(),
+                detail: format!(
+                    "no frames {}",
+                    corpus_dir
+                        .join("frames")
+                        .join(format!("{one}.parquet"))
+                        .display()
+                ),
+            });
+        }
+        ids = vec![one.clone()];
     }
     let overrides = match &opts.overrides {
         Some(p) => read_overrides(p)?,
@@ -135,7 +154,7 @@ pub fn label_corpus_with(
     };
     let unused_override_lines: Vec<usize> = overrides
         .iter()
-        .filter(|o| !ids.contains(&o.session))
+        .filter(|o| opts.session.is_none() && !ids.contains(&o.session))
         .map(|o| o.line)
         .collect();
     let results: Vec<Result<(SessionSummary, Table), LabelError>> = ids
@@ -173,13 +192,10 @@ pub fn label_corpus_with(
             .metadata
             .insert("label_overrides".into(), p.display().to_string());
     }
-    let out = opts.out.clone().unwrap_or_else(|| {
-        corpus_dir.join(if opts.three_class {
-            "corpus3.parquet"
-        } else {
-            "corpus.parquet"
-        })
-    });
+    let out = opts
+        .out
+        .clone()
+        .unwrap_or_else(|| default_out(corpus_dir, opts));
     table.write_parquet(&out)?;
     Ok(LabelSummary {
         out,
@@ -189,6 +205,15 @@ pub fn label_corpus_with(
         sessions: summaries,
         unused_override_lines,
     })
+}
+
+fn default_out(corpus_dir: &Path, opts: &LabelOptions) -> PathBuf {
+    match (&opts.session, opts.three_class) {
+        (Some(s), false) => corpus_dir.join("labels").join(format!("{s}.parquet")),
+        (Some(s), true) => corpus_dir.join("labels3").join(format!("{s}.parquet")),
+        (None, false) => corpus_dir.join("corpus.parquet"),
+        (None, true) => corpus_dir.join("corpus3.parquet"),
+    }
 }
 
 /// Touches (robot clock, sorted) and the session's scenario and notes from its recording.

@@ -3,6 +3,7 @@
 //! Figures are drawn once as SVG and rasterised to PNG with the DejaVu Sans font compiled
 //! into engage, so a machine without fonts renders the same pictures.
 
+pub mod cv;
 pub mod figure;
 pub mod table;
 
