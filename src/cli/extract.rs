@@ -2,19 +2,21 @@
 
 use std::path::PathBuf;
 
-use anyhow::{bail, Context as _};
+use anyhow::Context as _;
 use clap::Args;
-use engage::extract::{self, CorpusJob, ExtractConfig};
+use engage::extract::{self, CorpusJob, ExtractConfig, SessionReport};
+use rayon::prelude::*;
 
 use super::{Context, Outcome};
 
 #[derive(Debug, Args, PartialEq)]
+#[command(group(clap::ArgGroup::new("input").required(true).args(["corpus", "recording"])))]
 pub struct ExtractArgs {
     /// A corpus directory (reads DIR/recordings/*.mcap, writes DIR/frames/).
     #[arg(long, conflicts_with = "recording")]
     pub corpus: Option<PathBuf>,
     /// One recording, with or without notes.
-    #[arg(long)]
+    #[arg(long, requires = "out")]
     pub recording: Option<PathBuf>,
     /// Where frames go (default DIR/frames for --corpus; required with --recording).
     #[arg(long)]
@@ -53,9 +55,7 @@ pub fn load_config(path: Option<&PathBuf>) -> anyhow::Result<ExtractConfig> {
 pub fn run(ctx: &Context, args: ExtractArgs) -> anyhow::Result<Outcome> {
     let cfg = load_config(args.config.as_ref())?;
     if let Some(rec) = &args.recording {
-        let Some(out) = &args.out else {
-            bail!("--recording needs --out DIR")
-        };
+        let out = args.out.as_ref().expect("clap requires --out with --recording");
         let streams = args.streams.then(|| out.join("streams"));
         let r = extract::extract_to(rec, out, streams.as_deref(), &cfg, true)?;
         println!(
@@ -71,29 +71,56 @@ pub fn run(ctx: &Context, args: ExtractArgs) -> anyhow::Result<Outcome> {
         let skipped: usize = r.skipped.iter().map(|s| s.1).sum();
         return Ok(Outcome::from_warnings(skipped));
     }
-    let Some(corpus) = args.corpus.clone() else {
-        bail!("give --corpus DIR or --recording FILE.mcap")
-    };
-    let n = if args.sessions.is_empty() {
-        extract::corpus_recordings(&corpus)?.len()
-    } else {
-        args.sessions.len()
-    };
-    let pb = ctx.progress(n as u64, "extract");
-    let job = CorpusJob {
-        corpus,
-        out: args.out,
-        sessions: args.sessions,
-        streams: args.streams,
-        force: args.force,
-    };
-    let reports = extract::extract_corpus(&job, &cfg, &|s| {
-        pb.set_message(s.to_string());
-        pb.inc(1)
-    })?;
+    let corpus = args.corpus.clone().expect("clap requires --corpus or --recording");
+    // the sessions one by one, so that a damaged one is reported and the others done
+    let mut sessions: Vec<String> = extract::corpus_recordings(&corpus)?
+        .iter()
+        .filter_map(|p| p.file_stem().map(|s| s.to_string_lossy().into_owned()))
+        .collect();
+    if !args.sessions.is_empty() {
+        // unknown names are refused (with the list) before anything is done
+        let job = CorpusJob {
+            corpus: corpus.clone(),
+            sessions: args.sessions.clone(),
+            ..Default::default()
+        };
+        if args.sessions.iter().any(|s| !sessions.contains(s)) {
+            // refused before any work, the error listing the sessions there are
+            extract::extract_corpus(&job, &cfg, &|_| {})?;
+        }
+        sessions.retain(|s| args.sessions.contains(s));
+    }
+    let pb = ctx.progress(sessions.len() as u64, "extract");
+    let results: Vec<(String, anyhow::Result<SessionReport>)> = sessions
+        .par_iter()
+        .map(|s| {
+            let job = CorpusJob {
+                corpus: corpus.clone(),
+                out: args.out.clone(),
+                sessions: vec![s.clone()],
+                streams: args.streams,
+                force: args.force,
+            };
+            let r = extract::extract_corpus(&job, &cfg, &|s| {
+                pb.set_message(s.to_string());
+                pb.inc(1)
+            })
+            .map_err(anyhow::Error::from)
+            .and_then(|mut v| v.pop().context("no report"));
+            (s.clone(), r)
+        })
+        .collect();
     pb.finish_and_clear();
     let mut skipped = 0;
-    for r in &reports {
+    let mut failed = Vec::new();
+    for (session, r) in results {
+        let r = match r {
+            Ok(r) => r,
+            Err(e) => {
+                failed.push((session, e));
+                continue;
+            }
+        };
         let sk: usize = r.skipped.iter().map(|s| s.1).sum();
         skipped += sk;
         println!(
@@ -113,5 +140,19 @@ pub fn run(ctx: &Context, args: ExtractArgs) -> anyhow::Result<Outcome> {
             }
         );
     }
-    Ok(Outcome::from_warnings(skipped))
+    for (session, e) in &failed {
+        eprintln!("error: session {session} not extracted: {}", super::one_line(e));
+    }
+    if !failed.is_empty() && failed.len() == sessions.len() {
+        anyhow::bail!("no session could be extracted ({} failed)", failed.len());
+    }
+    if !failed.is_empty() {
+        eprintln!(
+            "{} of {} sessions not extracted: {}",
+            failed.len(),
+            sessions.len(),
+            failed.iter().map(|f| f.0.as_str()).collect::<Vec<_>>().join(", ")
+        );
+    }
+    Ok(Outcome::from_warnings(skipped + failed.len()))
 }

@@ -49,6 +49,10 @@ pub struct GlobalArgs {
     /// Only errors on stderr; no progress bars.
     #[arg(short, long, global = true, conflicts_with = "verbose")]
     pub quiet: bool,
+    /// Do not check MCAP chunk, data and summary CRCs (faster on a copy known to be intact;
+    /// damage inside a chunk then goes unnoticed unless its decompressor sees it).
+    #[arg(long, global = true)]
+    pub skip_crc: bool,
 }
 
 #[derive(Debug, Subcommand, PartialEq)]
@@ -113,6 +117,11 @@ pub struct Context {
 
 impl Context {
     pub fn new(g: &GlobalArgs) -> Self {
+        engage::recording::ReadOptions {
+            verify_crcs: !g.skip_crc,
+            ..Default::default()
+        }
+        .set_default();
         Self { quiet: g.quiet }
     }
 
@@ -194,6 +203,20 @@ pub fn finish_files(
     Ok(())
 }
 
+/// The error and its causes on one line, each cause once (a message that already quotes its
+/// cause is not followed by it again).
+pub fn one_line(e: &anyhow::Error) -> String {
+    let mut msg = e.to_string();
+    for cause in e.chain().skip(1) {
+        let c = cause.to_string();
+        if !msg.contains(&c) {
+            msg.push_str(": ");
+            msg.push_str(&c);
+        }
+    }
+    msg
+}
+
 pub fn init_logging(verbose: u8, quiet: bool) {
     let level = if quiet {
         "error"
@@ -210,6 +233,7 @@ pub fn init_logging(verbose: u8, quiet: bool) {
     tracing_subscriber::fmt()
         .with_env_filter(filter)
         .with_writer(std::io::stderr)
+        .with_ansi(std::io::IsTerminal::is_terminal(&std::io::stderr()))
         .with_target(false)
         .init();
 }

@@ -7,11 +7,18 @@
 //! data_len: u32, data`, where a header is a run of `field_len: u32, name=value` fields and
 //! the field `op` says what the record is (0x02 message, 0x03 bag header, 0x04 index,
 //! 0x05 chunk, 0x06 chunk info, 0x07 connection).
+//!
+//! The file is read chunk by chunk with ordinary reads into reused buffers. A chunk that
+//! does not decompress to its declared size or whose records do not parse is a [`Loss`]
+//! (bz2 and framed lz4 carry checksums; a plain chunk has none, so damage to its message
+//! bytes cannot be seen); reading goes on at the next chunk, found from the index's chunk
+//! infos or by the shape of a chunk header. A bag cut short (no index) yields its complete
+//! chunks.
 
 use std::collections::BTreeMap;
-use std::io::Read;
 use std::path::{Path, PathBuf};
 
+use super::stream::{at_time, decompress, FileCursor, Loss, LossLog, ReadOptions};
 use super::RecordingError;
 
 /// The first bytes of a ROS 1 bag.
@@ -20,7 +27,11 @@ pub const BAG_MAGIC: &[u8] = b"#ROSBAG V2.0\n";
 const OP_MESSAGE: u8 = 0x02;
 const OP_BAG_HEADER: u8 = 0x03;
 const OP_CHUNK: u8 = 0x05;
+const OP_CHUNK_INFO: u8 = 0x06;
 const OP_CONNECTION: u8 = 0x07;
+
+/// Longest record header read; real ones are a few hundred bytes.
+const MAX_HEADER: u32 = 1 << 20;
 
 /// One connection (a topic with its type) of a bag.
 #[derive(Debug, Clone, PartialEq)]
@@ -32,39 +43,59 @@ pub struct BagConnection {
     pub definition: String,
 }
 
-/// A bag's connections, read at open.
+/// A chunk's position and receipt-time span, from the index section.
+#[derive(Debug, Clone, Copy)]
+struct ChunkInfo {
+    pos: u64,
+    start: i64,
+    end: i64,
+}
+
+/// A bag's connections and chunk positions, read at open.
 #[derive(Debug, Clone)]
 pub struct Bag {
     path: PathBuf,
+    opts: ReadOptions,
     pub connections: BTreeMap<u32, BagConnection>,
+    chunks: Vec<ChunkInfo>,
+    /// Where the chunks end: the index position when the index was read, else the file end.
+    data_end: u64,
 }
 
 struct Record<'a> {
-    /// Byte offset of the record in its buffer.
-    at: usize,
+    /// Byte offset of the record in the file, or in its chunk.
+    at: u64,
     fields: Vec<(&'a [u8], &'a [u8])>,
     data: &'a [u8],
 }
 
 impl<'a> Record<'a> {
     fn field(&self, name: &str) -> Option<&'a [u8]> {
-        self.fields
-            .iter()
-            .find(|(n, _)| *n == name.as_bytes())
-            .map(|(_, v)| *v)
+        field(&self.fields, name)
     }
     fn op(&self) -> Option<u8> {
         self.field("op").and_then(|v| v.first().copied())
     }
 }
 
+fn field<'a>(fields: &[(&'a [u8], &'a [u8])], name: &str) -> Option<&'a [u8]> {
+    fields
+        .iter()
+        .find(|(n, _)| *n == name.as_bytes())
+        .map(|(_, v)| *v)
+}
+
 fn u32_at(b: &[u8], at: usize) -> Option<u32> {
-    b.get(at..at + 4)
+    b.get(at..at.checked_add(4)?)
         .map(|s| u32::from_le_bytes(s.try_into().unwrap()))
 }
 
 fn u32_of(v: &[u8]) -> Option<u32> {
     (v.len() == 4).then(|| u32::from_le_bytes(v.try_into().unwrap()))
+}
+
+fn u64_of(v: &[u8]) -> Option<u64> {
+    (v.len() == 8).then(|| u64::from_le_bytes(v.try_into().unwrap()))
 }
 
 /// Robot-clock nanoseconds of a ROS 1 `time` field (sec, nsec).
@@ -90,7 +121,7 @@ fn fields(b: &[u8]) -> Option<Vec<(&[u8], &[u8])>> {
     Some(out)
 }
 
-/// The record at `at` and where the next one starts; `None` when it runs past the end.
+/// The record at `at` of an in-memory chunk and where the next one starts.
 fn record(b: &[u8], at: usize) -> Option<(Record<'_>, usize)> {
     let hlen = u32_at(b, at)? as usize;
     let hstart = at + 4;
@@ -101,12 +132,27 @@ fn record(b: &[u8], at: usize) -> Option<(Record<'_>, usize)> {
     let data = b.get(dstart..dstart.checked_add(dlen)?)?;
     Some((
         Record {
-            at,
+            at: at as u64,
             fields: fields(header)?,
             data,
         },
         dstart + dlen,
     ))
+}
+
+/// A top-level record read from the file: header and data bytes (data left unread for
+/// index records, which engage does not need).
+struct FileRecord {
+    at: u64,
+    header: Vec<u8>,
+    data: Vec<u8>,
+    next: u64,
+}
+
+enum Next {
+    Record(FileRecord),
+    End,
+    Bad { at: u64, why: String },
 }
 
 impl Bag {
@@ -115,163 +161,309 @@ impl Bag {
         bytes.starts_with(BAG_MAGIC)
     }
 
-    /// Reads the connections of the bag in `bytes` (the whole file).
-    pub fn open(path: &Path, bytes: &[u8]) -> Result<Self, RecordingError> {
+    /// Reads the connections and chunk positions of the bag at `path` (from its index, or
+    /// from its chunks when the index is missing or damaged).
+    pub fn open(path: &Path, opts: ReadOptions) -> Result<Self, RecordingError> {
+        let mut f = FileCursor::open(path)?;
         let mut bag = Self {
             path: path.to_path_buf(),
+            opts,
             connections: BTreeMap::new(),
+            chunks: Vec::new(),
+            data_end: f.len,
         };
-        if !Self::is_bag(bytes) {
+        let mut magic = [0u8; 13];
+        if !f.read_into(&mut magic)? || magic != BAG_MAGIC {
             return Err(bag.corrupt(0, "not a ROS 1 bag (format 2.0)"));
         }
-        let start = BAG_MAGIC.len();
-        let (head, _) = record(bytes, start)
-            .ok_or_else(|| bag.corrupt(start, "bag header record cut short"))?;
-        if head.op() != Some(OP_BAG_HEADER) {
+        let start = BAG_MAGIC.len() as u64;
+        let file_len = f.len;
+        let head = match bag.next_record(&mut f, file_len, false)? {
+            Next::Record(r) => r,
+            _ => return Err(bag.corrupt(start, "bag header record cut short")),
+        };
+        let hf = fields(&head.header).unwrap_or_default();
+        if field(&hf, "op").and_then(|v| v.first().copied()) != Some(OP_BAG_HEADER) {
             return Err(bag.corrupt(start, "first record is not the bag header"));
         }
-        let index_pos = head
-            .field("index_pos")
-            .filter(|v| v.len() == 8)
-            .map(|v| u64::from_le_bytes(v.try_into().unwrap()) as usize)
-            .unwrap_or(0);
+        let index_pos = field(&hf, "index_pos").and_then(u64_of).unwrap_or(0);
         // an indexed bag lists its connections after the chunks; a bag whose recording was
         // cut short (index_pos 0) has them only inside the chunks
-        let mut connections = Vec::new();
-        if index_pos > start && index_pos < bytes.len() {
-            let mut at = index_pos;
-            while at < bytes.len() {
-                let (r, next) =
-                    record(bytes, at).ok_or_else(|| bag.corrupt(at, "index record cut short"))?;
-                if r.op() == Some(OP_CONNECTION) {
-                    connections.push(bag.connection(&r)?);
+        let indexed = index_pos >= head.next && index_pos < f.len;
+        if indexed {
+            match bag.read_index(&mut f, index_pos)? {
+                Ok(()) => bag.data_end = index_pos,
+                Err(why) => {
+                    tracing::warn!("{}: {why}; reading connections from the chunks", path.display());
+                    bag.connections.clear();
+                    bag.chunks.clear();
                 }
-                at = next;
             }
-        } else {
-            bag.each_record(bytes, &mut |r| {
+        }
+        if bag.connections.is_empty() {
+            let mut found = BTreeMap::new();
+            bag.walk(&mut LossLog::default(), &mut |r| {
                 if r.op() == Some(OP_CONNECTION) {
-                    connections.push(bag.connection(r)?);
+                    if let Ok(c) = connection(r) {
+                        found.entry(c.id).or_insert(c);
+                    }
                 }
                 Ok(())
             })?;
-        }
-        for c in connections {
-            bag.connections.insert(c.id, c);
+            bag.connections = found;
         }
         Ok(bag)
     }
 
-    fn corrupt(&self, at: usize, what: &str) -> RecordingError {
+    /// The connection and chunk info records of the index section; `Err` (why) when damaged.
+    fn read_index(&mut self, f: &mut FileCursor, at: u64) -> Result<Result<(), String>, RecordingError> {
+        f.seek(at)?;
+        while f.pos < f.len {
+            let end = f.len;
+            let r = match self.next_record(f, end, true)? {
+                Next::Record(r) => r,
+                Next::End => break,
+                Next::Bad { at, why } => return Ok(Err(format!("index record at byte {at}: {why}"))),
+            };
+            let Some(fl) = fields(&r.header) else {
+                return Ok(Err(format!("index record at byte {} is malformed", r.at)));
+            };
+            let rec = Record { at: r.at, fields: fl, data: &r.data };
+            match rec.op() {
+                Some(OP_CONNECTION) => match connection(&rec) {
+                    Ok(c) => {
+                        self.connections.insert(c.id, c);
+                    }
+                    Err(why) => return Ok(Err(format!("byte {}: {why}", r.at))),
+                },
+                Some(OP_CHUNK_INFO) => {
+                    let pos = rec.field("chunk_pos").and_then(u64_of);
+                    let start = rec.field("start_time").and_then(time_of);
+                    let end = rec.field("end_time").and_then(time_of);
+                    match (pos, start, end) {
+                        (Some(pos), Some(start), Some(end)) => self.chunks.push(ChunkInfo { pos, start, end }),
+                        _ => return Ok(Err(format!("chunk info at byte {} is malformed", r.at))),
+                    }
+                }
+                _ => {}
+            }
+        }
+        self.chunks.sort_by_key(|c| c.pos);
+        Ok(Ok(()))
+    }
+
+    fn corrupt(&self, at: u64, what: &str) -> RecordingError {
         RecordingError::Corrupt {
             path: self.path.clone(),
             detail: format!("ROS 1 bag, byte {at}: {what}"),
         }
     }
 
-    fn connection(&self, r: &Record) -> Result<BagConnection, RecordingError> {
-        let id = r
-            .field("conn")
-            .and_then(u32_of)
-            .ok_or_else(|| self.corrupt(r.at, "connection record without a conn id"))?;
-        let block =
-            fields(r.data).ok_or_else(|| self.corrupt(r.at, "connection header is malformed"))?;
-        let get = |name: &str| {
-            block
-                .iter()
-                .find(|(n, _)| *n == name.as_bytes())
-                .map(|(_, v)| String::from_utf8_lossy(v).into_owned())
-        };
-        let topic = get("topic")
-            .or_else(|| {
-                r.field("topic")
-                    .map(|v| String::from_utf8_lossy(v).into_owned())
-            })
-            .ok_or_else(|| self.corrupt(r.at, "connection without a topic"))?;
-        Ok(BagConnection {
-            id,
-            topic,
-            msg_type: get("type").unwrap_or_default(),
-            definition: get("message_definition").unwrap_or_default(),
-        })
+    fn limit(&self, at: u64, what: &str, len: u64, after: Option<i64>) -> Result<(), RecordingError> {
+        if len > self.opts.max_record_bytes {
+            return Err(RecordingError::TooLarge {
+                path: self.path.clone(),
+                offset: at,
+                what: what.into(),
+                len,
+                limit: self.opts.max_record_bytes,
+                time: at_time(after),
+            });
+        }
+        Ok(())
     }
 
-    /// Calls `f` on every record of the file, chunk contents included, in file order.
-    fn each_record(
+    /// The record at the file position (its data read unless it is index data, op 0x04).
+    fn next_record(&self, f: &mut FileCursor, end: u64, all: bool) -> Result<Next, RecordingError> {
+        let at = f.pos;
+        if at >= end {
+            return Ok(Next::End);
+        }
+        let cut = |why: &str| Ok(Next::Bad { at, why: why.into() });
+        let mut n = [0u8; 4];
+        if !f.read_into(&mut n)? {
+            return cut("the file ends inside a record (cut short)");
+        }
+        let hlen = u32::from_le_bytes(n);
+        if hlen > MAX_HEADER {
+            return cut(&format!("record header of {hlen} bytes (damaged)"));
+        }
+        let mut header = Vec::new();
+        if !f.read_vec(hlen as u64, &mut header)? || !f.read_into(&mut n)? {
+            return cut("the file ends inside a record (cut short)");
+        }
+        let dlen = u32::from_le_bytes(n) as u64;
+        let Some(fl) = fields(&header) else {
+            return cut("record header is malformed");
+        };
+        let op = field(&fl, "op").and_then(|v| v.first().copied());
+        if dlen > end.saturating_sub(f.pos) {
+            return cut("the file ends inside a record (cut short)");
+        }
+        let mut data = Vec::new();
+        if all || matches!(op, Some(OP_MESSAGE | OP_CHUNK | OP_CONNECTION)) {
+            self.limit(at, "record", dlen, None)?;
+            f.read_vec(dlen, &mut data)?;
+        } else {
+            f.seek(f.pos + dlen)?;
+        }
+        Ok(Next::Record(FileRecord { at, header, data, next: f.pos }))
+    }
+
+    /// Calls `f` on every record of the file in file order, the records of each intact chunk
+    /// included (a chunk's records are all checked before the first is handed out).
+    fn walk(
         &self,
-        bytes: &[u8],
+        log: &mut LossLog,
         f: &mut dyn FnMut(&Record) -> Result<(), RecordingError>,
     ) -> Result<(), RecordingError> {
-        let mut at = BAG_MAGIC.len();
+        let mut file = FileCursor::open(&self.path)?;
+        let start = BAG_MAGIC.len() as u64;
+        file.seek(start)?;
+        // the bag header
+        if let Next::Record(r) = self.next_record(&mut file, self.data_end, false)? {
+            file.seek(r.next)?;
+        }
         let mut plain = Vec::new();
-        while at < bytes.len() {
-            let (r, next) =
-                record(bytes, at).ok_or_else(|| self.corrupt(at, "record cut short"))?;
-            if r.op() == Some(OP_CHUNK) {
-                self.unchunk(&r, &mut plain)?;
-                let mut inner = 0;
-                while inner < plain.len() {
-                    let (ir, inext) = record(&plain, inner).ok_or_else(|| {
-                        self.corrupt(r.at, &format!("chunk record at offset {inner} cut short"))
-                    })?;
-                    f(&ir)?;
-                    inner = inext;
+        let mut last_time = None;
+        loop {
+            let r = match self.next_record(&mut file, self.data_end, false)? {
+                Next::End => break,
+                Next::Record(r) => r,
+                Next::Bad { at, why } => {
+                    let resume = self.resync(&mut file, at + 1)?;
+                    let span = self.span_between(at, resume);
+                    log.push(Loss {
+                        path: self.path.clone(),
+                        offset: at,
+                        end_offset: resume.unwrap_or(file.len),
+                        first_nanos: span.map(|s| s.0).or(last_time),
+                        last_nanos: span.map(|s| s.1),
+                        reason: why,
+                    });
+                    match resume {
+                        Some(p) => {
+                            file.seek(p)?;
+                            continue;
+                        }
+                        None => break,
+                    }
                 }
-            } else {
-                f(&r)?;
+            };
+            let fl = fields(&r.header).expect("checked by next_record");
+            let rec = Record { at: r.at, fields: fl, data: &r.data };
+            if rec.op() != Some(OP_CHUNK) {
+                f(&rec)?;
+                continue;
             }
-            at = next;
+            let span = self.chunks.iter().find(|c| c.pos == r.at).map(|c| (c.start, c.end));
+            match self.unchunk(&rec, &mut plain, last_time.or(span.map(|s| s.0)))? {
+                Ok(inner) => {
+                    for ir in &inner {
+                        if let Some(t) = ir.field("time").and_then(time_of).filter(|_| ir.op() == Some(OP_MESSAGE)) {
+                            log.message_at(t);
+                            last_time = Some(t);
+                        }
+                        f(ir)?;
+                    }
+                }
+                Err(why) => log.push(Loss {
+                    path: self.path.clone(),
+                    offset: r.at,
+                    end_offset: r.next,
+                    first_nanos: span.map(|s| s.0).or(last_time),
+                    last_nanos: span.map(|s| s.1),
+                    reason: format!("chunk {why}"),
+                }),
+            }
         }
         Ok(())
     }
 
-    fn unchunk(&self, r: &Record, out: &mut Vec<u8>) -> Result<(), RecordingError> {
-        let size = r.field("size").and_then(u32_of).unwrap_or(0) as usize;
-        let compression = r.field("compression").unwrap_or(b"none");
-        out.clear();
-        out.reserve(size);
-        let result = match compression {
-            b"none" => {
-                out.extend_from_slice(r.data);
-                Ok(())
-            }
-            b"bz2" => bzip2::read::BzDecoder::new(r.data)
-                .read_to_end(out)
-                .map(|_| ()),
-            b"lz4" => lz4::Decoder::new(r.data).and_then(|mut d| d.read_to_end(out).map(|_| ())),
-            other => {
-                return Err(self.corrupt(
-                    r.at,
-                    &format!(
-                        "chunk compression {:?} is not none, bz2 or lz4",
-                        String::from_utf8_lossy(other)
-                    ),
-                ))
-            }
-        };
-        result.map_err(|e| self.corrupt(r.at, &format!("chunk does not decompress: {e}")))?;
-        if size != 0 && out.len() != size {
-            return Err(self.corrupt(
-                r.at,
-                &format!("chunk holds {} bytes, its header says {size}", out.len()),
-            ));
-        }
-        Ok(())
-    }
-
-    /// Calls `f(connection, receipt time, payload)` for every message, in file order.
-    pub fn for_each_message(
+    /// Decompresses a chunk into `plain` and parses all its records; `Err` (why) when the
+    /// chunk is damaged.
+    fn unchunk<'p>(
         &self,
-        bytes: &[u8],
+        r: &Record,
+        plain: &'p mut Vec<u8>,
+        after: Option<i64>,
+    ) -> Result<Result<Vec<Record<'p>>, String>, RecordingError> {
+        let Some(size) = r.field("size").and_then(u32_of) else {
+            return Ok(Err("header has no size".into()));
+        };
+        self.limit(r.at, "decompressed chunk", size as u64, after)?;
+        let compression = String::from_utf8_lossy(r.field("compression").unwrap_or(b"none")).into_owned();
+        if let Err(why) = decompress(&compression, r.data, size as u64, plain) {
+            return Ok(Err(why));
+        }
+        let plain: &'p Vec<u8> = plain;
+        let mut out = Vec::new();
+        let mut inner = 0;
+        while inner < plain.len() {
+            let Some((ir, next)) = record(plain, inner) else {
+                return Ok(Err(format!("record at chunk byte {inner} is cut short or malformed")));
+            };
+            out.push(ir);
+            inner = next;
+        }
+        Ok(Ok(out))
+    }
+
+    /// Where reading can go on after damage at `from`: the next chunk of the index, or the
+    /// next bytes shaped like a chunk record; `None` when nothing follows.
+    fn resync(&self, f: &mut FileCursor, from: u64) -> Result<Option<u64>, RecordingError> {
+        if !self.chunks.is_empty() {
+            return Ok(self.chunks.iter().map(|c| c.pos).find(|&p| p >= from));
+        }
+        const WINDOW: usize = 1 << 20;
+        const HEAD: usize = 4096;
+        let mut buf = vec![0u8; WINDOW + HEAD];
+        let mut base = from;
+        while base < self.data_end {
+            let n = ((self.data_end - base) as usize).min(buf.len());
+            f.seek(base)?;
+            if !f.read_into(&mut buf[..n])? {
+                return Ok(None);
+            }
+            for i in 0..n.min(WINDOW) {
+                if looks_like_chunk(&buf[i..n], base + i as u64, self.data_end) {
+                    return Ok(Some(base + i as u64));
+                }
+            }
+            base += WINDOW as u64;
+        }
+        Ok(None)
+    }
+
+    fn span_between(&self, from: u64, to: Option<u64>) -> Option<(i64, i64)> {
+        let to = to.unwrap_or(u64::MAX);
+        let inside: Vec<_> = self.chunks.iter().filter(|c| c.pos >= from && c.pos < to).collect();
+        Some((inside.iter().map(|c| c.start).min()?, inside.iter().map(|c| c.end).max()?))
+    }
+
+    /// Calls `f(connection, receipt time, payload)` for every message of every intact chunk,
+    /// in file order; what could not be read goes to `log`.
+    pub(crate) fn for_each_message(
+        &self,
+        log: &mut LossLog,
         f: &mut dyn FnMut(&BagConnection, i64, &[u8]),
     ) -> Result<(), RecordingError> {
-        self.each_record(bytes, &mut |r| {
-            if r.op() != Some(OP_MESSAGE) {
-                return Ok(());
+        let mut extra: BTreeMap<u32, BagConnection> = BTreeMap::new();
+        self.walk(log, &mut |r| {
+            match r.op() {
+                Some(OP_CONNECTION) if !self.connections.contains_key(&r.field("conn").and_then(u32_of).unwrap_or(u32::MAX)) => {
+                    if let Ok(c) = connection(r) {
+                        extra.entry(c.id).or_insert(c);
+                    }
+                    return Ok(());
+                }
+                Some(OP_MESSAGE) => {}
+                _ => return Ok(()),
             }
             let conn = r.field("conn").and_then(u32_of);
             let time = r.field("time").and_then(time_of);
-            match (conn.and_then(|c| self.connections.get(&c)), time) {
+            let known = conn.and_then(|c| self.connections.get(&c).or_else(|| extra.get(&c)));
+            match (known, time) {
                 (Some(c), Some(t)) => {
                     f(c, t, r.data);
                     Ok(())
@@ -281,6 +473,45 @@ impl Bag {
             }
         })
     }
+}
+
+/// Whether `b` (at file offset `at`) starts with a chunk record: a short header of
+/// well-formed fields with `op=0x05`, a known compression and a size, and data that fits.
+fn looks_like_chunk(b: &[u8], at: u64, end: u64) -> bool {
+    let Some(hlen) = u32_at(b, 0).filter(|&n| (8..4096).contains(&n)) else {
+        return false;
+    };
+    let Some(header) = b.get(4..4 + hlen as usize) else {
+        return false;
+    };
+    let Some(fl) = fields(header) else {
+        return false;
+    };
+    let Some(dlen) = u32_at(b, 4 + hlen as usize) else {
+        return false;
+    };
+    field(&fl, "op") == Some(&[OP_CHUNK])
+        && matches!(field(&fl, "compression"), Some(b"none" | b"bz2" | b"lz4"))
+        && field(&fl, "size").and_then(u32_of).is_some()
+        && at + 8 + hlen as u64 + dlen as u64 <= end
+}
+
+fn connection(r: &Record) -> Result<BagConnection, String> {
+    let id = r
+        .field("conn")
+        .and_then(u32_of)
+        .ok_or("connection record without a conn id")?;
+    let block = fields(r.data).ok_or("connection header is malformed")?;
+    let get = |name: &str| field(&block, name).map(|v| String::from_utf8_lossy(v).into_owned());
+    let topic = get("topic")
+        .or_else(|| r.field("topic").map(|v| String::from_utf8_lossy(v).into_owned()))
+        .ok_or("connection without a topic")?;
+    Ok(BagConnection {
+        id,
+        topic,
+        msg_type: get("type").unwrap_or_default(),
+        definition: get("message_definition").unwrap_or_default(),
+    })
 }
 
 /// Writes ROS 1 bags, for tests of the reader: one chunk per `chunk_size` messages, the

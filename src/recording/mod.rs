@@ -5,11 +5,13 @@
 pub mod bag;
 pub mod carmen;
 pub mod cdr;
+pub mod mcap_read;
 pub mod msgs;
 pub mod notes;
 pub mod reader;
 pub mod ros1;
 pub mod session;
+pub mod stream;
 pub mod topics;
 pub mod writer;
 
@@ -18,6 +20,7 @@ use std::path::{Path, PathBuf};
 pub use msgs::RosMessage;
 pub use reader::{ChannelInfo, RawMessage, Recording, Stamped};
 pub use session::SessionInfo;
+pub use stream::{losses_seen, Loss, ReadOptions};
 pub use topics::Topics;
 pub use writer::{RecordingWriter, WriterOptions};
 
@@ -36,6 +39,18 @@ pub enum RecordingError {
     },
     #[error("{path}: {detail}")]
     Corrupt { path: PathBuf, detail: String },
+    #[error("{path}: byte {offset}{time}: {what} of {len} bytes is over the limit of {limit} bytes")]
+    TooLarge {
+        path: PathBuf,
+        offset: u64,
+        what: String,
+        len: u64,
+        limit: u64,
+        /// ` (after 12.345 s)`: the last message read before it, when there is one.
+        time: String,
+    },
+    #[error("{path}: nothing could be read: {detail}")]
+    Unreadable { path: PathBuf, detail: String },
     #[error("{path}: required channel {topic} is missing")]
     MissingChannel { path: PathBuf, topic: String },
     #[error("{path}: channel {topic} carries {found}, expected {expected}")]
@@ -78,5 +93,7 @@ impl RecordingError {
     }
 }
 
+#[cfg(test)]
+mod damage_tests;
 #[cfg(test)]
 mod tests;

@@ -210,10 +210,26 @@ pub fn parse_csv(
 
 /// Reads a notes file from disk.
 pub fn read_file(path: &Path, session: Option<(i64, i64)>) -> Result<Vec<Note>, NotesError> {
-    let text = std::fs::read_to_string(path).map_err(|e| NotesError {
+    let bytes = std::fs::read(path).map_err(|e| NotesError {
         path: path.to_path_buf(),
         line: 0,
-        message: e.to_string(),
+        message: if path.is_dir() {
+            "is a directory, not a notes file".into()
+        } else {
+            e.to_string()
+        },
+    })?;
+    let text = String::from_utf8(bytes).map_err(|e| {
+        let good = &e.as_bytes()[..e.utf8_error().valid_up_to()];
+        let line = good.iter().filter(|&&b| b == b'\n').count() + 1;
+        NotesError {
+            path: path.to_path_buf(),
+            line,
+            message: format!(
+                "not UTF-8 text (byte {} of the file); save the notes as UTF-8",
+                good.len()
+            ),
+        }
     })?;
     parse_csv(&text, path, session)
 }
@@ -221,6 +237,18 @@ pub fn read_file(path: &Path, session: Option<(i64, i64)>) -> Result<Vec<Note>, 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn non_utf8_notes_name_their_line_and_a_directory_is_named() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("s01.csv");
+        std::fs::write(&p, b"time_s,participant,event,text\n10.0,,session_start,\n12.5,P01,enter_A,caf\xe9\n").unwrap();
+        let e = read_file(&p, None).unwrap_err();
+        assert_eq!(e.line, 3, "{e}");
+        assert!(e.to_string().contains("UTF-8"), "{e}");
+        let e = read_file(dir.path(), None).unwrap_err().to_string();
+        assert!(e.contains("is a directory"), "{e}");
+    }
 
     #[test]
     fn notes_round_trip_and_errors_name_the_line() {

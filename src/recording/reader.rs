@@ -4,13 +4,15 @@
 use std::collections::{BTreeMap, HashMap};
 use std::path::{Path, PathBuf};
 
-use memmap2::Mmap;
+use std::sync::Mutex;
 
 use super::bag::Bag;
+use super::mcap_read::{McapFile, MAGIC};
 use super::msgs::{LaserScan, RosMessage, TfMessage, TransformStamped};
 use super::notes::{self, Note};
 use super::ros1::{ros1_type_matches, ros1_type_name};
 use super::session::{SessionInfo, NOTES_METADATA, SESSION_METADATA};
+use super::stream::{announce, FileCursor, Loss, LossLog, ReadOptions};
 use super::topics::{FoundTopic, Topics};
 use super::RecordingError;
 
@@ -56,7 +58,11 @@ pub struct Stamped<T> {
 
 /// What the file is.
 enum Store {
-    Mcap,
+    Mcap {
+        file: McapFile,
+        /// Topic of each channel id.
+        topics: HashMap<u16, String>,
+    },
     Bag(Bag),
 }
 
@@ -85,7 +91,6 @@ fn resolve_topics(
 /// An opened recording.
 pub struct Recording {
     path: PathBuf,
-    map: Mmap,
     store: Store,
     topics: Topics,
     found_topics: Vec<FoundTopic>,
@@ -93,17 +98,30 @@ pub struct Recording {
     pub session: SessionInfo,
     notes_csv: Option<String>,
     channels: BTreeMap<String, (String, String, String)>,
+    /// What the reads so far found damaged, each once.
+    losses: Mutex<Vec<Loss>>,
 }
 
 impl Recording {
-    /// Opens and checks a recording: magic, summary, metadata.
+    /// Opens and checks a recording: magic, summary (or, in a file cut short, the channels
+    /// of its data section), metadata. Reads with [`ReadOptions::current`].
     pub fn open(path: &Path, topics: &Topics) -> Result<Self, RecordingError> {
-        let file = std::fs::File::open(path).map_err(|e| RecordingError::io(path, e))?;
-        // SAFETY: the file is opened read-only; engage never writes a recording in place
-        // (writers rename a finished temporary file), so the mapping does not change under us.
-        let map = unsafe { Mmap::map(&file) }.map_err(|e| RecordingError::io(path, e))?;
-        if Bag::is_bag(&map) {
-            let bag = Bag::open(path, &map)?;
+        Self::open_with(path, topics, ReadOptions::current())
+    }
+
+    /// [`Recording::open`] with explicit read options.
+    pub fn open_with(
+        path: &Path,
+        topics: &Topics,
+        opts: ReadOptions,
+    ) -> Result<Self, RecordingError> {
+        let mut head = [0u8; 13];
+        let mut f = FileCursor::open(path)?;
+        let n = f.len.min(13) as usize;
+        f.read_into(&mut head[..n])?;
+        drop(f);
+        if Bag::is_bag(&head[..n]) {
+            let bag = Bag::open(path, opts)?;
             let channels = bag
                 .connections
                 .values()
@@ -121,65 +139,75 @@ impl Recording {
             let (topics, found_topics) = resolve_topics(topics, &channels);
             return Ok(Self {
                 path: path.to_path_buf(),
-                map,
                 store: Store::Bag(bag),
                 topics,
                 found_topics,
                 session: SessionInfo::default(),
                 notes_csv: None,
                 channels,
+                losses: Mutex::new(Vec::new()),
             });
         }
-        if map.len() < 8 || &map[..8] != b"\x89MCAP0\r\n" {
+        if n < 8 || &head[..8] != MAGIC {
             return Err(RecordingError::Corrupt {
                 path: path.to_path_buf(),
                 detail: "neither an MCAP file nor a ROS 1 bag (bad magic)".into(),
             });
         }
-        let summary = mcap::Summary::read(&map)
-            .map_err(|e| RecordingError::Corrupt {
-                path: path.to_path_buf(),
-                detail: format!("truncated or corrupt (summary unreadable: {e})"),
-            })?
-            .ok_or_else(|| RecordingError::Corrupt {
-                path: path.to_path_buf(),
-                detail: "no summary section (was the recording cut short?)".into(),
-            })?;
+        let file = McapFile::open(path, opts)?;
         let mut session = SessionInfo::default();
         let mut notes_csv = None;
-        for idx in &summary.metadata_indexes {
-            let md = mcap::read::metadata(&map, idx).map_err(|e| RecordingError::mcap(path, e))?;
-            if md.name == SESSION_METADATA {
-                session = SessionInfo::from_metadata(&md.metadata).map_err(|detail| {
+        for (name, md) in &file.metadata {
+            if name == SESSION_METADATA {
+                session = SessionInfo::from_metadata(md).map_err(|detail| {
                     RecordingError::Corrupt {
                         path: path.to_path_buf(),
                         detail,
                     }
                 })?;
-            } else if md.name == NOTES_METADATA {
-                notes_csv = md.metadata.get("csv").cloned();
+            } else if name == NOTES_METADATA {
+                notes_csv = md.get("csv").cloned();
             }
         }
         let mut channels = BTreeMap::new();
-        for ch in summary.channels.values() {
-            let (name, enc) = ch
-                .schema
-                .as_ref()
-                .map(|s| (s.name.clone(), s.encoding.clone()))
-                .unwrap_or_default();
-            channels.insert(ch.topic.clone(), (name, enc, ch.message_encoding.clone()));
+        let mut ids = HashMap::new();
+        for (id, ch) in &file.channels {
+            ids.insert(*id, ch.topic.clone());
+            channels.insert(
+                ch.topic.clone(),
+                (
+                    ch.schema_name.clone(),
+                    ch.schema_encoding.clone(),
+                    ch.message_encoding.clone(),
+                ),
+            );
         }
         let (topics, found_topics) = resolve_topics(topics, &channels);
         Ok(Self {
             path: path.to_path_buf(),
-            map,
-            store: Store::Mcap,
+            store: Store::Mcap { file, topics: ids },
             topics,
             found_topics,
             session,
             notes_csv,
             channels,
+            losses: Mutex::new(Vec::new()),
         })
+    }
+
+    /// What the reads so far found damaged (each stretch once, also warned of on stderr).
+    pub fn losses(&self) -> Vec<Loss> {
+        self.losses.lock().unwrap_or_else(|e| e.into_inner()).clone()
+    }
+
+    fn note_losses(&self, found: Vec<Loss>) {
+        let mut all = self.losses.lock().unwrap_or_else(|e| e.into_inner());
+        for l in found {
+            if !all.iter().any(|k| k.offset == l.offset && k.reason == l.reason) {
+                announce(&l);
+                all.push(l);
+            }
+        }
     }
 
     pub fn path(&self) -> &Path {
@@ -234,22 +262,39 @@ impl Recording {
         Ok(out.into_values().collect())
     }
 
-    /// Calls `f(topic, log time, payload)` on every message in file order.
-    fn each_message(&self, f: &mut dyn FnMut(&str, i64, &[u8])) -> Result<(), RecordingError> {
+    /// Calls `f(topic, log time, payload)` on every message of every intact chunk, in file
+    /// order, reading the file chunk by chunk. What is damaged is skipped, warned of and
+    /// kept (see [`Recording::losses`]); when nothing at all could be read that is an error.
+    pub fn each_message(&self, f: &mut dyn FnMut(&str, i64, &[u8])) -> Result<(), RecordingError> {
+        let mut log = LossLog::default();
+        let mut count = 0usize;
         match &self.store {
-            Store::Bag(bag) => {
-                bag.for_each_message(&self.map, &mut |c, t, data| f(&c.topic, t, data))
-            }
-            Store::Mcap => {
-                let stream = mcap::MessageStream::new(&self.map)
-                    .map_err(|e| RecordingError::mcap(&self.path, e))?;
-                for m in stream {
-                    let m = m.map_err(|e| RecordingError::mcap(&self.path, e))?;
-                    f(&m.channel.topic, m.log_time as i64, &m.data);
-                }
-                Ok(())
+            Store::Bag(bag) => bag.for_each_message(&mut log, &mut |c, t, data| {
+                count += 1;
+                f(&c.topic, t, data)
+            })?,
+            Store::Mcap { file, topics } => {
+                let mut cursor = FileCursor::open(&self.path)?;
+                let mut file = file.clone();
+                file.each_message(&mut cursor, &mut log, &mut |id, t, data| {
+                    count += 1;
+                    if let Some(topic) = topics.get(&id) {
+                        f(topic, t, data)
+                    }
+                })?;
             }
         }
+        let losses = log.finish();
+        if count == 0 {
+            if let Some(first) = losses.first() {
+                return Err(RecordingError::Unreadable {
+                    path: self.path.clone(),
+                    detail: first.to_string(),
+                });
+            }
+        }
+        self.note_losses(losses);
+        Ok(())
     }
 
     /// Every message of the given topics, in file order, in one pass over the file.

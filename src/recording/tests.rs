@@ -77,19 +77,20 @@ fn written_recording_reads_back_on_the_robot_clock() {
 }
 
 #[test]
-fn truncated_recording_is_a_clear_error() {
+fn truncated_recording_reads_what_is_whole_and_a_stranger_is_named() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("s01.mcap");
     write_sample(&path);
     let bytes = std::fs::read(&path).unwrap();
     let cut = dir.path().join("cut.mcap");
+    // the only chunk is cut: nothing can be read, and the error says so
     std::fs::write(&cut, &bytes[..bytes.len() / 2]).unwrap();
-    let err = Recording::open(&cut, &Topics::default())
-        .err()
-        .expect("truncated file must fail");
-    let msg = err.to_string();
+    let msg = match Recording::open(&cut, &Topics::default()) {
+        Err(e) => e.to_string(),
+        Ok(rec) => rec.laser_scans().unwrap_err().to_string(),
+    };
     assert!(
-        msg.contains("cut.mcap") && msg.contains("truncated"),
+        msg.contains("cut.mcap") && msg.contains("cut short"),
         "{msg}"
     );
     std::fs::write(&cut, b"hello world, not mcap").unwrap();
@@ -301,18 +302,42 @@ fn a_bag_on_other_topics_is_read_by_message_type() {
 }
 
 #[test]
-fn a_cut_bag_is_an_error_naming_the_byte() {
+fn a_bag_cut_mid_chunk_yields_its_complete_chunks() {
     let dir = tempfile::tempdir().unwrap();
-    let bytes = test_bag("lz4");
-    let path = dir.path().join("cut.bag");
-    // cut inside the chunks: the index is gone too
-    std::fs::write(&path, &bytes[..bytes.len() * 2 / 3]).unwrap();
-    let e = match Recording::open(&path, &Topics::default()) {
-        Err(e) => e.to_string(),
-        Ok(rec) => rec.laser_scans().unwrap_err().to_string(),
-    };
-    assert!(
-        e.contains("cut.bag") && e.contains("ROS 1 bag, byte"),
-        "{e}"
-    );
+    for compression in ["none", "bz2", "lz4"] {
+        let bytes = test_bag(compression);
+        let path = dir.path().join(format!("cut_{compression}.bag"));
+        // cut inside the chunks: the index is gone too
+        std::fs::write(&path, &bytes[..bytes.len() * 2 / 3]).unwrap();
+        let rec = Recording::open(&path, &Topics::default()).unwrap();
+        let scans = rec.laser_scans().unwrap();
+        // 21 messages, 4 to a chunk: the chunks before the cut are whole
+        assert!((3..10).contains(&scans.len()), "{compression}: {}", scans.len());
+        assert_eq!(scans[2].msg.ranges, scan(0, 271).ranges);
+        let losses = rec.losses();
+        assert_eq!(losses.len(), 1, "{losses:?}");
+        let l = losses[0].to_string();
+        assert!(
+            l.contains(&format!("cut_{compression}.bag")) && l.contains("cut short"),
+            "{l}"
+        );
+        assert_eq!(losses[0].end_offset, path.metadata().unwrap().len());
+    }
+}
+
+#[test]
+fn a_damaged_bz2_bag_chunk_is_lost_and_the_others_read() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut bytes = test_bag("bz2");
+    // a byte in the middle of the file, inside a compressed chunk
+    let at = bytes.len() / 2;
+    bytes[at] ^= 0x04;
+    let path = dir.path().join("flip.bag");
+    std::fs::write(&path, &bytes).unwrap();
+    let rec = Recording::open(&path, &Topics::default()).unwrap();
+    let n = rec.laser_scans().unwrap().len();
+    assert!((6..10).contains(&n), "{n}");
+    let losses = rec.losses();
+    assert_eq!(losses.len(), 1, "{losses:?}");
+    assert!(losses[0].first_nanos.is_some() && losses[0].last_nanos.is_some());
 }

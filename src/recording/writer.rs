@@ -48,12 +48,7 @@ impl RecordingWriter {
             .parent()
             .filter(|p| !p.as_os_str().is_empty())
             .unwrap_or(Path::new("."));
-        std::fs::create_dir_all(dir).map_err(|e| RecordingError::io(dir, e))?;
-        let tmp = tempfile::Builder::new()
-            .prefix(".engage-")
-            .suffix(".mcap.part")
-            .tempfile_in(dir)
-            .map_err(|e| RecordingError::io(dir, e))?;
+        let tmp = crate::fsio::temp_in(dir, ".mcap.part").map_err(|e| RecordingError::io(dir, e))?;
         let inner = WriteOptions::new()
             .profile("ros2")
             .library(concat!("engage ", env!("CARGO_PKG_VERSION")))
