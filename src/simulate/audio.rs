@@ -14,7 +14,7 @@ pub const CHANNELS: usize = 4;
 /// Microphone positions along the Kinect SDK x axis, metres.
 pub const MIC_X_M: [f64; CHANNELS] = [0.113, -0.036, -0.076, -0.113];
 const SOUND_MPS: f64 = 343.0;
-const TAPS: usize = 8;
+pub const TAPS: usize = 8;
 const PHASES: usize = 64;
 
 /// Vowel formant targets (F1, F2, F3), Hz.

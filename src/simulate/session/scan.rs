@@ -1,0 +1,171 @@
+//! The laser stage: one scan per 80 ms frame, and the per-frame truth that goes with it
+//! (each person's pose and motion, the frame's label, who is nearest).
+
+use std::path::Path;
+
+use rand_chacha::ChaCha8Rng;
+
+use super::skeleton::KinectStage;
+use super::{Ctx, Msg, Outbox};
+use crate::recording::msgs::{Header, LaserScan};
+use crate::recording::topics::frame;
+use crate::simulate::laser::Laser;
+use crate::simulate::motion::{BodyState, HEAD, HIP, SHOULDER, STANCE, TORSO};
+use crate::simulate::plan::SessionPlan;
+use crate::simulate::truth::{self, label_at, Cell, Rows};
+use crate::simulate::world::{wrap, Circle, World};
+use crate::simulate::SimError;
+
+/// Half the frame: velocities are central differences over one frame.
+const HALF_FRAME_NANOS: i64 = 40_000_000;
+
+/// The laser and the truth tables written at its rate.
+pub struct ScanStage {
+    laser: Laser,
+    rng: ChaCha8Rng,
+    people_rows: Rows,
+    frame_rows: Rows,
+}
+
+impl ScanStage {
+    pub fn new(ctx: &Ctx) -> Self {
+        Self {
+            laser: Laser::new(ctx.world, &ctx.cfg.sensors),
+            rng: ctx.rng(3),
+            people_rows: Rows::new(truth::PEOPLE),
+            frame_rows: Rows::new(truth::FRAMES),
+        }
+    }
+
+    /// The scan of frame `t` and its truth rows; the Kinect columns of the people table
+    /// come from `kinect`'s latest depth frame.
+    pub fn step(&mut self, ctx: &Ctx, t: i64, kinect: &KinectStage, out: &mut Outbox) {
+        let (st, spk) = ctx.scene(t);
+        let ranges = self.laser.scan(&shins(&st, ctx.plan), &mut self.rng);
+        out.post(
+            ctx.start + t + 2_000_000,
+            Msg::Scan(self.message(ctx, t, ranges)),
+        );
+        self.truth(ctx, t, &st, &spk, kinect);
+    }
+
+    fn message(&self, ctx: &Ctx, t: i64, ranges: Vec<f32>) -> LaserScan {
+        let l = &self.laser;
+        let n = ranges.len();
+        LaserScan {
+            header: Header::new(ctx.start + t, frame::LASER),
+            angle_min: l.angle_min as f32,
+            angle_max: (l.angle_min + (n - 1) as f64 * l.increment) as f32,
+            angle_increment: l.increment as f32,
+            time_increment: (0.08 / (n as f64 * 4.0 / 3.0)) as f32,
+            scan_time: 0.08,
+            range_min: l.range_min as f32,
+            range_max: l.range_max as f32,
+            ranges,
+            intensities: Vec::new(),
+        }
+    }
+
+    fn truth(
+        &mut self,
+        ctx: &Ctx,
+        t: i64,
+        st: &[Option<BodyState>],
+        spk: &[bool],
+        kinect: &KinectStage,
+    ) {
+        let plan = ctx.plan;
+        let (st_a, _) = ctx.scene((t - HALF_FRAME_NANOS).max(0));
+        let (st_b, _) = ctx.scene(t + HALF_FRAME_NANOS);
+        let mut present = 0usize;
+        let mut nearest: Option<(f64, usize)> = None;
+        for (i, b) in st.iter().enumerate() {
+            let Some(b) = b else { continue };
+            if !World::in_room(b.pos) {
+                continue;
+            }
+            present += 1;
+            let d = b.pos[0].hypot(b.pos[1]);
+            if nearest.is_none_or(|(nd, _)| d < nd) {
+                nearest = Some((d, i));
+            }
+            let v = match (&st_a[i], &st_b[i]) {
+                (Some(a), Some(c)) => [(c.pos[0] - a.pos[0]) / 0.08, (c.pos[1] - a.pos[1]) / 0.08],
+                _ => [0.0, 0.0],
+            };
+            let row = person_row(ctx, t, i, b, v, spk[i], kinect.seen(i));
+            self.people_rows.push(row);
+        }
+        let label = label_at(plan, present, t);
+        self.frame_rows.push(vec![
+            Cell::I(ctx.start + t),
+            Cell::S(label.as_str().into()),
+            Cell::I(present as i64),
+            Cell::S(
+                nearest
+                    .map(|(_, i)| plan.people[i].id.clone())
+                    .unwrap_or_default(),
+            ),
+        ]);
+    }
+
+    /// Writes the people and frames tables.
+    pub fn write_truth(self, tdir: &Path, id: &str) -> Result<(), SimError> {
+        self.people_rows
+            .write(&tdir.join(format!("{id}_people.parquet")), id)?;
+        self.frame_rows
+            .write(&tdir.join(format!("{id}_frames.parquet")), id)
+    }
+}
+
+/// One row of the people table (`corpus-schema/truth.md`); `seen` is (in the Kinect's
+/// view, skeleton tracked) at the latest depth frame.
+fn person_row(
+    ctx: &Ctx,
+    t: i64,
+    i: usize,
+    b: &BodyState,
+    v: [f64; 2],
+    speaking: bool,
+    seen: (bool, bool),
+) -> Vec<Cell> {
+    let (in_view, tracked) = seen;
+    let d = b.pos[0].hypot(b.pos[1]);
+    let to_robot = (-b.pos[1]).atan2(-b.pos[0]);
+    vec![
+        Cell::I(ctx.start + t),
+        Cell::S(ctx.plan.people[i].id.clone()),
+        Cell::N(b.pos[0]),
+        Cell::N(b.pos[1]),
+        Cell::N(v[0]),
+        Cell::N(v[1]),
+        Cell::N(d),
+        Cell::N(b.pos[1].atan2(b.pos[0])),
+        Cell::N(b.yaw[STANCE]),
+        Cell::N(b.yaw[HIP]),
+        Cell::N(b.yaw[TORSO]),
+        Cell::N(b.yaw[SHOULDER]),
+        Cell::N(b.yaw[HEAD]),
+        Cell::I(b.sitting as i64),
+        Cell::I(speaking as i64),
+        Cell::I(in_view as i64),
+        Cell::I(tracked as i64),
+        Cell::I((wrap(b.yaw[HEAD] - to_robot).abs() < 20f64.to_radians()) as i64),
+    ]
+}
+
+/// The shins the laser sees: two circles per person in the scene.
+fn shins(st: &[Option<BodyState>], plan: &SessionPlan) -> Vec<Circle> {
+    let mut v = Vec::new();
+    for (b, p) in st.iter().zip(&plan.people) {
+        if let Some(b) = b {
+            for l in b.legs {
+                v.push(Circle {
+                    c: l,
+                    r: p.traits.shin_radius_m,
+                });
+            }
+        }
+    }
+    v
+}
