@@ -3,12 +3,17 @@
 
 Test images are generated at run time from the public-domain pictures shipped with
 scikit-image (the NASA astronaut portrait, the cameraman, coffee, the cat, the rocket, ...)
-plus scaled, cropped, mirrored and tiled variants, written as PNG so both sides read the
-same pixels. OpenCV reads each PNG as BGR and converts to gray itself, as engage does.
+when it is installed, and always from the astronaut crop shipped in the repository
+(src/sensors/face/testdata), plus scaled, cropped, mirrored and tiled variants, written as PNG
+so both sides read the same pixels. OpenCV reads each PNG as BGR and converts to gray itself,
+as engage does.
+
+The first comparison is `engage faces IMG` with no flags against `detectMultiScale(img)` with
+no arguments: engage's defaults are OpenCV's. Then a few other parameter sets.
 
 Usage: python3 tests/faces_opencv.py [--engage PATH] [--out DIR] [--quick]
 Needs an OpenCV with CascadeClassifier (opencv-python-headless 4.x; OpenCV 5 moved it out of
-the main module) and scikit-image; exits 0 with "SKIP" when either is missing.
+the main module); exits 0 with "SKIP" when it is missing. `.ci/run` runs it.
 Exit code 1 when any box differs.
 """
 import argparse
@@ -21,8 +26,10 @@ import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CASCADE = os.path.join(ROOT, "src", "sensors", "face", "haarcascade_frontalface_default.xml")
-# (scale_factor, min_neighbors, min_size): engage's defaults, raw windows, and a few others.
-PARAMS = [(1.1, 3, 30), (1.1, 0, 30), (1.2, 5, 40), (1.05, 3, 24), (1.3, 2, 60), (2.5, 1, 24)]
+TESTDATA = os.path.join(ROOT, "src", "sensors", "face", "testdata", "astronaut_face_96.png")
+# (scale_factor, min_neighbors, min_size): None = no flags against OpenCV's defaults, then
+# the extraction default, raw windows, and a few others.
+PARAMS = [None, (1.1, 3, 30), (1.1, 0, 30), (1.2, 5, 40), (1.05, 3, 24), (1.3, 2, 60), (2.5, 1, 24)]
 SKIMAGE = ["astronaut", "camera", "coffee", "chelsea", "rocket", "coins", "moon", "page", "text",
            "horse", "hubble_deep_field", "immunohistochemistry", "motorcycle_left", "retina",
            "brick", "grass", "gravel", "logo", "cell", "clock"]
@@ -36,7 +43,6 @@ def skip(msg):
 def make_images(out, quick):
     import numpy as np
     import cv2
-    import skimage.data as data
 
     def bgr(a):
         if a.dtype != np.uint8:
@@ -48,23 +54,45 @@ def make_images(out, quick):
         return np.ascontiguousarray(a[..., ::-1])
 
     images = {}
-    for name in SKIMAGE[:5] if quick else SKIMAGE:
+    try:
+        import skimage.data as data
+    except ImportError:
+        data = None
+        print("  (no scikit-image: the shipped astronaut crop and its variants only)")
+    for name in (SKIMAGE[:5] if quick else SKIMAGE) if data else []:
         try:
             images[name] = bgr(getattr(data, name)())
         except Exception as e:  # some pictures need a download; use those that are shipped
             print(f"  (no {name}: {type(e).__name__})")
-    a = images["astronaut"]
-    images["astronaut_640x480"] = cv2.resize(a, (640, 480), interpolation=cv2.INTER_AREA)
-    for f in (0.45, 0.7, 1.3):
-        images[f"astronaut_x{f}"] = cv2.resize(a, None, fx=f, fy=f, interpolation=cv2.INTER_LINEAR)
-    images["astronaut_crop"] = a[40:330, 90:350].copy()
-    images["astronaut_mirror"] = a[:, ::-1].copy()
-    images["astronaut_dark"] = (a.astype(np.float32) * 0.45).astype(np.uint8)
-    if "camera" in images:
-        c = images["camera"]
-        images["camera_crop"] = c[20:260, 150:470].copy()
-        images["tiled"] = np.hstack([cv2.resize(a, (256, 256)), cv2.resize(c, (256, 256)), a[100:356, 128:384]])
     rng = np.random.default_rng(7)
+    crop = cv2.imread(TESTDATA, cv2.IMREAD_COLOR)
+    images["crop96"] = crop
+    # the crop at several sizes on textured and flat backgrounds, 640x480 like the Kinect
+    scene = (rng.integers(60, 200, (480, 640, 3), dtype=np.uint8) // 2 + 60).astype(np.uint8)
+    scene = cv2.GaussianBlur(scene, (5, 5), 1.5)
+    for side, x, y in [(96, 40, 40), (150, 300, 80), (48, 520, 300), (220, 60, 220), (34, 400, 420)]:
+        scene[y:y + side, x:x + side] = cv2.resize(crop, (side, side), interpolation=cv2.INTER_AREA)
+    images["scene_640x480"] = scene
+    flat = np.full((240, 320, 3), 128, np.uint8)
+    flat[60:156, 100:196] = crop
+    images["flat_320x240"] = flat
+    images["crop_mirror"] = crop[:, ::-1].copy()
+    images["crop_x2"] = cv2.resize(crop, None, fx=2.0, fy=2.0, interpolation=cv2.INTER_LINEAR)
+    images["crop_x1.37"] = cv2.resize(crop, None, fx=1.37, fy=1.37, interpolation=cv2.INTER_LINEAR)
+    images["crop_dark"] = (crop.astype(np.float32) * 0.45).astype(np.uint8)
+    if "astronaut" in images:
+        a = images["astronaut"]
+        images["astronaut_640x480"] = cv2.resize(a, (640, 480), interpolation=cv2.INTER_AREA)
+        for f in (0.45, 0.7, 1.3):
+            images[f"astronaut_x{f}"] = cv2.resize(a, None, fx=f, fy=f, interpolation=cv2.INTER_LINEAR)
+        images["astronaut_crop"] = a[40:330, 90:350].copy()
+        images["astronaut_mirror"] = a[:, ::-1].copy()
+        images["astronaut_dark"] = (a.astype(np.float32) * 0.45).astype(np.uint8)
+        if "camera" in images:
+            c = images["camera"]
+            images["camera_crop"] = c[20:260, 150:470].copy()
+            images["tiled"] = np.hstack([cv2.resize(a, (256, 256)), cv2.resize(c, (256, 256)),
+                                         a[100:356, 128:384]])
     images["noise"] = rng.integers(0, 256, (240, 320, 3), dtype=np.uint8)
     paths = []
     for name, img in images.items():
@@ -96,10 +124,6 @@ def main():
         skip("python3 cannot import cv2")
     if not hasattr(cv2, "CascadeClassifier"):
         skip(f"cv2 {cv2.__version__} has no CascadeClassifier (install opencv-python-headless<5)")
-    try:
-        import skimage.data  # noqa: F401
-    except ImportError:
-        skip("scikit-image is not installed")
     engage = find_engage(args.engage)
     if not engage:
         skip("no engage binary (cargo build first or pass --engage)")
@@ -111,16 +135,22 @@ def main():
     total = equal = 0
     boxes_cv = boxes_en = 0
     report = []
-    for sf, mn, ms in PARAMS[:2] if args.quick else PARAMS:
-        res = subprocess.run([engage, "-q", "faces", "--json", "--scale-factor", str(sf), "--min-neighbors",
-                              str(mn), "--min-size", str(ms), *paths], capture_output=True, text=True)
+    for params in PARAMS[:2] if args.quick else PARAMS:
+        flags = [] if params is None else ["--scale-factor", str(params[0]), "--min-neighbors",
+                                           str(params[1]), "--min-size", str(params[2])]
+        label = "defaults" if params is None else "sf={} mn={} ms={}".format(*params)
+        res = subprocess.run([engage, "-q", "faces", "--json", *flags, *paths], capture_output=True, text=True)
         if res.returncode != 0:
             print(res.stderr)
             sys.exit(1)
         ours = {r["image"]: r["faces"] for r in json.loads(res.stdout)}
         for p in paths:
             img = cv2.imread(p, cv2.IMREAD_COLOR)
-            cv = clf.detectMultiScale(img, scaleFactor=sf, minNeighbors=mn, minSize=(ms, ms))
+            if params is None:
+                cv = clf.detectMultiScale(img)
+            else:
+                sf, mn, ms = params
+                cv = clf.detectMultiScale(img, scaleFactor=sf, minNeighbors=mn, minSize=(ms, ms))
             cvset = sorted(tuple(int(v) for v in r) for r in cv)
             enset = sorted((f["x"], f["y"], f["width"], f["height"]) for f in ours[p])
             total += 1
@@ -131,10 +161,10 @@ def main():
             if not same:
                 only_cv = sorted(set(cvset) - set(enset))
                 only_en = sorted(set(enset) - set(cvset))
-                report.append(f"  DIFF {os.path.basename(p)} sf={sf} mn={mn} ms={ms}: opencv {len(cvset)} engage "
+                report.append(f"  DIFF {os.path.basename(p)} {label}: opencv {len(cvset)} engage "
                               f"{len(enset)}; only opencv {only_cv[:5]}; only engage {only_en[:5]}")
-            elif mn > 0 and cvset:
-                report.append(f"  same {os.path.basename(p)} sf={sf} mn={mn} ms={ms}: {cvset}")
+            elif (params is None or params[1] > 0) and cvset:
+                report.append(f"  same {os.path.basename(p)} {label}: {cvset}")
     print(f"OpenCV {cv2.__version__} vs {engage}: {len(paths)} images x {len(PARAMS[:2] if args.quick else PARAMS)} "
           f"parameter sets")
     print("\n".join(report))

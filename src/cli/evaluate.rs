@@ -209,6 +209,22 @@ fn run_faces(args: FacesEvalArgs) -> anyhow::Result<Outcome> {
         row(id, s);
     }
     row("all", &ev.overall);
+    if let Some(a) = &ev.against_full {
+        println!(
+            "\nguided against full-frame search on the same {} images ({} scanned whole): \
+             {}/{} full-frame boxes found identically ({:.2}%), {} other; true faces found \
+             by the full-frame search also found by the guided one: {}/{} ({:.2}%)",
+            a.frames,
+            a.full_scans,
+            a.same_boxes,
+            a.full_boxes,
+            100.0 * a.box_share,
+            a.other_boxes,
+            a.faces_found_by_both,
+            a.full_faces,
+            100.0 * a.face_share
+        );
+    }
     if ev.overall.skipped_frames > 0 {
         println!(
             "\n{} frame(s) skipped (undecodable or unsupported encoding)",

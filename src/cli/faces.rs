@@ -1,6 +1,7 @@
 //! `engage faces IMAGE...`: the face boxes engage's detector finds in image files (PNG or
-//! JPEG), as CSV or JSON, for checking the detector on one's own camera. The parameters are
-//! OpenCV's `detectMultiScale` ones; `--min-neighbors 0` prints the raw windows.
+//! JPEG), as CSV or JSON, for checking the detector on one's own camera. The parameters and
+//! their defaults are OpenCV's `detectMultiScale` ones, so `engage faces IMG` prints what
+//! `detectMultiScale(img)` returns; `--min-neighbors 0` prints the raw windows.
 
 use std::path::{Path, PathBuf};
 
@@ -11,6 +12,9 @@ use engage::sensors::face::{detect_multi_scale, extractor::gray_of_dynamic, Casc
 
 use super::{Context, Outcome};
 
+/// Defaults are OpenCV's `CascadeClassifier::detectMultiScale(img)` defaults (scale factor
+/// 1.1, 3 neighbours, no minimum or maximum size), so that with no flags engage prints
+/// OpenCV's boxes. Extraction's `[face]` settings are separate (minimum size 30 px there).
 #[derive(Debug, Args, PartialEq)]
 pub struct FacesArgs {
     /// Image files: JPEG, PNG, BMP, PGM/PPM/PBM, GIF or TIFF, told apart by their content.
@@ -19,16 +23,18 @@ pub struct FacesArgs {
     /// Print JSON instead of CSV.
     #[arg(long)]
     pub json: bool,
-    /// Pyramid step between scales (OpenCV scaleFactor).
+    /// Pyramid step between scales (OpenCV scaleFactor; OpenCV's default 1.1).
     #[arg(long, default_value_t = 1.1)]
     pub scale_factor: f64,
-    /// Raw windows a face needs beyond its own (OpenCV minNeighbors); 0 prints raw windows.
+    /// Raw windows a face needs beyond its own (OpenCV minNeighbors; OpenCV's default 3);
+    /// 0 prints raw windows.
     #[arg(long, default_value_t = 3)]
     pub min_neighbors: u32,
-    /// Smallest box side, pixels (OpenCV minSize).
-    #[arg(long, default_value_t = 30)]
+    /// Smallest box side, pixels (OpenCV minSize; OpenCV's default: none beyond the
+    /// cascade's 24 px window, written 0).
+    #[arg(long, default_value_t = 0)]
     pub min_size: u32,
-    /// Largest box side, pixels (OpenCV maxSize); no limit when absent.
+    /// Largest box side, pixels (OpenCV maxSize; OpenCV's default: none).
     #[arg(long)]
     pub max_size: Option<u32>,
     /// Another OpenCV HAAR cascade XML file instead of the shipped frontal face cascade.
@@ -156,5 +162,14 @@ mod tests {
             })
         );
         assert!(crate::cli::Cli::try_parse_from(["engage", "faces"]).is_err());
+        // OpenCV's defaults when no flag is given
+        let cli = crate::cli::Cli::try_parse_from(["engage", "faces", "a.png"]).unwrap();
+        let crate::cli::Command::Faces(a) = cli.command else {
+            panic!("not faces")
+        };
+        assert_eq!(
+            (a.scale_factor, a.min_neighbors, a.min_size, a.max_size),
+            (1.1, 3, 0, None)
+        );
     }
 }

@@ -6,20 +6,23 @@
 //! first). Recall counts the faces the detector is meant to find: frontal, at least the
 //! minimum size, and wholly inside the frame. A false positive is a detection that matches no
 //! true face at all (a detection of a turned or cut face is neither a hit nor a false alarm).
-//! Detections are the extractor's: OpenCV's boxes less those the range check drops (set
-//! `range_check = false` in the parameters to score the bare cascade).
+//! Detections are the extractor's, on the images it searches (the newest at each 80 ms frame
+//! tick): OpenCV's boxes less those the range check drops (set `range_check = false` in the
+//! parameters to score the bare cascade). With `search = "guided"` the same images are also
+//! searched whole, and [`Agreement`] says how much of the full-frame result the guided search
+//! finds.
 
 use std::path::{Path, PathBuf};
 
-use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::recording::msgs::{CompressedImage, Image};
 use crate::recording::{Recording, RecordingError, Topics};
 use crate::sensors::face::extractor::range_evidence;
+use crate::sensors::face::guided::{search_images, FrameFaces, SearchMode};
 use crate::sensors::face::range::RangeIndex;
 use crate::sensors::face::{
-    decode_compressed, decode_image, Detection, FaceError, FaceExtractor, FaceParams, GrayImage,
+    decode_compressed, decode_image, Detection, FaceError, FaceExtractor, FaceParams,
 };
 use crate::table::{Table, TableError};
 
@@ -65,6 +68,66 @@ pub struct FaceEvaluation {
     pub params: FaceParams,
     pub overall: FaceScores,
     pub sessions: Vec<(String, FaceScores)>,
+    /// For the guided search: what it finds of what the full-frame search finds on the
+    /// same images.
+    pub against_full: Option<Agreement>,
+}
+
+/// The guided search against the full-frame search on the same images (after the range
+/// check, when on).
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+pub struct Agreement {
+    pub frames: u64,
+    /// Frames the guided search scanned whole.
+    pub full_scans: u64,
+    /// Boxes of the full-frame search, and those the guided search found with the same
+    /// coordinates.
+    pub full_boxes: u64,
+    pub same_boxes: u64,
+    pub box_share: f64,
+    /// Boxes of the guided search that the full-frame search did not return.
+    pub other_boxes: u64,
+    /// Eligible true faces the full-frame search found, and those of them the guided
+    /// search found too.
+    pub full_faces: u64,
+    pub faces_found_by_both: u64,
+    pub face_share: f64,
+}
+
+impl Agreement {
+    fn add(&mut self, guided: &[FrameFaces], full: &[FrameFaces], truth: &[(i64, TrueFace)], min_size: f64) {
+        for (gf, ff) in guided.iter().zip(full) {
+            let (Ok(g), Ok(f)) = (&gf.result, &ff.result) else {
+                continue;
+            };
+            self.frames += 1;
+            self.full_scans += u64::from(g.full);
+            let gr: Vec<_> = g.faces.iter().map(|d| d.rect).collect();
+            let fr: Vec<_> = f.faces.iter().map(|d| d.rect).collect();
+            self.full_boxes += fr.len() as u64;
+            self.same_boxes += fr.iter().filter(|r| gr.contains(r)).count() as u64;
+            self.other_boxes += gr.iter().filter(|r| !fr.contains(r)).count() as u64;
+            let t = gf.time_nanos;
+            let faces: Vec<TrueFace> = truth
+                .iter()
+                .filter(|(tt, _)| (tt - t).abs() <= 5_000_000)
+                .map(|(_, x)| *x)
+                .collect();
+            let (w, h) = (f.width as f64, f.height as f64);
+            let hits_full = hits(&faces, &f.faces, w, h, min_size);
+            let hits_guided = hits(&faces, &g.faces, w, h, min_size);
+            self.full_faces += hits_full.len() as u64;
+            self.faces_found_by_both +=
+                hits_full.iter().filter(|i| hits_guided.contains(i)).count() as u64;
+        }
+    }
+
+    fn finish(mut self) -> Self {
+        let share = |a: u64, b: u64| if b > 0 { a as f64 / b as f64 } else { f64::NAN };
+        self.box_share = share(self.same_boxes, self.full_boxes);
+        self.face_share = share(self.faces_found_by_both, self.full_faces);
+        self
+    }
 }
 
 /// A true face of one frame.
@@ -88,46 +151,19 @@ impl Tally {
     fn frame(&mut self, truth: &[TrueFace], found: &[Detection], w: f64, h: f64, min_size: f64) {
         self.s.frames += 1;
         self.s.detections += found.len() as u64;
-        let det: Vec<(f64, f64, f64)> = found
-            .iter()
-            .map(|d| {
-                let r = d.rect;
-                (
-                    r.x as f64 + r.width as f64 / 2.0 - w / 2.0,
-                    h / 2.0 - (r.y as f64 + r.height as f64 / 2.0),
-                    r.width as f64,
-                )
-            })
-            .collect();
-        // Candidate pairs by centre distance, matched greedily nearest first.
-        let mut pairs = Vec::new();
-        for (ti, t) in truth.iter().enumerate() {
-            for (di, d) in det.iter().enumerate() {
-                let dist = (d.0 - t.cx_px).hypot(d.1 - t.cy_px);
-                let ratio = d.2 / t.size_px;
-                if dist <= t.size_px / 2.0 && (0.5..=2.0).contains(&ratio) {
-                    pairs.push((dist, ti, di));
-                }
-            }
-        }
-        pairs.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)).then(a.2.cmp(&b.2)));
-        let (mut t_used, mut d_used) = (vec![false; truth.len()], vec![false; det.len()]);
-        for (dist, ti, di) in pairs {
-            if t_used[ti] || d_used[di] {
-                continue;
-            }
-            t_used[ti] = true;
-            d_used[di] = true;
+        let matched = matches(truth, found, w, h);
+        for &(dist, ti, di) in &matched {
             let t = truth[ti];
             if eligible(&t, w, h, min_size) {
                 self.s.found += 1;
                 self.centre.push(dist);
-                self.size.push((det[di].2 - t.size_px).abs() / t.size_px);
+                self.size
+                    .push((found[di].rect.width as f64 - t.size_px).abs() / t.size_px);
             }
         }
         self.s.eligible_faces +=
             truth.iter().filter(|t| eligible(t, w, h, min_size)).count() as u64;
-        self.s.false_positives += d_used.iter().filter(|u| !**u).count() as u64;
+        self.s.false_positives += (found.len() - matched.len()) as u64;
     }
 
     fn finish(mut self) -> FaceScores {
@@ -146,6 +182,55 @@ impl Tally {
         s.median_size_error = median(&mut self.size);
         self.s
     }
+}
+
+/// Detections matched to true faces, one to one, nearest centres first: (centre distance,
+/// true face index, detection index) for a centre within half the true side and a side
+/// within a factor 2.
+fn matches(truth: &[TrueFace], found: &[Detection], w: f64, h: f64) -> Vec<(f64, usize, usize)> {
+    let det: Vec<(f64, f64, f64)> = found
+        .iter()
+        .map(|d| {
+            let r = d.rect;
+            (
+                r.x as f64 + r.width as f64 / 2.0 - w / 2.0,
+                h / 2.0 - (r.y as f64 + r.height as f64 / 2.0),
+                r.width as f64,
+            )
+        })
+        .collect();
+    let mut pairs = Vec::new();
+    for (ti, t) in truth.iter().enumerate() {
+        for (di, d) in det.iter().enumerate() {
+            let dist = (d.0 - t.cx_px).hypot(d.1 - t.cy_px);
+            let ratio = d.2 / t.size_px;
+            if dist <= t.size_px / 2.0 && (0.5..=2.0).contains(&ratio) {
+                pairs.push((dist, ti, di));
+            }
+        }
+    }
+    pairs.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)).then(a.2.cmp(&b.2)));
+    let (mut t_used, mut d_used) = (vec![false; truth.len()], vec![false; det.len()]);
+    pairs
+        .into_iter()
+        .filter(|&(_, ti, di)| {
+            let free = !t_used[ti] && !d_used[di];
+            if free {
+                t_used[ti] = true;
+                d_used[di] = true;
+            }
+            free
+        })
+        .collect()
+}
+
+/// Indices of the eligible true faces that `found` hits.
+fn hits(truth: &[TrueFace], found: &[Detection], w: f64, h: f64, min_size: f64) -> Vec<usize> {
+    matches(truth, found, w, h)
+        .into_iter()
+        .map(|(_, ti, _)| ti)
+        .filter(|&ti| eligible(&truth[ti], w, h, min_size))
+        .collect()
 }
 
 fn eligible(t: &TrueFace, w: f64, h: f64, min_size: f64) -> bool {
@@ -198,6 +283,16 @@ pub fn evaluate_faces(dir: &Path, params: &FaceParams) -> Result<FaceEvaluation,
         });
     }
     let ex = FaceExtractor::new(params.clone())?;
+    // guided search is also compared with the full-frame search on the same images
+    let full_ex = (params.search == SearchMode::Guided)
+        .then(|| {
+            FaceExtractor::new(FaceParams {
+                search: SearchMode::Full,
+                ..params.clone()
+            })
+        })
+        .transpose()?;
+    let mut agreement = Agreement::default();
     let (mut all_frames, mut all_truth) = (Vec::new(), Vec::new());
     let mut sessions = Vec::new();
     let (mut skipped_all, mut dropped_all) = (0, 0);
@@ -234,35 +329,38 @@ pub fn evaluate_faces(dir: &Path, params: &FaceParams) -> Result<FaceEvaluation,
             &Topics::default(),
         )?;
         let topics = rec.topics().clone();
-        let (camera, ranges) = if params.range_check {
+        let (camera, ranges) = if params.range_check || params.search == SearchMode::Guided {
             range_evidence(&rec, None, &params.camera_frame)?
         } else {
             (Default::default(), RangeIndex::default())
         };
-        let decoded: Vec<(i64, Result<GrayImage, FaceError>)> =
-            if let Some(f) = rec.read::<Image>(&topics.rgb, |m| m.header.stamp_nanos)? {
-                f.par_iter()
-                    .step_by(params.frame_stride as usize)
-                    .map(|s| (s.time_nanos, decode_image(&s.msg)))
-                    .collect()
-            } else if let Some(f) =
-                rec.read::<CompressedImage>(&topics.rgb_compressed, |m| m.header.stamp_nanos)?
-            {
-                f.par_iter()
-                    .step_by(params.frame_stride as usize)
-                    .map(|s| (s.time_nanos, decode_compressed(&s.msg)))
-                    .collect()
-            } else {
-                Vec::new()
-            };
-        let skipped = decoded.iter().filter(|(_, r)| r.is_err()).count() as u64;
-        let checked: Vec<((i64, usize, usize, Vec<Detection>), usize)> = decoded
-            .into_par_iter()
-            .filter_map(|(t, r)| {
-                r.ok().map(|img| {
-                    let (found, dropped) = ex.faces(&img, camera, ranges.at(t));
-                    ((t, img.width, img.height, found), dropped)
-                })
+        let origin = rec.session.start_nanos;
+        let period = crate::frames::DEFAULT_FRAME_PERIOD_NANOS;
+        let search = |ex: &FaceExtractor| -> Result<Vec<FrameFaces>, FaceEvalError> {
+            Ok(
+                if let Some(f) = rec.read::<Image>(&topics.rgb, |m| m.header.stamp_nanos)? {
+                    search_images(ex, &f, decode_image, camera, &ranges, origin, period)
+                } else if let Some(f) = rec
+                    .read::<CompressedImage>(&topics.rgb_compressed, |m| m.header.stamp_nanos)?
+                {
+                    search_images(ex, &f, decode_compressed, camera, &ranges, origin, period)
+                } else {
+                    Vec::new()
+                },
+            )
+        };
+        let searched = search(&ex)?;
+        if let Some(full_ex) = &full_ex {
+            let full = search(full_ex)?;
+            agreement.add(&searched, &full, &truth, params.min_size_px as f64);
+        }
+        let skipped = searched.iter().filter(|f| f.result.is_err()).count() as u64;
+        let checked: Vec<((i64, usize, usize, Vec<Detection>), usize)> = searched
+            .into_iter()
+            .filter_map(|f| {
+                f.result
+                    .ok()
+                    .map(|r| ((f.time_nanos, r.width, r.height, r.faces), r.dropped))
             })
             .collect();
         let dropped = checked.iter().map(|c| c.1 as u64).sum::<u64>();
@@ -292,6 +390,7 @@ pub fn evaluate_faces(dir: &Path, params: &FaceParams) -> Result<FaceEvaluation,
         params: params.clone(),
         overall,
         sessions,
+        against_full: full_ex.map(|_| agreement.finish()),
     })
 }
 

@@ -6,3 +6,7 @@ pub mod sync;
 
 pub use stream::{Person, Sample, SensorStream, Skip};
 pub use sync::{synchronise, SyncParams, TargetPolicy};
+
+/// The paper's frame period, 80 ms: the default of `sync.frame_period_s`, and the period of
+/// the simulator's laser and frame-level truth.
+pub const DEFAULT_FRAME_PERIOD_NANOS: i64 = 80_000_000;

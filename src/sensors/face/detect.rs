@@ -33,13 +33,13 @@ pub struct ScanParams {
 /// A detection: the box in image pixels and how many raw windows support it.
 pub type Detection = Grouped;
 
-/// One pyramid level.
+/// One pyramid level: its scale, the size of the scaled image and the window step.
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct Level {
-    scale: f32,
-    width: usize,
-    height: usize,
-    step: usize,
+pub(crate) struct Level {
+    pub scale: f32,
+    pub width: usize,
+    pub height: usize,
+    pub step: usize,
 }
 
 /// A feature's rectangle corners as offsets from the window's top-left table entry.
@@ -106,7 +106,7 @@ struct Stump {
 }
 
 /// The cascade flattened for one table stride.
-struct Prepared<'a> {
+pub(crate) struct Prepared<'a> {
     cascade: &'a Cascade,
     features: Vec<OptFeature>,
     /// When every tree is a stump: the stumps in stage order and each stage's end index and
@@ -180,7 +180,7 @@ impl<'a> Prepared<'a> {
     /// OpenCV's `runAt`: 1 when the window passes every stage, `-k` when stage `k > 0`
     /// rejects it, 0 when stage 0 does, -1 when its contrast is too low to evaluate.
     #[inline]
-    fn run_at(&self, ii: &Integral, base: usize) -> i32 {
+    pub(crate) fn run_at(&self, ii: &Integral, base: usize) -> i32 {
         let sum = &ii.sum[base..base + self.reach];
         let sq = &ii.sqsum[base..base + self.reach];
         let o = &self.norm_ofs;
@@ -242,7 +242,12 @@ impl<'a> Prepared<'a> {
 }
 
 /// The pyramid levels OpenCV scans for an image of `width` x `height`.
-fn levels(cascade: &Cascade, width: usize, height: usize, p: &ScanParams) -> Vec<Level> {
+pub(crate) fn levels(
+    cascade: &Cascade,
+    width: usize,
+    height: usize,
+    p: &ScanParams,
+) -> Vec<Level> {
     let (ww, wh) = (cascade.window_width, cascade.window_height);
     let (iw, ih) = (width as i32, height as i32);
     if iw < ww || ih < wh || !(p.scale_factor > 1.0) {
@@ -289,51 +294,82 @@ fn levels(cascade: &Cascade, width: usize, height: usize, p: &ScanParams) -> Vec
     out
 }
 
+/// What a scan of one image needs: the levels, the cascade prepared for the tables' stride,
+/// and OpenCV's row stripes.
+pub(crate) struct Plan<'a> {
+    pub prep: Prepared<'a>,
+    pub levels: Vec<Level>,
+    /// Row stride of every level's tables (one for all levels, as OpenCV's shared buffer,
+    /// so that offsets are computed once).
+    pub stride: usize,
+    nstripes: usize,
+    pub window: (usize, usize),
+}
+
+impl<'a> Plan<'a> {
+    /// `None` when no level fits the image.
+    pub fn new(cascade: &'a Cascade, width: usize, height: usize, p: &ScanParams) -> Option<Self> {
+        let levels = levels(cascade, width, height, p);
+        let first = *levels.first()?;
+        let window = (
+            cascade.window_width as usize,
+            cascade.window_height as usize,
+        );
+        let stride = first.width + 1;
+        // OpenCV scans rows in stripes sized from the first level; rows past the last full
+        // stripe are never visited.
+        let nstripes = ((first.width + 1).saturating_sub(window.0) as f64 / 32.0)
+            .ceil()
+            .max(1.0) as usize;
+        Some(Self {
+            prep: Prepared::new(cascade, stride),
+            levels,
+            stride,
+            nstripes,
+            window,
+        })
+    }
+
+    /// Window positions a full scan of level `l` visits: `x < x_end` and rows `y < y_end`
+    /// on the level's step.
+    pub fn extent(&self, l: &Level) -> (usize, usize) {
+        let (ww, wh) = self.window;
+        let szw_w = (l.width + 1).saturating_sub(ww);
+        let szw_h = (l.height + 1).saturating_sub(wh);
+        let stripe = (szw_h / l.step).div_ceil(self.nstripes).max(1) * l.step;
+        (szw_w, szw_h.min(stripe * self.nstripes))
+    }
+
+    /// The box in image pixels of the window at level position (x, y).
+    pub fn window_box(&self, l: &Level, x: usize, y: usize) -> Rect {
+        Rect {
+            x: (x as f32 * l.scale).round_ties_even() as i32,
+            y: (y as f32 * l.scale).round_ties_even() as i32,
+            width: (self.window.0 as f32 * l.scale).round_ties_even() as i32,
+            height: (self.window.1 as f32 * l.scale).round_ties_even() as i32,
+        }
+    }
+}
+
 /// Raw windows (before grouping) of every level, in level then row order.
 pub fn raw_windows(cascade: &Cascade, img: &GrayImage, p: &ScanParams) -> Vec<Rect> {
-    let lv = levels(cascade, img.width, img.height, p);
-    let Some(first) = lv.first() else {
+    let Some(plan) = Plan::new(cascade, img.width, img.height, p) else {
         return Vec::new();
     };
-    let (ww, wh) = (
-        cascade.window_width as usize,
-        cascade.window_height as usize,
-    );
-    // One stride for every level, as OpenCV's shared buffer, so offsets are computed once.
-    let stride = first.width + 1;
-    let prep = Prepared::new(cascade, stride);
-    // OpenCV scans rows in stripes sized from the first level; rows past the last full
-    // stripe are never visited.
-    let nstripes = ((first.width + 1).saturating_sub(ww) as f64 / 32.0)
-        .ceil()
-        .max(1.0) as usize;
-    let per_level: Vec<Vec<Rect>> = lv
+    let per_level: Vec<Vec<Rect>> = plan
+        .levels
         .par_iter()
         .map(|l| {
             let small = img.resize_linear_exact(l.width, l.height);
-            let ii = Integral::new(&small, stride);
-            let (szw_w, szw_h) = (
-                (l.width + 1).saturating_sub(ww),
-                (l.height + 1).saturating_sub(wh),
-            );
-            let stripe = (szw_h / l.step).div_ceil(nstripes).max(1) * l.step;
-            let y_end = szw_h.min(stripe * nstripes);
-            let win = (
-                (ww as f32 * l.scale).round_ties_even() as i32,
-                (wh as f32 * l.scale).round_ties_even() as i32,
-            );
+            let ii = Integral::new(&small, plan.stride);
+            let (x_end, y_end) = plan.extent(l);
             let mut found = Vec::new();
             for y in (0..y_end).step_by(l.step) {
                 let mut x = 0;
-                while x < szw_w {
-                    let r = prep.run_at(&ii, y * stride + x);
+                while x < x_end {
+                    let r = plan.prep.run_at(&ii, y * plan.stride + x);
                     if r > 0 {
-                        found.push(Rect {
-                            x: (x as f32 * l.scale).round_ties_even() as i32,
-                            y: (y as f32 * l.scale).round_ties_even() as i32,
-                            width: win.0,
-                            height: win.1,
-                        });
+                        found.push(plan.window_box(l, x, y));
                     }
                     if r == 0 {
                         x += l.step;
@@ -347,17 +383,16 @@ pub fn raw_windows(cascade: &Cascade, img: &GrayImage, p: &ScanParams) -> Vec<Re
     per_level.into_iter().flatten().collect()
 }
 
-/// OpenCV's `detectMultiScale`: grouped, clipped detections, largest first (then top to
-/// bottom, left to right).
-pub fn detect_multi_scale(cascade: &Cascade, img: &GrayImage, p: &ScanParams) -> Vec<Detection> {
-    let raw = raw_windows(cascade, img, p);
+/// Grouped boxes clipped to a `width` x `height` image, largest first (then top to bottom,
+/// left to right), as `detectMultiScale` returns them.
+pub(crate) fn group_and_clip(raw: &[Rect], width: usize, height: usize, p: &ScanParams) -> Vec<Detection> {
     let bounds = Rect {
         x: 0,
         y: 0,
-        width: img.width as i32,
-        height: img.height as i32,
+        width: width as i32,
+        height: height as i32,
     };
-    let mut out: Vec<Detection> = group_rectangles(&raw, p.min_neighbors as i32, GROUP_EPS)
+    let mut out: Vec<Detection> = group_rectangles(raw, p.min_neighbors as i32, GROUP_EPS)
         .into_iter()
         .filter_map(|g| {
             g.rect.intersect(&bounds).map(|rect| Grouped {
@@ -374,6 +409,13 @@ pub fn detect_multi_scale(cascade: &Cascade, img: &GrayImage, p: &ScanParams) ->
         )
     });
     out
+}
+
+/// OpenCV's `detectMultiScale`: grouped, clipped detections, largest first (then top to
+/// bottom, left to right).
+pub fn detect_multi_scale(cascade: &Cascade, img: &GrayImage, p: &ScanParams) -> Vec<Detection> {
+    let raw = raw_windows(cascade, img, p);
+    group_and_clip(&raw, img.width, img.height, p)
 }
 
 #[cfg(test)]

@@ -10,10 +10,9 @@
 use std::borrow::Cow;
 use std::collections::HashMap;
 
-use rayon::prelude::*;
-
 use super::cascade::Cascade;
 use super::detect::{detect_multi_scale, Detection};
+use super::guided::{search_images, SearchMode};
 use super::pyramid::{ChannelOrder, GrayImage};
 use super::range::{camera_pose, plausible, CameraModel, FrameEvidence, RangeIndex};
 use super::{FaceError, FaceParams};
@@ -31,6 +30,8 @@ pub const PERSON_COLUMNS: [&str; 3] = ["face_x", "face_y", "face_size"];
 pub struct FaceExtractor {
     pub params: FaceParams,
     cascade: &'static Cascade,
+    /// The frame clock's period: the newest image at each tick is searched.
+    frame_period_nanos: i64,
 }
 
 impl FaceExtractor {
@@ -43,7 +44,29 @@ impl FaceExtractor {
     /// and leaked for the program's lifetime).
     pub fn with_cascade(params: FaceParams, cascade: &'static Cascade) -> Result<Self, FaceError> {
         params.check()?;
-        Ok(Self { params, cascade })
+        Ok(Self {
+            params,
+            cascade,
+            frame_period_nanos: crate::frames::DEFAULT_FRAME_PERIOD_NANOS,
+        })
+    }
+
+    /// The same extractor on frames of `period_nanos` (> 0).
+    pub fn with_frame_period(self, period_nanos: i64) -> Result<Self, FaceError> {
+        if period_nanos <= 0 {
+            return Err(FaceError::Param(format!(
+                "frame period = {period_nanos} ns (must be > 0)"
+            )));
+        }
+        Ok(Self {
+            frame_period_nanos: period_nanos,
+            ..self
+        })
+    }
+
+    /// The cascade searched with.
+    pub fn cascade(&self) -> &'static Cascade {
+        self.cascade
     }
 
     /// Faces of one gray frame, largest first, as OpenCV finds them.
@@ -59,7 +82,17 @@ impl FaceExtractor {
         camera_pose: Transform,
         seen: FrameEvidence<'_>,
     ) -> (Vec<Detection>, usize) {
-        let mut found = self.detect(img);
+        self.range_checked(img, self.detect(img), camera_pose, seen)
+    }
+
+    /// `found` less the boxes the range check drops (when it is on), and how many it dropped.
+    pub fn range_checked(
+        &self,
+        img: &GrayImage,
+        mut found: Vec<Detection>,
+        camera_pose: Transform,
+        seen: FrameEvidence<'_>,
+    ) -> (Vec<Detection>, usize) {
         if !self.params.range_check {
             return (found, 0);
         }
@@ -70,49 +103,53 @@ impl FaceExtractor {
         (found, dropped)
     }
 
-    /// The stream of decoded frames from a camera at `camera_pose` on the robot, with the
-    /// range sensors' `ranges` for the range check. Frames that cannot be used are counted
-    /// skips naming why.
+    /// The stream of faces of a camera at `camera_pose` on the robot: the newest frame at
+    /// each tick of the frame clock from `origin_nanos` is decoded and searched
+    /// ([`super::guided`]), with the range sensors' `ranges` for the search and the range
+    /// check. Frames that cannot be used are counted skips naming why.
     pub fn stream<F: Sync>(
         &self,
         frames: &[Stamped<F>],
         to_gray: impl Fn(&F) -> Result<GrayImage, FaceError> + Sync,
         camera_pose: Transform,
         ranges: &RangeIndex,
+        origin_nanos: i64,
     ) -> SensorStream {
-        let stride = self.params.frame_stride.max(1) as usize;
-        let results: Vec<(i64, Result<(Sample, usize), String>)> = frames
-            .par_iter()
-            .step_by(stride)
-            .map(|f| {
-                let r = to_gray(&f.msg)
-                    .map(|img| {
-                        let (found, dropped) =
-                            self.faces(&img, camera_pose, ranges.at(f.time_nanos));
-                        (
-                            self.sample(f.time_nanos, &img, &found, camera_pose.yaw()),
-                            dropped,
-                        )
-                    })
-                    .map_err(|e| e.to_string());
-                (f.time_nanos, r)
-            })
-            .collect();
+        let found = search_images(
+            self,
+            frames,
+            to_gray,
+            camera_pose,
+            ranges,
+            origin_nanos,
+            self.frame_period_nanos,
+        );
         let mut out = SensorStream::new("face", &SCENE_COLUMNS, &PERSON_COLUMNS);
-        let mut dropped_all = 0;
-        for (time_nanos, r) in results {
-            match r {
-                Ok((s, dropped)) => {
-                    out.samples.push(s);
-                    dropped_all += dropped;
+        let (mut dropped_all, mut full) = (0, 0);
+        for f in found {
+            match f.result {
+                Ok(r) => {
+                    out.samples.push(self.sample(
+                        f.time_nanos,
+                        r.width,
+                        r.height,
+                        &r.faces,
+                        camera_pose.yaw(),
+                    ));
+                    dropped_all += r.dropped;
+                    full += usize::from(r.full);
                 }
-                Err(reason) => out.skipped.push(Skip { time_nanos, reason }),
+                Err(reason) => out.skipped.push(Skip {
+                    time_nanos: f.time_nanos,
+                    reason,
+                }),
             }
         }
         tracing::info!(
             frames = out.samples.len(),
+            full_scans = full,
             dropped = dropped_all,
-            "face boxes too large for the range sensors dropped"
+            "faces searched; boxes too large for the range sensors dropped"
         );
         out
     }
@@ -120,11 +157,12 @@ impl FaceExtractor {
     fn sample(
         &self,
         time_nanos: i64,
-        img: &GrayImage,
+        width: usize,
+        height: usize,
         faces: &[Detection],
         camera_yaw_rad: f64,
     ) -> Sample {
-        let (w, h) = (img.width as f64, img.height as f64);
+        let (w, h) = (width as f64, height as f64);
         let people = faces
             .iter()
             .enumerate()
@@ -136,7 +174,7 @@ impl FaceExtractor {
                     id: i as i64,
                     bearing_rad: Some(face_bearing_rad(
                         cx,
-                        img.width,
+                        width,
                         self.params.hfov_deg,
                         camera_yaw_rad,
                     )),
@@ -290,7 +328,7 @@ impl Extractor for FaceExtractor {
     }
 
     fn context_topics(&self, topics: &Topics) -> Vec<String> {
-        if self.params.range_check {
+        if self.params.range_check || self.params.search == SearchMode::Guided {
             vec![topics.laser.clone(), topics.skeletons.clone()]
         } else {
             Vec::new()
@@ -306,9 +344,11 @@ impl Extractor for FaceExtractor {
         let empty = Vec::new();
         let raw_rgb = raw.get(&topics.rgb).unwrap_or(&empty);
         let raw_jpeg = raw.get(&topics.rgb_compressed).unwrap_or(&empty);
+        // the frame clock starts at the session start
+        let origin = recording.session.start_nanos;
         let evidence = || -> Result<(Transform, RangeIndex), SensorError> {
             let frame = &self.params.camera_frame;
-            if self.params.range_check {
+            if self.params.range_check || self.params.search == SearchMode::Guided {
                 Ok(range_evidence(recording, Some(raw), frame)?)
             } else {
                 let transforms = recording.static_transforms()?;
@@ -322,14 +362,14 @@ impl Extractor for FaceExtractor {
             let frames =
                 recording.decode(&topics.rgb, raw_rgb, |m: &Image| m.header.stamp_nanos)?;
             let (camera, ranges) = evidence()?;
-            self.stream(&frames, decode_image, camera, &ranges)
+            self.stream(&frames, decode_image, camera, &ranges, origin)
         } else if !raw_jpeg.is_empty() {
             let frames =
                 recording.decode(&topics.rgb_compressed, raw_jpeg, |m: &CompressedImage| {
                     m.header.stamp_nanos
                 })?;
             let (camera, ranges) = evidence()?;
-            self.stream(&frames, decode_compressed, camera, &ranges)
+            self.stream(&frames, decode_compressed, camera, &ranges, origin)
         } else {
             SensorStream::new("face", &SCENE_COLUMNS, &PERSON_COLUMNS)
         };
@@ -410,11 +450,11 @@ mod tests {
         let ex = FaceExtractor::new(FaceParams::default()).unwrap();
         let frames = vec![
             Stamped {
-                time_nanos: 1,
+                time_nanos: 0,
                 msg: image("rgb8", 40, 40, vec![128; 4800]),
             },
             Stamped {
-                time_nanos: 2,
+                time_nanos: 100_000_000,
                 msg: image("rgba8", 40, 40, vec![128; 6400]),
             },
         ];
@@ -423,11 +463,12 @@ mod tests {
             decode_image,
             Transform::default(),
             &RangeIndex::default(),
+            0,
         );
         assert_eq!(s.samples.len(), 1);
         assert_eq!(s.samples[0].scene, vec![0.0]);
         assert_eq!(s.skipped.len(), 1);
         assert!(s.skipped[0].reason.contains("rgba8"));
-        assert_eq!(s.skipped[0].time_nanos, 2);
+        assert_eq!(s.skipped[0].time_nanos, 100_000_000);
     }
 }

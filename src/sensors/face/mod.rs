@@ -9,6 +9,10 @@
 //! - [`detect`]: the multi-scale scan; [`group`]: OpenCV's neighbour grouping;
 //! - [`range`]: drops boxes too large to be a face at any distance the laser or the skeleton
 //!   tracker sees at their bearing (extraction only; `engage faces` reports what OpenCV would);
+//! - [`scan_regions`]: the same detection restricted to search regions, box for box;
+//! - [`guided`]: which images to search (the newest at each frame tick) and where (around
+//!   skeletons' heads, above laser clusters, around previous faces, the whole frame every
+//!   second);
 //! - [`extractor`]: the `face` extractor (features `face_x`, `face_y`, `face_size`, `nb_faces`).
 
 pub mod cascade;
@@ -16,14 +20,17 @@ pub mod decode;
 pub mod detect;
 pub mod extractor;
 pub mod group;
+pub mod guided;
 pub mod integral;
 pub mod pyramid;
 pub mod range;
+pub mod scan_regions;
 
 use serde::{Deserialize, Serialize};
 
 pub use cascade::{Cascade, CascadeError};
 pub use detect::{detect_multi_scale, raw_windows, Detection, ScanParams};
+pub use guided::{FaceSearch, FrameTicks, SearchContext, SearchMode};
 pub use extractor::{decode_compressed, decode_image, face_bearing_rad, FaceExtractor};
 pub use pyramid::{ChannelOrder, GrayImage};
 
@@ -107,8 +114,21 @@ pub struct FaceParams {
     pub max_face_box_m: f64,
     /// How much nearer a face may be than what the range sensors see below it, metres, for a
     /// person leaning forward, seated with the legs ahead, or moving between a scan and a
-    /// frame. Default 0.5.
+    /// frame. Default 0.5. The guided search looks for a face this much nearer or further
+    /// than a laser cluster.
     pub range_margin_m: f64,
+    /// How images are searched: `guided` (around the skeletons' heads, above the laser's
+    /// clusters and around the previous image's faces, with a full-frame scan every
+    /// `full_scan_interval_s`) or `full` (every image whole). Default `guided`.
+    pub search: SearchMode,
+    /// Seconds between full-frame scans of the guided search (the first image of each
+    /// interval from the session start), so that people neither sensor sees are found.
+    /// Default 1.
+    pub full_scan_interval_s: f64,
+    /// Smallest side of a real face's box, metres, for the sizes the guided search looks
+    /// for at a given distance. Default 0.1: a small child's face (inter-pupillary distance
+    /// about 45 mm, box 2.9 times that) less box-size jitter between scales.
+    pub min_face_box_m: f64,
 }
 
 impl Default for FaceParams {
@@ -124,6 +144,9 @@ impl Default for FaceParams {
             range_check: true,
             max_face_box_m: 0.25,
             range_margin_m: 0.5,
+            search: SearchMode::Guided,
+            full_scan_interval_s: 1.0,
+            min_face_box_m: 0.1,
         }
     }
 }
@@ -165,6 +188,18 @@ impl FaceParams {
             return bad(format!(
                 "range_margin_m = {} (must be >= 0)",
                 self.range_margin_m
+            ));
+        }
+        if !(self.full_scan_interval_s > 0.0 && self.full_scan_interval_s.is_finite()) {
+            return bad(format!(
+                "full_scan_interval_s = {} (must be > 0)",
+                self.full_scan_interval_s
+            ));
+        }
+        if !(self.min_face_box_m > 0.0 && self.min_face_box_m <= self.max_face_box_m) {
+            return bad(format!(
+                "min_face_box_m = {} (must be in (0, max_face_box_m = {}])",
+                self.min_face_box_m, self.max_face_box_m
             ));
         }
         Ok(())
@@ -223,6 +258,21 @@ mod tests {
             }
         );
         assert!(toml::from_str::<FaceParams>("min_neigbors = 5").is_err());
+        let p: FaceParams = toml::from_str("search = \"full\"").unwrap();
+        assert_eq!(p.search, SearchMode::Full);
+        assert!(toml::from_str::<FaceParams>("search = \"fast\"").is_err());
+        assert!(FaceParams {
+            full_scan_interval_s: 0.0,
+            ..Default::default()
+        }
+        .check()
+        .is_err());
+        assert!(FaceParams {
+            min_face_box_m: 0.3,
+            ..Default::default()
+        }
+        .check()
+        .is_err());
     }
 
     #[test]

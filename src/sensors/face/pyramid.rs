@@ -93,23 +93,43 @@ impl GrayImage {
         if width == self.width && height == self.height {
             return self.clone();
         }
+        self.resize_crop(width, height, Crop::all(width, height))
+    }
+
+    /// The pixels `crop` of this image resampled to `width` x `height`: bit for bit the same
+    /// pixels as that part of [`Self::resize_linear_exact`], computed without the rest (the
+    /// guided face search scans parts of pyramid levels).
+    pub fn resize_crop(&self, width: usize, height: usize, crop: Crop) -> GrayImage {
+        let c = crop.clamp(width, height);
+        let (cw, ch) = (c.x1 - c.x0, c.y1 - c.y0);
+        if width == self.width && height == self.height {
+            let mut data = Vec::with_capacity(cw * ch);
+            for y in c.y0..c.y1 {
+                data.extend_from_slice(&self.data[y * self.width + c.x0..y * self.width + c.x1]);
+            }
+            return GrayImage {
+                width: cw,
+                height: ch,
+                data,
+            };
+        }
         if width == 0 || height == 0 || self.width == 0 || self.height == 0 {
             return GrayImage {
-                width,
-                height,
-                data: vec![0; width * height],
+                width: cw,
+                height: ch,
+                data: vec![0; cw * ch],
             };
         }
         if self.width as f64 / width as f64 == 2.0 && self.height as f64 / height as f64 == 2.0 {
-            return self.halve();
+            return self.halve(c);
         }
         let xs = exact_axis(self.width, width);
         let ys = exact_axis(self.height, height);
-        // Horizontal pass of one source row into 8.8 fixed point.
+        // Horizontal pass of one source row into 8.8 fixed point, for the crop's columns.
         let hrow = |sy: usize, out: &mut [u32]| {
             let s = &self.data[sy * self.width..(sy + 1) * self.width];
             let last = s[xs.ofs[width - 1]] as u32 * 256;
-            for (dx, o) in out.iter_mut().enumerate() {
+            for (o, dx) in out.iter_mut().zip(c.x0..c.x1) {
                 *o = if dx < xs.min {
                     s[0] as u32 * 256
                 } else if dx < xs.max {
@@ -120,11 +140,11 @@ impl GrayImage {
                 };
             }
         };
-        let mut data = vec![0u8; width * height];
-        let mut r0 = vec![0u32; width];
-        let mut r1 = vec![0u32; width];
+        let mut data = vec![0u8; cw * ch];
+        let mut r0 = vec![0u32; cw];
+        let mut r1 = vec![0u32; cw];
         let mut rows = (usize::MAX, usize::MAX);
-        for dy in 0..height {
+        for dy in c.y0..c.y1 {
             let (s0, s1, (b0, b1)) = if dy < ys.min {
                 (0, 0, (256, 0))
             } else if dy < ys.max {
@@ -149,7 +169,8 @@ impl GrayImage {
                 }
                 rows.1 = s1;
             }
-            for (d, (&a, &b)) in data[dy * width..(dy + 1) * width]
+            let y = dy - c.y0;
+            for (d, (&a, &b)) in data[y * cw..(y + 1) * cw]
                 .iter_mut()
                 .zip(r0.iter().zip(&r1))
             {
@@ -157,29 +178,60 @@ impl GrayImage {
             }
         }
         GrayImage {
-            width,
-            height,
+            width: cw,
+            height: ch,
             data,
         }
     }
 
-    /// The exact-halving shortcut (OpenCV switches to area averaging of 2x2 blocks).
-    fn halve(&self) -> GrayImage {
-        let (w, h) = (self.width / 2, self.height / 2);
-        let mut data = Vec::with_capacity(w * h);
-        for y in 0..h {
+    /// The exact-halving shortcut (OpenCV switches to area averaging of 2x2 blocks), for the
+    /// destination pixels `c`.
+    fn halve(&self, c: Crop) -> GrayImage {
+        let mut data = Vec::with_capacity((c.x1 - c.x0) * (c.y1 - c.y0));
+        for y in c.y0..c.y1 {
             let a = &self.data[2 * y * self.width..];
             let b = &self.data[(2 * y + 1) * self.width..];
-            data.extend((0..w).map(|x| {
+            data.extend((c.x0..c.x1).map(|x| {
                 let s =
                     a[2 * x] as u32 + a[2 * x + 1] as u32 + b[2 * x] as u32 + b[2 * x + 1] as u32;
                 ((s + 2) >> 2) as u8
             }));
         }
         GrayImage {
-            width: w,
-            height: h,
+            width: c.x1 - c.x0,
+            height: c.y1 - c.y0,
             data,
+        }
+    }
+}
+
+/// A rectangle of destination pixels, `[x0, x1) x [y0, y1)`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Crop {
+    pub x0: usize,
+    pub y0: usize,
+    pub x1: usize,
+    pub y1: usize,
+}
+
+impl Crop {
+    /// The whole of a `width` x `height` image.
+    pub fn all(width: usize, height: usize) -> Self {
+        Self {
+            x0: 0,
+            y0: 0,
+            x1: width,
+            y1: height,
+        }
+    }
+
+    fn clamp(self, width: usize, height: usize) -> Self {
+        let (x1, y1) = (self.x1.min(width), self.y1.min(height));
+        Self {
+            x0: self.x0.min(x1),
+            y0: self.y0.min(y1),
+            x1,
+            y1,
         }
     }
 }
@@ -257,5 +309,38 @@ mod tests {
         let img = GrayImage::new(5, 1, vec![0, 10, 20, 30, 40]).unwrap();
         assert_eq!(img.resize_linear_exact(2, 1).data, vec![8, 33]);
         assert_eq!(img.resize_linear_exact(5, 1), img);
+    }
+
+    #[test]
+    fn crops_are_the_pixels_of_the_whole_resize() {
+        let data = (0..97 * 61).map(|i| ((i * 37 + i / 97 * 11) % 256) as u8).collect();
+        let img = GrayImage::new(97, 61, data).unwrap();
+        for (w, h) in [(80, 50), (48, 30), (97, 61), (33, 21), (120, 70)] {
+            let whole = img.resize_linear_exact(w, h);
+            for crop in [
+                Crop::all(w, h),
+                Crop { x0: 3, y0: 5, x1: 20, y1: 17 },
+                Crop { x0: 0, y0: 0, x1: 1, y1: h },
+                Crop { x0: w - 7, y0: h - 2, x1: w + 9, y1: h + 1 },
+            ] {
+                let part = img.resize_crop(w, h, crop);
+                let c = crop.clamp(w, h);
+                assert_eq!((part.width, part.height), (c.x1 - c.x0, c.y1 - c.y0));
+                for y in c.y0..c.y1 {
+                    for x in c.x0..c.x1 {
+                        assert_eq!(part.at(x - c.x0, y - c.y0), whole.at(x, y), "{w}x{h} {crop:?}");
+                    }
+                }
+            }
+        }
+        // the exact-halving shortcut too
+        let even = GrayImage::new(96, 60, img.data[..96 * 60].to_vec()).unwrap();
+        let half = even.resize_crop(48, 30, Crop { x0: 10, y0: 4, x1: 30, y1: 20 });
+        let whole = even.resize_linear_exact(48, 30);
+        for y in 4..20 {
+            for x in 10..30 {
+                assert_eq!(half.at(x - 10, y - 4), whole.at(x, y));
+            }
+        }
     }
 }

@@ -47,7 +47,7 @@ impl CameraModel {
     }
 
     /// Pixel position (from the image centre, x right, y up) of a camera-frame point.
-    fn project(&self, p: [f64; 3]) -> Option<(f64, f64)> {
+    pub fn project(&self, p: [f64; 3]) -> Option<(f64, f64)> {
         (p[0] > 0.05).then(|| (-self.focal_px * p[1] / p[0], self.focal_px * p[2] / p[0]))
     }
 }
@@ -90,6 +90,8 @@ pub struct FrameEvidence<'a> {
 #[derive(Debug, Clone, Default)]
 pub struct RangeIndex {
     scans: Vec<(i64, Vec<[f64; 2]>)>,
+    /// The same returns in the robot frame (x forward, y left), for the guided search.
+    scans_robot: Vec<(i64, Vec<[f64; 2]>)>,
     skeletons: Vec<(i64, Vec<BodyEvidence>)>,
 }
 
@@ -102,11 +104,11 @@ impl RangeIndex {
         skeletons: &[Stamped<Skeletons>],
         camera_pose: Transform,
     ) -> Self {
-        let scans = scans
+        let (scans, scans_robot) = scans
             .iter()
             .map(|s| {
                 let m = &s.msg;
-                let points = m
+                let (points, robot): (Vec<[f64; 2]>, Vec<[f64; 2]>) = m
                     .ranges
                     .iter()
                     .enumerate()
@@ -117,17 +119,31 @@ impl RangeIndex {
                         let a = m.beam_angle(i);
                         let robot = laser_pose.apply([r as f64 * a.cos(), r as f64 * a.sin(), 0.0]);
                         let c = camera_pose.apply_inverse(robot);
-                        (c[0] > 0.05).then_some([c[0], c[1]])
+                        (c[0] > 0.05).then_some(([c[0], c[1]], [robot[0], robot[1]]))
                     })
-                    .collect();
-                (s.time_nanos, points)
+                    .unzip();
+                ((s.time_nanos, points), (s.time_nanos, robot))
             })
-            .collect();
+            .unzip();
         let skeletons = skeletons
             .iter()
             .map(|s| (s.time_nanos, s.msg.bodies.iter().filter_map(body).collect()))
             .collect();
-        Self { scans, skeletons }
+        Self {
+            scans,
+            scans_robot,
+            skeletons,
+        }
+    }
+
+    /// What was known at `t` for guiding the face search: the latest scan (returns in the
+    /// robot frame, in beam order) and skeleton frame at or before `t`, each within
+    /// [`MAX_TIME_GAP_NANOS`].
+    pub fn latest(&self, t: i64) -> super::guided::SearchContext<'_> {
+        super::guided::SearchContext {
+            laser: latest(&self.scans_robot, t).map_or(&[], |v| v.as_slice()),
+            bodies: latest(&self.skeletons, t).map_or(&[], |v| v.as_slice()),
+        }
     }
 
     /// The scan and the skeleton frame nearest to `t` (each within [`MAX_TIME_GAP_NANOS`]).
@@ -137,6 +153,14 @@ impl RangeIndex {
             bodies: nearest(&self.skeletons, t).map_or(&[], |v| v.as_slice()),
         }
     }
+}
+
+fn latest<T>(v: &[(i64, T)], t: i64) -> Option<&T> {
+    let i = v.partition_point(|(tt, _)| *tt <= t);
+    i.checked_sub(1)
+        .map(|k| &v[k])
+        .filter(|(tt, _)| t - tt <= MAX_TIME_GAP_NANOS)
+        .map(|(_, x)| x)
 }
 
 fn nearest<T>(v: &[(i64, T)], t: i64) -> Option<&T> {

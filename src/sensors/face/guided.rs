@@ -1,0 +1,574 @@
+//! Face search at corpus scale. A recording's features live on frames (80 ms by default), so
+//! only the newest image at each frame tick needs detecting ([`FrameTicks`]); and in that
+//! image a face can only be where the robot's range sensors see a person, at the pixel size
+//! its distance gives ([`FaceSearch`]):
+//!
+//! - a skeleton's head joint, projected with the camera model: the face is around it, and
+//!   its box is `f · side / depth` pixels for a face side between
+//!   [`FaceParams::min_face_box_m`] and [`FaceParams::max_face_box_m`];
+//! - a laser cluster (a leg, a pair of legs, whatever stands there): the face is above it,
+//!   between [`FACE_HEIGHT_M`] above the floor, at about its range
+//!   ([`FaceParams::range_margin_m`] nearer or further);
+//! - a face found in the previous searched image, for people neither sensor sees;
+//! - and the whole frame every [`FaceParams::full_scan_interval_s`], so that such people are
+//!   found in the first place.
+//!
+//! Regions are scanned with [`detect_in_regions`], whose boxes are the full frame's. Nothing
+//! here depends on how messages are delivered: a caller gives each image with its time and
+//! what the sensors showed up to then.
+
+use serde::{Deserialize, Serialize};
+
+use super::detect::{detect_multi_scale, Detection};
+use super::range::{BodyEvidence, CameraModel};
+use super::scan_regions::{detect_in_regions, Region};
+use super::{Cascade, FaceParams, GrayImage, Rect};
+use crate::recording::msgs::Transform;
+
+/// How an image is searched (`face.search`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum SearchMode {
+    /// Regions from the skeletons, the laser and the previous faces, and the whole frame
+    /// every `full_scan_interval_s` (default).
+    #[default]
+    Guided,
+    /// The whole frame, every image.
+    Full,
+}
+
+/// Height above the floor (`base_link`'s plane) of a face centre, metres: from a small child
+/// seated to a tall adult standing.
+pub const FACE_HEIGHT_M: (f64, f64) = (0.6, 2.1);
+/// How far sideways of its laser cluster a face may be, metres (leaning, legs apart, the
+/// cluster being one leg).
+pub const LATERAL_M: f64 = 0.4;
+/// How far a face centre may be from its skeleton's head joint in the image plane, metres,
+/// and how much nearer or further than the joint, for the joint's offset from the face and
+/// motion between the skeleton and the image.
+pub const HEAD_SLACK_M: f64 = 0.3;
+/// Laser returns closer than this to the previous one (metres) belong to the same cluster.
+pub const CLUSTER_GAP_M: f64 = 0.2;
+/// Clusters wider than this (metres, first to last return) are walls or furniture, not
+/// people.
+pub const CLUSTER_MAX_M: f64 = 1.0;
+/// Nearest depth a region is computed for, metres.
+const MIN_DEPTH_M: f64 = 0.3;
+
+/// What the range sensors showed at an image's time (see `RangeIndex::latest`).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct SearchContext<'a> {
+    /// The latest laser returns in the robot frame (x forward, y left), in beam order.
+    pub laser: &'a [[f64; 2]],
+    /// The latest tracked skeletons, in the camera frame.
+    pub bodies: &'a [BodyEvidence],
+}
+
+/// The newest image at each frame tick: ticks every `period` from `origin`, and an image is
+/// kept when the next image comes after a tick that it precedes (or is at), which is the
+/// image the frame synchroniser carries at that tick ("last value at or before"). Images
+/// come in time order; the newest is held until the next one (or [`Self::finish`]) shows
+/// whether a tick falls before it.
+#[derive(Debug, Clone)]
+pub struct FrameTicks<T> {
+    origin: i64,
+    period: i64,
+    pending: Option<(i64, T)>,
+}
+
+impl<T> FrameTicks<T> {
+    /// Ticks at `origin_nanos + k · period_nanos`, `k >= 0`; `period_nanos` must be > 0.
+    pub fn new(origin_nanos: i64, period_nanos: i64) -> Self {
+        assert!(period_nanos > 0, "frame period must be positive");
+        Self {
+            origin: origin_nanos,
+            period: period_nanos,
+            pending: None,
+        }
+    }
+
+    /// The first tick at or after `t`.
+    fn tick_index(&self, t: i64) -> i64 {
+        let d = t - self.origin;
+        (d.div_euclid(self.period) + i64::from(d.rem_euclid(self.period) != 0)).max(0)
+    }
+
+    /// Offers the next image; returns the previous one when it is the newest at some tick.
+    pub fn push(&mut self, time_nanos: i64, item: T) -> Option<(i64, T)> {
+        let prev = self.pending.replace((time_nanos, item));
+        prev.filter(|(t, _)| self.tick_index(*t) < self.tick_index(time_nanos))
+    }
+
+    /// The last image, newest at every tick from its time on.
+    pub fn finish(self) -> Option<(i64, T)> {
+        self.pending
+    }
+}
+
+/// The indices of `times` (non-decreasing) that [`FrameTicks`] keeps.
+pub fn tick_images(times: &[i64], origin_nanos: i64, period_nanos: i64) -> Vec<usize> {
+    let mut ticks = FrameTicks::new(origin_nanos, period_nanos);
+    let mut out: Vec<usize> = times
+        .iter()
+        .enumerate()
+        .filter_map(|(i, &t)| ticks.push(t, i).map(|(_, i)| i))
+        .collect();
+    out.extend(ticks.finish().map(|(_, i)| i));
+    out
+}
+
+/// One searched image.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Searched {
+    pub detections: Vec<Detection>,
+    /// Whether the whole frame was scanned.
+    pub full: bool,
+    pub regions: usize,
+}
+
+/// The search over one camera's images in time order.
+pub struct FaceSearch<'c> {
+    cascade: &'c Cascade,
+    params: FaceParams,
+    camera_pose: Transform,
+    origin: i64,
+    interval: i64,
+    last_full: Option<i64>,
+    previous: Vec<Rect>,
+}
+
+impl<'c> FaceSearch<'c> {
+    /// A search with `params` (checked by the caller) for a camera at `camera_pose` on the
+    /// robot; full scans fall on the first image of each `full_scan_interval_s` from
+    /// `origin_nanos`.
+    pub fn new(
+        cascade: &'c Cascade,
+        params: &FaceParams,
+        camera_pose: Transform,
+        origin_nanos: i64,
+    ) -> Self {
+        Self {
+            cascade,
+            params: params.clone(),
+            camera_pose,
+            origin: origin_nanos,
+            interval: full_interval_nanos(params),
+            last_full: None,
+            previous: Vec::new(),
+        }
+    }
+
+    /// Which full-scan interval `t` falls in.
+    pub fn interval_index(&self, t: i64) -> i64 {
+        (t - self.origin).div_euclid(self.interval)
+    }
+
+    /// Faces of the image `img` taken at `time_nanos`, OpenCV's boxes, largest first.
+    pub fn search(&mut self, img: &GrayImage, time_nanos: i64, ctx: SearchContext<'_>) -> Searched {
+        let scan = self.params.scan();
+        let k = self.interval_index(time_nanos);
+        let full = self.params.search == SearchMode::Full || self.last_full != Some(k);
+        let (detections, regions) = if full {
+            self.last_full = Some(k);
+            (detect_multi_scale(self.cascade, img, &scan), 0)
+        } else {
+            let regions = self.regions(img.width, img.height, ctx);
+            let d = detect_in_regions(self.cascade, img, &scan, &regions);
+            (d, regions.len())
+        };
+        self.previous = detections.iter().map(|d| d.rect).collect();
+        Searched {
+            detections,
+            full,
+            regions,
+        }
+    }
+
+    /// The search regions of a `width` x `height` image given `ctx` and the previous faces.
+    pub fn regions(&self, width: usize, height: usize, ctx: SearchContext<'_>) -> Vec<Region> {
+        let camera = CameraModel::new(width, self.params.hfov_deg, self.camera_pose);
+        let g = Geometry {
+            camera,
+            width: width as f64,
+            height: height as f64,
+            params: &self.params,
+        };
+        let mut out: Vec<Region> = ctx.bodies.iter().filter_map(|b| g.head(b.head)).collect();
+        out.extend(clusters(ctx.laser).iter().filter_map(|c| g.laser(*c)));
+        out.extend(self.previous.iter().map(|r| {
+            let s = r.width as f64;
+            Region {
+                area: grow(r, s),
+                min_size: s / 1.5,
+                max_size: s * 1.5,
+            }
+        }));
+        out.retain(|r| r.max_size >= self.params.min_size_px as f64 && r.area.width > 0);
+        out
+    }
+}
+
+/// The full-scan interval in nanoseconds (at least 1).
+pub fn full_interval_nanos(params: &FaceParams) -> i64 {
+    ((params.full_scan_interval_s * 1e9).round() as i64).max(1)
+}
+
+fn grow(r: &Rect, by: f64) -> Rect {
+    let b = by.ceil() as i32;
+    Rect {
+        x: r.x - b,
+        y: r.y - b,
+        width: r.width + 2 * b,
+        height: r.height + 2 * b,
+    }
+}
+
+/// Camera geometry for regions.
+struct Geometry<'p> {
+    camera: CameraModel,
+    width: f64,
+    height: f64,
+    params: &'p FaceParams,
+}
+
+impl Geometry<'_> {
+    /// Box sides (pixels) of a face between depths `near` and `far`.
+    fn sizes(&self, near: f64, far: f64) -> (f64, f64) {
+        let f = self.camera.focal_px;
+        (
+            f * self.params.min_face_box_m / far,
+            f * self.params.max_face_box_m / near.max(MIN_DEPTH_M),
+        )
+    }
+
+    /// Image pixel (origin top-left, y down) of a camera-frame point.
+    fn pixel(&self, c: [f64; 3]) -> Option<(f64, f64)> {
+        let (u, v) = self.camera.project(c)?;
+        Some((self.width / 2.0 + u, self.height / 2.0 - v))
+    }
+
+    /// The region of a skeleton's head joint (camera frame).
+    fn head(&self, h: [f64; 3]) -> Option<Region> {
+        if h[0] < MIN_DEPTH_M {
+            return None;
+        }
+        let (u, v) = self.pixel(h)?;
+        let (min_size, max_size) = self.sizes(h[0] - HEAD_SLACK_M, h[0] + HEAD_SLACK_M);
+        let half = max_size / 2.0 + self.camera.focal_px * HEAD_SLACK_M / h[0];
+        Some(Region {
+            area: bounds(&[(u - half, v - half), (u + half, v + half)])?,
+            min_size,
+            max_size,
+        })
+    }
+
+    /// The region above a laser cluster (robot frame).
+    fn laser(&self, p: [f64; 2]) -> Option<Region> {
+        let pose = self.camera.pose;
+        let depth = pose.apply_inverse([p[0], p[1], 0.0])[0];
+        let margin = self.params.range_margin_m;
+        let (near, far) = ((depth - margin).max(MIN_DEPTH_M), depth + margin);
+        if depth + margin < MIN_DEPTH_M {
+            return None;
+        }
+        let (min_size, max_size) = self.sizes(near, far);
+        // the corners of the volume the face centre can be in
+        let (bearing_y, bearing_x) = (p[1], p[0]);
+        let r = bearing_x.hypot(bearing_y).max(1e-9);
+        let (ux, uy) = (bearing_x / r, bearing_y / r);
+        let mut corners = Vec::with_capacity(16);
+        for d in [-margin, margin] {
+            for l in [-LATERAL_M, LATERAL_M] {
+                for h in [FACE_HEIGHT_M.0, FACE_HEIGHT_M.1] {
+                    // along the robot-to-cluster line by d, sideways by l
+                    let q = [p[0] + ux * d - uy * l, p[1] + uy * d + ux * l, h];
+                    let c = pose.apply_inverse(q);
+                    if let Some(px) = self.pixel([c[0].max(MIN_DEPTH_M), c[1], c[2]]) {
+                        corners.push(px);
+                    }
+                }
+            }
+        }
+        let area = grow(&bounds(&corners)?, max_size / 2.0);
+        let inside = area.x < self.width as i32
+            && area.y < self.height as i32
+            && area.x + area.width > 0
+            && area.y + area.height > 0;
+        inside.then_some(Region {
+            area,
+            min_size,
+            max_size,
+        })
+    }
+}
+
+/// The bounding box of image points, `None` for none or non-finite ones.
+fn bounds(points: &[(f64, f64)]) -> Option<Rect> {
+    if points.is_empty() || points.iter().any(|p| !p.0.is_finite() || !p.1.is_finite()) {
+        return None;
+    }
+    let clampi = |v: f64| v.clamp(-1e6, 1e6);
+    let x0 = clampi(points.iter().map(|p| p.0).fold(f64::INFINITY, f64::min)).floor();
+    let x1 = clampi(points.iter().map(|p| p.0).fold(f64::NEG_INFINITY, f64::max)).ceil();
+    let y0 = clampi(points.iter().map(|p| p.1).fold(f64::INFINITY, f64::min)).floor();
+    let y1 = clampi(points.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max)).ceil();
+    Some(Rect {
+        x: x0 as i32,
+        y: y0 as i32,
+        width: (x1 - x0) as i32,
+        height: (y1 - y0) as i32,
+    })
+}
+
+/// Centres of the clusters of consecutive returns (beam order) no more than
+/// [`CLUSTER_GAP_M`] apart and at most [`CLUSTER_MAX_M`] wide.
+pub fn clusters(points: &[[f64; 2]]) -> Vec<[f64; 2]> {
+    let mut out = Vec::new();
+    let mut start = 0;
+    for i in 1..=points.len() {
+        let split = i == points.len() || {
+            let (a, b) = (points[i - 1], points[i]);
+            (a[0] - b[0]).hypot(a[1] - b[1]) > CLUSTER_GAP_M
+        };
+        if !split {
+            continue;
+        }
+        let c = &points[start..i];
+        if let (Some(first), Some(last)) = (c.first(), c.last()) {
+            if (first[0] - last[0]).hypot(first[1] - last[1]) <= CLUSTER_MAX_M {
+                let n = c.len() as f64;
+                out.push([
+                    c.iter().map(|p| p[0]).sum::<f64>() / n,
+                    c.iter().map(|p| p[1]).sum::<f64>() / n,
+                ]);
+            }
+        }
+        start = i;
+    }
+    out
+}
+
+/// One selected image's outcome: its size, the boxes the search found and those the range
+/// check kept (when on), or why it could not be decoded.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FrameFaces {
+    pub time_nanos: i64,
+    pub result: Result<FoundFaces, String>,
+}
+
+/// The faces of one image.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FoundFaces {
+    pub width: usize,
+    pub height: usize,
+    /// Boxes kept, largest first.
+    pub faces: Vec<Detection>,
+    /// Boxes the range check dropped.
+    pub dropped: usize,
+    pub full: bool,
+}
+
+/// Searches the images `frames` (time order) of a camera at `camera_pose`: the newest image
+/// at each frame tick (`origin_nanos`, `period_nanos`), every `frame_stride`-th of those,
+/// decoded with `to_gray` only when searched. Runs of images between full scans are searched
+/// in parallel (each run starts with a full scan, so the result does not depend on it).
+#[allow(clippy::too_many_arguments)]
+pub fn search_images<F: Sync>(
+    ex: &super::FaceExtractor,
+    frames: &[crate::recording::Stamped<F>],
+    to_gray: impl Fn(&F) -> Result<GrayImage, super::FaceError> + Sync,
+    camera_pose: Transform,
+    ranges: &super::range::RangeIndex,
+    origin_nanos: i64,
+    period_nanos: i64,
+) -> Vec<FrameFaces> {
+    use rayon::prelude::*;
+    let times: Vec<i64> = frames.iter().map(|f| f.time_nanos).collect();
+    let stride = ex.params.frame_stride.max(1) as usize;
+    let picked: Vec<usize> = tick_images(&times, origin_nanos, period_nanos)
+        .into_iter()
+        .step_by(stride)
+        .collect();
+    let probe = FaceSearch::new(ex.cascade(), &ex.params, camera_pose, origin_nanos);
+    let runs: Vec<&[usize]> = picked
+        .chunk_by(|a, b| probe.interval_index(times[*a]) == probe.interval_index(times[*b]))
+        .collect();
+    runs.par_iter()
+        .flat_map_iter(|run| {
+            let mut search = FaceSearch::new(ex.cascade(), &ex.params, camera_pose, origin_nanos);
+            run.iter()
+                .map(|&i| {
+                    let t = times[i];
+                    let result = to_gray(&frames[i].msg)
+                        .map(|img| {
+                            let s = search.search(&img, t, ranges.latest(t));
+                            let (faces, dropped) =
+                                ex.range_checked(&img, s.detections, camera_pose, ranges.at(t));
+                            FoundFaces {
+                                width: img.width,
+                                height: img.height,
+                                faces,
+                                dropped,
+                                full: s.full,
+                            }
+                        })
+                        .map_err(|e| e.to_string());
+                    FrameFaces {
+                        time_nanos: t,
+                        result,
+                    }
+                })
+                .collect::<Vec<_>>()
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const MS: i64 = 1_000_000;
+
+    #[test]
+    fn the_newest_image_at_each_tick_is_kept() {
+        // 30 Hz images (33.3 ms) on 80 ms ticks from 0: ticks 0, 80, 160, 240 ms.
+        let times: Vec<i64> = (0..9).map(|i| i * 100 * MS / 3).collect();
+        // 0 (tick 0), 66.7 (tick 80), 133.3 (tick 160), 233.3 (tick 240), 266.7 (the last)
+        assert_eq!(tick_images(&times, 0, 80 * MS), vec![0, 2, 4, 7, 8]);
+        // an image exactly on a tick is the newest at it
+        assert_eq!(tick_images(&[0, 40 * MS, 80 * MS, 90 * MS], 0, 80 * MS), vec![0, 2, 3]);
+        // a camera that stops: the last image before the gap is searched once
+        assert_eq!(tick_images(&[0, 10 * MS, 10_000 * MS], 0, 80 * MS), vec![1, 2]);
+        // images before the clock starts count for the first tick only
+        assert_eq!(tick_images(&[-50 * MS, -10 * MS, 30 * MS], 0, 80 * MS), vec![1, 2]);
+        assert_eq!(tick_images(&[], 0, 80 * MS), Vec::<usize>::new());
+        // the same through push/finish, carrying the items
+        let mut t = FrameTicks::new(5 * MS, 80 * MS);
+        assert_eq!(t.push(0, 'a'), None);
+        assert_eq!(t.push(4 * MS, 'b'), None); // both before the tick at 5 ms
+        assert_eq!(t.push(6 * MS, 'c'), Some((4 * MS, 'b')));
+        assert_eq!(t.finish(), Some((6 * MS, 'c')));
+    }
+
+    fn search(params: &FaceParams) -> FaceSearch<'static> {
+        // a camera 1.1 m above the floor looking along the robot's x axis
+        FaceSearch::new(
+            Cascade::frontal_face_default(),
+            params,
+            Transform::from_xyz_yaw([0.0, 0.0, 1.1], 0.0),
+            0,
+        )
+    }
+
+    #[test]
+    fn a_head_joint_gives_a_region_around_it_at_its_size() {
+        let p = FaceParams::default();
+        let s = search(&p);
+        let f = 320.0 / 31f64.to_radians().tan();
+        // a head 2 m ahead, 0.5 m left, 0.3 m above the camera (camera frame)
+        let body = BodyEvidence {
+            head: [2.0, 0.5, 0.3],
+            legs: vec![],
+        };
+        let r = s.regions(
+            640,
+            480,
+            SearchContext {
+                laser: &[],
+                bodies: std::slice::from_ref(&body),
+            },
+        );
+        assert_eq!(r.len(), 1);
+        let (u, v) = (320.0 - f * 0.5 / 2.0, 240.0 - f * 0.3 / 2.0);
+        // an adult face box (0.18 m) centred on the joint lies in it, at its size
+        let side = (f * 0.18 / 2.0).round() as i32;
+        let b = Rect {
+            x: (u - side as f64 / 2.0) as i32,
+            y: (v - side as f64 / 2.0) as i32,
+            width: side,
+            height: side,
+        };
+        assert!(r[0].holds(&b), "{:?} not in {:?}", b, r[0]);
+        // sizes: 0.1 m at 2.3 m to 0.25 m at 1.7 m
+        assert!((r[0].min_size - f * 0.1 / 2.3).abs() < 1e-9);
+        assert!((r[0].max_size - f * 0.25 / 1.7).abs() < 1e-9);
+        // a box twice as far to the side is not
+        let far = Rect { x: b.x + 200, ..b };
+        assert!(!r[0].holds(&far));
+    }
+
+    #[test]
+    fn a_laser_cluster_gives_a_column_above_it() {
+        let p = FaceParams::default();
+        let s = search(&p);
+        let f = 320.0 / 31f64.to_radians().tan();
+        // two legs 2.5 m ahead, straight on, and a wall 6 m away wider than a person
+        let mut laser = vec![[2.5, 0.1], [2.5, 0.08], [2.52, -0.08], [2.5, -0.1]];
+        laser.extend((0..40).map(|i| [6.0, -1.0 + i as f64 * 0.05]));
+        let r = s.regions(
+            640,
+            480,
+            SearchContext {
+                laser: &laser,
+                bodies: &[],
+            },
+        );
+        assert_eq!(r.len(), 1, "one region for the legs, none for the wall: {r:?}");
+        // a standing adult's face (1.7 m high) and a seated one's (1.2 m) at 2.5 m
+        for h in [1.7, 1.2] {
+            let side = (f * 0.18 / 2.5).round() as i32;
+            let v = 240.0 - f * (h - 1.1) / 2.5;
+            let b = Rect {
+                x: 320 - side / 2,
+                y: (v - side as f64 / 2.0) as i32,
+                width: side,
+                height: side,
+            };
+            assert!(r.iter().any(|r| r.holds(&b)), "{b:?} in none of {r:?}");
+        }
+        // not at the image's side edge
+        let edge = Rect {
+            x: 0,
+            y: 200,
+            width: 40,
+            height: 40,
+        };
+        assert!(!r.iter().any(|r| r.holds(&edge)));
+        // a cluster behind the camera gives none
+        let behind = s.regions(
+            640,
+            480,
+            SearchContext {
+                laser: &[[-2.0, 0.0]],
+                bodies: &[],
+            },
+        );
+        assert!(behind.is_empty());
+    }
+
+    #[test]
+    fn full_scans_fall_on_the_first_image_of_each_interval_and_full_mode_scans_all() {
+        let img = GrayImage::new(64, 48, vec![128; 64 * 48]).unwrap();
+        let mut p = FaceParams::default();
+        let mut s = search(&p);
+        let full: Vec<bool> = [0, 80, 960, 1000, 1080, 2500, 2580]
+            .iter()
+            .map(|&t| s.search(&img, t * MS, SearchContext::default()).full)
+            .collect();
+        assert_eq!(full, vec![true, false, false, true, false, true, false]);
+        p.search = SearchMode::Full;
+        let mut s = search(&p);
+        assert!((0..5).all(|i| s.search(&img, i * 80 * MS, SearchContext::default()).full));
+    }
+
+    #[test]
+    fn clusters_split_at_gaps_and_drop_walls() {
+        let pts = [[1.0, 0.0], [1.0, 0.1], [1.0, 0.5], [1.0, 0.55]];
+        let c = clusters(&pts);
+        assert_eq!(c.len(), 2);
+        assert!((c[0][1] - 0.05).abs() < 1e-12 && (c[1][1] - 0.525).abs() < 1e-12);
+        let wall: Vec<[f64; 2]> = (0..30).map(|i| [3.0, i as f64 * 0.1]).collect();
+        assert!(clusters(&wall).is_empty());
+        assert!(clusters(&[]).is_empty());
+    }
+}
