@@ -84,7 +84,10 @@ pub struct CvArgs {
     /// SVM penalty C (default 1).
     #[arg(long)]
     pub c: Option<f64>,
-    /// SVM gamma: auto (1/n_features, default), scale, or a number.
+    /// SVM RBF gamma, scikit-learn's names and meanings: auto (1 / n_features, the default,
+    /// scikit-learn's default before 0.22), scale (1 / (n_features * var(X)) over the scaled
+    /// training rows, scikit-learn's default since 0.22), or a positive number. The rule is
+    /// in the JSON's config and the value each fold ran with in its `gamma`.
     #[arg(long)]
     pub gamma: Option<Gamma>,
     #[arg(long, value_enum)]

@@ -132,6 +132,23 @@ impl Context {
         pb.set_prefix(what.to_string());
         pb
     }
+
+    /// A bar over weighted work (no step counts shown): percent done and the time left.
+    pub fn progress_weighted(&self, len: u64, what: &str) -> ProgressBar {
+        if self.quiet {
+            return ProgressBar::hidden();
+        }
+        let pb = ProgressBar::new(len);
+        pb.set_style(
+            ProgressStyle::with_template(
+                "{prefix:>12} [{bar:30}] {percent:>3}% {msg} ({elapsed}, about {eta} left)",
+            )
+            .expect("valid template")
+            .progress_chars("=> "),
+        );
+        pb.set_prefix(what.to_string());
+        pb
+    }
 }
 
 /// Parameters of type `T` from a TOML file holding the fields of their config table, or the

@@ -25,11 +25,23 @@ pub struct ReproduceArgs {
 
 pub fn run(ctx: &Context, args: ReproduceArgs) -> anyhow::Result<Outcome> {
     let cfg = ReproduceConfig::load(&args.config).map_err(anyhow::Error::msg)?;
-    let bar: Mutex<Option<ProgressBar>> = Mutex::new(None);
+    // One bar per stage until the classifier fits start; from then on one bar over every
+    // fit of the run, weighted by each fit's expected cost, with the time left.
+    let bar: Mutex<(Option<ProgressBar>, bool)> = Mutex::new((None, false));
     let on_event = |e: Event| {
-        let mut b = bar.lock().expect("progress lock");
+        let mut guard = bar.lock().expect("progress lock");
+        let (b, over_fits) = &mut *guard;
         match e {
             Event::Stage { name, total } => {
+                if *over_fits {
+                    if let Some(pb) = b.as_ref() {
+                        pb.set_message(name);
+                        if !ctx.quiet {
+                            pb.println(format!("== {name}"));
+                        }
+                    }
+                    return;
+                }
                 if let Some(old) = b.take() {
                     old.finish_and_clear();
                 }
@@ -41,7 +53,22 @@ pub fn run(ctx: &Context, args: ReproduceArgs) -> anyhow::Result<Outcome> {
             Event::Tick(msg) => {
                 if let Some(pb) = b.as_ref() {
                     pb.set_message(msg);
-                    pb.inc(1);
+                    if !*over_fits {
+                        pb.inc(1);
+                    }
+                }
+            }
+            Event::Fits { total } => {
+                if let Some(old) = b.take() {
+                    old.finish_and_clear();
+                }
+                *b = Some(ctx.progress_weighted(units(total), "all fits"));
+                *over_fits = true;
+            }
+            Event::Fit { cost, msg } => {
+                if let Some(pb) = b.as_ref() {
+                    pb.set_message(msg);
+                    pb.inc(units(cost));
                 }
             }
         }
@@ -52,7 +79,7 @@ pub fn run(ctx: &Context, args: ReproduceArgs) -> anyhow::Result<Outcome> {
     };
     let summary = reproduce::run(&cfg, &opts, &on_event)
         .with_context(|| format!("reproducing {}", args.config.display()))?;
-    if let Some(pb) = bar.lock().expect("progress lock").take() {
+    if let Some(pb) = bar.lock().expect("progress lock").0.take() {
         pb.finish_and_clear();
     }
     for (stage, secs) in &summary.timings {
@@ -60,4 +87,9 @@ pub fn run(ctx: &Context, args: ReproduceArgs) -> anyhow::Result<Outcome> {
     }
     println!("report: {}", summary.report.display());
     Ok(Outcome::from_warnings(summary.warnings))
+}
+
+/// Expected fit cost (about nanoseconds of one core) in the bar's units, milliseconds.
+fn units(cost: f64) -> u64 {
+    (cost / 1e6).round().max(1.0) as u64
 }

@@ -6,7 +6,6 @@
 
 use std::time::Instant;
 
-use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use super::dataset::Dataset;
@@ -74,6 +73,13 @@ pub struct FoldResult {
     pub predict_seconds: f64,
     /// SVM: distinct support vectors.
     pub n_support: Option<usize>,
+    /// SVM with the RBF kernel: the gamma value that ran (`auto` and `scale` resolved on
+    /// this fold's scaled training rows).
+    #[serde(default)]
+    pub gamma: Option<f64>,
+    /// SVM: SMO iterations summed over the one-vs-one problems.
+    #[serde(default)]
+    pub smo_iterations: Option<u64>,
     /// MLP: epochs run.
     pub epochs_run: Option<usize>,
     pub metrics: Metrics,
@@ -185,35 +191,60 @@ fn run(
     only: Option<usize>,
     on_fold: &(dyn Fn(usize) + Sync),
 ) -> Result<(CvReport, OofPredictions), LearnError> {
-    model.check()?;
-    let start = Instant::now();
-    let folds = split(data, spec, seed)?;
-    let k = folds.folds.len();
-    let which: Vec<usize> = match only {
-        Some(f) if f >= k => {
-            return Err(super::bad(
-                "fold",
-                f,
-                format!("the split has folds 0..{}", k - 1),
-            ))
-        }
-        Some(f) => vec![f],
-        None => (0..k).collect(),
+    let Some(f) = only else {
+        let job = super::schedule::CvJob {
+            data,
+            model: model.clone(),
+            folds: spec.clone(),
+            seed,
+        };
+        let mut out = super::schedule::cross_validate_many(&[job], &|done| on_fold(done.fold))?;
+        return Ok(out.remove(0));
     };
-    let results: Vec<(FoldResult, Vec<usize>)> = which
-        .par_iter()
-        .map(|&f| {
-            let r = run_fold(
-                data,
-                model,
-                &folds.folds[f],
-                f,
-                folds.test_groups.get(f).cloned().unwrap_or_default(),
-            );
-            on_fold(f);
-            r
-        })
-        .collect::<Result<_, _>>()?;
+    let start = Instant::now();
+    let folds = prepare(data, model, spec, seed)?;
+    let k = folds.folds.len();
+    if f >= k {
+        return Err(super::bad(
+            "fold",
+            f,
+            format!("the split has folds 0..{}", k - 1),
+        ));
+    }
+    let r = run_fold(data, model, &folds, f)?;
+    on_fold(f);
+    Ok(finish(
+        data,
+        model,
+        spec,
+        seed,
+        &folds,
+        vec![r],
+        start.elapsed().as_secs_f64(),
+    ))
+}
+
+/// Checks the model and splits the rows.
+pub(super) fn prepare(
+    data: &Dataset,
+    model: &ModelSpec,
+    spec: &FoldSpec,
+    seed: u64,
+) -> Result<Folds, LearnError> {
+    model.check()?;
+    split(data, spec, seed)
+}
+
+/// The report and the out-of-fold predictions of the folds run.
+pub(super) fn finish(
+    data: &Dataset,
+    model: &ModelSpec,
+    spec: &FoldSpec,
+    seed: u64,
+    folds: &Folds,
+    results: Vec<(FoldResult, Vec<usize>)>,
+    wall_seconds: f64,
+) -> (CvReport, OofPredictions) {
     let mut oof = OofPredictions {
         pred: vec![None; data.n_rows],
         fold: vec![None; data.n_rows],
@@ -245,22 +276,24 @@ fn run(
         .collect();
     let report = assemble(
         config,
-        k,
+        folds.folds.len(),
         folds.let_aside.len(),
         sizes,
         results.into_iter().map(|r| r.0).collect(),
-        start.elapsed().as_secs_f64(),
+        wall_seconds,
     );
-    Ok((report, oof))
+    (report, oof)
 }
 
-fn run_fold(
+/// Trains and tests fold `f` of `folds`.
+pub(super) fn run_fold(
     data: &Dataset,
     model: &ModelSpec,
-    fold: &Fold,
+    folds: &Folds,
     f: usize,
-    test_groups: Vec<String>,
 ) -> Result<(FoldResult, Vec<usize>), LearnError> {
+    let fold: &Fold = &folds.folds[f];
+    let test_groups = folds.test_groups.get(f).cloned().unwrap_or_default();
     let d = data.n_cols;
     let mut xtr = data.take_x(&fold.train);
     let ytr = data.take_y(&fold.train);
@@ -270,10 +303,16 @@ fn run_fold(
     scaler.apply(&mut xtr);
     scaler.apply(&mut xte);
     let t0 = Instant::now();
+    let mut gamma = None;
+    let mut smo_iterations = None;
     let (pred, n_support, epochs_run, t1) = match model {
         ModelSpec::Svm(p) => {
             let m = svm::train(&xtr, d, &ytr, data.n_classes(), &data.classes, p)?;
             let t1 = Instant::now();
+            if let svm::kernel::KernelFn::Rbf { gamma: g } = m.kernel {
+                gamma = Some(f64::from(g));
+            }
+            smo_iterations = Some(m.pairs.iter().map(|q| q.iterations).sum());
             (m.predict(&xte, yte.len()), Some(m.n_support()), None, t1)
         }
         ModelSpec::Mlp(p) => {
@@ -291,6 +330,8 @@ fn run_fold(
         train_seconds: (t1 - t0).as_secs_f64(),
         predict_seconds: t1.elapsed().as_secs_f64(),
         n_support,
+        gamma,
+        smo_iterations,
         epochs_run,
         metrics,
     };

@@ -11,6 +11,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
+use super::mlp_sgd::SgdNet;
 use super::{bad, scale::ScaleKind, LearnError};
 
 /// Weight update rule.
@@ -262,38 +263,44 @@ pub fn train(
     let mut best = (f64::INFINITY, model.layers.clone());
     let (mut last, mut drift) = (f64::INFINITY, 0usize);
     let mut adam_t = 0i32;
+    // Weka's rule (per instance, momentum): the fused kernel, over the training rows copied
+    // in visiting order.
+    let weka_rule = p.batch_size == 1 && p.optimizer == Optimizer::Sgd;
+    let mut fast = weka_rule.then(|| {
+        SgdNet::new(
+            model
+                .layers
+                .iter()
+                .map(|l| (l.inp, l.out, l.w.as_slice(), l.b.as_slice())),
+        )
+    });
+    let gather = |idx: &[usize]| -> (Vec<f64>, Vec<usize>) {
+        (
+            idx.iter()
+                .flat_map(|&i| x[i * d..(i + 1) * d].iter().copied())
+                .collect(),
+            idx.iter().map(|&i| y[i]).collect(),
+        )
+    };
+    let (mut visit, mut visit_y) = if weka_rule {
+        gather(&train_idx)
+    } else {
+        (Vec::new(), Vec::new())
+    };
     for epoch in 0..p.epochs {
         if p.shuffle_each_epoch && epoch > 0 {
             train_idx.shuffle(&mut rng);
-        }
-        if p.batch_size == 1 && p.optimizer == Optimizer::Sgd {
-            // Weka's case, fused: error terms, then each weight's momentum step in one pass.
-            for &i in &train_idx {
-                model.forward(&x[i * d..(i + 1) * d], &mut acts);
-                backward(&model, &acts, y[i], &mut deltas);
-                for (li, l) in model.layers.iter_mut().enumerate() {
-                    let (sw, sb) = &mut step[li];
-                    let a = &acts[li];
-                    for (o, &dl) in deltas[li].iter().enumerate() {
-                        let g = p.learning_rate * dl;
-                        sb[o] = g + p.momentum * sb[o];
-                        l.b[o] += sb[o];
-                        let (w, s) = (
-                            &mut l.w[o * l.inp..(o + 1) * l.inp],
-                            &mut sw[o * l.inp..(o + 1) * l.inp],
-                        );
-                        for ((w, s), &v) in w.iter_mut().zip(s.iter_mut()).zip(a) {
-                            *s = g * v + p.momentum * *s;
-                            *w += *s;
-                        }
-                    }
-                }
+            if weka_rule {
+                (visit, visit_y) = gather(&train_idx);
             }
         }
-        for batch in train_idx
-            .chunks(p.batch_size)
-            .filter(|_| p.batch_size > 1 || p.optimizer != Optimizer::Sgd)
-        {
+        if let Some(net) = fast.as_mut() {
+            net.epoch(&visit, d, &visit_y, p.learning_rate, p.momentum);
+            for (li, l) in model.layers.iter_mut().enumerate() {
+                net.store(li, &mut l.w, &mut l.b);
+            }
+        }
+        for batch in train_idx.chunks(p.batch_size).filter(|_| !weka_rule) {
             for &i in batch {
                 model.forward(&x[i * d..(i + 1) * d], &mut acts);
                 backward(&model, &acts, y[i], &mut deltas);

@@ -12,7 +12,9 @@ pub mod experiment;
 pub mod folds;
 pub mod metrics;
 pub mod mlp;
+mod mlp_sgd;
 pub mod scale;
+pub mod schedule;
 pub mod svm;
 
 pub use anticipation::{anticipation, AnticipationParams, AnticipationReport};
@@ -25,6 +27,7 @@ pub use experiment::{load_experiment, ExperimentPlan, LabelMap};
 pub use folds::{make_folds, FoldKind, FoldSpec, Folds};
 pub use metrics::{cohen_kappa, Metrics};
 pub use mlp::MlpParams;
+pub use schedule::{cross_validate_many, fit_cost, CvJob, FitDone};
 
 pub use scale::{ScaleKind, Scaler};
 pub use svm::{Gamma, Kernel, SvmParams};

@@ -54,12 +54,18 @@ fn dataset(run: &Run, feats: &[String], map: Map) -> Result<Dataset, ReproduceEr
     })
 }
 
-fn model(run: &Run, name: &str) -> Result<ModelSpec, ReproduceError> {
+/// The classifier of the config: `svm` or `mlp`.
+pub(super) fn model(run: &Run, name: &str) -> Result<ModelSpec, ReproduceError> {
     let cv = &run.cfg.cv;
     Ok(match name {
         "svm" => ModelSpec::Svm(SvmParams {
             c: cv.svm_c,
             gamma: cv.svm_gamma.parse().map_err(ReproduceError::Config)?,
+            cache_mb: if cv.svm_cache_mb > 0.0 {
+                cv.svm_cache_mb
+            } else {
+                learn::svm::cache::machine_cache_mb(rayon::current_num_threads())
+            },
             ..SvmParams::default()
         }),
         _ => ModelSpec::Mlp(MlpParams {
@@ -88,45 +94,97 @@ fn paper_kind(run: &Run) -> FoldKind {
     }
 }
 
+/// One cross-validation of a batch: its results name, data, model, feature set, label map
+/// and folds.
+pub(super) struct Cv<'d> {
+    pub name: String,
+    pub data: &'d Dataset,
+    pub model: &'static str,
+    pub set: String,
+    pub map_three: bool,
+    pub spec: FoldSpec,
+}
+
+/// Runs cross-validations as one batch (every fold of every one in one queue, longest
+/// first), records the fits, writes each JSON unless `json` is false; returns each report
+/// and its out-of-fold predictions.
+pub(super) fn cross_validate_batch(
+    run: &mut Run,
+    cvs: &[Cv<'_>],
+    json: bool,
+) -> Result<Vec<(CvReport, Vec<Option<usize>>)>, ReproduceError> {
+    let jobs = cvs
+        .iter()
+        .map(|c| {
+            Ok(learn::CvJob {
+                data: c.data,
+                model: model(run, c.model)?,
+                folds: c.spec.clone(),
+                seed: run.cfg.seed,
+            })
+        })
+        .collect::<Result<Vec<_>, ReproduceError>>()?;
+    let on_event = run.on_event;
+    let tick = |f: learn::FitDone| {
+        on_event(super::Event::Fit {
+            cost: f.cost,
+            msg: format!("{} fold {}", cvs[f.job].name, f.fold),
+        })
+    };
+    let done = learn::cross_validate_many(&jobs, &tick)?;
+    let mut out = Vec::new();
+    for (c, (report, oof)) in cvs.iter().zip(done) {
+        for f in &report.folds {
+            run.fits.push(FitRecord {
+                model: c.model.into(),
+                n_train: f.train_size,
+                n_test: f.test_size,
+                n_features: c.data.n_cols,
+                seconds: f.train_seconds + f.predict_seconds,
+            });
+        }
+        if json {
+            let result = CvResult {
+                name: c.name.clone(),
+                feature_set: c.set.clone(),
+                label_map: if c.map_three { "three" } else { "five" }.into(),
+                fold_confusions: report
+                    .folds
+                    .iter()
+                    .map(|f| f.metrics.confusion.clone())
+                    .collect(),
+                fold_test_sizes: report.folds.iter().map(|f| f.test_size).collect(),
+                report,
+            };
+            run.out.result(&c.name, &result);
+            out.push((result.report, oof.pred));
+        } else {
+            out.push((report, oof.pred));
+        }
+    }
+    Ok(out)
+}
+
 /// Runs one cross-validation, records its fits and its JSON, returns the report and the
 /// out-of-fold predictions.
 fn cross_validate(
     run: &mut Run,
     name: &str,
     data: &Dataset,
-    model_name: &str,
+    model_name: &'static str,
     set: &str,
     map: Map,
     spec: FoldSpec,
 ) -> Result<(CvReport, Vec<Option<usize>>), ReproduceError> {
-    let m = model(run, model_name)?;
-    let on_event = run.on_event;
-    let tick = move |f: usize| on_event(super::Event::Tick(format!("{name} fold {f}")));
-    let (report, oof) =
-        learn::cross_validate_with_predictions(data, &m, &spec, run.cfg.seed, &tick)?;
-    for f in &report.folds {
-        run.fits.push(FitRecord {
-            model: model_name.into(),
-            n_train: f.train_size,
-            n_test: f.test_size,
-            n_features: data.n_cols,
-            seconds: f.train_seconds + f.predict_seconds,
-        });
-    }
-    let result = CvResult {
+    let cv = Cv {
         name: name.into(),
-        feature_set: set.into(),
-        label_map: if map == Map::Five { "five" } else { "three" }.into(),
-        fold_confusions: report
-            .folds
-            .iter()
-            .map(|f| f.metrics.confusion.clone())
-            .collect(),
-        fold_test_sizes: report.folds.iter().map(|f| f.test_size).collect(),
-        report,
+        data,
+        model: model_name,
+        set: set.into(),
+        map_three: map == Map::Three,
+        spec,
     };
-    run.out.result(name, &result);
-    Ok((result.report, oof.pred))
+    Ok(cross_validate_batch(run, &[cv], true)?.remove(0))
 }
 
 /// Precision and recall of `class` pooled over folds (NaN when the class is absent).
@@ -187,6 +245,33 @@ fn summary_line(report: &CvReport) -> String {
     )
 }
 
+/// The first experiment's four cross-validations (MLP and SVM on the telemeter and the
+/// multimodal set) as one batch; results named `<model>_5class_<set><suffix>`, returned in
+/// the order mlp telemeter, mlp multimodal, svm telemeter, svm multimodal.
+fn four_cvs(
+    run: &mut Run,
+    d_tel: &Dataset,
+    d_mm: &Dataset,
+    kind: FoldKind,
+    k: usize,
+    suffix: &str,
+) -> Result<Vec<(CvReport, Vec<Option<usize>>)>, ReproduceError> {
+    let mut cvs = Vec::new();
+    for model_name in ["mlp", "svm"] {
+        for (set, d) in [("telemeter", d_tel), ("multimodal", d_mm)] {
+            cvs.push(Cv {
+                name: format!("{model_name}_5class_{set}{suffix}"),
+                data: d,
+                model: model_name,
+                set: set.into(),
+                map_three: false,
+                spec: fold_spec(run, model_name, kind, k),
+            });
+        }
+    }
+    cross_validate_batch(run, &cvs, true)
+}
+
 pub fn first(run: &mut Run) -> Result<(), ReproduceError> {
     let k = run.cfg.cv.folds;
     run.stage("first experiment", 4 * k);
@@ -196,6 +281,7 @@ pub fn first(run: &mut Run) -> Result<(), ReproduceError> {
     let d_tel = dataset(run, &tel, Map::Five)?;
     let d_mm = dataset(run, &mm, Map::Five)?;
     let mut body = String::from("Five classes; stratified 10-fold cross-validation; precision and recall pooled over the folds (per-fold means ± sd are in the JSON). Telemeter condition: cible_x, cible_y, cible_dx, cible_dy, cible_dist. Multimodal condition: the 32 features of the paper's appendix.\n\n");
+    let mut done = four_cvs(run, &d_tel, &d_mm, kind, k, "")?.into_iter();
     for (model_name, title, ref_tel, ref_mm) in [
         (
             "mlp",
@@ -210,25 +296,8 @@ pub fn first(run: &mut Run) -> Result<(), ReproduceError> {
             paper::SVM_MULTIMODAL,
         ),
     ] {
-        let spec = fold_spec(run, model_name, kind, k);
-        let (r_tel, p_tel) = cross_validate(
-            run,
-            &format!("{model_name}_5class_telemeter"),
-            &d_tel,
-            model_name,
-            "telemeter",
-            Map::Five,
-            spec.clone(),
-        )?;
-        let (r_mm, p_mm) = cross_validate(
-            run,
-            &format!("{model_name}_5class_multimodal"),
-            &d_mm,
-            model_name,
-            "multimodal",
-            Map::Five,
-            spec,
-        )?;
+        let (r_tel, p_tel) = done.next().expect("four results");
+        let (r_mm, p_mm) = done.next().expect("four results");
         if model_name == "svm" {
             for (set, d, pred) in [("telemeter", &d_tel, p_tel), ("multimodal", &d_mm, p_mm)] {
                 run.svm_oof.push(OofSet {
@@ -314,6 +383,7 @@ pub fn grouped(run: &mut Run) -> Result<(), ReproduceError> {
     let mm = features("multimodal");
     let d_tel = dataset(run, &tel, Map::Five)?;
     let d_mm = dataset(run, &mm, Map::Five)?;
+    let mut done = four_cvs(run, &d_tel, &d_mm, FoldKind::GroupKfold, k, "_grouped")?.into_iter();
     for (model_name, title, ref_tel, ref_mm) in [
         (
             "mlp",
@@ -323,25 +393,8 @@ pub fn grouped(run: &mut Run) -> Result<(), ReproduceError> {
         ),
         ("svm", "SVM", paper::SVM_TELEMETER, paper::SVM_MULTIMODAL),
     ] {
-        let spec = fold_spec(run, model_name, FoldKind::GroupKfold, k);
-        let (r_tel, _) = cross_validate(
-            run,
-            &format!("{model_name}_5class_telemeter_grouped"),
-            &d_tel,
-            model_name,
-            "telemeter",
-            Map::Five,
-            spec.clone(),
-        )?;
-        let (r_mm, _) = cross_validate(
-            run,
-            &format!("{model_name}_5class_multimodal_grouped"),
-            &d_mm,
-            model_name,
-            "multimodal",
-            Map::Five,
-            spec,
-        )?;
+        let (r_tel, _) = done.next().expect("four results");
+        let (r_mm, _) = done.next().expect("four results");
         let t = pr_table(
             &format!("{model_name}_5class_grouped"),
             &format!("{title}, 5 classes, folds grouped by session (paper values are for its frame-level folds)"),
@@ -440,4 +493,70 @@ pub fn anticipation(run: &mut Run) -> Result<(), ReproduceError> {
     body.push_str(&run.out.table(t));
     run.out.section("Anticipation (beyond the paper)", body);
     Ok(())
+}
+
+/// Expected cost ([`learn::fit_cost`]) of every classifier fit the config's experiments
+/// will make, for one progress bar over the run: training sizes from the corpus's frame
+/// counts and the fold settings.
+pub(super) fn planned_cost(run: &Run) -> Result<f64, ReproduceError> {
+    use super::config::Experiment as E;
+    let labels = run.corpus.texts("label")?;
+    let mut classes: Vec<&str> = labels.iter().map(String::as_str).collect();
+    classes.sort_unstable();
+    classes.dedup();
+    let n5 = labels.len();
+    let n3 = labels.iter().filter(|l| l.as_str() != "interact").count();
+    let c5 = classes.len();
+    let c3 = classes.iter().filter(|c| **c != "interact").count();
+    let sessions = {
+        let mut s = run.corpus.texts("session")?;
+        s.sort();
+        s.dedup();
+        s.len()
+    };
+    let cv = &run.cfg.cv;
+    let fits = |name: &str,
+                n: usize,
+                k: usize,
+                d: usize,
+                c: usize,
+                max: usize|
+     -> Result<f64, ReproduceError> {
+        let mut train = n * k.saturating_sub(1) / k.max(1);
+        if max > 0 {
+            train = train.min(max);
+        }
+        Ok(k as f64 * learn::fit_cost(&model(run, name)?, train, d, c))
+    };
+    let (tel, mm) = (features("telemeter").len(), features("multimodal").len());
+    let four = |k: usize| -> Result<f64, ReproduceError> {
+        let mut sum = 0.0;
+        for d in [tel, mm] {
+            sum += fits("mlp", n5, k, d, c5, cv.mlp_max_train)?;
+            sum += fits("svm", n5, k, d, c5, cv.svm_max_train)?;
+        }
+        Ok(sum)
+    };
+    let mut total = 0.0;
+    for e in &run.cfg.run {
+        total += match e {
+            E::First => four(cv.folds)?,
+            E::Grouped if sessions >= 2 => four(cv.folds.min(sessions))?,
+            E::Second => fits("svm", n3, cv.folds, mm, c3, cv.svm_max_train)?,
+            E::Mrmr => {
+                let m = &run.cfg.mrmr;
+                let mut sum = fits("svm", n5, m.curve_folds, tel, c5, m.curve_max_train)?;
+                for k in 1..=m.curve_max_k {
+                    sum += fits("svm", n5, m.curve_folds, k, c5, m.curve_max_train)?;
+                }
+                sum
+            }
+            E::Anticipation if !run.cfg.run.contains(&E::First) => {
+                fits("svm", n5, cv.folds, tel, c5, cv.svm_max_train)?
+                    + fits("svm", n5, cv.folds, mm, c5, cv.svm_max_train)?
+            }
+            _ => 0.0,
+        };
+    }
+    Ok(total)
 }

@@ -85,6 +85,10 @@ pub struct CvSection {
     pub mlp_epochs: usize,
     /// Consecutive will_interact frames that make a detection (anticipation). Default 5 (0.4 s).
     pub detect_frames: usize,
+    /// SVM kernel cache per binary problem in MB; 0 = sized to the machine (an eighth of the
+    /// available memory shared by the worker threads, between 200 MB and 2 GB). Default 0.
+    /// The cache changes the time of a fit, never its result.
+    pub svm_cache_mb: f64,
 }
 
 impl Default for CvSection {
@@ -98,6 +102,7 @@ impl Default for CvSection {
             svm_gamma: "auto".into(),
             mlp_epochs: 500,
             detect_frames: 5,
+            svm_cache_mb: 0.0,
         }
     }
 }
@@ -330,6 +335,7 @@ mod tests {
     fn shipped_configs_parse_and_check() {
         for f in [
             "paper.toml",
+            "quick.toml",
             "ci.toml",
             "dataset.toml",
             "first.toml",
@@ -343,6 +349,22 @@ mod tests {
                 .join(f);
             ReproduceConfig::load(&p).unwrap();
         }
+        // The default config is the paper at full size: nothing subsampled, no note saying so.
+        let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("experiments/paper.toml");
+        let c = ReproduceConfig::load(&p).unwrap();
+        assert_eq!(
+            (
+                c.cv.svm_max_train,
+                c.cv.mlp_max_train,
+                c.mrmr.curve_max_train
+            ),
+            (0, 0, 0)
+        );
+        assert_eq!(
+            (c.cv.folds, c.mrmr.curve_folds, c.kmeans.max_frames),
+            (10, 10, 0)
+        );
+        assert!(c.note.is_empty());
     }
 
     #[test]

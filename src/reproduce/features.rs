@@ -6,10 +6,11 @@ use rand::seq::SliceRandom;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
+use super::classify::{cross_validate_batch, Cv};
 use super::output::f2;
-use super::{paper, FitRecord, ReproduceError, Run};
+use super::{paper, ReproduceError, Run};
 use crate::catalogue::catalogue;
-use crate::learn::{self, Dataset, FoldKind, FoldSpec, ModelSpec, SvmParams};
+use crate::learn::{Dataset, FoldKind, FoldSpec};
 use crate::report::{LineChart, ReportTable, Series};
 use crate::select::mrmr::{rank, Method, MrmrParams, Ranked};
 use crate::select::separation::{separation_sweep, SeparationParams};
@@ -74,54 +75,73 @@ fn mrmr(
     )?)
 }
 
-fn svm_point(
+/// One curve point: pooled weighted precision and recall, and those of will_interact.
+type Point = (f64, f64, f64, f64);
+
+/// SVM cross-validations on each feature list as one batch of fits (longest first); each
+/// point's scores and, per fit, its support vectors, gamma and seconds.
+fn svm_points(
     run: &mut Run,
-    feats: &[String],
-    label: &str,
-) -> Result<(f64, f64, f64, f64), ReproduceError> {
-    let d = Dataset::from_table(&run.corpus, "label", Some(feats), Some("session"))?;
+    sets: &[(String, Vec<String>)],
+) -> Result<Vec<(Point, serde_json::Value)>, ReproduceError> {
     let spec = FoldSpec {
         kind: FoldKind::Paper,
         k: run.cfg.mrmr.curve_folds,
         max_train: run.cfg.mrmr.curve_max_train,
     };
-    let model = ModelSpec::Svm(SvmParams {
-        c: run.cfg.cv.svm_c,
-        gamma: run
-            .cfg
-            .cv
-            .svm_gamma
-            .parse()
-            .map_err(ReproduceError::Config)?,
-        ..SvmParams::default()
-    });
-    let r = learn::cross_validate(&d, &model, &spec, run.cfg.seed, &|_| {})?;
-    for f in &r.folds {
-        run.fits.push(FitRecord {
-            model: "svm".into(),
-            n_train: f.train_size,
-            n_test: f.test_size,
-            n_features: d.n_cols,
-            seconds: f.train_seconds + f.predict_seconds,
-        });
-    }
-    run.tick(label.to_string());
-    let w = r
-        .pooled
-        .per_class
+    let data = sets
         .iter()
-        .find(|c| c.class == "will_interact");
-    Ok((
-        r.pooled.weighted_avg.precision,
-        r.pooled.weighted_avg.recall,
-        w.map_or(f64::NAN, |c| c.precision),
-        w.map_or(f64::NAN, |c| c.recall),
-    ))
+        .map(|(_, f)| Dataset::from_table(&run.corpus, "label", Some(f), Some("session")))
+        .collect::<Result<Vec<_>, _>>()?;
+    let cvs: Vec<Cv> = sets
+        .iter()
+        .zip(&data)
+        .map(|((label, _), d)| Cv {
+            name: label.clone(),
+            data: d,
+            model: "svm",
+            set: label.clone(),
+            map_three: false,
+            spec: spec.clone(),
+        })
+        .collect();
+    let done = cross_validate_batch(run, &cvs, false)?;
+    Ok(done
+        .into_iter()
+        .map(|(r, _)| {
+            let w = r
+                .pooled
+                .per_class
+                .iter()
+                .find(|c| c.class == "will_interact");
+            let point = (
+                r.pooled.weighted_avg.precision,
+                r.pooled.weighted_avg.recall,
+                w.map_or(f64::NAN, |c| c.precision),
+                w.map_or(f64::NAN, |c| c.recall),
+            );
+            let fits = serde_json::json!(r
+                .folds
+                .iter()
+                .map(|f| serde_json::json!({
+                    "fold": f.fold,
+                    "train_size": f.train_size,
+                    "n_support": f.n_support,
+                    "gamma": f.gamma,
+                    "smo_iterations": f.smo_iterations,
+                    "train_seconds": f.train_seconds,
+                    "predict_seconds": f.predict_seconds,
+                    "accuracy": f.metrics.accuracy,
+                }))
+                .collect::<Vec<_>>());
+            (point, fits)
+        })
+        .collect())
 }
 
 pub fn mrmr32(run: &mut Run) -> Result<(), ReproduceError> {
     let kmax = run.cfg.mrmr.curve_max_k;
-    run.stage("mrmr", kmax + 2);
+    run.stage("mrmr", 1);
     let mm = names("multimodal");
     let ranked = mrmr(run, &mm, false, 32)?;
     run.tick("ranking");
@@ -166,13 +186,20 @@ pub fn mrmr32(run: &mut Run) -> Result<(), ReproduceError> {
     ));
     run.top7 = Some(top7);
 
-    // the curve: SVM on the top-k features for k = kmax .. 1, and the telemeter reference
-    let mut points = Vec::new();
-    for k in (1..=kmax).rev() {
-        let p = svm_point(run, &top[..k], &format!("top {k}"))?;
-        points.push((k, p));
-    }
-    let tel = svm_point(run, &names("telemeter"), "telemeter")?;
+    // the curve: SVM on the top-k features for k = kmax .. 1, and the telemeter reference,
+    // all folds of all points in one batch
+    let mut sets: Vec<(String, Vec<String>)> = (1..=kmax)
+        .rev()
+        .map(|k| (format!("top {k}"), top[..k].to_vec()))
+        .collect();
+    sets.push(("telemeter".into(), names("telemeter")));
+    let mut scored = svm_points(run, &sets)?;
+    let (tel, tel_fits) = scored.pop().expect("telemeter point");
+    let (points, point_fits): (Vec<(usize, Point)>, Vec<serde_json::Value>) = scored
+        .into_iter()
+        .zip((1..=kmax).rev())
+        .map(|((p, fits), k)| ((k, p), fits))
+        .unzip();
     let mut curve = ReportTable::new("mrmr_curve", "SVM precision and recall on the top-k MRMR features (weighted over all classes, and for will_interact), with the telemeter condition", &["Features", "Precision (all)", "Recall (all)", "Precision (will_interact)", "Recall (will_interact)"]);
     for (k, (p, r, wp, wr)) in &points {
         curve.push_row(vec![k.to_string(), f2(*p), f2(*r), f2(*wp), f2(*wr)]);
@@ -236,7 +263,7 @@ pub fn mrmr32(run: &mut Run) -> Result<(), ReproduceError> {
     body.push_str(&run.out.figure("mrmr_precision", "Precision evolution with the decreasing number of multimodal features, against the telemeter condition", chart("precision", series(&|p| p.0, tel.0, "precision")).to_svg()?));
     body.push_str(&run.out.figure("mrmr_recall", "Recall evolution with the decreasing number of multimodal features, against the telemeter condition", chart("recall", series(&|p| p.1, tel.1, "recall")).to_svg()?));
     body.push_str(&format!("\nThe paper: {}. Each curve point here is an SVM under {}-fold stratified cross-validation{}.\n", paper::MRMR_CURVE_CLAIM, run.cfg.mrmr.curve_folds, if run.cfg.mrmr.curve_max_train > 0 { format!(" with at most {} training frames per fold", run.cfg.mrmr.curve_max_train) } else { String::new() }));
-    run.out.result("mrmr32", &serde_json::json!({ "ranking": ranked, "curve": points.iter().map(|(k, p)| serde_json::json!({"k": k, "precision": p.0, "recall": p.1, "will_interact_precision": p.2, "will_interact_recall": p.3})).collect::<Vec<_>>(), "telemeter": {"precision": tel.0, "recall": tel.1, "will_interact_precision": tel.2, "will_interact_recall": tel.3} }));
+    run.out.result("mrmr32", &serde_json::json!({ "ranking": ranked, "curve": points.iter().zip(&point_fits).map(|((k, p), fits)| serde_json::json!({"k": k, "precision": p.0, "recall": p.1, "will_interact_precision": p.2, "will_interact_recall": p.3, "fits": fits})).collect::<Vec<_>>(), "telemeter": {"precision": tel.0, "recall": tel.1, "will_interact_precision": tel.2, "will_interact_recall": tel.3, "fits": tel_fits} }));
     run.out.section("MRMR on the 32 multimodal features", body);
     Ok(())
 }

@@ -53,6 +53,11 @@ pub enum Event {
     Stage { name: &'static str, total: usize },
     /// One step of the current stage is done.
     Tick(String),
+    /// The classifier fits of the whole run are about to start; `total` is their expected
+    /// cost in the units of [`crate::learn::fit_cost`].
+    Fits { total: f64 },
+    /// One classifier fit (a fold) is done.
+    Fit { cost: f64, msg: String },
 }
 
 /// What the command line may change in a config.
@@ -211,6 +216,9 @@ pub fn run(
     let mut order = cfg.run.clone();
     order.sort();
     order.dedup();
+    on_event(Event::Fits {
+        total: classify::planned_cost(&run)?,
+    });
     for exp in order {
         let t = Instant::now();
         match exp {

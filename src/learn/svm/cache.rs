@@ -2,6 +2,22 @@
 //! grow on demand to the solver's active length, and index swaps from shrinking are
 //! mirrored in every cached column.
 
+/// A kernel cache per binary problem sized to the machine: an eighth of the available
+/// memory (`MemAvailable` of /proc/meminfo) shared by `workers` concurrent problems, kept
+/// between 200 MB (scikit-learn's default) and 2 GB. 200 MB where the memory is unknown.
+pub fn machine_cache_mb(workers: usize) -> f64 {
+    let avail_kb = std::fs::read_to_string("/proc/meminfo").ok().and_then(|m| {
+        m.lines()
+            .find(|l| l.starts_with("MemAvailable:"))
+            .and_then(|l| l.split_whitespace().nth(1))
+            .and_then(|v| v.parse::<f64>().ok())
+    });
+    match avail_kb {
+        Some(kb) => (kb / 1024.0 / 8.0 / workers.max(1) as f64).clamp(200.0, 2048.0),
+        None => 200.0,
+    }
+}
+
 /// Column storage for `l` indices under a budget of f32 entries.
 pub struct Cache {
     cols: Vec<Vec<f32>>,
