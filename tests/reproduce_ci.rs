@@ -56,6 +56,39 @@ fn files(dir: &Path, ext: &str) -> Vec<std::path::PathBuf> {
     v
 }
 
+/// Every table compiles with pdflatex in an article (skipped, and said so, without
+/// pdflatex); tables wider than the text column are listed.
+fn pdflatex_compiles(tables: &[std::path::PathBuf]) {
+    if Command::new("pdflatex").arg("--version").output().is_err() {
+        println!("skipped: pdflatex compile of the tables (no pdflatex; Debian: texlive-latex-recommended)");
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    for t in tables {
+        let doc = format!(
+            "\\documentclass{{article}}\n\\usepackage[table]{{xcolor}}\n\\begin{{document}}\n{}\n\\end{{document}}\n",
+            std::fs::read_to_string(t).unwrap()
+        );
+        let stem = t.file_stem().unwrap().to_string_lossy().to_string();
+        std::fs::write(dir.path().join(format!("{stem}.tex")), doc).unwrap();
+        let out = Command::new("pdflatex")
+            .current_dir(dir.path())
+            .args(["-interaction=nonstopmode", "-halt-on-error"])
+            .arg(format!("{stem}.tex"))
+            .output()
+            .unwrap();
+        let log = String::from_utf8_lossy(&out.stdout);
+        assert!(
+            out.status.success(),
+            "{}: pdflatex failed:\n{log}",
+            t.display()
+        );
+        if log.contains("Overfull \\hbox") {
+            println!("{}: wider than an article column", t.display());
+        }
+    }
+}
+
 fn check_rates(v: &serde_json::Value, path: &str) {
     match v {
         serde_json::Value::Object(m) => {
@@ -117,6 +150,7 @@ fn ci_reproduction_writes_every_table_and_figure() {
                 && tables.join(format!("{stem}.csv")).exists()
         );
     }
+    pdflatex_compiles(&tex);
     for name in [
         "mlp_5class",
         "svm_5class",

@@ -80,8 +80,9 @@ pub struct CvArgs {
     pub class: String,
     #[arg(long, value_enum, required_unless_present_any = ["config"])]
     pub model: Option<ModelArg>,
-    /// Feature columns (comma-separated) or one of telemeter, multimodal, full; default every
-    /// floating-point column but the class and group.
+    /// Feature columns (comma-separated) or one of telemeter, multimodal, full; default the
+    /// catalogue's features the table has, else every floating-point column but the class
+    /// and group (the report's config.features lists them).
     #[arg(long, value_delimiter = ',')]
     pub features: Vec<String>,
     /// Label map: five, or three (drops interact, leave_interact -> someone_around).
@@ -161,7 +162,8 @@ pub fn run(ctx: &Context, args: CvArgs) -> anyhow::Result<Outcome> {
     } else {
         let input = args.input.as_ref().expect("clap requires --input");
         let table = Table::read(input)?;
-        let features = resolve_features(&args.features);
+        let features = resolve_features(&args.features)
+            .or_else(|| super::mrmr::catalogue_columns(&table, &args.class));
         let data = Dataset::from_table(
             &table,
             &args.class,

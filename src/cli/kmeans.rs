@@ -30,8 +30,8 @@ pub struct KmeansArgs {
     /// The two classes whose separation is measured.
     #[arg(long, default_value = "leave_interact,someone_around")]
     pub classes: String,
-    /// Feature columns (comma list or @set[:N], as for `engage mrmr`). Default: every
-    /// numeric column but the class.
+    /// Feature columns (comma list or @set[:N], as for `engage mrmr`). Default: the
+    /// catalogue's features the table has, else every numeric column but the class.
     #[arg(long)]
     pub features: Option<String>,
     /// Seed of the k-means++ seeding.
@@ -80,13 +80,17 @@ pub fn run(ctx: &Context, args: KmeansArgs) -> anyhow::Result<Outcome> {
         },
     };
     let ks = k_values(&args.k, args.grid)?;
-    let features = args
-        .features
-        .as_deref()
-        .map(super::mrmr::feature_list)
-        .transpose()?;
     let table = Table::read(&args.input)?;
+    let features = match args.features.as_deref() {
+        Some(spec) => Some(super::mrmr::feature_list(spec)?),
+        None => super::mrmr::catalogue_columns(&table, &args.class),
+    };
     let m = FeatureMatrix::from_table(&table, &args.class, features.as_deref())?;
+    eprintln!(
+        "features: {} columns: {}",
+        m.names.len(),
+        m.names.join(", ")
+    );
     let pb = ctx.progress(ks.len() as u64, "kmeans");
     let rows = separation_sweep(&m, &ks, &params, &|r: &SeparationRow| {
         pb.set_message(format!("k={} inertia {:.4e}", r.k, r.inertia));

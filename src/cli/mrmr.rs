@@ -27,17 +27,22 @@ pub struct MrmrArgs {
     #[arg(long)]
     pub k: Option<usize>,
     /// Feature columns: a comma list, or a catalogue set @full, @multimodal, @telemeter,
-    /// optionally cut to its first N (@multimodal:7). Default: every numeric column but the class.
+    /// optionally cut to its first N (@multimodal:7). Default: the catalogue's features the
+    /// table has (an engage corpus: no time or session columns), else every numeric column
+    /// but the class.
     #[arg(long)]
     pub features: Option<String>,
-    /// MID/MIQ discretisation threshold in standard deviations (Peng's -t).
-    #[arg(long, default_value_t = 1.0, conflicts_with = "discrete")]
-    pub threshold: f64,
-    /// MID/MIQ: the data is already discrete; values are cut to integers, no threshold.
+    /// MID/MIQ: cut every column at ±T standard deviations (Peng's -t). Default: columns
+    /// that are already discrete (integers, at most 256 values) are used as they are, as
+    /// pymrmr does, and the others are cut at ±1 sd.
+    #[arg(long, conflicts_with = "discrete")]
+    pub threshold: Option<f64>,
+    /// MID/MIQ: every column is already discrete; values are cut to integers, no threshold.
     #[arg(long)]
     pub discrete: bool,
-    /// MID/MIQ candidate pool: the N most relevant features, or "all".
-    #[arg(long, default_value = "500")]
+    /// MID/MIQ candidate pool: the N most relevant features (Peng's program: 500), or "all"
+    /// (default, as pymrmr on tables up to 5,000 features).
+    #[arg(long, default_value = "all")]
     pub pool: String,
     /// Print JSON instead of a table.
     #[arg(long)]
@@ -93,13 +98,25 @@ pub fn run(_ctx: &Context, args: MrmrArgs) -> anyhow::Result<Outcome> {
         threshold: if args.discrete {
             None
         } else {
-            Some(args.threshold)
+            Some(args.threshold.unwrap_or(1.0))
         },
         pool,
+        detect_discrete: !args.discrete && args.threshold.is_none(),
     };
-    let features = args.features.as_deref().map(feature_list).transpose()?;
     let table = Table::read(&args.input)?;
+    let (features, which) = match args.features.as_deref() {
+        Some(spec) => (Some(feature_list(spec)?), format!("--features {spec}")),
+        None => match catalogue_columns(&table, &args.class) {
+            Some(c) => (Some(c), "the catalogue's features in the table".to_string()),
+            None => (None, "every numeric column but the class".to_string()),
+        },
+    };
     let m = FeatureMatrix::from_table(&table, &args.class, features.as_deref())?;
+    eprintln!(
+        "features: {which} ({} columns: {})",
+        m.names.len(),
+        m.names.join(", ")
+    );
     let k = args.k.unwrap_or(m.names.len());
     let t = Instant::now();
     let ranked = rank(
@@ -126,6 +143,7 @@ pub fn run(_ctx: &Context, args: MrmrArgs) -> anyhow::Result<Outcome> {
             "params": params,
             "rows": m.classes.len(),
             "features_considered": m.names.len(),
+            "features": m.names,
             "seconds": seconds,
             "ranking": ranked,
         });
@@ -162,6 +180,17 @@ pub fn run(_ctx: &Context, args: MrmrArgs) -> anyhow::Result<Outcome> {
         );
     }
     Ok(Outcome::Ok)
+}
+
+/// The catalogue's feature columns present in `table` (in catalogue order), when any are.
+pub(super) fn catalogue_columns(table: &Table, class: &str) -> Option<Vec<String>> {
+    let full = engage::catalogue::catalogue().set("full")?;
+    let names: Vec<String> = full
+        .iter()
+        .map(|f| f.name.clone())
+        .filter(|n| n != class && table.names.iter().any(|t| t == n))
+        .collect();
+    (!names.is_empty()).then_some(names)
 }
 
 fn shortfall(method: Method) -> &'static str {

@@ -21,7 +21,15 @@ pub const STRIP_S: f64 = 120.0;
 const PX_PER_S: f64 = 8.0;
 const LEFT: f64 = 70.0;
 const STRIP_H: f64 = 190.0;
-const FONT: &str = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+
+/// Session time (from the session's first frame) as mm:ss.s, as an experimenter's notes
+/// and a video player count it.
+fn mmss(nanos: i64) -> String {
+    let s = nanos as f64 / 1e9;
+    let sign = if s < 0.0 { "-" } else { "" };
+    let s = s.abs();
+    format!("{sign}{:02}:{:04.1}", (s / 60.0).floor() as i64, s % 60.0)
+}
 
 /// Band colour of each label.
 pub fn colour(l: Label) -> &'static str {
@@ -122,16 +130,15 @@ pub fn review_svg(
     );
     for e in &labels.episodes {
         hy += 15.0;
-        let opt =
-            |v: Option<i64>| v.map_or("—".to_string(), |v| format!("{:.2} s", v as f64 / 1e9));
+        let opt = |v: Option<i64>| v.map_or("—".to_string(), |v| mmss(v - t0));
         let _ = writeln!(
             w,
-            r#"<text x="10" y="{hy}">episode {}: approach from {} (ended: {:?}), touches {:.2}–{:.2} s ({}), leave until {} (ended: {:?})</text>"#,
+            r#"<text x="10" y="{hy}">episode {}: approach from {} (ended: {:?}), touches {}–{} ({}), leave until {} (ended: {:?})</text>"#,
             esc(&e.participant),
             opt(e.approach_start_nanos),
             e.approach_end,
-            e.episode.first_touch_nanos as f64 / 1e9,
-            e.episode.last_touch_nanos as f64 / 1e9,
+            mmss(e.episode.first_touch_nanos - t0),
+            mmss(e.episode.last_touch_nanos - t0),
             e.episode.touches,
             opt(e.leave_end_nanos),
             e.leave_end
@@ -154,9 +161,9 @@ pub fn review_svg(
             (top + 5.0, top + 30.0, 80.0, top + 118.0, 50.0);
         let _ = writeln!(
             w,
-            r#"<text x="5" y="{}">{:.0} s</text>"#,
+            r#"<text x="5" y="{}">{}</text>"#,
             band_y + 12.0,
-            s0 as f64 / 1e9
+            mmss(s0 - t0)
         );
         let a = t.partition_point(|&x| x < s0);
         let z = t.partition_point(|&x| x < s1);
@@ -258,27 +265,39 @@ pub fn review_svg(
     Ok(s)
 }
 
-/// Renders SVG text to a PNG file, atomically.
+/// Renders SVG text to a PNG file, atomically, with the font compiled into engage (the
+/// same pictures on a machine without fonts).
 pub fn write_png(svg: &str, path: &Path) -> Result<(), LabelError> {
-    use resvg::{tiny_skia, usvg};
-    let err = |detail: String| LabelError::Review {
+    let png = crate::report::svg_to_png(svg).map_err(|e| LabelError::Review {
         path: path.to_path_buf(),
-        detail,
-    };
-    let mut opt = usvg::Options::default();
-    if Path::new(FONT).exists() {
-        let data = std::fs::read(FONT).map_err(|e| err(format!("font {FONT}: {e}")))?;
-        opt.fontdb_mut().load_font_data(data);
-        opt.font_family = "DejaVu Sans".into();
-    }
-    let tree = usvg::Tree::from_str(svg, &opt).map_err(|e| err(e.to_string()))?;
-    let size = tree.size().to_int_size();
-    let mut pixmap = tiny_skia::Pixmap::new(size.width(), size.height())
-        .ok_or_else(|| err("empty image".into()))?;
-    resvg::render(&tree, tiny_skia::Transform::default(), &mut pixmap.as_mut());
-    let png = pixmap.encode_png().map_err(|e| err(e.to_string()))?;
+        detail: e.to_string(),
+    })?;
     crate::fsio::write_bytes_atomic(path, &png).map_err(|e| LabelError::Io {
         path: path.to_path_buf(),
         source: e,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn session_time_reads_as_minutes_and_seconds() {
+        assert_eq!(mmss(0), "00:00.0");
+        assert_eq!(mmss(83_300_000_000), "01:23.3");
+        assert_eq!(mmss(600_000_000_000), "10:00.0");
+        assert_eq!(mmss(-1_500_000_000), "-00:01.5");
+    }
+
+    #[test]
+    fn png_renders_text_without_system_fonts() {
+        let svg = r#"<svg xmlns="http://www.w3.org/2000/svg" width="60" height="20"><text x="2" y="15" font-size="14">01:23</text></svg>"#;
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("r.png");
+        write_png(svg, &p).unwrap();
+        let img = image::open(&p).unwrap().to_luma8();
+        let dark = img.pixels().filter(|p| p.0[0] < 128).count();
+        assert!(dark > 20, "the text is drawn: {dark} dark pixels");
+    }
 }

@@ -27,6 +27,14 @@ fn latex_escape(s: &str) -> String {
             '~' => o.push_str("\\textasciitilde{}"),
             '^' => o.push_str("\\textasciicircum{}"),
             '±' => o.push_str("$\\pm$"),
+            '≥' => o.push_str("$\\geq$"),
+            '≤' => o.push_str("$\\leq$"),
+            '×' => o.push_str("$\\times$"),
+            '→' => o.push_str("$\\rightarrow$"),
+            '…' => o.push_str("\\ldots{}"),
+            '–' => o.push_str("--"),
+            '—' => o.push_str("---"),
+            'κ' => o.push_str("$\\kappa$"),
             _ => o.push(c),
         }
     }
@@ -240,6 +248,19 @@ mod tests {
         check_latex(&l).unwrap();
         assert!(check_latex("\\begin{tabular}{c c}\na & b & c \\\\\n\\end{tabular}").is_err());
         assert!(check_latex("\\begin{table}{").is_err());
+    }
+
+    #[test]
+    fn latex_escapes_what_pdflatex_cannot_read() {
+        let mut t = ReportTable::new("k", "k ≥ 2 … 1500 – κ", &["a"]);
+        t.push_row(vec!["0.5 ± 0.1 → 20 × 3".into()]);
+        let l = t.to_latex();
+        assert!(l.contains("k $\\geq$ 2 \\ldots{} 1500 -- $\\kappa$"), "{l}");
+        assert!(
+            l.contains("0.5 $\\pm$ 0.1 $\\rightarrow$ 20 $\\times$ 3"),
+            "{l}"
+        );
+        assert!(l.is_ascii(), "{l}");
     }
 
     #[test]

@@ -48,6 +48,22 @@ pub fn threshold_levels(col: &[f64], threshold: f64) -> Vec<i64> {
         .collect()
 }
 
+/// Whether a column is already discrete: every value an integer and at most 256 distinct
+/// values (what a discrete code can hold).
+pub fn is_discrete(col: &[f64]) -> bool {
+    let mut seen = std::collections::BTreeSet::new();
+    for &x in col {
+        if !x.is_finite() || x.fract() != 0.0 || x.abs() > 1e15 {
+            return false;
+        }
+        seen.insert(x as i64);
+        if seen.len() > 256 {
+            return false;
+        }
+    }
+    true
+}
+
 /// Integer levels of already-discrete data: each value truncated toward zero.
 pub fn integer_levels(col: &[f64]) -> Vec<i64> {
     col.iter().map(|&x| x as f32 as i64).collect()
@@ -128,6 +144,16 @@ pub fn discretize(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn discrete_columns_are_integers_with_few_values() {
+        assert!(is_discrete(&[-2.0, 0.0, 2.0, 0.0]));
+        assert!(is_discrete(&[0.0, 1.0, 1.0]));
+        assert!(!is_discrete(&[0.0, 0.5, 1.0]));
+        assert!(!is_discrete(&[0.0, f64::NAN]));
+        let many: Vec<f64> = (0..300).map(f64::from).collect();
+        assert!(!is_discrete(&many), "300 distinct values do not fit a code");
+    }
 
     #[test]
     fn threshold_at_one_sd() {

@@ -18,7 +18,7 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use super::bitcount::BitVar;
-use super::discretize::{dense_codes, discretize};
+use super::discretize::{dense_codes, discretize, is_discrete};
 use super::mutual_info::mi_bits;
 use super::peng_sort::peng_order;
 use super::{check_columns, ftest, SelectError};
@@ -81,6 +81,11 @@ pub struct MrmrParams {
     /// relevant (Peng's program: 500, pymrmr: 5000); `None` considers every feature.
     /// Default `Some(500)`. The number of features returned is at most the pool size.
     pub pool: Option<usize>,
+    /// MID/MIQ: a column whose values are all integers, with at most 256 distinct values
+    /// (already discrete data, such as Peng's −2/0/2 samples), is used as it is, as pymrmr
+    /// does; only the other columns are cut at ±`threshold` sd. Default false (every column
+    /// follows `threshold`); `engage mrmr` turns it on unless a threshold is given.
+    pub detect_discrete: bool,
 }
 
 impl Default for MrmrParams {
@@ -88,6 +93,7 @@ impl Default for MrmrParams {
         Self {
             threshold: Some(1.0),
             pool: Some(500),
+            detect_discrete: false,
         }
     }
 }
@@ -198,7 +204,14 @@ fn rank_mutual_info(
     let vars: Vec<BitVar> = columns
         .par_iter()
         .zip(names.par_iter())
-        .map(|(c, n)| discretize(c, params.threshold, n).map(|d| BitVar::new(d.codes, d.states)))
+        .map(|(c, n)| {
+            let t = if params.detect_discrete && is_discrete(c) {
+                None
+            } else {
+                params.threshold
+            };
+            discretize(c, t, n).map(|d| BitVar::new(d.codes, d.states))
+        })
         .collect::<Result<_, _>>()?;
     let class_levels: Vec<i64> = classes.iter().map(|&c| c as i64).collect();
     let (class_codes, class_states) = dense_codes(&class_levels, "class")?;

@@ -111,6 +111,7 @@ fn threshold_discretisation_then_ranking() {
     let half = MrmrParams {
         threshold: Some(0.5),
         pool: None,
+        detect_discrete: false,
     };
     let r = rank(&[&y[..], &x[..]], &["y", "x"], &c, Method::Miq, 2, &half).unwrap();
     assert_eq!(r[0].name, "x");
@@ -140,12 +141,14 @@ fn pool_limits_the_candidates() {
     let params = MrmrParams {
         threshold: None,
         pool: Some(1),
+        detect_discrete: false,
     };
     let r = rank(&[&a[..], &z[..]], &names(2), &c, Method::Mid, 2, &params).unwrap();
     assert_eq!(r.len(), 1, "k is cut to the pool size, as the program does");
     let all = MrmrParams {
         threshold: None,
         pool: None,
+        detect_discrete: false,
     };
     assert_eq!(
         rank(&[&a[..], &z[..]], &names(2), &c, Method::Mid, 5, &all)
@@ -164,6 +167,7 @@ fn constant_feature_has_zero_relevance() {
     let half = MrmrParams {
         threshold: Some(0.5),
         pool: None,
+        detect_discrete: false,
     };
     let r = rank(&[&k[..], &a[..]], &names(2), &c, Method::Mid, 2, &half).unwrap();
     assert_eq!(r[0].index, 1);
@@ -222,6 +226,7 @@ fn bad_input_is_an_error() {
     let bad = MrmrParams {
         threshold: Some(-1.0),
         pool: None,
+        detect_discrete: false,
     };
     assert!(
         rank(&[&[1.0, 2.0, 3.0][..]], &["x"], &c, Method::Mid, 1, &bad)
@@ -231,4 +236,51 @@ fn bad_input_is_an_error() {
     );
     assert_eq!("MIQ".parse::<Method>().unwrap(), Method::Miq);
     assert!("mrmr".parse::<Method>().is_err());
+}
+
+#[test]
+fn discrete_columns_detected_as_pymrmr_reads_them() {
+    // Ten rows, 6 of class 0 then 4 of class 1. `code` is already discrete (0/1/2) and
+    // decides the class (0 → 0; 1, 2 → 1): I(code; c) = H(0.4) = 0.97095 bits. Cut at
+    // ±1 sd (mean 0.6, sd 0.843) the 0s and 1s fall together: levels {rows 0–7: six 0s, two
+    // 1s} and {rows 8–9: 1s}, I = H(0.4) − 0.8·H(0.25) = 0.97095 − 0.64902 = 0.32193 bits.
+    // `cont` = 0.9·c + 0.01·i is continuous: cut to integers it is all 0 (I = 0); at ±1 sd
+    // class 1 is above +1 sd (z ≥ 1.13) and class 0 inside (z ≥ −0.83): I = 0.97095 bits.
+    let c = [0usize, 0, 0, 0, 0, 0, 1, 1, 1, 1];
+    let code = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 2.0];
+    let cont: Vec<f64> = (0..10)
+        .map(|i| 0.9 * c[i] as f64 + 0.01 * i as f64)
+        .collect();
+    let cols: [&[f64]; 2] = [&code, &cont];
+    let nm = ["code".to_string(), "cont".to_string()];
+    let rel = |p: &MrmrParams| -> Vec<(String, f64)> {
+        let mut r: Vec<(String, f64)> = rank(&cols, &nm, &c, Method::Miq, 2, p)
+            .unwrap()
+            .into_iter()
+            .map(|r| (r.name, r.relevance))
+            .collect();
+        r.sort_by(|a, b| a.0.cmp(&b.0));
+        r
+    };
+    let near = |got: &[(String, f64)], want: [f64; 2]| {
+        for ((n, g), w) in got.iter().zip(want) {
+            assert!((g - w).abs() < 1e-4, "{n}: relevance {g}, expected {w}");
+        }
+    };
+    let detect = MrmrParams {
+        threshold: Some(1.0),
+        pool: None,
+        detect_discrete: true,
+    };
+    near(&rel(&detect), [0.97095, 0.97095]);
+    let threshold_all = MrmrParams {
+        detect_discrete: false,
+        ..detect.clone()
+    };
+    near(&rel(&threshold_all), [0.32193, 0.97095]);
+    let integers = MrmrParams {
+        threshold: None,
+        ..threshold_all
+    };
+    near(&rel(&integers), [0.97095, 0.0]);
 }

@@ -47,6 +47,7 @@ fn pymrmr_on_discrete_data_with_ties() {
     let p = MrmrParams {
         threshold: None,
         pool: Some(5000),
+        detect_discrete: false,
     };
     assert_eq!(
         ranking("discrete_ties_120x25.csv", Method::Mid, 25, &p, None),
