@@ -30,9 +30,39 @@ pub struct ExtractArgs {
     /// Recompute even when an up-to-date output exists.
     #[arg(long)]
     pub force: bool,
+    /// Memory the extraction may use (e.g. 2G, 512M; default 2G): sessions run in parallel
+    /// only as far as they fit in it.
+    #[arg(long, value_parser = parse_size)]
+    pub memory_limit: Option<u64>,
     /// TOML with the extraction settings (an experiment config's [extract] table or the bare fields).
     #[arg(long)]
     pub config: Option<PathBuf>,
+}
+
+/// A size in bytes: a number with an optional K, M, G or T suffix (powers of 1024).
+pub fn parse_size(s: &str) -> Result<u64, String> {
+    let t = s.trim();
+    let (num, mult) = match t.char_indices().last() {
+        Some((i, c)) if c.is_ascii_alphabetic() => {
+            let m: u64 = match c.to_ascii_uppercase() {
+                'K' => 1 << 10,
+                'M' => 1 << 20,
+                'G' => 1 << 30,
+                'T' => 1 << 40,
+                _ => return Err(format!("{s:?}: unknown size suffix {c:?} (K, M, G, T)")),
+            };
+            (&t[..i], m)
+        }
+        _ => (t, 1),
+    };
+    let x: f64 = num
+        .trim()
+        .parse()
+        .map_err(|_| format!("{s:?} is not a size such as 2G or 512M"))?;
+    if !(x.is_finite() && x > 0.0) {
+        return Err(format!("{s:?}: the size must be positive"));
+    }
+    Ok((x * mult as f64) as u64)
 }
 
 pub fn load_config(path: Option<&PathBuf>) -> anyhow::Result<ExtractConfig> {
@@ -55,7 +85,10 @@ pub fn load_config(path: Option<&PathBuf>) -> anyhow::Result<ExtractConfig> {
 pub fn run(ctx: &Context, args: ExtractArgs) -> anyhow::Result<Outcome> {
     let cfg = load_config(args.config.as_ref())?;
     if let Some(rec) = &args.recording {
-        let out = args.out.as_ref().expect("clap requires --out with --recording");
+        let out = args
+            .out
+            .as_ref()
+            .expect("clap requires --out with --recording");
         let streams = args.streams.then(|| out.join("streams"));
         let r = extract::extract_to(rec, out, streams.as_deref(), &cfg, true)?;
         println!(
@@ -71,7 +104,10 @@ pub fn run(ctx: &Context, args: ExtractArgs) -> anyhow::Result<Outcome> {
         let skipped: usize = r.skipped.iter().map(|s| s.1).sum();
         return Ok(Outcome::from_warnings(skipped));
     }
-    let corpus = args.corpus.clone().expect("clap requires --corpus or --recording");
+    let corpus = args
+        .corpus
+        .clone()
+        .expect("clap requires --corpus or --recording");
     // the sessions one by one, so that a damaged one is reported and the others done
     let mut sessions: Vec<String> = extract::corpus_recordings(&corpus)?
         .iter()
@@ -91,25 +127,34 @@ pub fn run(ctx: &Context, args: ExtractArgs) -> anyhow::Result<Outcome> {
         sessions.retain(|s| args.sessions.contains(s));
     }
     let pb = ctx.progress(sessions.len() as u64, "extract");
-    let results: Vec<(String, anyhow::Result<SessionReport>)> = sessions
-        .par_iter()
-        .map(|s| {
-            let job = CorpusJob {
-                corpus: corpus.clone(),
-                out: args.out.clone(),
-                sessions: vec![s.clone()],
-                streams: args.streams,
-                force: args.force,
-            };
-            let r = extract::extract_corpus(&job, &cfg, &|s| {
-                pb.set_message(s.to_string());
-                pb.inc(1)
+    // sessions run in parallel only as far as they fit in the memory budget
+    let limit = args.memory_limit.unwrap_or(extract::DEFAULT_MEMORY_LIMIT);
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(extract::parallel_sessions(limit))
+        .build()
+        .context("thread pool")?;
+    let results: Vec<(String, anyhow::Result<SessionReport>)> = pool.install(|| {
+        sessions
+            .par_iter()
+            .map(|s| {
+                let job = CorpusJob {
+                    corpus: corpus.clone(),
+                    out: args.out.clone(),
+                    sessions: vec![s.clone()],
+                    streams: args.streams,
+                    force: args.force,
+                    memory_limit: args.memory_limit,
+                };
+                let r = extract::extract_corpus(&job, &cfg, &|s| {
+                    pb.set_message(s.to_string());
+                    pb.inc(1)
+                })
+                .map_err(anyhow::Error::from)
+                .and_then(|mut v| v.pop().context("no report"));
+                (s.clone(), r)
             })
-            .map_err(anyhow::Error::from)
-            .and_then(|mut v| v.pop().context("no report"));
-            (s.clone(), r)
-        })
-        .collect();
+            .collect()
+    });
     pb.finish_and_clear();
     let mut skipped = 0;
     let mut failed = Vec::new();
@@ -141,7 +186,10 @@ pub fn run(ctx: &Context, args: ExtractArgs) -> anyhow::Result<Outcome> {
         );
     }
     for (session, e) in &failed {
-        eprintln!("error: session {session} not extracted: {}", super::one_line(e));
+        eprintln!(
+            "error: session {session} not extracted: {}",
+            super::one_line(e)
+        );
     }
     if !failed.is_empty() && failed.len() == sessions.len() {
         anyhow::bail!("no session could be extracted ({} failed)", failed.len());
@@ -151,7 +199,11 @@ pub fn run(ctx: &Context, args: ExtractArgs) -> anyhow::Result<Outcome> {
             "{} of {} sessions not extracted: {}",
             failed.len(),
             sessions.len(),
-            failed.iter().map(|f| f.0.as_str()).collect::<Vec<_>>().join(", ")
+            failed
+                .iter()
+                .map(|f| f.0.as_str())
+                .collect::<Vec<_>>()
+                .join(", ")
         );
     }
     Ok(Outcome::from_warnings(skipped + failed.len()))

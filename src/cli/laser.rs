@@ -78,14 +78,8 @@ fn track(
         let extractor = LaserExtractor {
             params: params.clone(),
         };
-        let wanted: Vec<&str> = [&topics.laser, &topics.odom, &topics.tf_static]
-            .into_iter()
-            .filter(|t| rec.has_topic(t))
-            .map(String::as_str)
-            .collect();
-        let raw = rec.read_raw(&wanted)?;
         let mut streams = extractor
-            .extract(&rec, &raw)
+            .extract(&rec)
             .with_context(|| format!("tracking {}", path.display()))?;
         let format = if head.starts_with(b"\x89MCAP") {
             "mcap"

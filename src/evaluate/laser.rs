@@ -338,14 +338,7 @@ pub fn evaluate_laser(
                 &dir.join("recordings").join(format!("{id}.mcap")),
                 &Topics::default(),
             )?;
-            let topics = ex.topics(rec.topics());
-            let present: Vec<&str> = topics
-                .iter()
-                .map(|s| s.as_str())
-                .filter(|t| rec.has_topic(t))
-                .collect();
-            let raw = rec.read_raw(&present)?;
-            let stream = ex.extract(&rec, &raw)?.remove(0);
+            let stream = ex.extract(&rec)?.remove(0);
             if let Some(out) = tracks_out {
                 stream
                     .to_table()

@@ -1,23 +1,29 @@
-//! `engage extract`: runs every extractor whose channel a recording has, synchronises their
-//! streams onto the laser's 80 ms clock and writes `frames/<session>.parquet` (and, on
-//! request, the native-rate streams). A corpus directory is processed in parallel and
-//! resumably: a session whose output carries the same input and config hash is skipped.
+//! `engage extract`: runs every extractor whose channel a recording has over one pass of the
+//! recording ([`pipeline`]), synchronises their streams onto the 80 ms frame clock and writes
+//! `frames/<session>.parquet` as the frames are made (and, on request, the native-rate
+//! streams). [`replay`] hands the same frames to a caller one by one. A corpus directory is
+//! processed in parallel within a memory budget and resumably: a session whose outputs
+//! carry the same input and config hash is skipped.
 
 mod config;
 mod hash;
+pub mod pipeline;
+mod writer;
 
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 use rayon::prelude::*;
 
+pub use crate::frames::{Frame, Person};
 pub use config::ExtractConfig;
 
-use crate::frames::{synchronise, SensorStream};
+use crate::frames::{Sample, SensorStream};
 use crate::recording::Recording;
 use crate::sensors::{Extractor, SensorError};
-use crate::table::{Table, TableError};
+use crate::table::{Column, Table, TableError};
 
 /// Why extraction failed.
 #[derive(Debug, thiserror::Error)]
@@ -72,19 +78,16 @@ pub fn extractors(cfg: &ExtractConfig) -> Result<Vec<Box<dyn Extractor>>, Extrac
     config::build_extractors(cfg).map_err(ExtractError::Config)
 }
 
-/// Extracts one recording into frames (and streams), without writing anything.
-pub fn extract_recording(
-    path: &Path,
-    cfg: &ExtractConfig,
-) -> Result<(Table, Vec<SensorStream>, Vec<String>), ExtractError> {
-    let rec = Recording::open(path, &cfg.topics)?;
-    let all = extractors(cfg)?;
+/// The extractors of `all` whose sensor channels `rec` has; an error when it has no laser.
+fn enabled<'a>(
+    rec: &Recording,
+    all: &'a [Box<dyn Extractor>],
+) -> Result<Vec<&'a dyn Extractor>, ExtractError> {
     // An extractor runs when one of its sensor channels is present; poses, odometry and
     // the audio format only accompany them.
-    // the topics asked for, with absent defaults found by their message type
-    let t = &rec.topics().clone();
+    let t = rec.topics();
     let auxiliary = [&t.tf_static, &t.odom, &t.audio_info];
-    let enabled: Vec<&Box<dyn Extractor>> = all
+    let on: Vec<&dyn Extractor> = all
         .iter()
         .filter(|e| {
             e.topics(t)
@@ -92,63 +95,156 @@ pub fn extract_recording(
                 .filter(|x| !auxiliary.contains(x))
                 .any(|x| rec.has_topic(x))
         })
+        .map(|e| e.as_ref())
         .collect();
-    if !enabled.iter().any(|e| e.name() == "laser") {
+    if !on.iter().any(|e| e.name() == "laser") {
         return Err(crate::recording::RecordingError::MissingChannel {
-            path: path.to_path_buf(),
+            path: rec.path().to_path_buf(),
             topic: t.laser.clone(),
         }
         .into());
     }
-    let mut topics: Vec<String> = enabled
-        .iter()
-        .flat_map(|e| {
-            let mut v = e.topics(t);
-            v.extend(e.context_topics(t));
-            v
-        })
-        .filter(|t| rec.has_topic(t))
-        .collect();
-    topics.sort();
-    topics.dedup();
-    let refs: Vec<&str> = topics.iter().map(String::as_str).collect();
-    let raw = rec.read_raw(&refs)?;
-    let results: Vec<Result<Vec<SensorStream>, SensorError>> =
-        enabled.par_iter().map(|e| e.extract(&rec, &raw)).collect();
-    drop(raw);
-    let mut streams = Vec::new();
-    for r in results {
-        streams.extend(r?);
+    Ok(on)
+}
+
+/// The session start on the robot clock, when the recording's metadata gives it.
+fn session_start(rec: &Recording) -> Option<i64> {
+    (rec.session.end_nanos > rec.session.start_nanos).then_some(rec.session.start_nanos)
+}
+
+/// Names of [`Frame::values`] (the 99 catalogue features, the frames table's columns after
+/// `session` and `time_nanos`).
+pub fn frame_columns() -> Vec<String> {
+    crate::frames::feature_columns()
+}
+
+/// What a replay or an extraction of one recording read and made.
+#[derive(Debug, Clone)]
+pub struct RunReport {
+    pub session: String,
+    pub frames: usize,
+    /// Seconds covered by the frames (frames × period).
+    pub duration_s: f64,
+    pub extractors: Vec<String>,
+    /// Counted skips per stream (messages an extractor could not use, samples too late).
+    pub skipped: Vec<(String, usize)>,
+}
+
+/// Replays a recording frame by frame: every frame of the clock goes to `on_frame` as soon
+/// as it is final, that is once the recording has been read `sync.settle_s` past its time
+/// (its values use only messages logged up to then). The frames are those `engage extract`
+/// writes. An error from `on_frame` stops the replay and is returned.
+pub fn replay(
+    path: &Path,
+    cfg: &ExtractConfig,
+    on_frame: &mut dyn FnMut(&Frame) -> Result<(), ExtractError>,
+) -> Result<RunReport, ExtractError> {
+    run_recording(path, cfg, on_frame, None)
+}
+
+fn run_recording(
+    path: &Path,
+    cfg: &ExtractConfig,
+    on_frame: &mut dyn FnMut(&Frame) -> Result<(), ExtractError>,
+    on_sample: Option<&mut dyn FnMut(usize, &Sample) -> Result<(), ExtractError>>,
+) -> Result<RunReport, ExtractError> {
+    cfg.check().map_err(ExtractError::Config)?;
+    let rec = Recording::open(path, &cfg.topics)?;
+    let all = extractors(cfg)?;
+    let on = enabled(&rec, &all)?;
+    let summary = pipeline::run(
+        &rec,
+        &on,
+        &cfg.sync,
+        session_start(&rec),
+        on_frame,
+        on_sample,
+    )?;
+    Ok(RunReport {
+        session: session_id(&rec, path),
+        frames: summary.frames,
+        duration_s: summary.duration_s,
+        extractors: on.iter().map(|e| e.name().to_string()).collect(),
+        skipped: summary
+            .streams
+            .iter()
+            .zip(&summary.late)
+            .map(|(s, late)| (s.name.clone(), s.skipped.len() + late))
+            .collect(),
+    })
+}
+
+/// Extracts one recording into frames (and whole streams) in memory, without writing
+/// anything: for tools and tests on short recordings (`engage extract` streams to disk).
+pub fn extract_recording(
+    path: &Path,
+    cfg: &ExtractConfig,
+) -> Result<(Table, Vec<SensorStream>, Vec<String>), ExtractError> {
+    let rec = Recording::open(path, &cfg.topics)?;
+    let all = extractors(cfg)?;
+    let on = enabled(&rec, &all)?;
+    let mut times = Vec::new();
+    let mut rows: Vec<Vec<f64>> = Vec::new();
+    let mut samples: Vec<(usize, Sample)> = Vec::new();
+    let summary = pipeline::run(
+        &rec,
+        &on,
+        &cfg.sync,
+        session_start(&rec),
+        &mut |f| {
+            times.push(f.time_nanos);
+            rows.push(f.values.clone());
+            Ok(())
+        },
+        Some(&mut |i, s| {
+            samples.push((i, s.clone()));
+            Ok(())
+        }),
+    )?;
+    let mut streams = summary.streams;
+    for (i, s) in samples {
+        streams[i].samples.push(s);
     }
     let session = session_id(&rec, path);
-    let mut frames =
-        synchronise(&session, &streams, &cfg.sync).map_err(|source| ExtractError::Sync {
-            path: path.to_path_buf(),
-            source,
-        })?;
-    frames
-        .metadata
-        .insert("engage_version".into(), env!("CARGO_PKG_VERSION").into());
-    frames
-        .metadata
-        .insert("catalogue_hash".into(), crate::catalogue::catalogue_hash());
-    frames.metadata.insert("session".into(), session);
-    frames
-        .metadata
-        .insert("scenario".into(), rec.session.scenario.to_string());
-    frames
-        .metadata
-        .insert("participants".into(), rec.session.participants.join(","));
-    for s in &streams {
-        frames
-            .metadata
-            .insert(format!("skipped.{}", s.name), s.skipped.len().to_string());
-    }
+    let mut frames = frame_table(&session, times, &rows);
+    frames.metadata = frame_metadata(&rec, &session, &streams, &summary.late);
     Ok((
         frames,
         streams,
-        enabled.iter().map(|e| e.name().to_string()).collect(),
+        on.iter().map(|e| e.name().to_string()).collect(),
     ))
+}
+
+fn frame_table(session: &str, times: Vec<i64>, rows: &[Vec<f64>]) -> Table {
+    let n = times.len();
+    let mut t = Table::new();
+    t.push("session", Column::Str(vec![session.to_string(); n]));
+    t.push("time_nanos", Column::Int(times));
+    for (k, name) in frame_columns().iter().enumerate() {
+        t.push(name, Column::Num(rows.iter().map(|r| r[k]).collect()));
+    }
+    t
+}
+
+fn frame_metadata(
+    rec: &Recording,
+    session: &str,
+    streams: &[SensorStream],
+    late: &[usize],
+) -> BTreeMap<String, String> {
+    let mut m = BTreeMap::new();
+    m.insert("engage_version".into(), env!("CARGO_PKG_VERSION").into());
+    m.insert("catalogue_hash".into(), crate::catalogue::catalogue_hash());
+    m.insert("session".into(), session.to_string());
+    m.insert("scenario".into(), rec.session.scenario.to_string());
+    m.insert("participants".into(), rec.session.participants.join(","));
+    for (s, l) in streams.iter().zip(late) {
+        m.insert(
+            format!("skipped.{}", s.name),
+            (s.skipped.len() + l).to_string(),
+        );
+    }
+    m
 }
 
 fn session_id(rec: &Recording, path: &Path) -> String {
@@ -163,6 +259,8 @@ fn session_id(rec: &Recording, path: &Path) -> String {
 
 /// Extracts one recording and writes `out_dir/<session>.parquet` (and streams under
 /// `streams_dir/<session>/` when given), skipping up-to-date outputs unless `force`.
+/// Frames and stream rows are written as they are made; every file appears under its name
+/// only when complete.
 pub fn extract_to(
     path: &Path,
     out_dir: &Path,
@@ -181,61 +279,73 @@ pub fn extract_to(
         path: path.to_path_buf(),
         source: e,
     })?;
-    if !force && streams_dir.is_none() && out.exists() {
-        if let Ok(old) = Table::read(&out) {
-            if old.metadata.get("config_hash") == Some(&config_hash)
-                && old.metadata.get("input_hash") == Some(&input_hash)
-            {
-                let times = old.numbers("time_nanos").unwrap_or_default();
-                return Ok(SessionReport {
-                    session: old.metadata.get("session").cloned().unwrap_or(stem),
-                    recording: path.to_path_buf(),
-                    frames_path: out,
-                    frames: old.n_rows(),
-                    duration_s: duration(&times),
-                    extractors: Vec::new(),
-                    skipped: Vec::new(),
-                    resumed: true,
-                    seconds: start.elapsed().as_secs_f64(),
-                });
-            }
+    let stream_dir = streams_dir.map(|d| d.join(&stem));
+    if !force {
+        if let Some(old) = up_to_date(&out, stream_dir.as_deref(), &config_hash, &input_hash) {
+            let period = cfg.sync.frame_period_nanos() as f64 / 1e9;
+            return Ok(SessionReport {
+                session: old.metadata.get("session").cloned().unwrap_or(stem),
+                recording: path.to_path_buf(),
+                frames_path: out,
+                frames: old.n_rows(),
+                duration_s: old.n_rows() as f64 * period,
+                extractors: Vec::new(),
+                skipped: Vec::new(),
+                resumed: true,
+                seconds: start.elapsed().as_secs_f64(),
+            });
         }
     }
-    let (mut frames, streams, names) = extract_recording(path, cfg)?;
-    frames.metadata.insert("config_hash".into(), config_hash);
-    frames.metadata.insert("input_hash".into(), input_hash);
-    if let Some(dir) = streams_dir {
-        let d = dir.join(&stem);
-        for s in &streams {
-            s.to_table()
-                .write_parquet(&d.join(format!("{}.parquet", s.name)))?;
-        }
-    }
-    frames.write_parquet(&out)?;
-    let times = frames.numbers("time_nanos")?;
+    let hashes = [("config_hash", &config_hash), ("input_hash", &input_hash)];
+    let r = writer::write_session(path, cfg, &out, stream_dir.as_deref(), &hashes)?;
     Ok(SessionReport {
-        session: frames.metadata.get("session").cloned().unwrap_or(stem),
+        session: r.session,
         recording: path.to_path_buf(),
         frames_path: out,
-        frames: frames.n_rows(),
-        duration_s: duration(&times),
-        extractors: names,
-        skipped: streams
-            .iter()
-            .map(|s| (s.name.clone(), s.skipped.len()))
-            .collect(),
+        frames: r.frames,
+        duration_s: r.duration_s,
+        extractors: r.extractors,
+        skipped: r.skipped,
         resumed: false,
         seconds: start.elapsed().as_secs_f64(),
     })
 }
 
-fn duration(times: &[f64]) -> f64 {
-    // frames are 80 ms long: n frames cover n * 80 ms
-    if times.is_empty() {
-        0.0
-    } else {
-        times.len() as f64 * 0.08
+/// The frames table at `out` when it (and every stream file in `streams`, when asked) was
+/// made from the same input with the same config.
+fn up_to_date(
+    out: &Path,
+    streams: Option<&Path>,
+    config_hash: &str,
+    input_hash: &str,
+) -> Option<Table> {
+    let same = |t: &Table| {
+        t.metadata.get("config_hash").map(String::as_str) == Some(config_hash)
+            && t.metadata.get("input_hash").map(String::as_str) == Some(input_hash)
+    };
+    let old = Table::read(out).ok().filter(same)?;
+    if let Some(dir) = streams {
+        let files: Vec<PathBuf> = std::fs::read_dir(dir)
+            .ok()?
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.extension().is_some_and(|e| e == "parquet"))
+            .collect();
+        let fresh = |p: &PathBuf| {
+            crate::table::read_metadata(p).ok().is_some_and(|m| {
+                m.get("config_hash").map(String::as_str) == Some(config_hash)
+                    && m.get("input_hash").map(String::as_str) == Some(input_hash)
+            })
+        };
+        let expected: usize = old
+            .metadata
+            .keys()
+            .filter(|k| k.starts_with("skipped."))
+            .count();
+        if files.len() != expected || !files.iter().all(fresh) {
+            return None;
+        }
     }
+    Some(old)
 }
 
 /// The recordings of a corpus directory (`DIR/recordings/*.mcap`, or `DIR/*.mcap`), sorted.
@@ -270,9 +380,27 @@ pub struct CorpusJob {
     pub sessions: Vec<String>,
     pub streams: bool,
     pub force: bool,
+    /// Memory the extraction may use, bytes (default [`DEFAULT_MEMORY_LIMIT`]): sessions run
+    /// in parallel only as far as [`SESSION_MEMORY`] each fits in it.
+    pub memory_limit: Option<u64>,
 }
 
-/// Extracts a corpus directory in parallel; `tick` is called after each session.
+/// Default memory budget of a corpus extraction: 2 GiB.
+pub const DEFAULT_MEMORY_LIMIT: u64 = 2 << 30;
+
+/// What one session's extraction holds at most, bytes: its queues (32 messages for each
+/// extractor, a 0.5 s reordering window, 1 s of latched-channel search), a batch of camera
+/// frames in flight and the Parquet pages of its outputs. Raw 640×480 RGB at 30 Hz sets it.
+pub const SESSION_MEMORY: u64 = 512 << 20;
+
+/// How many sessions run at once within `limit` bytes on this machine.
+pub fn parallel_sessions(limit: u64) -> usize {
+    let by_memory = (limit / SESSION_MEMORY).max(1) as usize;
+    by_memory.min(rayon::current_num_threads().max(1))
+}
+
+/// Extracts a corpus directory in parallel within the memory budget; `tick` is called
+/// after each session.
 pub fn extract_corpus(
     job: &CorpusJob,
     cfg: &ExtractConfig,
@@ -303,15 +431,24 @@ pub fn extract_corpus(
     let out = job.out.clone().unwrap_or_else(|| job.corpus.join("frames"));
     let streams = job.streams.then(|| job.corpus.join("streams"));
     let done = AtomicUsize::new(0);
-    let mut reports: Vec<SessionReport> = recs
-        .par_iter()
-        .map(|p| {
-            let r = extract_to(p, &out, streams.as_deref(), cfg, job.force);
-            done.fetch_add(1, Ordering::Relaxed);
-            tick(&p.file_stem().unwrap_or_default().to_string_lossy());
-            r
-        })
-        .collect::<Result<_, _>>()?;
+    let n = parallel_sessions(job.memory_limit.unwrap_or(DEFAULT_MEMORY_LIMIT));
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(n)
+        .build()
+        .map_err(|e| ExtractError::Config(format!("thread pool: {e}")))?;
+    let mut reports: Vec<SessionReport> = pool.install(|| {
+        recs.par_iter()
+            .map(|p| {
+                let r = extract_to(p, &out, streams.as_deref(), cfg, job.force);
+                done.fetch_add(1, Ordering::Relaxed);
+                tick(&p.file_stem().unwrap_or_default().to_string_lossy());
+                r
+            })
+            .collect::<Result<Vec<_>, _>>()
+    })?;
     reports.sort_by(|a, b| a.session.cmp(&b.session));
     Ok(reports)
 }
+
+#[cfg(test)]
+mod tests;

@@ -1,9 +1,11 @@
-//! Frames: native-rate sensor streams and their synchronisation onto the laser's 80 ms
-//! clock, giving one row of the 99-feature catalogue per frame.
+//! Frames: native-rate sensor streams and their synchronisation onto the 80 ms frame clock,
+//! giving one row of the 99-feature catalogue per frame.
 
+pub mod clock;
 pub mod stream;
 pub mod sync;
 
+pub use clock::{feature_columns, Frame, FrameClock};
 pub use stream::{Person, Sample, SensorStream, Skip};
 pub use sync::{synchronise, SyncParams, TargetPolicy};
 

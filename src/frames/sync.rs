@@ -1,6 +1,7 @@
-//! Synchronisation of native-rate sensor streams onto the laser's 80 ms clock.
+//! Synchronisation of native-rate sensor streams onto the 80 ms frame clock.
 //!
-//! For every laser scan (one frame) and every feature, the last value at or before the
+//! Frames run every `frame_period_s` from the session start on the robot clock, whatever the
+//! sensors' rates (see [`super::clock`]). For every frame and every feature, the last value at or before the
 //! frame time is carried (no interpolation, as the paper does); a value older than its
 //! stream's staleness limit, or a sensor that saw nothing, gives the catalogue's neutral
 //! value. When several people are seen, the frame carries one target person (the nearest
@@ -10,6 +11,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::stream::{Person, Sample, SensorStream};
+use super::DEFAULT_FRAME_PERIOD_NANOS;
 use crate::catalogue::catalogue;
 use crate::table::{Column, Table};
 
@@ -50,6 +52,14 @@ pub struct SyncParams {
     /// When no laser target exists, still carry the nearest skeleton and the largest face.
     /// Default true (the Kinect may see someone the laser does not track).
     pub unassociated_fallback: bool,
+    /// Time between frames, seconds. Default 0.08 (the paper's 80 ms,
+    /// [`DEFAULT_FRAME_PERIOD_NANOS`]). Frames run every period from the session start on the
+    /// robot clock, whatever each sensor's rate.
+    pub frame_period_s: f64,
+    /// How long after a frame's time (on the recording's log clock) extraction waits for
+    /// its inputs before the frame is final, seconds. Default 1. A sample that arrives later
+    /// than that still counts for later frames, never for a frame already written.
+    pub settle_s: f64,
 }
 
 impl Default for SyncParams {
@@ -65,6 +75,8 @@ impl Default for SyncParams {
             kinect_yaw_deg: 0.0,
             kinect_hfov_deg: 57.0,
             unassociated_fallback: true,
+            frame_period_s: DEFAULT_FRAME_PERIOD_NANOS as f64 / 1e9,
+            settle_s: 1.0,
         }
     }
 }
@@ -85,6 +97,18 @@ impl SyncParams {
                 ));
             }
         }
+        if !(self.frame_period_s.is_finite() && (0.001..=10.0).contains(&self.frame_period_s)) {
+            return Err(format!(
+                "sync.frame_period_s = {} must be between 0.001 and 10 seconds",
+                self.frame_period_s
+            ));
+        }
+        if !(self.settle_s.is_finite() && (0.0..=60.0).contains(&self.settle_s)) {
+            return Err(format!(
+                "sync.settle_s = {} must be between 0 and 60 seconds",
+                self.settle_s
+            ));
+        }
         if !(self.association_deg > 0.0 && self.association_deg <= 180.0) {
             return Err(format!(
                 "sync.association_deg = {} must be in (0, 180]",
@@ -98,6 +122,16 @@ impl SyncParams {
             ));
         }
         Ok(())
+    }
+
+    /// The frame period in nanoseconds.
+    pub fn frame_period_nanos(&self) -> i64 {
+        (self.frame_period_s * 1e9).round() as i64
+    }
+
+    /// The settling time in nanoseconds.
+    pub fn settle_nanos(&self) -> i64 {
+        (self.settle_s * 1e9).round() as i64
     }
 
     fn stale_nanos(&self, stream: &str) -> i64 {
@@ -116,23 +150,22 @@ impl SyncParams {
 /// Why frames could not be built.
 #[derive(Debug, thiserror::Error)]
 pub enum SyncError {
-    #[error("no laser stream: the laser scans are the 80 ms clock that frames are built on")]
+    #[error("no laser stream: frames follow the pedestrians the laser tracks")]
     NoLaser,
     #[error("{0}")]
     Params(String),
 }
 
 /// Where a stream's columns go in the 99-feature row.
-struct Mapping<'a> {
-    stream: &'a SensorStream,
+pub(crate) struct Mapping {
+    pub(crate) name: String,
     scene: Vec<(usize, usize)>,
     person: Vec<(usize, usize)>,
     stale_nanos: i64,
-    cursor: usize,
 }
 
-impl<'a> Mapping<'a> {
-    fn new(stream: &'a SensorStream, stale_nanos: i64) -> Self {
+impl Mapping {
+    pub(crate) fn new(stream: &SensorStream, stale_nanos: i64) -> Self {
         let cat = catalogue();
         let map = |cols: &[String]| {
             cols.iter()
@@ -141,23 +174,20 @@ impl<'a> Mapping<'a> {
                 .collect()
         };
         Self {
-            stream,
+            name: stream.name.clone(),
             scene: map(&stream.scene_columns),
             person: map(&stream.person_columns),
             stale_nanos,
-            cursor: 0,
         }
     }
 
-    /// The last sample at or before `t` that is not stale. Frame times only increase, so
-    /// the cursor moves forward only.
-    fn at(&mut self, t: i64) -> Option<&'a Sample> {
-        let s = &self.stream.samples;
-        while self.cursor < s.len() && s[self.cursor].time_nanos <= t {
-            self.cursor += 1;
-        }
-        let last = s[..self.cursor].last()?;
-        (t - last.time_nanos <= self.stale_nanos).then_some(last)
+    pub(crate) fn for_stream(stream: &SensorStream, params: &SyncParams) -> Self {
+        Self::new(stream, params.stale_nanos(&stream.name))
+    }
+
+    /// `last` if it is not stale at `t`.
+    pub(crate) fn fresh<'s>(&self, last: Option<&'s Sample>, t: i64) -> Option<&'s Sample> {
+        last.filter(|s| t - s.time_nanos <= self.stale_nanos)
     }
 }
 
@@ -216,87 +246,107 @@ fn nearest(people: &[Person]) -> Option<&Person> {
     })
 }
 
-/// Builds the frame table of one session: `session`, `time_nanos` and the 99 catalogue
-/// features in order, one row per laser scan.
+/// The target pedestrian of a laser sample under `params.target`.
+fn target<'s>(ls: &'s Sample, params: &SyncParams) -> Option<&'s Person> {
+    match params.target {
+        TargetPolicy::Nearest => nearest(&ls.people),
+        TargetPolicy::InKinectView => {
+            let half_fov = params.kinect_hfov_deg.to_radians() / 2.0;
+            let kinect_yaw = params.kinect_yaw_deg.to_radians();
+            let in_view: Vec<Person> = ls
+                .people
+                .iter()
+                .filter(|p| {
+                    p.bearing_rad
+                        .is_some_and(|b| angle_diff(b, kinect_yaw) <= half_fov)
+                })
+                .cloned()
+                .collect();
+            nearest(&in_view)
+                .and_then(|p| ls.people.iter().find(|q| q.id == p.id))
+                .or_else(|| nearest(&ls.people))
+        }
+    }
+}
+
+/// One frame's 99 catalogue values at `t` from the laser's last sample and every other
+/// stream's last sample at or before `t` (already chosen by the caller), each checked for
+/// staleness here. Also returns the laser sample carried (its pedestrians are the frame's).
+pub(crate) fn frame_row<'s>(
+    t: i64,
+    laser: (&Mapping, Option<&'s Sample>),
+    others: &[(&Mapping, Option<&Sample>)],
+    params: &SyncParams,
+    row: &mut [f64],
+) -> Option<&'s Sample> {
+    let cat = catalogue();
+    for (r, f) in row.iter_mut().zip(&cat.features) {
+        *r = f.neutral;
+    }
+    let mut target_bearing = None;
+    let (laser_map, laser_last) = laser;
+    let ls = laser_map.fresh(laser_last, t);
+    if let Some(ls) = ls {
+        write_scene(row, laser_map, ls);
+        if let Some(p) = target(ls, params) {
+            write_person(row, laser_map, p);
+            target_bearing = p.bearing_rad;
+        }
+    }
+    for (m, last) in others {
+        let Some(s) = m.fresh(*last, t) else { continue };
+        write_scene(row, m, s);
+        if m.person.is_empty() {
+            continue;
+        }
+        let fallback: fn(&[Person]) -> Option<&Person> = if m.name == "face" {
+            // faces come largest first; the largest face is the paper's choice
+            |p| p.first()
+        } else {
+            nearest
+        };
+        if let Some(p) = associate(&s.people, target_bearing, params, fallback) {
+            write_person(row, m, p);
+        }
+    }
+    ls
+}
+
+/// Builds the frame table of one session from whole streams: `session`, `time_nanos` and
+/// the 99 catalogue features in order, one row per frame of the clock, from the first to
+/// the last laser scan (the streaming extraction gives the same rows, see
+/// [`super::clock::FrameClock`]).
 pub fn synchronise(
     session: &str,
     streams: &[SensorStream],
     params: &SyncParams,
 ) -> Result<Table, SyncError> {
     params.check().map_err(SyncError::Params)?;
-    let cat = catalogue();
-    let nf = cat.features.len();
-    let neutral: Vec<f64> = cat.features.iter().map(|f| f.neutral).collect();
     let laser = streams
         .iter()
         .find(|s| s.name == "laser")
         .ok_or(SyncError::NoLaser)?;
-    let mut laser_map = Mapping::new(laser, params.stale_nanos("laser"));
-    let mut others: Vec<Mapping> = streams
-        .iter()
-        .filter(|s| s.name != "laser")
-        .map(|s| Mapping::new(s, params.stale_nanos(&s.name)))
-        .collect();
-    let n = laser.samples.len();
-    let mut cols: Vec<Vec<f64>> = vec![Vec::with_capacity(n); nf];
-    let mut times = Vec::with_capacity(n);
-    let half_fov = params.kinect_hfov_deg.to_radians() / 2.0;
-    let kinect_yaw = params.kinect_yaw_deg.to_radians();
-    let mut row = vec![0.0; nf];
-    for sample in &laser.samples {
-        let t = sample.time_nanos;
-        row.copy_from_slice(&neutral);
-        let mut target_bearing = None;
-        if let Some(ls) = laser_map.at(t) {
-            write_scene(&mut row, &laser_map, ls);
-            let target = match params.target {
-                TargetPolicy::Nearest => nearest(&ls.people),
-                TargetPolicy::InKinectView => {
-                    let in_view: Vec<Person> = ls
-                        .people
-                        .iter()
-                        .filter(|p| {
-                            p.bearing_rad
-                                .is_some_and(|b| angle_diff(b, kinect_yaw) <= half_fov)
-                        })
-                        .cloned()
-                        .collect();
-                    nearest(&in_view)
-                        .and_then(|p| ls.people.iter().find(|q| q.id == p.id))
-                        .or_else(|| nearest(&ls.people))
-                }
-            };
-            if let Some(p) = target {
-                write_person(&mut row, &laser_map, p);
-                target_bearing = p.bearing_rad;
-            }
-        }
-        for m in others.iter_mut() {
-            let Some(s) = m.at(t) else { continue };
-            write_scene(&mut row, m, s);
-            if m.person.is_empty() {
-                continue;
-            }
-            let fallback: fn(&[Person]) -> Option<&Person> = if m.stream.name == "face" {
-                // faces come largest first; the largest face is the paper's choice
-                |p| p.first()
-            } else {
-                nearest
-            };
-            if let Some(p) = associate(&s.people, target_bearing, params, fallback) {
-                write_person(&mut row, m, p);
-            }
-        }
-        times.push(t);
-        for (c, v) in cols.iter_mut().zip(&row) {
-            c.push(*v);
+    let first = laser.samples.first().map(|s| s.time_nanos);
+    let mut clock = super::clock::FrameClock::new(streams, params, first)?;
+    let mut times = Vec::new();
+    let mut rows: Vec<Vec<f64>> = Vec::new();
+    let mut sink = |f: &super::clock::Frame| {
+        times.push(f.time_nanos);
+        rows.push(f.values.clone());
+    };
+    for (i, s) in streams.iter().enumerate() {
+        for sample in &s.samples {
+            clock.push(i, sample.clone());
         }
     }
+    clock.finish(&mut sink);
+    let cat = catalogue();
+    let n = times.len();
     let mut table = Table::new();
     table.push("session", Column::Str(vec![session.to_string(); n]));
     table.push("time_nanos", Column::Int(times));
-    for (f, c) in cat.features.iter().zip(cols) {
-        table.push(&f.name, Column::Num(c));
+    for (k, f) in cat.features.iter().enumerate() {
+        table.push(&f.name, Column::Num(rows.iter().map(|r| r[k]).collect()));
     }
     Ok(table)
 }

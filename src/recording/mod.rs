@@ -5,6 +5,7 @@
 pub mod bag;
 pub mod carmen;
 pub mod cdr;
+pub mod decoder;
 pub mod mcap_read;
 pub mod msgs;
 pub mod notes;
@@ -17,6 +18,7 @@ pub mod writer;
 
 use std::path::{Path, PathBuf};
 
+pub use decoder::TopicDecoder;
 pub use msgs::RosMessage;
 pub use reader::{ChannelInfo, RawMessage, Recording, Stamped};
 pub use session::SessionInfo;
@@ -39,7 +41,9 @@ pub enum RecordingError {
     },
     #[error("{path}: {detail}")]
     Corrupt { path: PathBuf, detail: String },
-    #[error("{path}: byte {offset}{time}: {what} of {len} bytes is over the limit of {limit} bytes")]
+    #[error(
+        "{path}: byte {offset}{time}: {what} of {len} bytes is over the limit of {limit} bytes"
+    )]
     TooLarge {
         path: PathBuf,
         offset: u64,

@@ -1,11 +1,10 @@
 //! Sensor extractors: each reads its channels from a recording and produces a native-rate
 //! [`SensorStream`](crate::frames::SensorStream). Extractors never read simulation truth.
 
-use std::collections::HashMap;
 use std::path::PathBuf;
 
-use crate::frames::SensorStream;
-use crate::recording::{RawMessage, Recording, RecordingError, Topics};
+use crate::frames::{Sample, SensorStream, Skip};
+use crate::recording::{Recording, RecordingError, Topics};
 
 pub mod audio;
 pub mod body;
@@ -29,6 +28,38 @@ pub enum SensorError {
     Config(String),
 }
 
+/// What an incremental extractor hands on after a message: samples and skips, each with
+/// the index of its stream (in the order of [`StreamingExtractor::streams`]).
+#[derive(Debug, Default)]
+pub struct Emitted {
+    pub samples: Vec<(usize, Sample)>,
+    pub skips: Vec<(usize, Skip)>,
+}
+
+impl Emitted {
+    pub fn is_empty(&self) -> bool {
+        self.samples.is_empty() && self.skips.is_empty()
+    }
+}
+
+/// A running extractor of one recording: it sees the messages of its channels one at a time
+/// in log-time order and keeps only what it needs to go on (tracker state, noise floor, a
+/// short window of recent messages), never the session's messages.
+pub trait StreamingExtractor: Send {
+    /// The streams it makes: names and columns (no samples).
+    fn streams(&self) -> Vec<SensorStream>;
+    /// Takes one message of one of its channels; completed samples go to `out`.
+    fn push(
+        &mut self,
+        topic: &str,
+        log_time_nanos: i64,
+        payload: &[u8],
+        out: &mut Emitted,
+    ) -> Result<(), SensorError>;
+    /// The recording has ended: the samples still held go to `out`.
+    fn finish(&mut self, out: &mut Emitted) -> Result<(), SensorError>;
+}
+
 /// One small trait shared by the extractors: which channels they read and what they make.
 pub trait Extractor: Sync {
     /// Short name (`laser`, `body`, `face`, `audio`).
@@ -40,10 +71,42 @@ pub trait Extractor: Sync {
     fn context_topics(&self, _topics: &Topics) -> Vec<String> {
         Vec::new()
     }
-    /// Runs on the raw messages of its topics (read in one pass by the caller).
-    fn extract(
-        &self,
-        recording: &Recording,
-        raw: &HashMap<String, Vec<RawMessage>>,
-    ) -> Result<Vec<SensorStream>, SensorError>;
+    /// Starts an incremental run on `recording` (message schemas, clocks and topic names
+    /// come from it; the messages are pushed by the caller, see [`StreamingExtractor`]).
+    fn start(&self, recording: &Recording) -> Result<Box<dyn StreamingExtractor>, SensorError>;
+
+    /// Runs on a whole recording in one pass and returns the complete streams (for tools
+    /// and tests; `engage extract` streams instead).
+    fn extract(&self, recording: &Recording) -> Result<Vec<SensorStream>, SensorError> {
+        let mut run = self.start(recording)?;
+        let mut streams = run.streams();
+        let t = recording.topics();
+        let mut topics = self.topics(t);
+        topics.extend(self.context_topics(t));
+        let mut out = Emitted::default();
+        let mut err = None;
+        recording.each_message(&mut |topic, time, data| {
+            if err.is_none() && topics.iter().any(|x| x == topic) {
+                if let Err(e) = run.push(topic, time, data, &mut out) {
+                    err = Some(e);
+                }
+                collect(&mut streams, &mut out);
+            }
+        })?;
+        if let Some(e) = err {
+            return Err(e);
+        }
+        run.finish(&mut out)?;
+        collect(&mut streams, &mut out);
+        Ok(streams)
+    }
+}
+
+fn collect(streams: &mut [SensorStream], out: &mut Emitted) {
+    for (i, s) in out.samples.drain(..) {
+        streams[i].samples.push(s);
+    }
+    for (i, s) in out.skips.drain(..) {
+        streams[i].skipped.push(s);
+    }
 }

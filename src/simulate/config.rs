@@ -7,8 +7,11 @@ use serde::{Deserialize, Serialize};
 
 use super::SimError;
 
-/// Length of one laser scan period (the corpus frame), nanoseconds.
-pub const FRAME_NANOS: i64 = 80_000_000;
+/// Length of one laser scan period (the corpus frame), nanoseconds: the extraction's
+/// default frame period.
+pub const FRAME_NANOS: i64 = crate::frames::DEFAULT_FRAME_PERIOD_NANOS;
+/// The same, seconds.
+pub const FRAME_S: f64 = FRAME_NANOS as f64 / 1e9;
 
 /// Everything `engage simulate` needs.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -3,9 +3,11 @@
 //! engage writes (frames, corpus, streams, truth) goes out through here.
 
 mod arff;
+pub mod rows;
 mod svmlight;
 
 pub use arff::read_arff;
+pub use rows::{read_metadata, ParquetRows};
 pub use svmlight::read_svmlight;
 
 use std::collections::BTreeMap;
@@ -210,11 +212,7 @@ impl Table {
             .iter()
             .map(|(k, v)| parquet::file::metadata::KeyValue::new(k.clone(), v.clone()))
             .collect();
-        let props = parquet::file::properties::WriterProperties::builder()
-            .set_compression(parquet::basic::Compression::ZSTD(Default::default()))
-            .set_key_value_metadata(Some(kv))
-            .set_created_by(concat!("engage ", env!("CARGO_PKG_VERSION")).to_string())
-            .build();
+        let props = rows::properties(Some(kv));
         let tmp = crate::fsio::temp_beside(path).map_err(io)?;
         {
             let file = tmp.as_file().try_clone().map_err(io)?;

@@ -43,6 +43,8 @@ pub struct AudioAnalyser {
     ssl_done: u64,
     mono: Vec<i16>,
     out: Analysis,
+    last_sad: Option<i64>,
+    last_direction: Option<i64>,
 }
 
 impl AudioAnalyser {
@@ -98,6 +100,8 @@ impl AudioAnalyser {
             ssl_done: 0,
             mono: Vec::new(),
             out: Analysis::default(),
+            last_sad: None,
+            last_direction: None,
         })
     }
 
@@ -130,10 +134,11 @@ impl AudioAnalyser {
         self.sad.push(&self.mono, &mut self.sad_decisions);
         for &speech in &self.sad_decisions {
             let t = run_start + self.sad_done as i64 * SAD_FRAME_MS as i64 * 1_000_000;
-            if self.out.sad.last().is_some_and(|&(last, _)| t <= last) {
+            if self.last_sad.is_some_and(|last| t <= last) {
                 self.out.dropped_outputs += 1;
             } else {
                 self.out.sad.push((t, speech));
+                self.last_sad = Some(t);
             }
             self.sad_done += 1;
         }
@@ -145,21 +150,25 @@ impl AudioAnalyser {
             while used + n <= self.ssl_buf.len() {
                 let d = ssl.locate(&self.ssl_buf[used..used + n]);
                 let t = run_start + self.format.nanos(self.ssl_done * self.window_frames as u64);
-                if self
-                    .out
-                    .directions
-                    .last()
-                    .is_some_and(|&(last, _)| t <= last)
-                {
+                if self.last_direction.is_some_and(|last| t <= last) {
                     self.out.dropped_outputs += 1;
                 } else {
                     self.out.directions.push((t, d));
+                    self.last_direction = Some(t);
                 }
                 self.ssl_done += 1;
                 used += n;
             }
             self.ssl_buf.drain(..used);
         }
+    }
+
+    /// The decisions and directions produced since the last call (for a streaming caller).
+    pub fn take(&mut self) -> (Vec<(i64, bool)>, Vec<(i64, Direction)>) {
+        (
+            std::mem::take(&mut self.out.sad),
+            std::mem::take(&mut self.out.directions),
+        )
     }
 
     /// Everything produced so far (a trailing partial frame or window is dropped).

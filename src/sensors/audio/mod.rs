@@ -8,16 +8,15 @@
 //! [`geometry`], [`analyser`] puts both on the blocks' timeline, [`synth`] makes array
 //! signals of a known direction for tests and benchmarks. Definitions: `corpus-schema/audio.md`.
 
-use std::collections::HashMap;
 use std::f64::consts::PI;
 
 use serde::{Deserialize, Serialize};
 
 use crate::frames::{Sample, SensorStream, Skip};
-use crate::recording::msgs::{AudioDataStamped, AudioInfo, SoundSource};
-use crate::recording::{RawMessage, Recording, Topics};
+use crate::recording::msgs::{AudioDataStamped, SoundSource};
+use crate::recording::{Recording, Topics};
 
-use super::{Extractor, SensorError};
+use super::{Extractor, SensorError, StreamingExtractor};
 
 pub mod analyser;
 pub mod geometry;
@@ -25,6 +24,7 @@ pub mod pcm;
 pub mod resample;
 pub mod sad;
 pub mod ssl;
+pub mod streaming;
 pub mod synth;
 
 pub use analyser::{Analysis, AudioAnalyser};
@@ -229,46 +229,11 @@ impl Extractor for AudioExtractor {
         ]
     }
 
-    fn extract(
-        &self,
-        recording: &Recording,
-        raw: &HashMap<String, Vec<RawMessage>>,
-    ) -> Result<Vec<SensorStream>, SensorError> {
-        let t = recording.topics();
-        let get = |topic: &str| raw.get(topic).filter(|v| !v.is_empty());
-        let blocks = match get(&t.audio) {
-            Some(m) => {
-                recording.decode(&t.audio, m, |m: &AudioDataStamped| m.header.stamp_nanos)?
-            }
-            None => Vec::new(),
-        };
-        let bad = |detail: String, time_nanos: i64, topic: &str| SensorError::BadInput {
-            path: recording.path().to_path_buf(),
-            topic: topic.to_string(),
-            time_nanos,
-            detail,
-        };
-        let format = match get(&t.audio_info) {
-            Some(m) => {
-                let info = recording.decode(&t.audio_info, m, |_: &AudioInfo| 0)?;
-                Some(
-                    PcmFormat::from_info(&info[0].msg)
-                        .map_err(|e| bad(e.to_string(), 0, &t.audio_info))?,
-                )
-            }
-            None => None,
-        };
-        let reports = match get(&t.sound_source) {
-            Some(m) => {
-                recording.decode(&t.sound_source, m, |m: &SoundSource| m.header.stamp_nanos)?
-            }
-            None => Vec::new(),
-        };
-        let first = blocks.first().map_or(0, |b| b.time_nanos);
-        let (sad, src) = self
-            .streams(&blocks, format, &reports)
-            .map_err(|e| bad(e.to_string(), first, &t.audio))?;
-        Ok(vec![sad, src])
+    fn start(&self, recording: &Recording) -> Result<Box<dyn StreamingExtractor>, SensorError> {
+        Ok(Box::new(streaming::AudioStream::new(
+            self.clone(),
+            recording,
+        )?))
     }
 }
 

@@ -3,6 +3,7 @@
 
 use super::synth::{interleave_i16, plane_wave, white_noise};
 use super::*;
+use crate::recording::msgs::AudioInfo;
 use crate::recording::msgs::Header;
 use crate::recording::Stamped;
 

@@ -14,12 +14,13 @@ use crate::recording::msgs::{
     body_state, kinect_sdk_to_ros, Skeletons, Transform, TransformStamped, KINECT_JOINT_NAMES,
 };
 use crate::recording::topics::frame;
-use crate::recording::{RawMessage, Recording, Topics};
+use crate::recording::{Recording, Topics};
 
-use super::{Extractor, SensorError};
+use super::{Extractor, SensorError, StreamingExtractor};
 
 pub mod csv;
 pub mod pose;
+pub mod streaming;
 
 pub use csv::{parse_skeleton_csv, read_skeleton_csv, SkeletonCsvError};
 pub use pose::{
@@ -143,7 +144,7 @@ impl BodyExtractor {
     }
 
     /// Whether a body in `state` becomes a person.
-    fn reported(&self, state: u8) -> bool {
+    pub(crate) fn reported(&self, state: u8) -> bool {
         state == body_state::TRACKED
             || (state == body_state::POSITION_ONLY && self.params.include_position_only)
     }
@@ -210,57 +211,76 @@ impl BodyExtractor {
         frames: &[crate::recording::Stamped<Skeletons>],
         kinect: &Transform,
     ) -> SensorStream {
-        let cols = person_columns();
-        let cols: Vec<&str> = cols.iter().map(|s| s.as_str()).collect();
-        let mut out = SensorStream::new("body", &["nb_skeletons"], &cols);
+        let mut out = empty_stream();
         let all = self.frame_features(frames);
         for (f, feats_row) in frames.iter().zip(all) {
-            let mut people = Vec::new();
-            for (b, feats) in f.msg.bodies.iter().zip(feats_row) {
-                let position_only = b.tracking_state == body_state::POSITION_ONLY;
-                let feats = match feats {
-                    None => continue,
-                    Some(Ok(x)) => x,
-                    Some(Err(e)) => {
-                        out.skipped.push(Skip {
-                            time_nanos: f.time_nanos,
-                            reason: format!("skeleton {}: {e}", b.tracking_id),
-                        });
-                        continue;
-                    }
-                };
-                let (bearing_rad, distance_m) = match feats.centre(b) {
-                    Some(c) => {
-                        let p = kinect.apply(kinect_sdk_to_ros(c));
-                        (Some(p[1].atan2(p[0])), Some(p[0].hypot(p[1])))
-                    }
-                    None => (None, None),
-                };
-                let mut values = Vec::with_capacity(cols.len());
-                values.push(b.tracking_id as f64);
-                if position_only {
-                    values.extend(std::iter::repeat_n(0.0, 80));
-                } else {
-                    values.extend(feats.joints.iter().flatten());
-                    values.extend(feats.pose_values());
-                }
-                values.push(feats.joints_inferred as f64);
-                values.push(feats.segments_inferred() as f64);
-                people.push(Person {
-                    id: b.tracking_id as i64,
-                    bearing_rad,
-                    distance_m,
-                    values,
-                });
-            }
-            out.samples.push(Sample {
-                time_nanos: f.time_nanos,
-                scene: vec![people.len() as f64],
-                people,
-            });
+            let sample = self.sample(f, feats_row, kinect, &mut out.skipped);
+            out.samples.push(sample);
         }
         out
     }
+
+    /// The sample of one skeleton frame from its bodies' features; bodies that could not be
+    /// used are skips.
+    pub fn sample(
+        &self,
+        f: &crate::recording::Stamped<Skeletons>,
+        feats_row: Vec<Option<Result<BodyFeatures, SkeletonSkip>>>,
+        kinect: &Transform,
+        skipped: &mut Vec<Skip>,
+    ) -> Sample {
+        let n_cols = 1 + 60 + POSE_COLUMNS.len() + EXTRA_COLUMNS.len();
+        let mut people = Vec::new();
+        for (b, feats) in f.msg.bodies.iter().zip(feats_row) {
+            let position_only = b.tracking_state == body_state::POSITION_ONLY;
+            let feats = match feats {
+                None => continue,
+                Some(Ok(x)) => x,
+                Some(Err(e)) => {
+                    skipped.push(Skip {
+                        time_nanos: f.time_nanos,
+                        reason: format!("skeleton {}: {e}", b.tracking_id),
+                    });
+                    continue;
+                }
+            };
+            let (bearing_rad, distance_m) = match feats.centre(b) {
+                Some(c) => {
+                    let p = kinect.apply(kinect_sdk_to_ros(c));
+                    (Some(p[1].atan2(p[0])), Some(p[0].hypot(p[1])))
+                }
+                None => (None, None),
+            };
+            let mut values = Vec::with_capacity(n_cols);
+            values.push(b.tracking_id as f64);
+            if position_only {
+                values.extend(std::iter::repeat_n(0.0, 80));
+            } else {
+                values.extend(feats.joints.iter().flatten());
+                values.extend(feats.pose_values());
+            }
+            values.push(feats.joints_inferred as f64);
+            values.push(feats.segments_inferred() as f64);
+            people.push(Person {
+                id: b.tracking_id as i64,
+                bearing_rad,
+                distance_m,
+                values,
+            });
+        }
+        Sample {
+            time_nanos: f.time_nanos,
+            scene: vec![people.len() as f64],
+            people,
+        }
+    }
+}
+
+/// The body stream with its columns and no samples.
+pub fn empty_stream() -> SensorStream {
+    let cols = person_columns();
+    let cols: Vec<&str> = cols.iter().map(|s| s.as_str()).collect();
+    SensorStream::new("body", &["nb_skeletons"], &cols)
 }
 
 impl Extractor for BodyExtractor {
@@ -269,24 +289,14 @@ impl Extractor for BodyExtractor {
     }
 
     fn topics(&self, topics: &Topics) -> Vec<String> {
-        vec![topics.skeletons.clone()]
+        vec![topics.skeletons.clone(), topics.tf_static.clone()]
     }
 
-    fn extract(
-        &self,
-        recording: &Recording,
-        raw: &HashMap<String, Vec<RawMessage>>,
-    ) -> Result<Vec<SensorStream>, SensorError> {
-        let topic = &recording.topics().skeletons;
-        let empty = Vec::new();
-        let msgs = raw.get(topic).unwrap_or(&empty);
-        let frames = if msgs.is_empty() {
-            Vec::new()
-        } else {
-            recording.decode(topic, msgs, |m: &Skeletons| m.header.stamp_nanos)?
-        };
-        let kinect = pose_in_robot(&recording.static_transforms()?, frame::KINECT);
-        Ok(vec![self.stream(&frames, &kinect)])
+    fn start(&self, recording: &Recording) -> Result<Box<dyn StreamingExtractor>, SensorError> {
+        Ok(Box::new(streaming::BodyStream::new(
+            self.clone(),
+            recording,
+        )?))
     }
 }
 

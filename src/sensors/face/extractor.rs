@@ -20,7 +20,7 @@ use crate::frames::{Person, Sample, SensorStream, Skip};
 use crate::recording::msgs::{CompressedImage, Image, Skeletons, Transform};
 use crate::recording::{RawMessage, Recording, RecordingError, Stamped, Topics};
 use crate::sensors::laser::laser_mount;
-use crate::sensors::{Extractor, SensorError};
+use crate::sensors::{Extractor, SensorError, StreamingExtractor};
 
 /// Scene and person columns of the stream.
 pub const SCENE_COLUMNS: [&str; 1] = ["nb_faces"];
@@ -62,6 +62,11 @@ impl FaceExtractor {
             frame_period_nanos: period_nanos,
             ..self
         })
+    }
+
+    /// The frame clock's period, nanoseconds.
+    pub fn frame_period_nanos(&self) -> i64 {
+        self.frame_period_nanos
     }
 
     /// The cascade searched with.
@@ -154,7 +159,7 @@ impl FaceExtractor {
         out
     }
 
-    fn sample(
+    pub(crate) fn sample(
         &self,
         time_nanos: i64,
         width: usize,
@@ -324,7 +329,11 @@ impl Extractor for FaceExtractor {
     }
 
     fn topics(&self, topics: &Topics) -> Vec<String> {
-        vec![topics.rgb.clone(), topics.rgb_compressed.clone()]
+        vec![
+            topics.rgb.clone(),
+            topics.rgb_compressed.clone(),
+            topics.tf_static.clone(),
+        ]
     }
 
     fn context_topics(&self, topics: &Topics) -> Vec<String> {
@@ -335,45 +344,11 @@ impl Extractor for FaceExtractor {
         }
     }
 
-    fn extract(
-        &self,
-        recording: &Recording,
-        raw: &HashMap<String, Vec<RawMessage>>,
-    ) -> Result<Vec<SensorStream>, SensorError> {
-        let topics = recording.topics();
-        let empty = Vec::new();
-        let raw_rgb = raw.get(&topics.rgb).unwrap_or(&empty);
-        let raw_jpeg = raw.get(&topics.rgb_compressed).unwrap_or(&empty);
-        // the frame clock starts at the session start
-        let origin = recording.session.start_nanos;
-        let evidence = || -> Result<(Transform, RangeIndex), SensorError> {
-            let frame = &self.params.camera_frame;
-            if self.params.range_check || self.params.search == SearchMode::Guided {
-                Ok(range_evidence(recording, Some(raw), frame)?)
-            } else {
-                let transforms = recording.static_transforms()?;
-                Ok((
-                    camera_pose(&transforms, frame).unwrap_or_default(),
-                    RangeIndex::default(),
-                ))
-            }
-        };
-        let stream = if !raw_rgb.is_empty() {
-            let frames =
-                recording.decode(&topics.rgb, raw_rgb, |m: &Image| m.header.stamp_nanos)?;
-            let (camera, ranges) = evidence()?;
-            self.stream(&frames, decode_image, camera, &ranges, origin)
-        } else if !raw_jpeg.is_empty() {
-            let frames =
-                recording.decode(&topics.rgb_compressed, raw_jpeg, |m: &CompressedImage| {
-                    m.header.stamp_nanos
-                })?;
-            let (camera, ranges) = evidence()?;
-            self.stream(&frames, decode_compressed, camera, &ranges, origin)
-        } else {
-            SensorStream::new("face", &SCENE_COLUMNS, &PERSON_COLUMNS)
-        };
-        Ok(vec![stream])
+    fn start(&self, recording: &Recording) -> Result<Box<dyn StreamingExtractor>, SensorError> {
+        let ex = FaceExtractor::with_cascade(self.params.clone(), self.cascade)
+            .and_then(|e| e.with_frame_period(self.frame_period_nanos))
+            .map_err(|e| SensorError::Config(e.to_string()))?;
+        Ok(Box::new(super::streaming::FaceStream::new(ex, recording)?))
     }
 }
 

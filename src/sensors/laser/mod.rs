@@ -20,14 +20,13 @@ pub mod kalman;
 pub mod params;
 pub mod pedestrians;
 pub mod pose;
+pub mod streaming;
 pub mod tracker;
 
 #[cfg(test)]
 mod tests;
 #[cfg(test)]
 mod testscene;
-
-use std::collections::HashMap;
 
 use background::{reading, Background, BeamGeometry, Reading};
 use feet::{FeetDetector, FootDetection};
@@ -37,11 +36,11 @@ use tracker::FootTracker;
 
 pub use params::{LaserParams, MotionModel};
 
-use super::{Extractor, SensorError};
+use super::{Extractor, SensorError, StreamingExtractor};
 use crate::frames::{Person, Sample, SensorStream, Skip};
-use crate::recording::msgs::{LaserScan, Odometry, TfMessage, Transform, TransformStamped};
+use crate::recording::msgs::{LaserScan, Odometry, Transform, TransformStamped};
 use crate::recording::topics::frame;
-use crate::recording::{RawMessage, Recording, Stamped, Topics};
+use crate::recording::{Recording, Stamped, Topics};
 
 /// Scene columns of the laser stream.
 pub const SCENE_COLUMNS: [&str; 1] = ["nb_pedestrians"];
@@ -310,38 +309,10 @@ impl Extractor for LaserExtractor {
         ]
     }
 
-    fn extract(
-        &self,
-        recording: &Recording,
-        raw: &HashMap<String, Vec<RawMessage>>,
-    ) -> Result<Vec<SensorStream>, SensorError> {
-        let topics = recording.topics();
-        let empty = Vec::new();
-        let scans = recording.decode_laser(raw.get(&topics.laser).unwrap_or(&empty))?;
-        let transforms: Vec<TransformStamped> = match raw.get(&topics.tf_static) {
-            Some(r) if recording.has_topic(&topics.tf_static) => recording
-                .decode::<TfMessage>(&topics.tf_static, r, |_| 0)?
-                .into_iter()
-                .flat_map(|m| m.msg.transforms)
-                .collect(),
-            _ => Vec::new(),
-        };
-        let odom = match raw.get(&topics.odom) {
-            Some(r) if recording.has_topic(&topics.odom) => {
-                recording.decode::<Odometry>(&topics.odom, r, |m| m.header.stamp_nanos)?
-            }
-            _ => Vec::new(),
-        };
-        let frame_id = scans
-            .first()
-            .map(|s| s.msg.header.frame_id.as_str())
-            .unwrap_or("");
-        let mount = laser_mount(&transforms, frame_id);
-        Ok(vec![track_scans(
-            &scans,
-            mount.as_ref(),
-            &odom,
-            &self.params,
-        )?])
+    fn start(&self, recording: &Recording) -> Result<Box<dyn StreamingExtractor>, SensorError> {
+        Ok(Box::new(streaming::LaserStream::new(
+            self.params.clone(),
+            recording,
+        )?))
     }
 }

@@ -3,6 +3,8 @@
 use super::testscene::{Frame, Scene, Walker};
 use super::*;
 use crate::recording::msgs::Header;
+use crate::recording::msgs::TfMessage;
+use std::collections::HashMap;
 
 fn scans(scene: &Scene, frames: &[Frame]) -> Vec<Stamped<LaserScan>> {
     frames
@@ -374,11 +376,7 @@ fn the_extractor_reads_a_recording() {
     w.finish().unwrap();
     let rec = Recording::open(&path, &topics).unwrap();
     let ex = LaserExtractor::default();
-    let names = ex.topics(&topics);
-    let raw = rec
-        .read_raw(&names.iter().map(|s| s.as_str()).collect::<Vec<_>>())
-        .unwrap();
-    let out = ex.extract(&rec, &raw).unwrap();
+    let out = ex.extract(&rec).unwrap();
     assert_eq!(out.len(), 1);
     assert_eq!(out[0].samples.len(), 100);
     assert_eq!(out[0].person_columns, PERSON_COLUMNS);

@@ -9,6 +9,7 @@ use super::skeleton::KinectStage;
 use super::{Ctx, Msg, Outbox};
 use crate::recording::msgs::{Header, LaserScan};
 use crate::recording::topics::frame;
+use crate::simulate::config::{FRAME_NANOS, FRAME_S};
 use crate::simulate::laser::Laser;
 use crate::simulate::motion::{BodyState, HEAD, HIP, SHOULDER, STANCE, TORSO};
 use crate::simulate::plan::SessionPlan;
@@ -17,7 +18,7 @@ use crate::simulate::world::{wrap, Circle, World};
 use crate::simulate::SimError;
 
 /// Half the frame: velocities are central differences over one frame.
-const HALF_FRAME_NANOS: i64 = 40_000_000;
+const HALF_FRAME_NANOS: i64 = FRAME_NANOS / 2;
 
 /// The laser and the truth tables written at its rate.
 pub struct ScanStage {
@@ -57,8 +58,8 @@ impl ScanStage {
             angle_min: l.angle_min as f32,
             angle_max: (l.angle_min + (n - 1) as f64 * l.increment) as f32,
             angle_increment: l.increment as f32,
-            time_increment: (0.08 / (n as f64 * 4.0 / 3.0)) as f32,
-            scan_time: 0.08,
+            time_increment: (FRAME_S / (n as f64 * 4.0 / 3.0)) as f32,
+            scan_time: FRAME_S as f32,
             range_min: l.range_min as f32,
             range_max: l.range_max as f32,
             ranges,
@@ -90,7 +91,10 @@ impl ScanStage {
                 nearest = Some((d, i));
             }
             let v = match (&st_a[i], &st_b[i]) {
-                (Some(a), Some(c)) => [(c.pos[0] - a.pos[0]) / 0.08, (c.pos[1] - a.pos[1]) / 0.08],
+                (Some(a), Some(c)) => [
+                    (c.pos[0] - a.pos[0]) / FRAME_S,
+                    (c.pos[1] - a.pos[1]) / FRAME_S,
+                ],
                 _ => [0.0, 0.0],
             };
             let row = person_row(ctx, t, i, b, v, spk[i], kinect.seen(i));

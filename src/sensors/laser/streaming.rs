@@ -1,0 +1,112 @@
+//! The laser extractor as a stream: scans are tracked one at a time as they arrive. A scan
+//! waits only for the odometry message after it (its pose is interpolated between the
+//! surrounding ones, as [`OdomTrack`] does), at most [`ODOM_WAIT_NANOS`]; the laser's mount
+//! comes from the static transforms received before the first scan.
+
+use std::collections::VecDeque;
+
+use super::pose::OdomTrack;
+use super::{laser_mount, LaserParams, LaserTracker, PERSON_COLUMNS, SCENE_COLUMNS};
+use crate::frames::SensorStream;
+use crate::recording::msgs::{LaserScan, Odometry, TfMessage, TransformStamped};
+use crate::recording::{Recording, Stamped, TopicDecoder};
+use crate::sensors::{Emitted, SensorError, StreamingExtractor};
+
+/// Longest a scan waits for the odometry after it, nanoseconds of scan time.
+pub const ODOM_WAIT_NANOS: i64 = 1_000_000_000;
+
+/// The running laser extractor of one recording.
+pub struct LaserStream {
+    params: LaserParams,
+    scans: Option<TopicDecoder<LaserScan>>,
+    tf: Option<TopicDecoder<TfMessage>>,
+    odom_dec: Option<TopicDecoder<Odometry>>,
+    transforms: Vec<TransformStamped>,
+    odom: VecDeque<Stamped<Odometry>>,
+    pending: VecDeque<Stamped<LaserScan>>,
+    tracker: Option<LaserTracker>,
+}
+
+impl LaserStream {
+    pub fn new(params: LaserParams, recording: &Recording) -> Result<Self, SensorError> {
+        params.check().map_err(SensorError::Config)?;
+        let t = recording.topics();
+        Ok(Self {
+            params,
+            scans: TopicDecoder::new(recording, &t.laser, |m: &LaserScan| m.header.stamp_nanos)?,
+            tf: TopicDecoder::new(recording, &t.tf_static, |_: &TfMessage| 0)?,
+            odom_dec: TopicDecoder::new(recording, &t.odom, |m: &Odometry| m.header.stamp_nanos)?,
+            transforms: Vec::new(),
+            odom: VecDeque::new(),
+            pending: VecDeque::new(),
+            tracker: None,
+        })
+    }
+
+    /// Tracks the pending scans whose odometry is known (all of them when `all`).
+    fn drain(&mut self, all: bool, out: &mut Emitted) -> Result<(), SensorError> {
+        let newest = self.pending.back().map_or(i64::MIN, |s| s.time_nanos);
+        let odom_last = self.odom.back().map(|o| o.time_nanos);
+        while let Some(s) = self.pending.front() {
+            let t = s.time_nanos;
+            let ready = all
+                || self.odom_dec.is_none()
+                || odom_last.is_some_and(|o| o > t)
+                || newest - t > ODOM_WAIT_NANOS;
+            if !ready {
+                break;
+            }
+            let s = self.pending.pop_front().expect("front exists");
+            if self.tracker.is_none() {
+                let mount = laser_mount(&self.transforms, &s.msg.header.frame_id);
+                self.tracker = Some(LaserTracker::new(self.params.clone(), mount.as_ref())?);
+            }
+            // the odometry around t: the last message at or before it and those after
+            while self.odom.len() >= 2 && self.odom[1].time_nanos <= t {
+                self.odom.pop_front();
+            }
+            let pose = OdomTrack::new(self.odom.make_contiguous()).at(t);
+            let tracker = self.tracker.as_mut().expect("set above");
+            match tracker.process(t, &s.msg, &pose) {
+                Ok(sample) => out.samples.push((0, sample)),
+                Err(skip) => out.skips.push((0, skip)),
+            }
+        }
+        Ok(())
+    }
+}
+
+impl StreamingExtractor for LaserStream {
+    fn streams(&self) -> Vec<SensorStream> {
+        vec![SensorStream::new("laser", &SCENE_COLUMNS, &PERSON_COLUMNS)]
+    }
+
+    fn push(
+        &mut self,
+        topic: &str,
+        log_time_nanos: i64,
+        payload: &[u8],
+        out: &mut Emitted,
+    ) -> Result<(), SensorError> {
+        if let Some(d) = self.scans.as_mut().filter(|d| d.topic() == topic) {
+            match d.decode(log_time_nanos, payload)? {
+                Ok(s) => self.pending.push_back(s),
+                Err(skip) => out.skips.push((0, skip)),
+            }
+        } else if let Some(d) = self.odom_dec.as_mut().filter(|d| d.topic() == topic) {
+            match d.decode(log_time_nanos, payload)? {
+                Ok(o) => self.odom.push_back(o),
+                Err(skip) => out.skips.push((0, skip)),
+            }
+        } else if let Some(d) = self.tf.as_mut().filter(|d| d.topic() == topic) {
+            if let Ok(m) = d.decode(log_time_nanos, payload)? {
+                self.transforms.extend(m.msg.transforms);
+            }
+        }
+        self.drain(false, out)
+    }
+
+    fn finish(&mut self, out: &mut Emitted) -> Result<(), SensorError> {
+        self.drain(true, out)
+    }
+}

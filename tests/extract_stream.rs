@@ -1,0 +1,114 @@
+//! The streaming extraction (one pass, one thread per extractor, frames written as made)
+//! gives the frames of the whole-stream path: every extractor run over the whole recording,
+//! then synchronised at once. Also: `--streams` runs resume, and `--memory-limit` is checked.
+
+use std::process::Command;
+
+use engage::extract::ExtractConfig;
+use engage::recording::Recording;
+use engage::table::{Column, Table};
+
+fn engage(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_engage"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+/// Equal columns, NaN equal to NaN.
+fn same(a: &Column, b: &Column) -> bool {
+    match (a, b) {
+        (Column::Num(x), Column::Num(y)) => {
+            x.len() == y.len() && x.iter().zip(y).all(|(p, q)| p.to_bits() == q.to_bits())
+        }
+        _ => a == b,
+    }
+}
+
+fn ok(out: &std::process::Output) {
+    assert!(
+        matches!(out.status.code(), Some(0) | Some(3)),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+#[test]
+fn streaming_frames_equal_the_whole_stream_frames() {
+    let tmp = tempfile::tempdir().unwrap();
+    let corpus = tmp.path().join("c");
+    let c = corpus.to_str().unwrap();
+    ok(&engage(&[
+        "-q",
+        "simulate",
+        "--config",
+        "experiments/sim/tiny.toml",
+        "--rgb",
+        "--minutes",
+        "1",
+        "--out",
+        c,
+    ]));
+    ok(&engage(&["-q", "extract", "--corpus", c, "--streams"]));
+    let frames_dir = corpus.join("frames");
+    let file = std::fs::read_dir(&frames_dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .find(|p| p.extension().is_some_and(|e| e == "parquet"))
+        .unwrap();
+    let streamed = Table::read(&file).unwrap();
+    let stem = file.file_stem().unwrap().to_string_lossy().into_owned();
+    let rec_path = corpus.join("recordings").join(format!("{stem}.mcap"));
+
+    let cfg = ExtractConfig::default();
+    let rec = Recording::open(&rec_path, &cfg.topics).unwrap();
+    let mut streams = Vec::new();
+    for e in engage::extract::extractors(&cfg).unwrap() {
+        streams.extend(e.extract(&rec).unwrap());
+    }
+    let session = streamed.metadata["session"].clone();
+    let whole = engage::frames::synchronise(&session, &streams, &cfg.sync).unwrap();
+    assert!(whole.n_rows() > 500);
+    assert_eq!(streamed.names, whole.names);
+    assert_eq!(streamed.n_rows(), whole.n_rows());
+    for (name, (a, b)) in whole
+        .names
+        .iter()
+        .zip(streamed.columns.iter().zip(&whole.columns))
+    {
+        assert!(same(a, b), "column {name}");
+    }
+    let faces = whole.numbers("nb_faces").unwrap();
+    assert!(faces.iter().any(|&f| f > 0.0), "faces are found");
+    for s in &streams {
+        assert_eq!(
+            streamed.metadata[&format!("skipped.{}", s.name)],
+            s.skipped.len().to_string()
+        );
+        let t = Table::read(
+            &corpus
+                .join("streams")
+                .join(&stem)
+                .join(format!("{}.parquet", s.name)),
+        )
+        .unwrap();
+        let whole = s.to_table();
+        assert_eq!(t.names, whole.names);
+        for (a, b) in t.columns.iter().zip(&whole.columns) {
+            assert!(same(a, b), "stream {}", s.name);
+        }
+    }
+
+    // --streams runs resume too
+    let again = engage(&["extract", "--corpus", c, "--streams"]);
+    ok(&again);
+    assert!(
+        String::from_utf8_lossy(&again.stdout).contains("up to date"),
+        "{}",
+        String::from_utf8_lossy(&again.stdout)
+    );
+    let bad = engage(&["extract", "--corpus", c, "--memory-limit", "lots"]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("lots"));
+}
