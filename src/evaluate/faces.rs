@@ -95,7 +95,13 @@ pub struct Agreement {
 }
 
 impl Agreement {
-    fn add(&mut self, guided: &[FrameFaces], full: &[FrameFaces], truth: &[(i64, TrueFace)], min_size: f64) {
+    fn add(
+        &mut self,
+        guided: &[FrameFaces],
+        full: &[FrameFaces],
+        truth: &[(i64, TrueFace)],
+        min_size: f64,
+    ) {
         for (gf, ff) in guided.iter().zip(full) {
             let (Ok(g), Ok(f)) = (&gf.result, &ff.result) else {
                 continue;
@@ -340,8 +346,8 @@ pub fn evaluate_faces(dir: &Path, params: &FaceParams) -> Result<FaceEvaluation,
             Ok(
                 if let Some(f) = rec.read::<Image>(&topics.rgb, |m| m.header.stamp_nanos)? {
                     search_images(ex, &f, decode_image, camera, &ranges, origin, period)
-                } else if let Some(f) = rec
-                    .read::<CompressedImage>(&topics.rgb_compressed, |m| m.header.stamp_nanos)?
+                } else if let Some(f) =
+                    rec.read::<CompressedImage>(&topics.rgb_compressed, |m| m.header.stamp_nanos)?
                 {
                     search_images(ex, &f, decode_compressed, camera, &ranges, origin, period)
                 } else {

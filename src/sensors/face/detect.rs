@@ -242,12 +242,7 @@ impl<'a> Prepared<'a> {
 }
 
 /// The pyramid levels OpenCV scans for an image of `width` x `height`.
-pub(crate) fn levels(
-    cascade: &Cascade,
-    width: usize,
-    height: usize,
-    p: &ScanParams,
-) -> Vec<Level> {
+pub(crate) fn levels(cascade: &Cascade, width: usize, height: usize, p: &ScanParams) -> Vec<Level> {
     let (ww, wh) = (cascade.window_width, cascade.window_height);
     let (iw, ih) = (width as i32, height as i32);
     if iw < ww || ih < wh || !(p.scale_factor > 1.0) {
@@ -385,7 +380,12 @@ pub fn raw_windows(cascade: &Cascade, img: &GrayImage, p: &ScanParams) -> Vec<Re
 
 /// Grouped boxes clipped to a `width` x `height` image, largest first (then top to bottom,
 /// left to right), as `detectMultiScale` returns them.
-pub(crate) fn group_and_clip(raw: &[Rect], width: usize, height: usize, p: &ScanParams) -> Vec<Detection> {
+pub(crate) fn group_and_clip(
+    raw: &[Rect],
+    width: usize,
+    height: usize,
+    p: &ScanParams,
+) -> Vec<Detection> {
     let bounds = Rect {
         x: 0,
         y: 0,

@@ -436,11 +436,20 @@ mod tests {
         // 0 (tick 0), 66.7 (tick 80), 133.3 (tick 160), 233.3 (tick 240), 266.7 (the last)
         assert_eq!(tick_images(&times, 0, 80 * MS), vec![0, 2, 4, 7, 8]);
         // an image exactly on a tick is the newest at it
-        assert_eq!(tick_images(&[0, 40 * MS, 80 * MS, 90 * MS], 0, 80 * MS), vec![0, 2, 3]);
+        assert_eq!(
+            tick_images(&[0, 40 * MS, 80 * MS, 90 * MS], 0, 80 * MS),
+            vec![0, 2, 3]
+        );
         // a camera that stops: the last image before the gap is searched once
-        assert_eq!(tick_images(&[0, 10 * MS, 10_000 * MS], 0, 80 * MS), vec![1, 2]);
+        assert_eq!(
+            tick_images(&[0, 10 * MS, 10_000 * MS], 0, 80 * MS),
+            vec![1, 2]
+        );
         // images before the clock starts count for the first tick only
-        assert_eq!(tick_images(&[-50 * MS, -10 * MS, 30 * MS], 0, 80 * MS), vec![1, 2]);
+        assert_eq!(
+            tick_images(&[-50 * MS, -10 * MS, 30 * MS], 0, 80 * MS),
+            vec![1, 2]
+        );
         assert_eq!(tick_images(&[], 0, 80 * MS), Vec::<usize>::new());
         // the same through push/finish, carrying the items
         let mut t = FrameTicks::new(5 * MS, 80 * MS);
@@ -513,7 +522,11 @@ mod tests {
                 bodies: &[],
             },
         );
-        assert_eq!(r.len(), 1, "one region for the legs, none for the wall: {r:?}");
+        assert_eq!(
+            r.len(),
+            1,
+            "one region for the legs, none for the wall: {r:?}"
+        );
         // a standing adult's face (1.7 m high) and a seated one's (1.2 m) at 2.5 m
         for h in [1.7, 1.2] {
             let side = (f * 0.18 / 2.5).round() as i32;

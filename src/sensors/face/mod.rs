@@ -30,8 +30,8 @@ use serde::{Deserialize, Serialize};
 
 pub use cascade::{Cascade, CascadeError};
 pub use detect::{detect_multi_scale, raw_windows, Detection, ScanParams};
-pub use guided::{FaceSearch, FrameTicks, SearchContext, SearchMode};
 pub use extractor::{decode_compressed, decode_image, face_bearing_rad, FaceExtractor};
+pub use guided::{FaceSearch, FrameTicks, SearchContext, SearchMode};
 pub use pyramid::{ChannelOrder, GrayImage};
 
 /// An axis-aligned box in image pixels (origin top-left, y down), OpenCV's `cv::Rect`.

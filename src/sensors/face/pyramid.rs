@@ -313,29 +313,59 @@ mod tests {
 
     #[test]
     fn crops_are_the_pixels_of_the_whole_resize() {
-        let data = (0..97 * 61).map(|i| ((i * 37 + i / 97 * 11) % 256) as u8).collect();
+        let data = (0..97 * 61)
+            .map(|i| ((i * 37 + i / 97 * 11) % 256) as u8)
+            .collect();
         let img = GrayImage::new(97, 61, data).unwrap();
         for (w, h) in [(80, 50), (48, 30), (97, 61), (33, 21), (120, 70)] {
             let whole = img.resize_linear_exact(w, h);
             for crop in [
                 Crop::all(w, h),
-                Crop { x0: 3, y0: 5, x1: 20, y1: 17 },
-                Crop { x0: 0, y0: 0, x1: 1, y1: h },
-                Crop { x0: w - 7, y0: h - 2, x1: w + 9, y1: h + 1 },
+                Crop {
+                    x0: 3,
+                    y0: 5,
+                    x1: 20,
+                    y1: 17,
+                },
+                Crop {
+                    x0: 0,
+                    y0: 0,
+                    x1: 1,
+                    y1: h,
+                },
+                Crop {
+                    x0: w - 7,
+                    y0: h - 2,
+                    x1: w + 9,
+                    y1: h + 1,
+                },
             ] {
                 let part = img.resize_crop(w, h, crop);
                 let c = crop.clamp(w, h);
                 assert_eq!((part.width, part.height), (c.x1 - c.x0, c.y1 - c.y0));
                 for y in c.y0..c.y1 {
                     for x in c.x0..c.x1 {
-                        assert_eq!(part.at(x - c.x0, y - c.y0), whole.at(x, y), "{w}x{h} {crop:?}");
+                        assert_eq!(
+                            part.at(x - c.x0, y - c.y0),
+                            whole.at(x, y),
+                            "{w}x{h} {crop:?}"
+                        );
                     }
                 }
             }
         }
         // the exact-halving shortcut too
         let even = GrayImage::new(96, 60, img.data[..96 * 60].to_vec()).unwrap();
-        let half = even.resize_crop(48, 30, Crop { x0: 10, y0: 4, x1: 30, y1: 20 });
+        let half = even.resize_crop(
+            48,
+            30,
+            Crop {
+                x0: 10,
+                y0: 4,
+                x1: 30,
+                y1: 20,
+            },
+        );
         let whole = even.resize_linear_exact(48, 30);
         for y in 4..20 {
             for x in 10..30 {

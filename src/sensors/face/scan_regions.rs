@@ -153,9 +153,9 @@ impl Part {
             let Some(need) = span_of(plan, l, &area, w, 0.0) else {
                 return true; // no visited window there at this level
             };
-            spans.iter().any(|s| {
-                s.x0 <= need.x0 && s.x1 >= need.x1 && s.y0 <= need.y0 && s.y1 >= need.y1
-            })
+            spans
+                .iter()
+                .any(|s| s.x0 <= need.x0 && s.x1 >= need.x1 && s.y0 <= need.y0 && s.y1 >= need.y1)
         })
     }
 }
@@ -338,7 +338,8 @@ mod tests {
             image::Rgb([g, g.wrapping_add(9), g.wrapping_sub(7)])
         });
         for &(side, x, y) in faces {
-            let f = image::imageops::resize(&face, side, side, image::imageops::FilterType::Triangle);
+            let f =
+                image::imageops::resize(&face, side, side, image::imageops::FilterType::Triangle);
             image::imageops::overlay(&mut canvas, &f, x, y);
         }
         gray_of_dynamic(&image::DynamicImage::ImageRgb8(canvas))
@@ -357,7 +358,9 @@ mod tests {
     fn regions(w: i32, h: i32, n: usize) -> Vec<Region> {
         let mut s = 12345u64;
         let mut next = |m: i32| {
-            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             ((s >> 33) % m.max(1) as u64) as i32
         };
         (0..n)
@@ -382,7 +385,12 @@ mod tests {
     fn every_full_frame_box_in_a_region_is_found_with_the_same_coordinates() {
         let c = Cascade::frontal_face_default();
         let cases = [
-            (320, 240, vec![(96, 40, 30), (60, 200, 120), (40, 150, 20)], 1),
+            (
+                320,
+                240,
+                vec![(96, 40, 30), (60, 200, 120), (40, 150, 20)],
+                1,
+            ),
             (320, 240, vec![(130, 120, 60), (30, 20, 170)], 2),
             (256, 200, vec![(72, 10, 100), (72, 160, 10)], 3),
         ];
@@ -418,7 +426,9 @@ mod tests {
                     for d in &full {
                         if set.iter().any(|r| r.holds(&d.rect)) {
                             assert!(
-                                guided.iter().any(|g| g.rect == d.rect && g.neighbors == d.neighbors),
+                                guided
+                                    .iter()
+                                    .any(|g| g.rect == d.rect && g.neighbors == d.neighbors),
                                 "scene {seed}, min_neighbors {mn}: {:?} missing from {set:?}",
                                 d
                             );
@@ -433,13 +443,19 @@ mod tests {
                     // a box the full frame drops inside a bigger one outside the regions)
                     if mn == 0 {
                         for g in &guided {
-                            assert!(full.iter().any(|d| d.rect == g.rect), "{g:?} not in full frame");
+                            assert!(
+                                full.iter().any(|d| d.rect == g.rect),
+                                "{g:?} not in full frame"
+                            );
                         }
                     }
                 }
             }
         }
-        assert!(checked >= 10 && raw_checked >= 200, "{checked} boxes, {raw_checked} raw windows");
+        assert!(
+            checked >= 10 && raw_checked >= 200,
+            "{checked} boxes, {raw_checked} raw windows"
+        );
     }
 
     #[test]
@@ -462,6 +478,9 @@ mod tests {
 
     #[test]
     fn intervals_merge_when_they_touch() {
-        assert_eq!(merge(vec![(0, 4), (5, 8), (10, 12), (11, 20)]), vec![(0, 8), (10, 20)]);
+        assert_eq!(
+            merge(vec![(0, 4), (5, 8), (10, 12), (11, 20)]),
+            vec![(0, 8), (10, 20)]
+        );
     }
 }
