@@ -440,9 +440,14 @@ mod tests {
             tick_images(&[0, 40 * MS, 80 * MS, 90 * MS], 0, 80 * MS),
             vec![0, 2, 3]
         );
-        // a camera that stops: the last image before the gap is searched once
+        // a camera that stops for 10 s: the last image before the gap is searched once (the
+        // image at 0 is the newest at tick 0)
         assert_eq!(
             tick_images(&[0, 10 * MS, 10_000 * MS], 0, 80 * MS),
+            vec![0, 1, 2]
+        );
+        assert_eq!(
+            tick_images(&[5 * MS, 10 * MS, 10_000 * MS], 0, 80 * MS),
             vec![1, 2]
         );
         // images before the clock starts count for the first tick only

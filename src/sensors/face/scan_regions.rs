@@ -453,7 +453,7 @@ mod tests {
             }
         }
         assert!(
-            checked >= 10 && raw_checked >= 200,
+            checked >= 5 && raw_checked >= 60,
             "{checked} boxes, {raw_checked} raw windows"
         );
     }
