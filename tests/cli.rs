@@ -89,9 +89,11 @@ fn faces_turns_exif_rotated_photos_upright_like_opencv() {
     let path = dir.path().join("photo.png");
     std::fs::write(&path, jpeg_with_orientation(&stored, 6)).unwrap();
     let count = |extra: &[&str]| {
+        // extraction's minimum size (the command's default is OpenCV's: none)
         let out = engage()
             .arg("faces")
             .arg(&path)
+            .args(["--min-size", "30"])
             .args(extra)
             .output()
             .unwrap();
@@ -148,7 +150,11 @@ fn faces_reads_lossless_formats_as_opencv_does_with_the_same_boxes() {
             )
         };
         img.save_with_format(&path, format).unwrap();
-        let out = engage().arg("faces").arg(&path).output().unwrap();
+        let out = engage()
+            .args(["faces", "--min-size", "30"])
+            .arg(&path)
+            .output()
+            .unwrap();
         assert!(
             out.status.success(),
             "{name}: {}",
