@@ -122,6 +122,7 @@ impl SgdNet {
     }
 
     #[inline(always)]
+    #[allow(clippy::needless_range_loop)]
     fn forward(&mut self, row: &[f64]) {
         for li in 0..self.layers.len() {
             let (prev, rest) = self.layers.split_at_mut(li);
@@ -146,6 +147,7 @@ impl SgdNet {
     /// Error terms `(t - o) o (1 - o)` at the outputs, propagated back with the weights
     /// before this instance's update.
     #[inline(always)]
+    #[allow(clippy::needless_range_loop)]
     fn backward(&mut self, class: usize) {
         let last = self.layers.len() - 1;
         let top = &mut self.layers[last];
@@ -219,6 +221,7 @@ mod tests {
 
     /// The straightforward per-instance loop the kernel must match bit for bit: forward
     /// dot products, error terms, then each weight's momentum step.
+    #[allow(clippy::needless_range_loop)]
     fn plain_epoch(net: &mut [Plain], x: &[f64], d: usize, y: &[usize], lr: f64, m: f64) {
         for (row, &class) in x.chunks_exact(d).zip(y) {
             let mut acts = vec![row.to_vec()];

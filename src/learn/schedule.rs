@@ -126,7 +126,7 @@ pub fn cross_validate_many(
         .map(|((job, split), slots)| {
             let folds = slots
                 .into_iter()
-                .map(|s| s.unwrap_or(Err(LearnError::Merge("a fit did not run".into()))))
+                .map(|s| s.unwrap_or_else(|| Err(LearnError::Merge("a fit did not run".into()))))
                 .collect::<Result<Vec<_>, _>>()?;
             Ok(finish(
                 job.data, &job.model, &job.folds, job.seed, split, folds, wall,
