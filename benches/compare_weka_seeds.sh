@@ -7,6 +7,13 @@
 # accuracies, then the mean paired difference engage(seed 0) - Weka over all folds with its
 # standard error, next to the spread of engage's own accuracy over its seeds (a systematic
 # difference is one that stands out of that spread), and the CPU seconds per fold of each.
+# Weka 3.6's training rule and engage's agree item by item: initial weights uniform in
+# +-0.05, attributes min-max scaled to [-1, 1] on the training rows (constant ones to 0),
+# NominalToBinary a no-op on numeric attributes, no learning-rate decay (-D off), no
+# validation set (-V 0, so -E unused), the rows shuffled once with the seed, per-instance
+# updates with momentum, (attributes + classes) / 2 hidden units. What stays different is
+# the random stream (Java's LCG vs ChaCha8) and the order of the forward sum (Weka adds
+# the bias first), neither of which favours one side.
 # Usage: benches/compare_weka_seeds.sh [N=4000] [DATA_SEEDS="0 1 2 3"] [ENGAGE_SEEDS=5] [EPOCHS=500]
 set -euo pipefail
 N=${1:-4000}
