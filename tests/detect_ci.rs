@@ -44,11 +44,19 @@ fn python(script: &str, path: &Path) -> Option<serde_json::Value> {
             std::env::var("CI").is_err(),
             "CI must install the Python mcap readers (.ci/run)"
         );
-        eprintln!("note: python3 with mcap + mcap-ros2-support not found; annotated MCAP check skipped");
+        eprintln!(
+            "note: python3 with mcap + mcap-ros2-support not found; annotated MCAP check skipped"
+        );
         return None;
     }
-    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/python").join(script);
-    let out = Command::new("python3").arg(script).arg(path).output().unwrap();
+    let script = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/python")
+        .join(script);
+    let out = Command::new("python3")
+        .arg(script)
+        .arg(path)
+        .output()
+        .unwrap();
     assert!(
         out.status.success(),
         "python reader failed: {}",
@@ -89,11 +97,27 @@ fn trained_model_predicts_and_detects_as_cross_validation_did() {
     let dir = tempfile::tempdir().unwrap();
     let corpus = dir.path().join("corpus");
     ok(
-        &engage([OsStr::new("simulate"), "--config".as_ref(), "experiments/sim/ci.toml".as_ref(), "--out".as_ref(), corpus.as_os_str()]),
+        &engage([
+            OsStr::new("simulate"),
+            "--config".as_ref(),
+            "experiments/sim/ci.toml".as_ref(),
+            "--out".as_ref(),
+            corpus.as_os_str(),
+        ]),
         "simulate",
     );
-    ok(&engage([OsStr::new("extract"), "--corpus".as_ref(), corpus.as_os_str()]), "extract");
-    ok(&engage([OsStr::new("label"), "--corpus".as_ref(), corpus.as_os_str()]), "label");
+    ok(
+        &engage([
+            OsStr::new("extract"),
+            "--corpus".as_ref(),
+            corpus.as_os_str(),
+        ]),
+        "extract",
+    );
+    ok(
+        &engage([OsStr::new("label"), "--corpus".as_ref(), corpus.as_os_str()]),
+        "label",
+    );
     let corpus_path = corpus.join("corpus.parquet");
     let table = Table::read(&corpus_path).unwrap();
     let sessions = table.texts("session").unwrap();
@@ -102,7 +126,11 @@ fn trained_model_predicts_and_detects_as_cross_validation_did() {
     let with = sessions_with_interactions(&sessions, &labels);
     assert!(with.len() >= 2, "interactions in sessions {with:?}");
     let held_out = with.last().unwrap().clone();
-    let mut others: Vec<String> = sessions.iter().filter(|s| **s != held_out).cloned().collect();
+    let mut others: Vec<String> = sessions
+        .iter()
+        .filter(|s| **s != held_out)
+        .cloned()
+        .collect();
     others.dedup();
 
     // the model of the held-out session's leave-one-session-out fold
@@ -122,7 +150,11 @@ fn trained_model_predicts_and_detects_as_cross_validation_did() {
     ]);
     ok(&o, "train");
 
-    let features: Vec<String> = catalogue().multimodal().iter().map(|f| f.name.clone()).collect();
+    let features: Vec<String> = catalogue()
+        .multimodal()
+        .iter()
+        .map(|f| f.name.clone())
+        .collect();
     let data = Dataset::from_table(&table, "label", Some(&features), Some("session")).unwrap();
     let spec = FoldSpec {
         kind: FoldKind::LeaveOneGroupOut,
@@ -136,7 +168,9 @@ fn trained_model_predicts_and_detects_as_cross_validation_did() {
         &|_| {},
     )
     .unwrap();
-    let rows: Vec<usize> = (0..data.n_rows).filter(|&i| sessions[i] == held_out).collect();
+    let rows: Vec<usize> = (0..data.n_rows)
+        .filter(|&i| sessions[i] == held_out)
+        .collect();
     assert!(rows.len() > 500, "{} frames in {held_out}", rows.len());
     let oof_names: Vec<&str> = rows
         .iter()
@@ -146,15 +180,34 @@ fn trained_model_predicts_and_detects_as_cross_validation_did() {
     // engage predict on the corpus: the held-out rows as cross-validation predicted them
     let pred_path = dir.path().join("p.parquet");
     ok(
-        &engage([OsStr::new("predict"), "--model".as_ref(), model.as_os_str(), "--input".as_ref(), corpus_path.as_os_str(), "--out".as_ref(), pred_path.as_os_str()]),
+        &engage([
+            OsStr::new("predict"),
+            "--model".as_ref(),
+            model.as_os_str(),
+            "--input".as_ref(),
+            corpus_path.as_os_str(),
+            "--out".as_ref(),
+            pred_path.as_os_str(),
+        ]),
         "predict",
     );
     let p = Table::read(&pred_path).unwrap();
     let predicted = p.texts("predicted").unwrap();
-    let same = rows.iter().zip(&oof_names).filter(|(&i, n)| predicted[i] == **n).count();
-    assert_eq!(same, rows.len(), "engage predict = cross-validation on {held_out}");
+    let same = rows
+        .iter()
+        .zip(&oof_names)
+        .filter(|(&i, n)| predicted[i] == **n)
+        .count();
+    assert_eq!(
+        same,
+        rows.len(),
+        "engage predict = cross-validation on {held_out}"
+    );
     let distinct: std::collections::BTreeSet<&str> = oof_names.iter().copied().collect();
-    assert!(distinct.len() >= 3, "predictions are not trivial: {distinct:?}");
+    assert!(
+        distinct.len() >= 3,
+        "predictions are not trivial: {distinct:?}"
+    );
 
     // engage detect on the held-out recording: the same frames, the same predictions
     let recording = corpus.join("recordings").join(format!("{held_out}.mcap"));
@@ -180,12 +233,25 @@ fn trained_model_predicts_and_detects_as_cross_validation_did() {
     let d_pred = d.texts("predicted").unwrap();
     let h_times: Vec<i64> = rows.iter().map(|&i| times[i]).collect();
     assert_eq!(d_times, h_times, "detect replays the frames of the corpus");
-    let same = d_pred.iter().zip(&oof_names).filter(|(a, b)| a == *b).count();
-    assert_eq!(same, rows.len(), "engage detect = cross-validation on {held_out}");
+    let same = d_pred
+        .iter()
+        .zip(&oof_names)
+        .filter(|(a, b)| a == *b)
+        .count();
+    assert_eq!(
+        same,
+        rows.len(),
+        "engage detect = cross-validation on {held_out}"
+    );
 
     // onsets (consecutive:5) and the anticipation figure from the out-of-fold predictions
     let expected = onsets(&h_times, &oof_names, 5);
-    let got: Vec<i64> = r["onsets_nanos"].as_array().unwrap().iter().map(|v| v.as_i64().unwrap()).collect();
+    let got: Vec<i64> = r["onsets_nanos"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_i64().unwrap())
+        .collect();
     assert_eq!(got, expected);
     let idx = |c: &str| data.classes.iter().position(|x| x == c).unwrap();
     let a = anticipation(
@@ -202,40 +268,77 @@ fn trained_model_predicts_and_detects_as_cross_validation_did() {
     );
     let e = &r["evaluation"]["anticipation"];
     assert!(!a.interactions.is_empty());
-    assert_eq!(e["interactions"].as_array().unwrap().len(), a.interactions.len());
-    for (x, y) in e["interactions"].as_array().unwrap().iter().zip(&a.interactions) {
+    assert_eq!(
+        e["interactions"].as_array().unwrap().len(),
+        a.interactions.len()
+    );
+    for (x, y) in e["interactions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .zip(&a.interactions)
+    {
         assert_eq!(x["first_touch_nanos"].as_i64(), Some(y.first_touch_nanos));
         assert_eq!(x["lead_s"].as_f64(), y.lead_s);
     }
     assert_eq!(e["detected"].as_u64(), Some(a.detected as u64));
     assert_eq!(e["false_alarms"].as_u64(), Some(a.false_alarms as u64));
     assert!((e["someone_around_hours"].as_f64().unwrap() - a.someone_around_hours).abs() < 1e-12);
-    assert!(!r["touch_leads"].as_array().unwrap().is_empty(), "the session has touches");
+    assert!(
+        !r["touch_leads"].as_array().unwrap().is_empty(),
+        "the session has touches"
+    );
     assert!(r["latency"]["median_ms"].as_f64().unwrap() > 0.0);
 
     // the annotated recording, decoded by independent readers
     if let Some(v) = python("read_annotated.py", &annotated) {
         let input = python("count_topics.py", &recording).unwrap();
         let n = rows.len() as u64;
-        for t in ["/engage/pedestrians", "/engage/features", "/engage/scores", "/engage/prediction"] {
+        for t in [
+            "/engage/pedestrians",
+            "/engage/features",
+            "/engage/scores",
+            "/engage/prediction",
+        ] {
             assert_eq!(v["counts"][t].as_u64(), Some(n), "{t}");
         }
         for (t, c) in input.as_object().unwrap() {
             assert_eq!(&v["counts"][t], c, "input topic {t} copied");
         }
-        assert_eq!(v["schemas"]["/engage/pedestrians"], "visualization_msgs/msg/MarkerArray");
-        assert_eq!(v["schemas"]["/engage/features"], "std_msgs/msg/Float64MultiArray");
-        assert_eq!(v["schemas"]["/engage/prediction"], "diagnostic_msgs/msg/DiagnosticArray");
-        let classes: Vec<&str> = v["classes"].as_array().unwrap().iter().map(|c| c.as_str().unwrap()).collect();
+        assert_eq!(
+            v["schemas"]["/engage/pedestrians"],
+            "visualization_msgs/msg/MarkerArray"
+        );
+        assert_eq!(
+            v["schemas"]["/engage/features"],
+            "std_msgs/msg/Float64MultiArray"
+        );
+        assert_eq!(
+            v["schemas"]["/engage/prediction"],
+            "diagnostic_msgs/msg/DiagnosticArray"
+        );
+        let classes: Vec<&str> = v["classes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| c.as_str().unwrap())
+            .collect();
         assert_eq!(classes, oof_names);
         assert_eq!(v["onsets"].as_u64(), Some(expected.len() as u64));
         assert_eq!(v["n_features"], serde_json::json!([32]));
         assert_eq!(v["feature_label"].as_str().unwrap(), features.join(","));
         assert_eq!(v["markers"]["deleteall_first"].as_u64(), Some(n));
-        assert!(v["markers"]["cylinders"].as_u64().unwrap() > n / 4, "{}", v["markers"]);
+        assert!(
+            v["markers"]["cylinders"].as_u64().unwrap() > n / 4,
+            "{}",
+            v["markers"]
+        );
         assert_eq!(v["per_topic_time_order"], true);
         for m in ["engage_session", "engage_detect"] {
-            assert!(v["metadata"].as_array().unwrap().iter().any(|x| x == m), "{m}");
+            assert!(
+                v["metadata"].as_array().unwrap().iter().any(|x| x == m),
+                "{m}"
+            );
         }
     }
 
@@ -246,14 +349,33 @@ fn trained_model_predicts_and_detects_as_cross_validation_did() {
     t.columns.remove(j);
     let bad = dir.path().join("bad.parquet");
     t.write_parquet(&bad).unwrap();
-    let o = engage([OsStr::new("predict"), "--model".as_ref(), model.as_os_str(), "--input".as_ref(), bad.as_os_str(), "--out".as_ref(), pred_path.as_os_str()]);
+    let o = engage([
+        OsStr::new("predict"),
+        "--model".as_ref(),
+        model.as_os_str(),
+        "--input".as_ref(),
+        bad.as_os_str(),
+        "--out".as_ref(),
+        pred_path.as_os_str(),
+    ]);
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(1));
-    assert!(err.contains(&features[3]) && err.contains("bad.parquet"), "{err}");
+    assert!(
+        err.contains(&features[3]) && err.contains("bad.parquet"),
+        "{err}"
+    );
     let mut t = table.clone();
     t.metadata.insert("catalogue_hash".into(), "0".repeat(64));
     t.write_parquet(&bad).unwrap();
-    let o = engage([OsStr::new("predict"), "--model".as_ref(), model.as_os_str(), "--input".as_ref(), bad.as_os_str(), "--out".as_ref(), pred_path.as_os_str()]);
+    let o = engage([
+        OsStr::new("predict"),
+        "--model".as_ref(),
+        model.as_os_str(),
+        "--input".as_ref(),
+        bad.as_os_str(),
+        "--out".as_ref(),
+        pred_path.as_os_str(),
+    ]);
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(1));
     assert!(err.contains("catalogue"), "{err}");
@@ -299,11 +421,26 @@ fn train_with_cv_keeps_the_metrics_and_predict_writes_scores() {
     assert_eq!(m.header.training.rows, 120);
     let out = dir.path().join("p.csv");
     ok(
-        &engage([OsStr::new("predict"), "--model".as_ref(), model.as_os_str(), "--input".as_ref(), csv.as_os_str(), "--out".as_ref(), out.as_os_str()]),
+        &engage([
+            OsStr::new("predict"),
+            "--model".as_ref(),
+            model.as_os_str(),
+            "--input".as_ref(),
+            csv.as_os_str(),
+            "--out".as_ref(),
+            out.as_os_str(),
+        ]),
         "predict",
     );
     let p = Table::read(&out).unwrap();
-    for c in ["session", "label", "predicted", "score_x", "score_y", "score_z"] {
+    for c in [
+        "session",
+        "label",
+        "predicted",
+        "score_x",
+        "score_y",
+        "score_z",
+    ] {
         assert!(p.column(c).is_ok(), "column {c}");
     }
     let (truth, pred) = (p.texts("label").unwrap(), p.texts("predicted").unwrap());
@@ -313,7 +450,15 @@ fn train_with_cv_keeps_the_metrics_and_predict_writes_scores() {
     let mut bytes = std::fs::read(&model).unwrap();
     bytes[8] = 9;
     std::fs::write(&model, bytes).unwrap();
-    let o = engage([OsStr::new("predict"), "--model".as_ref(), model.as_os_str(), "--input".as_ref(), csv.as_os_str(), "--out".as_ref(), out.as_os_str()]);
+    let o = engage([
+        OsStr::new("predict"),
+        "--model".as_ref(),
+        model.as_os_str(),
+        "--input".as_ref(),
+        csv.as_os_str(),
+        "--out".as_ref(),
+        out.as_os_str(),
+    ]);
     assert_eq!(o.status.code(), Some(1));
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("format version 9"), "{err}");

@@ -92,12 +92,29 @@ fn print_report(r: &DetectReport) {
         r.session, r.frames, r.duration_s, r.wall_seconds, r.realtime_factor, r.extract_seconds,
         r.latency.median_ms, r.latency.p99_ms
     );
-    let onsets: Vec<String> = r.onsets_nanos.iter().map(|&t| format!("{:.2}", secs(t, r))).collect();
-    println!("  will_interact onsets (s): {}", if onsets.is_empty() { "none".into() } else { onsets.join(" ") });
+    let onsets: Vec<String> = r
+        .onsets_nanos
+        .iter()
+        .map(|&t| format!("{:.2}", secs(t, r)))
+        .collect();
+    println!(
+        "  will_interact onsets (s): {}",
+        if onsets.is_empty() {
+            "none".into()
+        } else {
+            onsets.join(" ")
+        }
+    );
     for l in &r.touch_leads {
         match l.lead_s {
-            Some(s) => println!("  first touch at {:.2} s: announced {s:.2} s before", secs(l.first_touch_nanos, r)),
-            None => println!("  first touch at {:.2} s: not announced", secs(l.first_touch_nanos, r)),
+            Some(s) => println!(
+                "  first touch at {:.2} s: announced {s:.2} s before",
+                secs(l.first_touch_nanos, r)
+            ),
+            None => println!(
+                "  first touch at {:.2} s: not announced",
+                secs(l.first_touch_nanos, r)
+            ),
         }
     }
     if let Some(e) = &r.evaluation {

@@ -127,7 +127,10 @@ pub fn run(ctx: &Context, args: TrainArgs) -> anyhow::Result<Outcome> {
     let p = plan(&args)?;
     let table = Table::read(&p.input)?;
     let table = model::session_rows(&table, &args.sessions)?;
-    let grouped = matches!(p.folds.kind, FoldKind::GroupKfold | FoldKind::LeaveOneGroupOut);
+    let grouped = matches!(
+        p.folds.kind,
+        FoldKind::GroupKfold | FoldKind::LeaveOneGroupOut
+    );
     let data = Dataset::from_table(
         &table,
         &p.class,
@@ -141,7 +144,12 @@ pub fn run(ctx: &Context, args: TrainArgs) -> anyhow::Result<Outcome> {
             .with_context(|| format!("reading {}", p.input.display()))?,
         sessions: args.sessions.clone(),
         class_column: p.class.clone(),
-        labels: if p.labels == LabelMap::Three { "three" } else { "five" }.into(),
+        labels: if p.labels == LabelMap::Three {
+            "three"
+        } else {
+            "five"
+        }
+        .into(),
         feature_set: p.feature_set.clone(),
         table_catalogue_hash: table.metadata.get("catalogue_hash").cloned(),
         ..Default::default()

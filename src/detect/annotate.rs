@@ -145,7 +145,10 @@ impl<'a> Annotator<'a> {
             .zip(d.scores)
             .map(|(k, s)| (k.clone(), format!("{s:.6}")))
             .collect();
-        values.push(("detection".into(), if d.active { "on" } else { "off" }.into()));
+        values.push((
+            "detection".into(),
+            if d.active { "on" } else { "off" }.into(),
+        ));
         values.push(("onset".into(), d.onset.to_string()));
         self.out.write(
             PREDICTION,

@@ -51,7 +51,9 @@ pub enum DetectError {
     },
     #[error("{0}")]
     Frames(String),
-    #[error("the model has no will_interact class (classes: {0}): it cannot anticipate interactions")]
+    #[error(
+        "the model has no will_interact class (classes: {0}): it cannot anticipate interactions"
+    )]
     NoWillInteract(String),
 }
 
@@ -154,12 +156,18 @@ pub fn detect(
         .ok_or_else(|| DetectError::NoWillInteract(classes.join(", ")))?;
     let cat = catalogue();
     let feat_idx = model.feature_indices(
-        &cat.names().iter().map(|s| s.to_string()).collect::<Vec<_>>(),
+        &cat.names()
+            .iter()
+            .map(|s| s.to_string())
+            .collect::<Vec<_>>(),
         path,
     )?;
     let track_cols: Vec<usize> = crate::labels::track::REQUIRED_COLUMNS[1..]
         .iter()
-        .map(|c| cat.index_of(c).expect("label columns are catalogue features"))
+        .map(|c| {
+            cat.index_of(c)
+                .expect("label columns are catalogue features")
+        })
         .collect();
     let target_col = cat.index_of("cible_id");
     let is_mcap = std::fs::File::open(path)
@@ -178,13 +186,25 @@ pub fn detect(
         _ => None,
     };
     let meta = BTreeMap::from([
-        ("model_config_hash".to_string(), model.header.config_hash.clone()),
+        (
+            "model_config_hash".to_string(),
+            model.header.config_hash.clone(),
+        ),
         ("classes".to_string(), classes.join(",")),
         ("features".to_string(), model.header.features.join(",")),
-        ("smoothing".to_string(), serde_json::to_string(&opts.smoothing).unwrap_or_default()),
-        ("engage_version".to_string(), env!("CARGO_PKG_VERSION").to_string()),
+        (
+            "smoothing".to_string(),
+            serde_json::to_string(&opts.smoothing).unwrap_or_default(),
+        ),
+        (
+            "engage_version".to_string(),
+            env!("CARGO_PKG_VERSION").to_string(),
+        ),
     ]);
-    let stem = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+    let stem = path
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
     let mut annotator = match &opts.out {
         Some(out) => Some(Annotator::create(
             out,
@@ -238,7 +258,11 @@ pub fn detect(
         Ok(())
     })?;
     let annotated = annotator.map(|a| a.finish()).transpose()?;
-    let session = if replayed.session.is_empty() { stem } else { replayed.session.clone() };
+    let session = if replayed.session.is_empty() {
+        stem
+    } else {
+        replayed.session.clone()
+    };
     let (touches, notes_found) = touches_and_notes(path, opts)?;
     let eps = touch_episodes(&touches, &opts.labels).0;
     let touch_leads = eps
@@ -246,7 +270,9 @@ pub fn detect(
         .map(|e| online_lead(e.first_touch_nanos, &onsets, opts.max_lead_s))
         .collect();
     let evaluation = match notes_found {
-        Some((notes, from)) => Some(evaluate(&session, &kept, &touches, &notes, from, model, opts)?),
+        Some((notes, from)) => Some(evaluate(
+            &session, &kept, &touches, &notes, from, model, opts,
+        )?),
         None => None,
     };
     if let Some(p) = &opts.predictions {
@@ -335,13 +361,18 @@ fn touches_and_notes(
         .then_some((rec.session.start_nanos, rec.session.end_nanos));
     // the corpus layout `engage label` reads: DIR/recordings/S.mcap and DIR/notes/S.csv
     let beside = path.parent().and_then(Path::parent).map(|d| {
-        d.join("notes")
-            .join(format!("{}.csv", path.file_stem().unwrap_or_default().to_string_lossy()))
+        d.join("notes").join(format!(
+            "{}.csv",
+            path.file_stem().unwrap_or_default().to_string_lossy()
+        ))
     });
     let file = opts.notes.clone().or(beside.filter(|p| p.exists()));
     let notes = match file {
         Some(f) => Some((notes::read_file(&f, span)?, f.display().to_string())),
-        None => rec.notes().transpose()?.map(|n| (n, "recording".to_string())),
+        None => rec
+            .notes()
+            .transpose()?
+            .map(|n| (n, "recording".to_string())),
     };
     Ok((touches, notes))
 }
@@ -359,7 +390,10 @@ fn evaluate(
     let n = kept.times.len();
     frames.push("session", Column::Str(vec![session.to_string(); n]));
     frames.push("time_nanos", Column::Int(kept.times.clone()));
-    for (name, col) in crate::labels::track::REQUIRED_COLUMNS[1..].iter().zip(&kept.track) {
+    for (name, col) in crate::labels::track::REQUIRED_COLUMNS[1..]
+        .iter()
+        .zip(&kept.track)
+    {
         frames.push(name, Column::Num(col.clone()));
     }
     let labels = label_session(&frames, touches, notes, &opts.labels)?;
@@ -368,9 +402,19 @@ fn evaluate(
     let truth: Vec<usize> = labels
         .labels
         .iter()
-        .map(|l| classes.iter().position(|c| c == l.as_str()).unwrap_or(usize::MAX))
+        .map(|l| {
+            classes
+                .iter()
+                .position(|c| c == l.as_str())
+                .unwrap_or(usize::MAX)
+        })
         .collect();
-    let idx = |l: Label| classes.iter().position(|c| c == l.as_str()).unwrap_or(usize::MAX - 1);
+    let idx = |l: Label| {
+        classes
+            .iter()
+            .position(|c| c == l.as_str())
+            .unwrap_or(usize::MAX - 1)
+    };
     let report = anticipation(
         &kept.times,
         &vec![session.to_string(); n],
@@ -415,8 +459,12 @@ fn write_predictions(
         "detection",
         Column::Int(kept.active.iter().map(|&a| i64::from(a)).collect()),
     );
-    t.metadata.insert("model_config_hash".into(), model.header.config_hash.clone());
-    if path.extension().is_some_and(|e| e.eq_ignore_ascii_case("csv")) {
+    t.metadata
+        .insert("model_config_hash".into(), model.header.config_hash.clone());
+    if path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("csv"))
+    {
         t.write_csv(path)?;
     } else {
         t.write_parquet(path)?;

@@ -76,11 +76,7 @@ pub fn replay(
         })?;
     }
     Ok(Replayed {
-        session: table
-            .metadata
-            .get("session")
-            .cloned()
-            .unwrap_or_default(),
+        session: table.metadata.get("session").cloned().unwrap_or_default(),
         frames: times.len(),
         extractors,
         extract_seconds,

@@ -164,7 +164,10 @@ mod tests {
         let hy = Smoothing::Hysteresis { on: 2, off: 2 };
         assert_eq!(run(hy, "ww.w..w"), "-Oaaa--");
         assert_eq!("k-of-n:2:3".parse::<Smoothing>().unwrap(), kn);
-        assert_eq!("consecutive:5".parse::<Smoothing>().unwrap(), Smoothing::default());
+        assert_eq!(
+            "consecutive:5".parse::<Smoothing>().unwrap(),
+            Smoothing::default()
+        );
         assert!("k-of-n:4:3".parse::<Smoothing>().is_err());
         assert!("hysteresis:0:2".parse::<Smoothing>().is_err());
         assert!("majority".parse::<Smoothing>().is_err());

@@ -415,10 +415,18 @@ impl MlpModel {
         }
         for (i, (inp, out, w, b)) in layers.iter().enumerate() {
             if w.len() != inp * out || b.len() != *out || *inp == 0 || *out == 0 {
-                return Err(bad("mlp.layers", i, "weights and biases do not match the layer size"));
+                return Err(bad(
+                    "mlp.layers",
+                    i,
+                    "weights and biases do not match the layer size",
+                ));
             }
             if i > 0 && layers[i - 1].1 != *inp {
-                return Err(bad("mlp.layers", i, "inputs differ from the previous layer's outputs"));
+                return Err(bad(
+                    "mlp.layers",
+                    i,
+                    "inputs differ from the previous layer's outputs",
+                ));
             }
         }
         Ok(Self {

@@ -164,7 +164,12 @@ fn hex(d: &[u8]) -> String {
 }
 
 /// SHA-256 of the training configuration as canonical JSON.
-pub fn config_hash(spec: &ModelSpec, features: &[String], classes: &[String], t: &TrainingInfo) -> String {
+pub fn config_hash(
+    spec: &ModelSpec,
+    features: &[String],
+    classes: &[String],
+    t: &TrainingInfo,
+) -> String {
     use sha2::{Digest, Sha256};
     let v = serde_json::json!({
         "spec": spec,
@@ -214,12 +219,18 @@ pub fn session_rows(
                 format!(
                     "{} has no such session (sessions: {})",
                     table.source.display(),
-                    known.iter().map(|s| s.as_str()).collect::<Vec<_>>().join(", ")
+                    known
+                        .iter()
+                        .map(|s| s.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
                 ),
             ));
         }
     }
-    let keep: Vec<usize> = (0..have.len()).filter(|&i| sessions.contains(&have[i])).collect();
+    let keep: Vec<usize> = (0..have.len())
+        .filter(|&i| sessions.contains(&have[i]))
+        .collect();
     let mut out = crate::table::Table {
         metadata: table.metadata.clone(),
         source: table.source.clone(),
@@ -238,7 +249,11 @@ pub fn session_rows(
 
 /// Trains `spec` on every row of `data`, as a cross-validation fold trains on its training
 /// rows: the scaler fitted on those rows, then the classifier on the scaled rows.
-pub fn fit(data: &Dataset, spec: &ModelSpec, training: TrainingInfo) -> Result<TrainedModel, LearnError> {
+pub fn fit(
+    data: &Dataset,
+    spec: &ModelSpec,
+    training: TrainingInfo,
+) -> Result<TrainedModel, LearnError> {
     spec.check()?;
     let d = data.n_cols;
     let mut x = data.x.clone();
@@ -246,7 +261,14 @@ pub fn fit(data: &Dataset, spec: &ModelSpec, training: TrainingInfo) -> Result<T
     let scaler = Scaler::fit(scale, &x, d);
     scaler.apply(&mut x);
     let fitted = match spec {
-        ModelSpec::Svm(p) => Fitted::Svm(svm::train(&x, d, &data.y, data.n_classes(), &data.classes, p)?),
+        ModelSpec::Svm(p) => Fitted::Svm(svm::train(
+            &x,
+            d,
+            &data.y,
+            data.n_classes(),
+            &data.classes,
+            p,
+        )?),
         ModelSpec::Mlp(p) => Fitted::Mlp(mlp::train(&x, d, &data.y, data.n_classes(), p)?),
     };
     let training = TrainingInfo {
@@ -284,7 +306,11 @@ fn shape_of(f: &Fitted) -> Shape {
                 KernelFn::Linear => "linear".into(),
             },
             n_support: m.sv.len(),
-            pairs: m.pairs.iter().map(|p| (p.first, p.second, p.coef.len())).collect(),
+            pairs: m
+                .pairs
+                .iter()
+                .map(|p| (p.first, p.second, p.coef.len()))
+                .collect(),
         },
         Fitted::Mlp(m) => Shape::Mlp {
             layers: m.layers().iter().map(|l| (l.0, l.1)).collect(),
@@ -346,11 +372,14 @@ impl TrainedModel {
             .features
             .iter()
             .map(|f| {
-                names.iter().position(|n| n == f).ok_or_else(|| ModelError::MissingFeature {
-                    path: path.to_path_buf(),
-                    column: f.clone(),
-                    features: self.header.features.join(", "),
-                })
+                names
+                    .iter()
+                    .position(|n| n == f)
+                    .ok_or_else(|| ModelError::MissingFeature {
+                        path: path.to_path_buf(),
+                        column: f.clone(),
+                        features: self.header.features.join(", "),
+                    })
             })
             .collect()
     }
@@ -385,13 +414,20 @@ impl TrainedModel {
 
     /// Predictions for every row of `table`: its `session`, `time_nanos` and class columns
     /// when present, then `predicted` and one `score_<class>` column per class.
-    pub fn predict_table(&self, table: &crate::table::Table) -> Result<crate::table::Table, ModelError> {
+    pub fn predict_table(
+        &self,
+        table: &crate::table::Table,
+    ) -> Result<crate::table::Table, ModelError> {
         use crate::table::{Column, Table};
         let x = self.table_matrix(table)?;
         let n = table.n_rows();
         let (classes, scores) = self.predict(&x, n);
         let mut out = Table::new();
-        let keep = ["session", "time_nanos", self.header.training.class_column.as_str()];
+        let keep = [
+            "session",
+            "time_nanos",
+            self.header.training.class_column.as_str(),
+        ];
         for (name, col) in table.names.iter().zip(&table.columns) {
             if keep.contains(&name.as_str()) {
                 out.push(name, col.clone());
@@ -399,7 +435,12 @@ impl TrainedModel {
         }
         out.push(
             "predicted",
-            Column::Str(classes.iter().map(|&c| self.header.classes[c].clone()).collect()),
+            Column::Str(
+                classes
+                    .iter()
+                    .map(|&c| self.header.classes[c].clone())
+                    .collect(),
+            ),
         );
         let nc = self.n_classes();
         for (c, name) in self.header.classes.iter().enumerate() {
@@ -408,9 +449,12 @@ impl TrainedModel {
                 Column::Num((0..n).map(|i| scores[i * nc + c]).collect()),
             );
         }
-        out.metadata.insert("engage_version".into(), env!("CARGO_PKG_VERSION").into());
-        out.metadata.insert("model_config_hash".into(), self.header.config_hash.clone());
-        out.metadata.insert("catalogue_hash".into(), self.header.catalogue_hash.clone());
+        out.metadata
+            .insert("engage_version".into(), env!("CARGO_PKG_VERSION").into());
+        out.metadata
+            .insert("model_config_hash".into(), self.header.config_hash.clone());
+        out.metadata
+            .insert("catalogue_hash".into(), self.header.catalogue_hash.clone());
         Ok(out)
     }
 
@@ -436,7 +480,8 @@ impl TrainedModel {
         let mut payload = Vec::new();
         let mut f64s = |name: &str, v: &[f64], payload: &mut Vec<u8>| {
             arrays.push(entry(name, "f64", v.len()));
-            v.iter().for_each(|x| payload.extend_from_slice(&x.to_le_bytes()));
+            v.iter()
+                .for_each(|x| payload.extend_from_slice(&x.to_le_bytes()));
         };
         f64s("scaler.offset", &self.scaler.offset, &mut payload);
         f64s("scaler.scale", &self.scaler.scale, &mut payload);
@@ -450,21 +495,25 @@ impl TrainedModel {
                 push_f32(&mut arrays, &mut payload, "svm.support_vectors", &m.sv.x);
                 let rho: Vec<f64> = m.pairs.iter().map(|p| p.rho).collect();
                 arrays.push(entry("svm.rho", "f64", rho.len()));
-                rho.iter().for_each(|x| payload.extend_from_slice(&x.to_le_bytes()));
+                rho.iter()
+                    .for_each(|x| payload.extend_from_slice(&x.to_le_bytes()));
                 for (i, p) in m.pairs.iter().enumerate() {
                     let idx: Vec<u32> = p.coef.iter().map(|c| c.0 as u32).collect();
                     let a: Vec<f32> = p.coef.iter().map(|c| c.1).collect();
                     arrays.push(entry(&format!("svm.pair{i}.sv_index"), "u32", idx.len()));
-                    idx.iter().for_each(|x| payload.extend_from_slice(&x.to_le_bytes()));
+                    idx.iter()
+                        .for_each(|x| payload.extend_from_slice(&x.to_le_bytes()));
                     push_f32(&mut arrays, &mut payload, &format!("svm.pair{i}.coef"), &a);
                 }
             }
             Fitted::Mlp(m) => {
                 for (i, (_, _, w, b)) in m.layers().into_iter().enumerate() {
                     arrays.push(entry(&format!("mlp.layer{i}.weights"), "f64", w.len()));
-                    w.iter().for_each(|x| payload.extend_from_slice(&x.to_le_bytes()));
+                    w.iter()
+                        .for_each(|x| payload.extend_from_slice(&x.to_le_bytes()));
                     arrays.push(entry(&format!("mlp.layer{i}.biases"), "f64", b.len()));
-                    b.iter().for_each(|x| payload.extend_from_slice(&x.to_le_bytes()));
+                    b.iter()
+                        .for_each(|x| payload.extend_from_slice(&x.to_le_bytes()));
                 }
             }
         }
@@ -510,7 +559,9 @@ impl TrainedModel {
             });
         }
         let hlen = u64::from_le_bytes(bytes[12..20].try_into().expect("8 bytes")) as usize;
-        let body = bytes.get(20..20usize.saturating_add(hlen)).ok_or_else(|| bad(format!("the header of {hlen} bytes is cut short")))?;
+        let body = bytes
+            .get(20..20usize.saturating_add(hlen))
+            .ok_or_else(|| bad(format!("the header of {hlen} bytes is cut short")))?;
         let header: ModelHeader =
             serde_json::from_slice(body).map_err(|e| bad(format!("header: {e}")))?;
         let mut p = Payload {
@@ -525,7 +576,10 @@ impl TrainedModel {
         };
         let d = header.features.len();
         if scaler.offset.len() != d || scaler.scale.len() != d {
-            return Err(bad(format!("the scaler has {} columns for {d} features", scaler.offset.len())));
+            return Err(bad(format!(
+                "the scaler has {} columns for {d} features",
+                scaler.offset.len()
+            )));
         }
         let fitted = match &header.shape {
             Shape::Svm { kernel, pairs, .. } => {
@@ -542,7 +596,10 @@ impl TrainedModel {
             }
         };
         if p.pos != p.data.len() {
-            return Err(bad(format!("{} bytes after the last array", p.data.len() - p.pos)));
+            return Err(bad(format!(
+                "{} bytes after the last array",
+                p.data.len() - p.pos
+            )));
         }
         Ok(Self {
             header,
@@ -562,7 +619,8 @@ fn entry(name: &str, dtype: &str, len: usize) -> ArrayEntry {
 
 fn push_f32(arrays: &mut Vec<ArrayEntry>, payload: &mut Vec<u8>, name: &str, v: &[f32]) {
     arrays.push(entry(name, "f32", v.len()));
-    v.iter().for_each(|x| payload.extend_from_slice(&x.to_le_bytes()));
+    v.iter()
+        .for_each(|x| payload.extend_from_slice(&x.to_le_bytes()));
 }
 
 fn read_svm(
@@ -580,19 +638,32 @@ fn read_svm(
     };
     let sv = p.f32s("svm.support_vectors")?;
     if d == 0 || sv.len() % d != 0 {
-        return Err(format!("{} support-vector values are not rows of {d}", sv.len()));
+        return Err(format!(
+            "{} support-vector values are not rows of {d}",
+            sv.len()
+        ));
     }
     let n_sv = sv.len() / d;
     let rho = p.f64s("svm.rho")?;
     if rho.len() != pairs.len() {
-        return Err(format!("{} rho values for {} pairs", rho.len(), pairs.len()));
+        return Err(format!(
+            "{} rho values for {} pairs",
+            rho.len(),
+            pairs.len()
+        ));
     }
     let mut out = Vec::with_capacity(pairs.len());
     for (i, &(first, second, _)) in pairs.iter().enumerate() {
         let idx = p.u32s(&format!("svm.pair{i}.sv_index"))?;
         let a = p.f32s(&format!("svm.pair{i}.coef"))?;
-        if idx.len() != a.len() || idx.iter().any(|&s| s as usize >= n_sv) || first >= n_classes || second >= n_classes {
-            return Err(format!("pair {i} refers to support vectors or classes it does not have"));
+        if idx.len() != a.len()
+            || idx.iter().any(|&s| s as usize >= n_sv)
+            || first >= n_classes
+            || second >= n_classes
+        {
+            return Err(format!(
+                "pair {i} refers to support vectors or classes it does not have"
+            ));
         }
         out.push(PairModel {
             first,
@@ -625,7 +696,10 @@ impl Payload<'_> {
             .get(self.next)
             .ok_or_else(|| format!("array {name} is missing"))?;
         if e.name != name || e.dtype != dtype {
-            return Err(format!("expected array {name} ({dtype}), found {} ({})", e.name, e.dtype));
+            return Err(format!(
+                "expected array {name} ({dtype}), found {} ({})",
+                e.name, e.dtype
+            ));
         }
         self.next += 1;
         let n = e.len.checked_mul(width).ok_or("array too long")?;

@@ -62,7 +62,12 @@ fn mlp_written_and_read_back_predicts_the_same_bits() {
 #[test]
 fn a_newer_format_or_another_file_is_a_clear_error() {
     let d = data();
-    let m = fit(&d, &ModelSpec::Svm(SvmParams::default()), TrainingInfo::default()).unwrap();
+    let m = fit(
+        &d,
+        &ModelSpec::Svm(SvmParams::default()),
+        TrainingInfo::default(),
+    )
+    .unwrap();
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("m.engage-model");
     m.write(&path).unwrap();
@@ -70,7 +75,10 @@ fn a_newer_format_or_another_file_is_a_clear_error() {
     bytes[8..12].copy_from_slice(&(FORMAT_VERSION + 1).to_le_bytes());
     std::fs::write(&path, &bytes).unwrap();
     let e = TrainedModel::read(&path).unwrap_err().to_string();
-    assert!(e.contains("format version 2") && e.contains("m.engage-model"), "{e}");
+    assert!(
+        e.contains("format version 2") && e.contains("m.engage-model"),
+        "{e}"
+    );
     std::fs::write(&path, b"name,value\n").unwrap();
     let e = TrainedModel::read(&path).unwrap_err().to_string();
     assert!(e.contains("not an engage model"), "{e}");
@@ -85,7 +93,12 @@ fn a_newer_format_or_another_file_is_a_clear_error() {
 fn tables_without_a_feature_or_from_another_catalogue_are_refused() {
     use crate::table::{Column, Table};
     let d = data();
-    let m = fit(&d, &ModelSpec::Svm(SvmParams::default()), TrainingInfo::default()).unwrap();
+    let m = fit(
+        &d,
+        &ModelSpec::Svm(SvmParams::default()),
+        TrainingInfo::default(),
+    )
+    .unwrap();
     let mut t = Table::new();
     for j in 0..3 {
         t.push(&format!("f{j}"), Column::Num(vec![0.0; 2]));

@@ -59,14 +59,20 @@ impl RosMessage for MarkerArray {
             "Marker[] markers\n",
             &[
                 ("visualization_msgs/Marker", MARKER_DEF),
-                ("visualization_msgs/MeshFile", "string filename\nuint8[] data\n"),
+                (
+                    "visualization_msgs/MeshFile",
+                    "string filename\nuint8[] data\n",
+                ),
                 ("visualization_msgs/UVCoordinate", "float32 u\nfloat32 v\n"),
                 (
                     "sensor_msgs/CompressedImage",
                     "std_msgs/Header header\nstring format\nuint8[] data\n",
                 ),
                 ("builtin_interfaces/Duration", "int32 sec\nuint32 nanosec\n"),
-                ("std_msgs/ColorRGBA", "float32 r\nfloat32 g\nfloat32 b\nfloat32 a\n"),
+                (
+                    "std_msgs/ColorRGBA",
+                    "float32 r\nfloat32 g\nfloat32 b\nfloat32 a\n",
+                ),
                 ("geometry_msgs/Vector3", "float64 x\nfloat64 y\nfloat64 z\n"),
                 (
                     "geometry_msgs/Pose",
