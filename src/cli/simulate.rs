@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use anyhow::Context as _;
 use clap::Args;
-use engage::simulate::{self, Overrides, SimConfig};
+use engage::simulate::{self, Overrides, Profile, SimConfig};
 
 use super::{Context, Outcome};
 
@@ -32,6 +32,17 @@ pub struct SimulateArgs {
     /// Do not write RGB frames (overrides the config).
     #[arg(long)]
     pub no_rgb: bool,
+    /// World profile, replacing the config's: `realistic` or `clean`.
+    #[arg(long, value_parser = parse_profile)]
+    pub profile: Option<Profile>,
+}
+
+fn parse_profile(s: &str) -> Result<Profile, String> {
+    match s {
+        "clean" => Ok(Profile::Clean),
+        "realistic" => Ok(Profile::Realistic),
+        _ => Err(format!("{s:?} is not `clean` or `realistic`")),
+    }
 }
 
 pub fn run(ctx: &Context, args: SimulateArgs) -> anyhow::Result<Outcome> {
@@ -48,6 +59,7 @@ pub fn run(ctx: &Context, args: SimulateArgs) -> anyhow::Result<Outcome> {
         minutes: args.minutes,
         seed: args.seed,
         rgb,
+        profile: args.profile,
     }
     .apply(&cfg)?;
     let pb = ctx.progress(0, "simulate");
@@ -64,12 +76,14 @@ pub fn run(ctx: &Context, args: SimulateArgs) -> anyhow::Result<Outcome> {
     })?;
     pb.finish_and_clear();
     println!(
-        "{} sessions, {} participants, {} interactions, {} frames ({:.0} s), recordings {:.1} MB -> {}",
+        "{} world: {} sessions, {} participants, {} interactions, {} frames ({:.0} s), {:.1} % with a skeleton, recordings {:.1} MB -> {}",
+        summary.profile,
         summary.sessions.len(),
         summary.participants,
         summary.interactions,
         summary.frames,
         summary.duration_s,
+        100.0 * summary.frames_with_skeleton as f64 / summary.frames.max(1) as f64,
         summary.recording_bytes as f64 / 1e6,
         args.out.display()
     );

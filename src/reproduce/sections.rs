@@ -26,8 +26,8 @@ pub fn preamble(
     ));
     match simulated {
         Some((path, sim)) => s.push_str(&format!(
-            "**The corpus is simulated.** The paper's 300 GB corpus is not available; `engage simulate` built a corpus in the same recording format from `{}` (seed {}): {} sessions, {} participants, {} interactions, {} frames ({}). Recordings, notes and ground truth are in `{}`. The extractors and the labeling read only the recordings and the notes, never the ground truth. The numbers below therefore test the method and the tool, not the paper's data: where they differ from the paper's, the simulated world is the first suspect.\n\n",
-            path.display(), sim.seed, sim.sessions.len(), sim.participants, sim.interactions, sim.frames, hms(sim.duration_s), corpus_dir.display()
+            "**The corpus is simulated.** The paper's 300 GB corpus is not available; `engage simulate` built a corpus in the same recording format from `{}` (seed {}, world profile `{}`): {} sessions, {} participants, {} interactions, {} frames ({}); {:.1} % of the frames have a tracked skeleton (the paper: \"more than 70 % of the frames have no information about a skeleton\"). Recordings, notes and ground truth are in `{}`. The extractors and the labeling read only the recordings and the notes, never the ground truth. The numbers below therefore test the method and the tool, not the paper's data: where they differ from the paper's, the simulated world is the first suspect.\n\n",
+            path.display(), sim.seed, sim.profile, sim.sessions.len(), sim.participants, sim.interactions, sim.frames, hms(sim.duration_s), 100.0 * sim.frames_with_skeleton as f64 / sim.frames.max(1) as f64, corpus_dir.display()
         )),
         None if corpus_dir.join("truth").is_dir() => s.push_str(&format!(
             "**The corpus is simulated.** `{}` ({} recordings) was written by `engage simulate` (its ground truth is in `truth/`, which neither the extractors nor the labeling read). The numbers test the method and the tool, not the paper's data: where they differ from the paper's, the simulated world is the first suspect.\n\n",

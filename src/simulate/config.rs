@@ -10,12 +10,36 @@ use super::SimError;
 /// Length of one laser scan period (the corpus frame), nanoseconds.
 pub const FRAME_NANOS: i64 = 80_000_000;
 
+/// Which world the sensors observe (`corpus-schema/simulation.md`, "Profiles").
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Profile {
+    /// The plain world: ideal laser returns with Gaussian noise, a Kinect that tracks anyone
+    /// in its view and range. Kept to tell the extractors' errors from the world's.
+    Clean,
+    /// The harder world of real sensors: laser mixed pixels, range-dependent noise and dark
+    /// clothing; a Kinect that is slow to acquire and loses side-on, seated and near people.
+    #[default]
+    Realistic,
+}
+
+impl Profile {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Profile::Clean => "clean",
+            Profile::Realistic => "realistic",
+        }
+    }
+}
+
 /// Everything `engage simulate` needs.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct SimConfig {
     /// Seed of the whole corpus; session `i` uses a stream derived from (seed, i). Default 2015.
     pub seed: u64,
+    /// `realistic` (default) or `clean`.
+    pub profile: Profile,
     pub plan: PlanParams,
     pub sensors: SensorParams,
 }
@@ -24,6 +48,7 @@ impl Default for SimConfig {
     fn default() -> Self {
         Self {
             seed: 2015,
+            profile: Profile::default(),
             plan: PlanParams::default(),
             sensors: SensorParams::default(),
         }

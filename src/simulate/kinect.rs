@@ -3,13 +3,18 @@
 //! occluded or hidden by the table), joint noise growing with depth, noisy feet near the
 //! robot, tracking that takes a moment to acquire and is lost when too close, out of view or
 //! occluded. Joints are reported in the Kinect SDK frame.
+//!
+//! In the `realistic` profile the tracker is harder to please, as the paper describes its
+//! Kinect ("more than 70 % of the frames have no information about a skeleton"): it takes
+//! longer to acquire, drops anyone closer than its 0.8 m near limit at once, and does not
+//! acquire or keep people who are side-on to it or seated (see [`REALISTIC`]).
 
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
 
-use super::config::SensorParams;
-use super::motion::{joints, BodyState};
+use super::config::{Profile, SensorParams};
+use super::motion::{joints, BodyState, TORSO};
 use super::plan::SEC;
 use crate::recording::msgs::{
     body_state, joint, joint_state, ros_to_kinect_sdk, Body, Joint, KINECT_JOINTS,
@@ -19,6 +24,49 @@ pub const HFOV_DEG: f64 = 57.0;
 pub const VFOV_DEG: f64 = 43.0;
 pub const NEAR_M: f64 = 0.8;
 pub const FAR_M: f64 = 4.0;
+
+/// What the tracker tolerates, per profile.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TrackerRules {
+    /// Time a person must stay trackable before a skeleton appears, nanoseconds.
+    pub acquire_nanos: i64,
+    /// A track is dropped at once below this depth, metres.
+    pub drop_depth_m: f64,
+    /// Largest angle between the torso's facing and the line to the Kinect (or its
+    /// opposite) at which a person is trackable, radians; beyond it they are side-on.
+    pub max_side_rad: f64,
+    /// Whether seated people are trackable.
+    pub seated: bool,
+}
+
+/// The `clean` tracker: acquired after 0.5 s in view, dropped under 0.7 m, any facing,
+/// seated people tracked.
+pub const CLEAN: TrackerRules = TrackerRules {
+    acquire_nanos: SEC / 2,
+    drop_depth_m: NEAR_M - 0.1,
+    max_side_rad: std::f64::consts::FRAC_PI_2,
+    seated: true,
+};
+
+/// The `realistic` tracker. Its numbers are guesses stated in `corpus-schema/simulation.md`:
+/// the SDK's default (standing) mode needs a whole, upright, roughly frontal body; its
+/// depth range starts at 0.8 m (Kinect for Windows SDK 1.x documentation, default range
+/// 0.8–4 m); acquisition takes about a second of the body in a trackable pose.
+pub const REALISTIC: TrackerRules = TrackerRules {
+    acquire_nanos: SEC,
+    drop_depth_m: NEAR_M,
+    max_side_rad: 1.05, // 60 degrees
+    seated: false,
+};
+
+impl TrackerRules {
+    pub fn of(profile: Profile) -> Self {
+        match profile {
+            Profile::Clean => CLEAN,
+            Profile::Realistic => REALISTIC,
+        }
+    }
+}
 
 /// A robot-frame point in the Kinect SDK frame (Kinect at `origin`, looking along +x).
 pub fn to_sdk(origin: [f64; 3], p: [f64; 3]) -> [f64; 3] {
@@ -34,6 +82,9 @@ pub struct View {
     pub in_view: bool,
     pub occluded: bool,
     pub depth: f64,
+    /// Angle between the torso's facing and the line to the Kinect, folded to 0..90
+    /// degrees (0: facing it or turned away, 90: side-on), radians.
+    pub side_rad: f64,
 }
 
 /// Sees each person (None when outside the world).
@@ -47,11 +98,14 @@ pub fn views(origin: [f64; 3], people: &[Option<(BodyState, f64)>]) -> Vec<Optio
             let s = sdk[joint::SPINE];
             let depth = s[2];
             let in_h = depth > 0.0 && s[0].atan2(depth).abs() < (HFOV_DEG / 2.0).to_radians();
+            let to_kinect = (origin[1] - b.pos[1]).atan2(origin[0] - b.pos[0]);
+            let off = super::world::wrap(b.yaw[TORSO] - to_kinect).abs();
             Some(View {
                 sdk,
                 in_view: in_h && (NEAR_M..=FAR_M).contains(&depth),
                 occluded: false,
                 depth,
+                side_rad: off.min(std::f64::consts::PI - off),
             })
         })
         .collect();
@@ -88,17 +142,30 @@ pub struct Tracker {
     next_id: u32,
     joint_noise: f64,
     inferred_noise: f64,
+    rules: TrackerRules,
 }
 
 impl Tracker {
-    pub fn new(n_people: usize, p: &SensorParams, rng: &mut ChaCha8Rng) -> Self {
+    pub fn new(
+        n_people: usize,
+        p: &SensorParams,
+        rules: TrackerRules,
+        rng: &mut ChaCha8Rng,
+    ) -> Self {
         Self {
             slots: Vec::new(),
             good_since: vec![None; n_people],
             next_id: rng.gen_range(1..1000),
             joint_noise: p.joint_noise_m,
             inferred_noise: p.inferred_noise_m,
+            rules,
         }
+    }
+
+    /// Whether the tracker could follow this person now (view, range, pose), occlusion
+    /// aside.
+    fn pose_ok(&self, v: &View, sitting: bool) -> bool {
+        v.in_view && v.side_rad <= self.rules.max_side_rad && (self.rules.seated || !sitting)
     }
 
     /// One depth frame at session time `t`: the tracked bodies (SDK frame, noisy) with the
@@ -110,21 +177,27 @@ impl Tracker {
         sitting: &[bool],
         rng: &mut ChaCha8Rng,
     ) -> Vec<(usize, Body)> {
-        let acquire = SEC / 2;
+        let acquire = self.rules.acquire_nanos;
         let grace = SEC * 3 / 10;
-        let trackable = |i: usize| views[i].as_ref().is_some_and(|v| v.in_view && !v.occluded);
         for i in 0..views.len() {
-            if trackable(i) {
+            let trackable = views[i]
+                .as_ref()
+                .is_some_and(|v| self.pose_ok(v, sitting[i]) && !v.occluded);
+            if trackable {
                 self.good_since[i].get_or_insert(t);
             } else {
                 self.good_since[i] = None;
             }
         }
         // Drop tracks that stayed bad too long (occlusion is tolerated for 1 s).
+        let (rules, me) = (self.rules, &*self);
+        let ok_now: Vec<bool> = (0..views.len())
+            .map(|i| views[i].as_ref().is_some_and(|v| me.pose_ok(v, sitting[i])))
+            .collect();
         self.slots.retain_mut(|tr| {
             let v = views[tr.person].as_ref();
-            let too_close = v.is_none_or(|v| v.depth < NEAR_M - 0.1);
-            let ok = v.is_some_and(|v| v.in_view);
+            let too_close = v.is_none_or(|v| v.depth < rules.drop_depth_m);
+            let ok = ok_now[tr.person];
             let occluded = v.is_some_and(|v| v.occluded);
             if ok && !occluded {
                 tr.bad_since = None;

@@ -1,6 +1,12 @@
 //! The laser range finder at 20 cm: 270 degree scans every 80 ms, ray-cast against walls,
 //! furniture legs and the participants' shins, with range noise, missing returns and the
 //! occlusions that follow from the geometry (a near shin hides a far one).
+//!
+//! The `realistic` profile adds what real scans of people show ([`Realism`]): noise that
+//! grows with range, mixed pixels at depth edges (a beam that grazes a shin returns a range
+//! between the shin and what lies behind it), and missing returns on dark, low-reflectance
+//! fabric that grow with range. Which people wear such clothes (and long coats or skirts
+//! that join the two legs into one outline) is decided in `session/scan.rs`.
 
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
@@ -8,6 +14,40 @@ use rand_distr::{Distribution, Normal};
 
 use super::config::SensorParams;
 use super::world::{ray_circle, ray_segment, Circle, World, P2};
+
+/// The `realistic` laser's effects. Every number is a guess stated in
+/// `corpus-schema/simulation.md` (the phenomena: Hebert & Krotkov 1992 for mixed pixels at
+/// edges; Hokuyo UTM-30LX and URG-04LX datasheets for range noise and for lower detection
+/// on dark surfaces; the exact rates are not published for fabric at shin height).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Realism {
+    /// Extra range noise per metre of range (standard deviation), metres per metre.
+    pub noise_per_m: f64,
+    /// Range jump between neighbouring beams that makes an edge, metres.
+    pub edge_jump_m: f64,
+    /// Chance that a beam on the near side of an edge returns a mixed range.
+    pub mixed_pixel: f64,
+    /// Missing-return chance on dark fabric: at 0 m, and added per metre of range.
+    pub dark_dropout_0: f64,
+    pub dark_dropout_per_m: f64,
+}
+
+/// The `realistic` profile's laser.
+pub const REALISTIC: Realism = Realism {
+    noise_per_m: 0.004,
+    edge_jump_m: 0.2,
+    mixed_pixel: 0.5,
+    dark_dropout_0: 0.05,
+    dark_dropout_per_m: 0.08,
+};
+
+/// Something the laser can hit besides the static scene.
+#[derive(Debug, Clone, Copy)]
+pub struct Target {
+    pub circle: Circle,
+    /// Dark, low-reflectance surface.
+    pub dark: bool,
+}
 
 /// A laser with its static background precomputed.
 #[derive(Debug, Clone)]
@@ -68,8 +108,15 @@ impl Laser {
 
     /// Noise-free ranges with the given shins in the scene.
     pub fn trace(&self, shins: &[Circle]) -> Vec<f64> {
+        let mut owner = vec![usize::MAX; self.background.len()];
+        self.trace_owned(shins, &mut owner)
+    }
+
+    /// [`Laser::trace`], also naming the shin each beam ends on (`usize::MAX`: the static
+    /// scene or nothing).
+    pub fn trace_owned(&self, shins: &[Circle], owner: &mut [usize]) -> Vec<f64> {
         let mut r = self.background.clone();
-        for c in shins {
+        for (k, c) in shins.iter().enumerate() {
             let dx = c.c[0] - self.origin[0];
             let dy = c.c[1] - self.origin[1];
             let d = (dx * dx + dy * dy).sqrt();
@@ -89,6 +136,7 @@ impl Laser {
                 if let Some(t) = ray_circle(self.origin, self.dir(i), c) {
                     if t < *ri {
                         *ri = t;
+                        owner[i] = k;
                     }
                 }
             }
@@ -107,6 +155,52 @@ impl Laser {
                 } else {
                     (t + normal.sample(rng)).max(self.range_min) as f32
                 }
+            })
+            .collect()
+    }
+
+    /// One measured scan of the `realistic` world: range-dependent noise, mixed pixels at
+    /// depth edges and dropouts on dark targets, besides the [`Laser::scan`] effects.
+    pub fn scan_realistic(
+        &self,
+        targets: &[Target],
+        re: &Realism,
+        rng: &mut ChaCha8Rng,
+    ) -> Vec<f32> {
+        let circles: Vec<Circle> = targets.iter().map(|t| t.circle).collect();
+        let mut owner = vec![usize::MAX; self.background.len()];
+        let truth = self.trace_owned(&circles, &mut owner);
+        let std = Normal::new(0.0, 1.0).expect("valid normal");
+        let n = truth.len();
+        (0..n)
+            .map(|i| {
+                let t = truth[i];
+                if !t.is_finite() || t > self.range_max || rng.gen_bool(self.dropout) {
+                    return f32::INFINITY;
+                }
+                let dark = owner[i] != usize::MAX && targets[owner[i]].dark;
+                let p_dark = (re.dark_dropout_0 + re.dark_dropout_per_m * t).min(0.9);
+                if dark && rng.gen_bool(p_dark) {
+                    return f32::INFINITY;
+                }
+                // the farther neighbour across an edge, when this beam is its near side
+                let behind = [i.wrapping_sub(1), i + 1]
+                    .into_iter()
+                    .filter(|&j| j < n)
+                    .map(|j| truth[j].min(self.range_max + 1.0))
+                    .filter(|&f| f - t > re.edge_jump_m)
+                    .fold(None, |m: Option<f64>, f| Some(m.map_or(f, |m| m.min(f))));
+                let mut r = t;
+                if let Some(far) = behind {
+                    if rng.gen_bool(re.mixed_pixel) {
+                        r = t + rng.gen::<f64>() * (far - t);
+                    }
+                }
+                if r > self.range_max {
+                    return f32::INFINITY;
+                }
+                let sd = self.noise + re.noise_per_m * r;
+                (r + sd * std.sample(rng)).max(self.range_min) as f32
             })
             .collect()
     }

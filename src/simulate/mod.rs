@@ -24,7 +24,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 use rayon::prelude::*;
 
-pub use config::{PlanParams, SensorParams, SimConfig, FRAME_NANOS};
+pub use config::{PlanParams, Profile, SensorParams, SimConfig, FRAME_NANOS};
 pub use plan::{CorpusPlan, SessionPlan};
 pub use session::SessionSummary;
 pub use world::World;
@@ -53,12 +53,16 @@ pub enum SimError {
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct SimSummary {
     pub seed: u64,
+    /// The world profile simulated (`clean` or `realistic`).
+    pub profile: String,
     pub sessions: Vec<SessionSummary>,
     pub participants: usize,
     pub interactions: usize,
     pub frames: u64,
     pub duration_s: f64,
     pub recording_bytes: u64,
+    /// Frames with at least one tracked skeleton (the paper: fewer than 30 %).
+    pub frames_with_skeleton: u64,
 }
 
 /// Options that narrow a config from the command line.
@@ -70,6 +74,8 @@ pub struct Overrides {
     pub minutes: Option<f64>,
     pub seed: Option<u64>,
     pub rgb: Option<bool>,
+    /// World profile (replaces `profile`).
+    pub profile: Option<Profile>,
 }
 
 impl Overrides {
@@ -84,6 +90,9 @@ impl Overrides {
         }
         if let Some(r) = self.rgb {
             c.sensors.rgb = r;
+        }
+        if let Some(p) = self.profile {
+            c.profile = p;
         }
         c.check().map_err(|detail| SimError::Config {
             path: PathBuf::from("<command line>"),
@@ -136,11 +145,13 @@ pub fn run(
     people.dedup();
     let summary = SimSummary {
         seed: cfg.seed,
+        profile: cfg.profile.as_str().to_string(),
         participants: people.len(),
         interactions: sessions.iter().map(|s| s.interactions).sum(),
         frames: sessions.iter().map(|s| s.frames).sum(),
         duration_s: sessions.iter().map(|s| s.duration_s).sum(),
         recording_bytes: sessions.iter().map(|s| s.recording_bytes).sum(),
+        frames_with_skeleton: sessions.iter().map(|s| s.frames_with_skeleton).sum(),
         sessions,
     };
     let json = serde_json::to_string_pretty(&summary).expect("summary serialises");

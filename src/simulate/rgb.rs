@@ -2,8 +2,8 @@
 //! horizontal view) that draws a textured room, the participants' bodies, and, when a
 //! participant faces the camera, a real face photograph (the public-domain NASA portrait of
 //! `assets/face.png`) scaled to the face's projected size with a brightness change, then adds
-//! the sensor's temporal noise. Each face is reported in the convention of a frontal-face
-//! detector's box (see [`SPRITE_FACE_BOX`]), with how much of it shows.
+//! the sensor's temporal noise. Each face's truth box comes from the head's geometry through
+//! the camera model ([`face_truth`]), never from what a detector finds on the picture.
 
 use std::sync::OnceLock;
 
@@ -19,12 +19,13 @@ use crate::recording::msgs::{joint, KINECT_JOINTS};
 pub const HFOV_DEG: f64 = 62.0;
 /// Largest head-yaw offset from the camera direction at which a face is drawn frontal.
 pub const FRONTAL_DEG: f64 = 25.0;
-/// Side of the face box on the portrait, as a fraction of the sprite side: the square a
-/// frontal-face detector (OpenCV's `haarcascade_frontalface_default`) draws on it, centred on
-/// the sprite, measured as 0.74..0.89 (mean 0.80) for sprites of 28 to 160 px. The sprite
-/// (`sensors.face_box_m` = 0.22 m) spans 3.6 inter-pupillary distances (26.5 of 96 px), so a
-/// 63 mm adult IPD makes it 0.23 m and the detector's box 0.18 m.
-pub const SPRITE_FACE_BOX: f64 = 0.80;
+/// Width of the face truth box, metres: the adult bizygomatic (cheekbone-to-cheekbone)
+/// breadth, about 0.13 m for women and 0.14 m for men (Farkas, *Anthropometry of the Head
+/// and Face*, 1994). The box is a square of that side in the face's plane.
+pub const FACE_WIDTH_M: f64 = 0.14;
+/// The face's centre lies this far in front of the Head joint (the head's centre), along
+/// the head's yaw: half a head length (glabella to back of the head, about 0.19 m, Farkas).
+pub const FACE_FORWARD_M: f64 = 0.095;
 /// Share of a face box that must show the person's own head for the face to count as in the
 /// frame (less: hidden behind someone nearer), and for it to count as frontal (less: a
 /// partly hidden face, which no frontal detector is expected to find).
@@ -98,6 +99,47 @@ impl Camera {
             )
         })
     }
+}
+
+/// The truth of a face: where the head's geometry puts it in the image.
+///
+/// Convention: the face is a square of side [`FACE_WIDTH_M`] facing along the head's yaw,
+/// centred [`FACE_FORWARD_M`] in front of the Head joint at the joint's height. Its box is
+/// the projection of that centre (pixel u right, v down) with side `f × FACE_WIDTH_M /
+/// depth` (the size it has seen face-on). `yaw_off_rad` is the angle between the head's
+/// facing and the line from the head to the camera; a face is frontal when it is within
+/// [`FRONTAL_DEG`]. `None` when the face centre is behind or too near the camera.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FaceGeometry {
+    pub u_px: f64,
+    pub v_px: f64,
+    pub depth_m: f64,
+    pub side_px: f64,
+    pub yaw_off_rad: f64,
+}
+
+impl FaceGeometry {
+    pub fn frontal(&self) -> bool {
+        self.yaw_off_rad.abs() < FRONTAL_DEG.to_radians()
+    }
+}
+
+/// The face of a head whose Head joint is at `head` (robot frame) with yaw `head_yaw`.
+pub fn face_truth(cam: &Camera, head: [f64; 3], head_yaw: f64) -> Option<FaceGeometry> {
+    let c = [
+        head[0] + FACE_FORWARD_M * head_yaw.cos(),
+        head[1] + FACE_FORWARD_M * head_yaw.sin(),
+        head[2],
+    ];
+    let (u, v, depth) = cam.project(c)?;
+    let to_cam = (cam.origin[1] - head[1]).atan2(cam.origin[0] - head[0]);
+    Some(FaceGeometry {
+        u_px: u,
+        v_px: v,
+        depth_m: depth,
+        side_px: cam.f * FACE_WIDTH_M / depth,
+        yaw_off_rad: wrap(head_yaw - to_cam),
+    })
 }
 
 /// A face in a frame: centre relative to the image centre (x right, y up), box side, frontal.
@@ -325,23 +367,24 @@ impl Renderer {
                 1.0,
             );
             let side = cam.f * self.face_box_m / head.2;
-            let to_cam =
-                (cam.origin[1] - j[joint::HEAD][1]).atan2(cam.origin[0] - j[joint::HEAD][0]);
-            let turned_to_cam = wrap(fig.body.yaw[HEAD] - to_cam).abs() < FRONTAL_DEG.to_radians();
-            if turned_to_cam {
-                let gain = rng.gen_range(0.75..1.2);
-                self.fill_ellipse(
-                    &mut img,
-                    (&mut owner, id),
-                    head.0,
-                    head.1 - side * 0.1,
-                    side * 0.5,
-                    side * 0.6,
-                    [70, 50, 35],
-                );
-                self.paste_face(&mut img, (&mut owner, id), head.0, head.1, side, gain);
-            } else {
-                self.fill_ellipse(
+            let geo = face_truth(cam, j[joint::HEAD], fig.body.yaw[HEAD]);
+            let turned_to_cam = geo.is_some_and(|g| g.frontal());
+            match geo.filter(|_| turned_to_cam) {
+                Some(g) => {
+                    let gain = rng.gen_range(0.75..1.2);
+                    let side = cam.f * self.face_box_m / g.depth_m;
+                    self.fill_ellipse(
+                        &mut img,
+                        (&mut owner, id),
+                        g.u_px,
+                        g.v_px - side * 0.1,
+                        side * 0.5,
+                        side * 0.6,
+                        [70, 50, 35],
+                    );
+                    self.paste_face(&mut img, (&mut owner, id), g.u_px, g.v_px, side, gain);
+                }
+                None => self.fill_ellipse(
                     &mut img,
                     (&mut owner, id),
                     head.0,
@@ -349,22 +392,23 @@ impl Renderer {
                     side * 0.45,
                     side * 0.55,
                     [60, 45, 30],
-                );
+                ),
             }
-            let inside = head.0 >= 0.0
-                && head.0 < cam.width as f64
-                && head.1 >= 0.0
-                && head.1 < cam.height as f64;
+            let Some(g) = geo else { continue };
+            let inside = g.u_px >= 0.0
+                && g.u_px < cam.width as f64
+                && g.v_px >= 0.0
+                && g.v_px < cam.height as f64;
             if inside {
                 faces.push((
                     i,
-                    head,
+                    (g.u_px, g.v_px, g.depth_m),
                     turned_to_cam,
                     Face {
                         person: fig.person,
-                        cx_px: head.0 - cam.width as f64 / 2.0,
-                        cy_px: cam.height as f64 / 2.0 - head.1,
-                        size_px: side * SPRITE_FACE_BOX,
+                        cx_px: g.u_px - cam.width as f64 / 2.0,
+                        cy_px: cam.height as f64 / 2.0 - g.v_px,
+                        size_px: g.side_px,
                         frontal: false,
                     },
                 ));

@@ -39,6 +39,8 @@ pub struct SessionSummary {
     pub duration_s: f64,
     pub interactions: usize,
     pub recording_bytes: u64,
+    /// Frames of 80 ms in which the Kinect tracked at least one skeleton.
+    pub frames_with_skeleton: u64,
 }
 
 /// What every stage reads: the config, the world, the plan and the session's clock.
@@ -139,6 +141,7 @@ pub fn simulate(
     tables::write_notes(out, plan, &abs_notes)?;
     let tdir = tables::truth_dir(out)?;
     let id = &plan.id;
+    let frames_with_skeleton = scan.frames_with_skeleton;
     scan.write_truth(&tdir, id)?;
     kinect.write_truth(&tdir, id)?;
     if let Some(r) = rgb {
@@ -155,6 +158,7 @@ pub fn simulate(
         duration_s: ctx.dur as f64 / 1e9,
         interactions: plan.episodes.len(),
         recording_bytes,
+        frames_with_skeleton,
     })
 }
 

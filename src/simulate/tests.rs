@@ -9,11 +9,11 @@ use super::audio::{
     add_delayed, fractional_filters, mic_delay, synth_utterance, RoomNoise, CHANNELS, MIC_X_M,
 };
 use super::config::SimConfig;
-use super::kinect::{views, Tracker};
+use super::kinect::{views, Tracker, TrackerRules, CLEAN, REALISTIC};
 use super::laser::Laser;
 use super::motion::BodyState;
 use super::plan::{Attention, SEC};
-use super::rgb::{Camera, Figure, Renderer};
+use super::rgb::{face_truth, Camera, Figure, Renderer};
 use super::truth::frame_labels;
 use super::world::{Circle, World};
 use crate::catalogue::Label;
@@ -90,7 +90,7 @@ fn a_person_outside_the_kinect_view_has_no_skeleton() {
         Some((standing([2.0, 0.0], std::f64::consts::PI), 1.75)),
         Some((standing([1.0, 1.73], -2.0), 1.75)),
     ];
-    let mut tracker = Tracker::new(2, &cfg.sensors, &mut rng);
+    let mut tracker = Tracker::new(2, &cfg.sensors, CLEAN, &mut rng);
     let mut seen = [0usize; 2];
     for k in 0..60 {
         let vs = views(world.kinect, &people);
@@ -135,21 +135,22 @@ fn a_face_pixel_size_falls_with_distance() {
         // Head at 0.93 * 1.75 m, camera at 1.10 m: above the image centre.
         let f = cam.f;
         let head = 0.93 * 1.75 - 1.10;
-        // The head joint is 3 cm in front of the body (toward the camera); the camera is 5 cm in.
-        let depth = d - 0.03 - 0.05;
+        // The head joint is 3 cm in front of the body (toward the camera), the face 9.5 cm in
+        // front of the head joint; the camera is 5 cm in.
+        let depth = d - 0.03 - 0.095 - 0.05;
         assert!(
             (faces[0].cy_px - f * head / depth).abs() < 0.5,
             "{} vs {}",
             faces[0].cy_px,
             f * head / depth
         );
-        // The detector-convention box is 0.8 of the 0.22 m sprite.
-        assert!((faces[0].size_px - f * 0.22 * 0.8 / depth).abs() < 1e-6);
+        // The truth box is the 0.14 m face width seen at that depth.
+        assert!((faces[0].size_px - f * 0.14 / depth).abs() < 1e-6);
         size.push(faces[0].size_px);
     }
     let ratio = size[0] / size[1];
     assert!(
-        (ratio - (3.0 - 0.08) / (1.5 - 0.08)).abs() < 1e-6,
+        (ratio - (3.0 - 0.175) / (1.5 - 0.175)).abs() < 1e-6,
         "ratio {ratio}"
     );
     // Turned away: the face is in the frame but not frontal.
@@ -362,4 +363,138 @@ fn the_same_seed_gives_the_same_bytes() {
     let a = std::fs::read(dirs[0].path().join(first)).unwrap();
     let b = std::fs::read(d.path().join(first));
     assert!(b.map_or(true, |b| b != a));
+}
+
+#[test]
+fn the_face_truth_of_a_placed_head_is_its_hand_computed_projection() {
+    // Kinect camera at (0.05, 0, 1.10), 320 x 240, 62 degrees: f = 160 / tan 31 degrees.
+    let cam = Camera::new(320, 240, [0.05, 0.0, 1.10]);
+    let f = 160.0 / 31f64.to_radians().tan();
+    assert!((cam.f - f).abs() < 1e-9 && (f - 266.29).abs() < 0.01);
+    // A head centre at (2.145, 0.5, 1.30) facing -x: its face centre is 0.095 m in front,
+    // (2.05, 0.5, 1.30), i.e. 2.0 m ahead of the camera, 0.5 m left, 0.2 m up.
+    let g = face_truth(&cam, [2.145, 0.5, 1.30], std::f64::consts::PI).unwrap();
+    assert!((g.depth_m - 2.0).abs() < 1e-9);
+    assert!((g.u_px - (160.0 - f * 0.5 / 2.0)).abs() < 1e-9, "{g:?}"); // 93.43
+    assert!((g.v_px - (120.0 - f * 0.2 / 2.0)).abs() < 1e-9, "{g:?}"); // 93.37
+    assert!((g.side_px - f * 0.14 / 2.0).abs() < 1e-9, "{g:?}"); // 18.64
+                                                                 // The line from the head to the camera is at atan2(-0.5, -2.095) = -166.6 degrees:
+                                                                 // 13.4 degrees off the facing, so frontal.
+    assert!(
+        (g.yaw_off_rad.to_degrees().abs() - 13.42).abs() < 0.01,
+        "{g:?}"
+    );
+    assert!(g.frontal());
+    // The same head turned to its left (profile) or away has no frontal face.
+    let side = face_truth(&cam, [2.145, 0.5, 1.30], -std::f64::consts::FRAC_PI_2).unwrap();
+    assert!(!side.frontal());
+    let away = face_truth(&cam, [2.145, 0.5, 1.30], 0.0).unwrap();
+    assert!(!away.frontal() && away.depth_m > 2.0);
+    // Behind the camera: no face in the image.
+    assert!(face_truth(&cam, [-1.0, 0.0, 1.3], 0.0).is_none());
+}
+
+#[test]
+fn the_realistic_kinect_is_slower_and_drops_side_on_and_seated_people() {
+    let world = World::home();
+    let cfg = SimConfig::default();
+    // Facing the robot at 2.5 m; side-on at 2.5 m; seated (facing it) at 2.5 m.
+    let people = vec![
+        Some((standing([2.5, 0.3], std::f64::consts::PI), 1.75)),
+        Some((standing([2.5, -0.6], std::f64::consts::FRAC_PI_2), 1.75)),
+        Some((standing([3.0, 0.9], std::f64::consts::PI), 1.75)),
+    ];
+    let sitting = [false, false, true];
+    let count = |rules: TrackerRules| {
+        let mut rng = ChaCha8Rng::seed_from_u64(9);
+        let mut tracker = Tracker::new(3, &cfg.sensors, rules, &mut rng);
+        let mut seen = [0usize; 3];
+        for k in 0..60 {
+            let vs = views(world.kinect, &people);
+            for (p, _) in tracker.frame(k * SEC / 30, &vs, &sitting, &mut rng) {
+                seen[p] += 1;
+            }
+        }
+        seen
+    };
+    let vs = views(world.kinect, &people);
+    assert!(vs.iter().all(|v| v.as_ref().unwrap().in_view));
+    assert!((vs[1].as_ref().unwrap().side_rad.to_degrees() - 76.5).abs() < 1.0);
+    // Clean: the first two in view are acquired after 0.5 s (15 frames) and kept (at most
+    // two skeletons).
+    let clean = count(CLEAN);
+    assert_eq!(clean, [45, 45, 0], "{clean:?}");
+    // Realistic: only the frontal standing person, after 1 s (30 frames).
+    let real = count(REALISTIC);
+    assert_eq!(real, [30, 0, 0], "{real:?}");
+}
+
+#[test]
+fn nothing_in_the_simulator_reads_what_the_extractors_write() {
+    // The simulator may use the recording writer, the table writer, file helpers and the
+    // class names; never an extractor, the labeling, a feature table or a recording reader.
+    let forbidden = [
+        "crate::sensors",
+        "crate::extract",
+        "crate::evaluate",
+        "crate::frames",
+        "crate::labels",
+        "crate::learn",
+        "crate::select",
+        "crate::report",
+        "crate::reproduce",
+        "crate::cli",
+        "engage::",
+        "recording::reader",
+        "recording::bag",
+        "recording::ros1",
+        "Recording::open",
+        "RecordingReader",
+        "read_parquet",
+        "read_csv",
+        "Table::read",
+        "join(\"frames\")",
+        "join(\"streams\")",
+        "corpus.parquet",
+    ];
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/simulate");
+    let mut files = Vec::new();
+    let mut dirs = vec![root.clone()];
+    while let Some(d) = dirs.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                dirs.push(p);
+            } else if p.extension().is_some_and(|x| x == "rs") {
+                files.push(p);
+            }
+        }
+    }
+    assert!(
+        files.len() >= 15,
+        "{} files under src/simulate",
+        files.len()
+    );
+    let this = root.join("tests.rs");
+    for f in &files {
+        let text = std::fs::read_to_string(f).unwrap();
+        for (n, line) in text.lines().enumerate() {
+            let code = line.split("//").next().unwrap_or("");
+            for bad in forbidden {
+                // this test names them, and its config loader reads the experiment files
+                if *f == this {
+                    continue;
+                }
+                assert!(
+                    !code.contains(bad),
+                    "{}:{}: the simulator uses `{bad}`: {line}",
+                    f.display(),
+                    n + 1
+                );
+            }
+        }
+    }
+    // `use super::...` from a sub-module reaches the crate only through `crate::`.
+    let lib = std::fs::read_to_string(root.join("mod.rs")).unwrap();
+    assert!(!lib.contains("super::super"));
 }

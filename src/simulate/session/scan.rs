@@ -1,5 +1,9 @@
 //! The laser stage: one scan per 80 ms frame, and the per-frame truth that goes with it
 //! (each person's pose and motion, the frame's label, who is nearest).
+//!
+//! In the `realistic` profile some people wear dark trousers (low reflectance: the laser
+//! misses more of their shins) and some long coats or skirts that reach below laser height
+//! and join their two legs into one outline ([`Clothing`]).
 
 use std::path::Path;
 
@@ -9,8 +13,10 @@ use super::skeleton::KinectStage;
 use super::{Ctx, Msg, Outbox};
 use crate::recording::msgs::{Header, LaserScan};
 use crate::recording::topics::frame;
-use crate::simulate::laser::Laser;
+use crate::simulate::config::Profile;
+use crate::simulate::laser::{self, Laser, Target};
 use crate::simulate::motion::{BodyState, HEAD, HIP, SHOULDER, STANCE, TORSO};
+use crate::simulate::plan::PersonPlan;
 use crate::simulate::plan::SessionPlan;
 use crate::simulate::truth::{self, label_at, Cell, Rows};
 use crate::simulate::world::{wrap, Circle, World};
@@ -25,6 +31,41 @@ pub struct ScanStage {
     rng: ChaCha8Rng,
     people_rows: Rows,
     frame_rows: Rows,
+    realistic: bool,
+    clothing: Vec<Clothing>,
+    /// Frames in which at least one skeleton was tracked.
+    pub frames_with_skeleton: u64,
+}
+
+/// What a person wears at laser height (the same in every session).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Clothing {
+    /// Dark, low-reflectance trousers or tights.
+    pub dark: bool,
+    /// A long coat or skirt whose hem is below laser height (20 cm).
+    pub long_hem: bool,
+}
+
+/// Share of participants in dark trousers, and in long coats or skirts (guesses:
+/// `corpus-schema/simulation.md`).
+pub const DARK_SHARE: f64 = 0.25;
+pub const LONG_HEM_SHARE: f64 = 0.1;
+
+impl Clothing {
+    /// The clothing of person `id`, from a hash of the id (so it is the same in every
+    /// session and draws nothing from the session's random streams).
+    pub fn of(id: &str) -> Self {
+        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+        for b in id.bytes() {
+            h = (h ^ b as u64).wrapping_mul(0x0100_0000_01b3);
+        }
+        let h = crate::simulate::plan::session_seed(h, 0, 8);
+        let u = |k: u32| ((h >> k) & 0xffff) as f64 / 65536.0;
+        Self {
+            dark: u(0) < DARK_SHARE,
+            long_hem: u(16) < LONG_HEM_SHARE,
+        }
+    }
 }
 
 impl ScanStage {
@@ -34,6 +75,14 @@ impl ScanStage {
             rng: ctx.rng(3),
             people_rows: Rows::new(truth::PEOPLE),
             frame_rows: Rows::new(truth::FRAMES),
+            realistic: ctx.cfg.profile == Profile::Realistic,
+            clothing: ctx
+                .plan
+                .people
+                .iter()
+                .map(|p| Clothing::of(&p.id))
+                .collect(),
+            frames_with_skeleton: 0,
         }
     }
 
@@ -41,7 +90,16 @@ impl ScanStage {
     /// come from `kinect`'s latest depth frame.
     pub fn step(&mut self, ctx: &Ctx, t: i64, kinect: &KinectStage, out: &mut Outbox) {
         let (st, spk) = ctx.scene(t);
-        let ranges = self.laser.scan(&shins(&st, ctx.plan), &mut self.rng);
+        let ranges = if self.realistic {
+            let targets = targets(&st, &ctx.plan.people, &self.clothing);
+            self.laser
+                .scan_realistic(&targets, &laser::REALISTIC, &mut self.rng)
+        } else {
+            self.laser.scan(&shins(&st, ctx.plan), &mut self.rng)
+        };
+        if (0..st.len()).any(|i| kinect.seen(i).1) {
+            self.frames_with_skeleton += 1;
+        }
         out.post(
             ctx.start + t + 2_000_000,
             Msg::Scan(self.message(ctx, t, ranges)),
@@ -163,6 +221,36 @@ fn shins(st: &[Option<BodyState>], plan: &SessionPlan) -> Vec<Circle> {
                 v.push(Circle {
                     c: l,
                     r: p.traits.shin_radius_m,
+                });
+            }
+        }
+    }
+    v
+}
+
+/// What the `realistic` laser sees of each person: two shins, or one hem enclosing both,
+/// dark or not.
+fn targets(st: &[Option<BodyState>], people: &[PersonPlan], clothing: &[Clothing]) -> Vec<Target> {
+    let mut v = Vec::new();
+    for ((b, p), c) in st.iter().zip(people).zip(clothing) {
+        let Some(b) = b else { continue };
+        let r = p.traits.shin_radius_m;
+        if c.long_hem && !b.sitting {
+            let [l, q] = b.legs;
+            let mid = [(l[0] + q[0]) / 2.0, (l[1] + q[1]) / 2.0];
+            let half = (l[0] - q[0]).hypot(l[1] - q[1]) / 2.0;
+            v.push(Target {
+                circle: Circle {
+                    c: mid,
+                    r: half + r,
+                },
+                dark: c.dark,
+            });
+        } else {
+            for l in b.legs {
+                v.push(Target {
+                    circle: Circle { c: l, r },
+                    dark: c.dark,
                 });
             }
         }

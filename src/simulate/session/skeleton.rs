@@ -8,7 +8,7 @@ use rand_chacha::ChaCha8Rng;
 use super::{Ctx, Msg, Outbox};
 use crate::recording::msgs::{Header, Skeletons};
 use crate::recording::topics::frame;
-use crate::simulate::kinect::{segments, views, Tracker, View};
+use crate::simulate::kinect::{segments, views, Tracker, TrackerRules, View};
 use crate::simulate::motion::BodyState;
 use crate::simulate::plan::SEC;
 use crate::simulate::truth::{self, Cell, Rows};
@@ -33,7 +33,8 @@ impl KinectStage {
     pub fn new(ctx: &Ctx) -> Self {
         let n = ctx.plan.people.len();
         let mut rng = ctx.rng(4);
-        let tracker = Tracker::new(n, &ctx.cfg.sensors, &mut rng);
+        let rules = TrackerRules::of(ctx.cfg.profile);
+        let tracker = Tracker::new(n, &ctx.cfg.sensors, rules, &mut rng);
         let period = (SEC as f64 / ctx.cfg.sensors.kinect_rate_hz).round() as i64;
         // Kinect frames are on the Kinect clock grid: kinect time k * period.
         let lead = ctx.plan.kinect_lead_nanos;
