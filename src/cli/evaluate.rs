@@ -372,7 +372,8 @@ mod tests {
             Cli {
                 global: GlobalArgs {
                     verbose: 0,
-                    quiet: false
+                    quiet: false,
+                    skip_crc: false
                 },
                 command: Command::Evaluate(EvaluateArgs {
                     stage: EvaluateStage::Laser(LaserEvalArgs {

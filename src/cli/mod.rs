@@ -300,7 +300,8 @@ mod tests {
             Cli {
                 global: GlobalArgs {
                     verbose: 2,
-                    quiet: false
+                    quiet: false,
+                    skip_crc: false
                 },
                 command: Command::Schema(schema::SchemaArgs { json: true }),
             }
