@@ -190,8 +190,11 @@ fn a_chunk_over_the_limit_is_a_named_error() {
         max_record_bytes: 1000,
         ..ReadOptions::default()
     };
-    let rec = Recording::open_with(&path, &Topics::default(), opts).unwrap();
-    let e = times(&rec).unwrap_err();
+    // the summary itself is over such a limit, so the chunks are met at open already
+    let e = match Recording::open_with(&path, &Topics::default(), opts) {
+        Err(e) => e,
+        Ok(rec) => times(&rec).unwrap_err(),
+    };
     assert!(matches!(e, RecordingError::TooLarge { .. }), "{e}");
     let msg = e.to_string();
     assert!(
@@ -246,7 +249,7 @@ fn nothing_readable_is_an_error() {
     let chunks = chunk_offsets(&bytes);
     std::fs::write(&path, &bytes[..chunks[0].0 as usize + 30]).unwrap();
     let rec = Recording::open(&path, &Topics::default()).unwrap();
-    let e = times(&rec).unwrap_err().to_string();
+    let e = rec.each_message(&mut |_, _, _| {}).unwrap_err().to_string();
     assert!(e.contains("nothing could be read") && e.contains("n.mcap"), "{e}");
 }
 

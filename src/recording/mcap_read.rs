@@ -16,7 +16,6 @@ use super::RecordingError;
 pub const MAGIC: &[u8] = b"\x89MCAP0\r\n";
 
 mod op {
-    pub const HEADER: u8 = 0x01;
     pub const FOOTER: u8 = 0x02;
     pub const SCHEMA: u8 = 0x03;
     pub const CHANNEL: u8 = 0x04;
@@ -397,7 +396,7 @@ impl McapFile {
         if opc == op::FOOTER && self.data_end.is_none() {
             return Ok(Next::End);
         }
-        if opc == 0 || opc > op::LAST || opc == op::HEADER || opc == op::FOOTER {
+        if opc == 0 || opc > op::LAST || opc == op::FOOTER {
             return Ok(Next::Bad { at, why: format!("no record starts here (opcode {opc:#04x})") });
         }
         if len > end.saturating_sub(at + OPLEN) {

@@ -87,7 +87,7 @@ fn truncated_recording_reads_what_is_whole_and_a_stranger_is_named() {
     std::fs::write(&cut, &bytes[..bytes.len() / 2]).unwrap();
     let msg = match Recording::open(&cut, &Topics::default()) {
         Err(e) => e.to_string(),
-        Ok(rec) => rec.laser_scans().unwrap_err().to_string(),
+        Ok(rec) => rec.each_message(&mut |_, _, _| {}).unwrap_err().to_string(),
     };
     assert!(
         msg.contains("cut.mcap") && msg.contains("cut short"),
@@ -329,8 +329,8 @@ fn a_bag_cut_mid_chunk_yields_its_complete_chunks() {
 fn a_damaged_bz2_bag_chunk_is_lost_and_the_others_read() {
     let dir = tempfile::tempdir().unwrap();
     let mut bytes = test_bag("bz2");
-    // a byte in the middle of the file, inside a compressed chunk
-    let at = bytes.len() / 2;
+    // a byte a third of the way into the chunks (after the 4 KiB bag header)
+    let at = 4109 + (bytes.len() - 4109) / 3;
     bytes[at] ^= 0x04;
     let path = dir.path().join("flip.bag");
     std::fs::write(&path, &bytes).unwrap();
