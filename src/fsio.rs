@@ -58,7 +58,10 @@ pub fn remove_stale_temporaries(dir: &Path) {
     static DONE: Mutex<Option<HashSet<PathBuf>>> = Mutex::new(None);
     {
         let mut done = DONE.lock().unwrap_or_else(|e| e.into_inner());
-        if !done.get_or_insert_with(HashSet::new).insert(dir.to_path_buf()) {
+        if !done
+            .get_or_insert_with(HashSet::new)
+            .insert(dir.to_path_buf())
+        {
             return;
         }
     }
@@ -70,7 +73,10 @@ pub fn remove_stale_temporaries(dir: &Path) {
         let name = e.file_name().to_string_lossy().into_owned();
         let modified = e.metadata().ok().and_then(|m| m.modified().ok());
         if is_stale(&name, modified, &this_host) && std::fs::remove_file(e.path()).is_ok() {
-            tracing::info!("removed {}, left by a run that was stopped", e.path().display());
+            tracing::info!(
+                "removed {}, left by a run that was stopped",
+                e.path().display()
+            );
         }
     }
 }
@@ -200,11 +206,19 @@ mod tests {
         let t = dir.path().join("t.csv");
         std::fs::write(&t, b"a\n1\n").unwrap();
         let via_dots = dir.path().join("recordings/../t.csv");
-        assert!(super::check_not_input(&via_dots, &[&t]).is_err());
-        let e = super::check_not_input(&a, &[&t, &rec]).unwrap_err().to_string();
-        assert!(e.contains("s01.mcap") && e.contains("is one of the inputs"), "{e}");
-        assert!(super::check_not_input(&dir.path().join("new.csv"), &[&t, &rec]).is_ok());
-        assert!(super::check_not_input(&t, &[&a]).is_ok());
+        assert!(super::check_not_input(&via_dots, &[t.as_path()]).is_err());
+        let e = super::check_not_input(&a, &[t.as_path(), rec.as_path()])
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("s01.mcap") && e.contains("is one of the inputs"),
+            "{e}"
+        );
+        assert!(
+            super::check_not_input(&dir.path().join("new.csv"), &[t.as_path(), rec.as_path()])
+                .is_ok()
+        );
+        assert!(super::check_not_input(&t, &[a.as_path()]).is_ok());
     }
 
     #[cfg(unix)]
@@ -225,7 +239,9 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let host = super::host();
         // pid 0 is never a process that can write files; our own pid is alive
-        let dead = dir.path().join(format!(".engage-{host}-4194304-AbCdEf.part"));
+        let dead = dir
+            .path()
+            .join(format!(".engage-{host}-4194304-AbCdEf.part"));
         let live = dir.path().join(format!(
             ".engage-{host}-{}-XyZ123.mcap.part",
             std::process::id()

@@ -194,7 +194,10 @@ impl Bag {
             match bag.read_index(&mut f, index_pos)? {
                 Ok(()) => bag.data_end = index_pos,
                 Err(why) => {
-                    tracing::warn!("{}: {why}; reading connections from the chunks", path.display());
+                    tracing::warn!(
+                        "{}: {why}; reading connections from the chunks",
+                        path.display()
+                    );
                     bag.connections.clear();
                     bag.chunks.clear();
                 }
@@ -216,19 +219,29 @@ impl Bag {
     }
 
     /// The connection and chunk info records of the index section; `Err` (why) when damaged.
-    fn read_index(&mut self, f: &mut FileCursor, at: u64) -> Result<Result<(), String>, RecordingError> {
+    fn read_index(
+        &mut self,
+        f: &mut FileCursor,
+        at: u64,
+    ) -> Result<Result<(), String>, RecordingError> {
         f.seek(at)?;
         while f.pos < f.len {
             let end = f.len;
             let r = match self.next_record(f, end, true)? {
                 Next::Record(r) => r,
                 Next::End => break,
-                Next::Bad { at, why } => return Ok(Err(format!("index record at byte {at}: {why}"))),
+                Next::Bad { at, why } => {
+                    return Ok(Err(format!("index record at byte {at}: {why}")))
+                }
             };
             let Some(fl) = fields(&r.header) else {
                 return Ok(Err(format!("index record at byte {} is malformed", r.at)));
             };
-            let rec = Record { at: r.at, fields: fl, data: &r.data };
+            let rec = Record {
+                at: r.at,
+                fields: fl,
+                data: &r.data,
+            };
             match rec.op() {
                 Some(OP_CONNECTION) => match connection(&rec) {
                     Ok(c) => {
@@ -241,7 +254,9 @@ impl Bag {
                     let start = rec.field("start_time").and_then(time_of);
                     let end = rec.field("end_time").and_then(time_of);
                     match (pos, start, end) {
-                        (Some(pos), Some(start), Some(end)) => self.chunks.push(ChunkInfo { pos, start, end }),
+                        (Some(pos), Some(start), Some(end)) => {
+                            self.chunks.push(ChunkInfo { pos, start, end })
+                        }
                         _ => return Ok(Err(format!("chunk info at byte {} is malformed", r.at))),
                     }
                 }
@@ -259,7 +274,13 @@ impl Bag {
         }
     }
 
-    fn limit(&self, at: u64, what: &str, len: u64, after: Option<i64>) -> Result<(), RecordingError> {
+    fn limit(
+        &self,
+        at: u64,
+        what: &str,
+        len: u64,
+        after: Option<i64>,
+    ) -> Result<(), RecordingError> {
         if len > self.opts.max_record_bytes {
             return Err(RecordingError::TooLarge {
                 path: self.path.clone(),
@@ -279,7 +300,12 @@ impl Bag {
         if at >= end {
             return Ok(Next::End);
         }
-        let cut = |why: &str| Ok(Next::Bad { at, why: why.into() });
+        let cut = |why: &str| {
+            Ok(Next::Bad {
+                at,
+                why: why.into(),
+            })
+        };
         let mut n = [0u8; 4];
         if !f.read_into(&mut n)? {
             return cut("the file ends inside a record (cut short)");
@@ -307,7 +333,12 @@ impl Bag {
         } else {
             f.seek(f.pos + dlen)?;
         }
-        Ok(Next::Record(FileRecord { at, header, data, next: f.pos }))
+        Ok(Next::Record(FileRecord {
+            at,
+            header,
+            data,
+            next: f.pos,
+        }))
     }
 
     /// Calls `f` on every record of the file in file order, the records of each intact chunk
@@ -351,16 +382,28 @@ impl Bag {
                 }
             };
             let fl = fields(&r.header).expect("checked by next_record");
-            let rec = Record { at: r.at, fields: fl, data: &r.data };
+            let rec = Record {
+                at: r.at,
+                fields: fl,
+                data: &r.data,
+            };
             if rec.op() != Some(OP_CHUNK) {
                 f(&rec)?;
                 continue;
             }
-            let span = self.chunks.iter().find(|c| c.pos == r.at).map(|c| (c.start, c.end));
+            let span = self
+                .chunks
+                .iter()
+                .find(|c| c.pos == r.at)
+                .map(|c| (c.start, c.end));
             match self.unchunk(&rec, &mut plain, last_time.or(span.map(|s| s.0)))? {
                 Ok(inner) => {
                     for ir in &inner {
-                        if let Some(t) = ir.field("time").and_then(time_of).filter(|_| ir.op() == Some(OP_MESSAGE)) {
+                        if let Some(t) = ir
+                            .field("time")
+                            .and_then(time_of)
+                            .filter(|_| ir.op() == Some(OP_MESSAGE))
+                        {
                             log.message_at(t);
                             last_time = Some(t);
                         }
@@ -392,7 +435,8 @@ impl Bag {
             return Ok(Err("header has no size".into()));
         };
         self.limit(r.at, "decompressed chunk", size as u64, after)?;
-        let compression = String::from_utf8_lossy(r.field("compression").unwrap_or(b"none")).into_owned();
+        let compression =
+            String::from_utf8_lossy(r.field("compression").unwrap_or(b"none")).into_owned();
         if let Err(why) = decompress(&compression, r.data, size as u64, plain) {
             return Ok(Err(why));
         }
@@ -401,7 +445,9 @@ impl Bag {
         let mut inner = 0;
         while inner < plain.len() {
             let Some((ir, next)) = record(plain, inner) else {
-                return Ok(Err(format!("record at chunk byte {inner} is cut short or malformed")));
+                return Ok(Err(format!(
+                    "record at chunk byte {inner} is cut short or malformed"
+                )));
             };
             out.push(ir);
             inner = next;
@@ -437,8 +483,15 @@ impl Bag {
 
     fn span_between(&self, from: u64, to: Option<u64>) -> Option<(i64, i64)> {
         let to = to.unwrap_or(u64::MAX);
-        let inside: Vec<_> = self.chunks.iter().filter(|c| c.pos >= from && c.pos < to).collect();
-        Some((inside.iter().map(|c| c.start).min()?, inside.iter().map(|c| c.end).max()?))
+        let inside: Vec<_> = self
+            .chunks
+            .iter()
+            .filter(|c| c.pos >= from && c.pos < to)
+            .collect();
+        Some((
+            inside.iter().map(|c| c.start).min()?,
+            inside.iter().map(|c| c.end).max()?,
+        ))
     }
 
     /// Calls `f(connection, receipt time, payload)` for every message of every intact chunk,
@@ -451,7 +504,11 @@ impl Bag {
         let mut extra: BTreeMap<u32, BagConnection> = BTreeMap::new();
         self.walk(log, &mut |r| {
             match r.op() {
-                Some(OP_CONNECTION) if !self.connections.contains_key(&r.field("conn").and_then(u32_of).unwrap_or(u32::MAX)) => {
+                Some(OP_CONNECTION)
+                    if !self
+                        .connections
+                        .contains_key(&r.field("conn").and_then(u32_of).unwrap_or(u32::MAX)) =>
+                {
                     if let Ok(c) = connection(r) {
                         extra.entry(c.id).or_insert(c);
                     }
@@ -504,7 +561,10 @@ fn connection(r: &Record) -> Result<BagConnection, String> {
     let block = fields(r.data).ok_or("connection header is malformed")?;
     let get = |name: &str| field(&block, name).map(|v| String::from_utf8_lossy(v).into_owned());
     let topic = get("topic")
-        .or_else(|| r.field("topic").map(|v| String::from_utf8_lossy(v).into_owned()))
+        .or_else(|| {
+            r.field("topic")
+                .map(|v| String::from_utf8_lossy(v).into_owned())
+        })
         .ok_or("connection without a topic")?;
     Ok(BagConnection {
         id,

@@ -16,7 +16,9 @@ fn scan(t: i64) -> LaserScan {
         scan_time: 0.08,
         range_min: 0.02,
         range_max: 30.0,
-        ranges: (0..271).map(|i| 1.0 + (i as f32 + t as f32 * 1e-9) * 0.01).collect(),
+        ranges: (0..271)
+            .map(|i| 1.0 + (i as f32 + t as f32 * 1e-9) * 0.01)
+            .collect(),
         ..Default::default()
     }
 }
@@ -34,9 +36,15 @@ fn write_mcap(path: &Path, compression: Option<mcap::Compression>) {
         .create(file)
         .unwrap();
     let schema = w
-        .add_schema(LaserScan::SCHEMA_NAME, "ros2msg", LaserScan::definition().as_bytes())
+        .add_schema(
+            LaserScan::SCHEMA_NAME,
+            "ros2msg",
+            LaserScan::definition().as_bytes(),
+        )
         .unwrap();
-    let ch = w.add_channel(schema, "/scan", "cdr", &BTreeMap::new()).unwrap();
+    let ch = w
+        .add_channel(schema, "/scan", "cdr", &BTreeMap::new())
+        .unwrap();
     for i in 0..20u32 {
         let t = T0 + i as i64 * STEP;
         let header = mcap::records::MessageHeader {
@@ -45,7 +53,8 @@ fn write_mcap(path: &Path, compression: Option<mcap::Compression>) {
             log_time: t as u64,
             publish_time: t as u64,
         };
-        w.write_to_known_channel(&header, &scan(t).encode()).unwrap();
+        w.write_to_known_channel(&header, &scan(t).encode())
+            .unwrap();
     }
     w.finish().unwrap();
 }
@@ -96,7 +105,10 @@ fn a_flipped_byte_in_a_plain_chunk_is_a_reported_loss_not_a_changed_scan() {
     assert_eq!(l.first_nanos, Some(missing[0]));
     assert_eq!(l.last_nanos, Some(*missing.last().unwrap()));
     let text = l.to_string();
-    assert!(text.contains("bad.mcap") && text.contains(&format!("bytes {off}..")), "{text}");
+    assert!(
+        text.contains("bad.mcap") && text.contains(&format!("bytes {off}..")),
+        "{text}"
+    );
 
     // with the checks skipped the flipped value goes through unseen: that is what the
     // option is for, and why it is not the default
@@ -250,12 +262,18 @@ fn nothing_readable_is_an_error() {
     std::fs::write(&path, &bytes[..chunks[0].0 as usize + 30]).unwrap();
     let rec = Recording::open(&path, &Topics::default()).unwrap();
     let e = rec.each_message(&mut |_, _, _| {}).unwrap_err().to_string();
-    assert!(e.contains("nothing could be read") && e.contains("n.mcap"), "{e}");
+    assert!(
+        e.contains("nothing could be read") && e.contains("n.mcap"),
+        "{e}"
+    );
 }
 
 #[test]
 fn a_directory_is_not_a_recording() {
     let dir = tempfile::tempdir().unwrap();
-    let e = Recording::open(dir.path(), &Topics::default()).err().unwrap().to_string();
+    let e = Recording::open(dir.path(), &Topics::default())
+        .err()
+        .unwrap()
+        .to_string();
     assert!(e.contains("is a directory"), "{e}");
 }

@@ -67,11 +67,18 @@ pub struct McapFile {
 
 /// One record read whole; `None` with its reason when it could not be.
 enum Next {
-    Record { op: u8, at: u64, len: u64 },
+    Record {
+        op: u8,
+        at: u64,
+        len: u64,
+    },
     /// The data section ended (data end record, footer, summary start or end of file).
     End,
     /// Bytes that do not make a record (damage, or the file was cut short).
-    Bad { at: u64, why: String },
+    Bad {
+        at: u64,
+        why: String,
+    },
 }
 
 impl McapFile {
@@ -81,7 +88,10 @@ impl McapFile {
         let mut f = FileCursor::open(path)?;
         let mut magic = [0u8; 8];
         if !f.read_into(&mut magic)? || magic != MAGIC {
-            return Err(corrupt(path, "neither an MCAP file nor a ROS 1 bag (bad magic)"));
+            return Err(corrupt(
+                path,
+                "neither an MCAP file nor a ROS 1 bag (bad magic)",
+            ));
         }
         let mut m = Self {
             opts,
@@ -100,7 +110,10 @@ impl McapFile {
             Err(why) => m.summary_problem = Some(why),
         }
         if let Some(why) = &m.summary_problem {
-            tracing::warn!("{}: {why}; reading channels from the data section", path.display());
+            tracing::warn!(
+                "{}: {why}; reading channels from the data section",
+                path.display()
+            );
             m.schemas.clear();
             m.channels.clear();
             m.metadata.clear();
@@ -111,7 +124,14 @@ impl McapFile {
         Ok(m)
     }
 
-    fn limit(&self, path: &Path, at: u64, what: &str, len: u64, after: Option<i64>) -> Result<(), RecordingError> {
+    fn limit(
+        &self,
+        path: &Path,
+        at: u64,
+        what: &str,
+        len: u64,
+        after: Option<i64>,
+    ) -> Result<(), RecordingError> {
         if len > self.opts.max_record_bytes {
             return Err(RecordingError::TooLarge {
                 path: path.to_path_buf(),
@@ -147,11 +167,15 @@ impl McapFile {
         };
         let region_start = if start == 0 { footer_at } else { start };
         if region_start < MAGIC.len() as u64 || region_start > footer_at {
-            return Err(format!("footer points outside the file (summary at byte {start})"));
+            return Err(format!(
+                "footer points outside the file (summary at byte {start})"
+            ));
         }
         let summary_len = footer_at - region_start;
         if summary_len > self.opts.max_record_bytes {
-            return Err(format!("summary section of {summary_len} bytes is over the limit"));
+            return Err(format!(
+                "summary section of {summary_len} bytes is over the limit"
+            ));
         }
         f.seek(region_start).map_err(io)?;
         let mut buf = Vec::new();
@@ -170,22 +194,42 @@ impl McapFile {
         while at < buf.len() {
             let mut c = Cur::new(&buf[at..]);
             let (Some(opc), Some(len)) = (c.u8(), c.u64()) else {
-                return Err(format!("summary record at byte {} cut short", region_start + at as u64));
+                return Err(format!(
+                    "summary record at byte {} cut short",
+                    region_start + at as u64
+                ));
             };
             let body = usize::try_from(len)
                 .ok()
                 .and_then(|n| c.bytes(n))
-                .ok_or_else(|| format!("summary record at byte {} cut short", region_start + at as u64))?;
-            let bad = || format!("summary record (opcode {opc:#04x}) at byte {} is malformed", region_start + at as u64);
+                .ok_or_else(|| {
+                    format!(
+                        "summary record at byte {} cut short",
+                        region_start + at as u64
+                    )
+                })?;
+            let bad = || {
+                format!(
+                    "summary record (opcode {opc:#04x}) at byte {} is malformed",
+                    region_start + at as u64
+                )
+            };
             match opc {
                 op::SCHEMA | op::CHANNEL => self.definition(opc, body).ok_or_else(bad)?,
                 op::CHUNK_INDEX => {
                     let mut r = Cur::new(body);
                     let (start, end, offset, length) = (r.u64(), r.u64(), r.u64(), r.u64());
-                    let (Some(start), Some(end), Some(offset), Some(length)) = (start, end, offset, length) else {
+                    let (Some(start), Some(end), Some(offset), Some(length)) =
+                        (start, end, offset, length)
+                    else {
                         return Err(bad());
                     };
-                    self.chunks.push(ChunkSpan { offset, length, start, end });
+                    self.chunks.push(ChunkSpan {
+                        offset,
+                        length,
+                        start,
+                        end,
+                    });
                 }
                 op::METADATA_INDEX => {
                     let mut r = Cur::new(body);
@@ -204,15 +248,20 @@ impl McapFile {
                 || len > self.opts.max_record_bytes
                 || off.checked_add(len).is_none_or(|e| e > region_start)
             {
-                return Err(format!("metadata index points outside the data section (byte {off})"));
+                return Err(format!(
+                    "metadata index points outside the data section (byte {off})"
+                ));
             }
             f.seek(off).map_err(io)?;
             f.read_vec(len, &mut buf).map_err(io)?;
             let mut c = Cur::new(&buf);
             if c.u8() != Some(op::METADATA) || c.u64() != Some(len - OPLEN) {
-                return Err(format!("metadata index points to no metadata record (byte {off})"));
+                return Err(format!(
+                    "metadata index points to no metadata record (byte {off})"
+                ));
             }
-            let md = parse_metadata(c.rest()).ok_or_else(|| format!("metadata record at byte {off} is malformed"))?;
+            let md = parse_metadata(c.rest())
+                .ok_or_else(|| format!("metadata record at byte {off} is malformed"))?;
             self.metadata.push(md);
         }
         Ok(true)
@@ -232,10 +281,16 @@ impl McapFile {
             let schema_id = c.u16()?;
             let topic = c.string()?;
             let message_encoding = c.string()?;
-            let (schema_name, schema_encoding) = self.schemas.get(&schema_id).cloned().unwrap_or_default();
+            let (schema_name, schema_encoding) =
+                self.schemas.get(&schema_id).cloned().unwrap_or_default();
             self.channels.insert(
                 id,
-                McapChannel { topic, schema_name, schema_encoding, message_encoding },
+                McapChannel {
+                    topic,
+                    schema_name,
+                    schema_encoding,
+                    message_encoding,
+                },
             );
         }
         Some(())
@@ -313,7 +368,10 @@ impl McapFile {
             if let Some(h) = crc.as_mut() {
                 h.update(&head);
             }
-            let wanted = matches!(opc, op::CHUNK | op::MESSAGE | op::SCHEMA | op::CHANNEL | op::METADATA);
+            let wanted = matches!(
+                opc,
+                op::CHUNK | op::MESSAGE | op::SCHEMA | op::CHANNEL | op::METADATA
+            );
             if !wanted {
                 let ok = match crc.as_mut() {
                     Some(h) => f.skip_through(len, &mut |b| h.update(b))?,
@@ -351,21 +409,23 @@ impl McapFile {
                         }),
                     }
                 }
-                op::MESSAGE => match parse_message(&stored).filter(|m| self.channels.contains_key(&m.0)) {
-                    Some((ch, t, body)) => {
-                        log.message_at(t);
-                        last_time = Some(t);
-                        out(ch, t, &stored[body]);
+                op::MESSAGE => {
+                    match parse_message(&stored).filter(|m| self.channels.contains_key(&m.0)) {
+                        Some((ch, t, body)) => {
+                            log.message_at(t);
+                            last_time = Some(t);
+                            out(ch, t, &stored[body]);
+                        }
+                        None => log.push(Loss {
+                            path: path.clone(),
+                            offset: at,
+                            end_offset: at + OPLEN + len,
+                            first_nanos: last_time,
+                            last_nanos: None,
+                            reason: "message record is malformed or of an unknown channel".into(),
+                        }),
                     }
-                    None => log.push(Loss {
-                        path: path.clone(),
-                        offset: at,
-                        end_offset: at + OPLEN + len,
-                        first_nanos: last_time,
-                        last_nanos: None,
-                        reason: "message record is malformed or of an unknown channel".into(),
-                    }),
-                },
+                }
                 op::METADATA => {
                     if self.summary_problem.is_some() {
                         if let Some(md) = parse_metadata(&stored) {
@@ -389,7 +449,10 @@ impl McapFile {
         }
         let mut head = [0u8; 9];
         if !f.read_into(&mut head)? {
-            return Ok(Next::Bad { at, why: "the file ends inside a record (cut short)".into() });
+            return Ok(Next::Bad {
+                at,
+                why: "the file ends inside a record (cut short)".into(),
+            });
         }
         let opc = head[0];
         let len = u64::from_le_bytes(head[1..].try_into().unwrap());
@@ -397,7 +460,10 @@ impl McapFile {
             return Ok(Next::End);
         }
         if opc == 0 || opc > op::LAST || opc == op::FOOTER {
-            return Ok(Next::Bad { at, why: format!("no record starts here (opcode {opc:#04x})") });
+            return Ok(Next::Bad {
+                at,
+                why: format!("no record starts here (opcode {opc:#04x})"),
+            });
         }
         if len > end.saturating_sub(at + OPLEN) {
             let why = if self.data_end.is_none() {
@@ -410,7 +476,10 @@ impl McapFile {
         if opc == op::CHUNK {
             if let Some(c) = self.chunks.iter().find(|c| c.offset == at) {
                 if c.length != OPLEN + len {
-                    return Ok(Next::Bad { at, why: "chunk length differs from the chunk index".into() });
+                    return Ok(Next::Bad {
+                        at,
+                        why: "chunk length differs from the chunk index".into(),
+                    });
                 }
             }
         }
@@ -429,17 +498,42 @@ impl McapFile {
         messages: &mut Vec<(u16, i64, std::ops::Range<usize>)>,
         last_time: Option<i64>,
     ) -> Result<Result<(), (String, Option<(i64, i64)>)>, RecordingError> {
-        let indexed = self.chunks.iter().find(|c| c.offset == at).map(|c| (c.start as i64, c.end as i64));
+        let indexed = self
+            .chunks
+            .iter()
+            .find(|c| c.offset == at)
+            .map(|c| (c.start as i64, c.end as i64));
         let mut c = Cur::new(stored);
-        let head = (|| Some((c.u64()?, c.u64()?, c.u64()?, c.u32()?, c.string()?, c.u64()?)))();
+        let head = (|| {
+            Some((
+                c.u64()?,
+                c.u64()?,
+                c.u64()?,
+                c.u32()?,
+                c.string()?,
+                c.u64()?,
+            ))
+        })();
         let Some((start, end, size, crc, compression, compressed)) = head else {
             return Ok(Err(("header is malformed".into(), indexed)));
         };
         let span = indexed.or(Some((start as i64, end as i64)));
         if compressed != c.rest().len() as u64 {
-            return Ok(Err((format!("holds {} bytes, its header says {compressed}", c.rest().len()), span)));
+            return Ok(Err((
+                format!(
+                    "holds {} bytes, its header says {compressed}",
+                    c.rest().len()
+                ),
+                span,
+            )));
         }
-        self.limit(path, at, "decompressed chunk", size, last_time.or(span.map(|s| s.0)))?;
+        self.limit(
+            path,
+            at,
+            "decompressed chunk",
+            size,
+            last_time.or(span.map(|s| s.0)),
+        )?;
         if let Err(why) = decompress(&compression, c.rest(), size, plain) {
             return Ok(Err((why, span)));
         }
@@ -453,19 +547,34 @@ impl McapFile {
                 return Ok(Err((format!("record at chunk byte {pos} cut short"), span)));
             };
             let Some(body) = usize::try_from(len).ok().and_then(|n| r.bytes(n)) else {
-                return Ok(Err((format!("record at chunk byte {pos} runs past the chunk"), span)));
+                return Ok(Err((
+                    format!("record at chunk byte {pos} runs past the chunk"),
+                    span,
+                )));
             };
             let body_at = pos + OPLEN as usize;
             match opc {
                 op::SCHEMA | op::CHANNEL => {
                     if self.definition(opc, body).is_none() {
-                        return Ok(Err((format!("definition at chunk byte {pos} is malformed"), span)));
+                        return Ok(Err((
+                            format!("definition at chunk byte {pos} is malformed"),
+                            span,
+                        )));
                     }
                 }
-                op::MESSAGE => match parse_message(body).filter(|m| self.channels.contains_key(&m.0)) {
-                    Some((ch, t, r)) => messages.push((ch, t, body_at + r.start..body_at + r.end)),
-                    None => return Ok(Err((format!("message at chunk byte {pos} is malformed or of an unknown channel"), span))),
-                },
+                op::MESSAGE => {
+                    match parse_message(body).filter(|m| self.channels.contains_key(&m.0)) {
+                        Some((ch, t, r)) => {
+                            messages.push((ch, t, body_at + r.start..body_at + r.end))
+                        }
+                        None => return Ok(Err((
+                            format!(
+                                "message at chunk byte {pos} is malformed or of an unknown channel"
+                            ),
+                            span,
+                        ))),
+                    }
+                }
                 _ => {}
             }
             pos = body_at + body.len();
@@ -475,7 +584,12 @@ impl McapFile {
 
     /// Where reading can go on after damage at `from`: the next chunk of the index, or the
     /// next bytes that look like a chunk header; `None` when nothing follows.
-    fn resync(&self, f: &mut FileCursor, from: u64, end: u64) -> Result<Option<u64>, RecordingError> {
+    fn resync(
+        &self,
+        f: &mut FileCursor,
+        from: u64,
+        end: u64,
+    ) -> Result<Option<u64>, RecordingError> {
         if self.data_end.is_some() && !self.chunks.is_empty() {
             return Ok(self.chunks.iter().map(|c| c.offset).find(|&o| o >= from));
         }
@@ -505,7 +619,15 @@ impl McapFile {
         let mut c = Cur::new(b);
         let head = (|| {
             c.u8()?;
-            Some((c.u64()?, c.u64()?, c.u64()?, c.u64()?, c.u32()?, c.string()?, c.u64()?))
+            Some((
+                c.u64()?,
+                c.u64()?,
+                c.u64()?,
+                c.u64()?,
+                c.u32()?,
+                c.string()?,
+                c.u64()?,
+            ))
         })();
         let Some((len, start, stop, size, _crc, compression, compressed)) = head else {
             return false;
@@ -521,13 +643,23 @@ impl McapFile {
     /// The log times of the indexed chunks between two offsets.
     fn span_between(&self, from: u64, to: Option<u64>) -> Option<(i64, i64)> {
         let to = to.unwrap_or(u64::MAX);
-        let inside: Vec<_> = self.chunks.iter().filter(|c| c.offset >= from && c.offset < to).collect();
-        Some((inside.iter().map(|c| c.start).min()? as i64, inside.iter().map(|c| c.end).max()? as i64))
+        let inside: Vec<_> = self
+            .chunks
+            .iter()
+            .filter(|c| c.offset >= from && c.offset < to)
+            .collect();
+        Some((
+            inside.iter().map(|c| c.start).min()? as i64,
+            inside.iter().map(|c| c.end).max()? as i64,
+        ))
     }
 }
 
 fn corrupt(path: &Path, detail: &str) -> RecordingError {
-    RecordingError::Corrupt { path: path.to_path_buf(), detail: detail.into() }
+    RecordingError::Corrupt {
+        path: path.to_path_buf(),
+        detail: detail.into(),
+    }
 }
 
 /// Channel, log time and payload range of a message record body.

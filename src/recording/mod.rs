@@ -39,7 +39,9 @@ pub enum RecordingError {
     },
     #[error("{path}: {detail}")]
     Corrupt { path: PathBuf, detail: String },
-    #[error("{path}: byte {offset}{time}: {what} of {len} bytes is over the limit of {limit} bytes")]
+    #[error(
+        "{path}: byte {offset}{time}: {what} of {len} bytes is over the limit of {limit} bytes"
+    )]
     TooLarge {
         path: PathBuf,
         offset: u64,

@@ -242,7 +242,11 @@ mod tests {
     fn non_utf8_notes_name_their_line_and_a_directory_is_named() {
         let dir = tempfile::tempdir().unwrap();
         let p = dir.path().join("s01.csv");
-        std::fs::write(&p, b"time_s,participant,event,text\n10.0,,session_start,\n12.5,P01,enter_A,caf\xe9\n").unwrap();
+        std::fs::write(
+            &p,
+            b"time_s,participant,event,text\n10.0,,session_start,\n12.5,P01,enter_A,caf\xe9\n",
+        )
+        .unwrap();
         let e = read_file(&p, None).unwrap_err();
         assert_eq!(e.line, 3, "{e}");
         assert!(e.to_string().contains("UTF-8"), "{e}");

@@ -159,12 +159,11 @@ impl Recording {
         let mut notes_csv = None;
         for (name, md) in &file.metadata {
             if name == SESSION_METADATA {
-                session = SessionInfo::from_metadata(md).map_err(|detail| {
-                    RecordingError::Corrupt {
+                session =
+                    SessionInfo::from_metadata(md).map_err(|detail| RecordingError::Corrupt {
                         path: path.to_path_buf(),
                         detail,
-                    }
-                })?;
+                    })?;
             } else if name == NOTES_METADATA {
                 notes_csv = md.get("csv").cloned();
             }
@@ -197,13 +196,19 @@ impl Recording {
 
     /// What the reads so far found damaged (each stretch once, also warned of on stderr).
     pub fn losses(&self) -> Vec<Loss> {
-        self.losses.lock().unwrap_or_else(|e| e.into_inner()).clone()
+        self.losses
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .clone()
     }
 
     fn note_losses(&self, found: Vec<Loss>) {
         let mut all = self.losses.lock().unwrap_or_else(|e| e.into_inner());
         for l in found {
-            if !all.iter().any(|k| k.offset == l.offset && k.reason == l.reason) {
+            if !all
+                .iter()
+                .any(|k| k.offset == l.offset && k.reason == l.reason)
+            {
                 announce(&l);
                 all.push(l);
             }

@@ -252,10 +252,12 @@ impl<'a> Cur<'a> {
         self.bytes(2).map(|s| u16::from_le_bytes([s[0], s[1]]))
     }
     pub fn u32(&mut self) -> Option<u32> {
-        self.bytes(4).map(|s| u32::from_le_bytes(s.try_into().unwrap()))
+        self.bytes(4)
+            .map(|s| u32::from_le_bytes(s.try_into().unwrap()))
     }
     pub fn u64(&mut self) -> Option<u64> {
-        self.bytes(8).map(|s| u64::from_le_bytes(s.try_into().unwrap()))
+        self.bytes(8)
+            .map(|s| u64::from_le_bytes(s.try_into().unwrap()))
     }
     /// A `u32`-prefixed UTF-8 string.
     pub fn string(&mut self) -> Option<String> {

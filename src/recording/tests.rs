@@ -312,7 +312,11 @@ fn a_bag_cut_mid_chunk_yields_its_complete_chunks() {
         let rec = Recording::open(&path, &Topics::default()).unwrap();
         let scans = rec.laser_scans().unwrap();
         // 21 messages, 4 to a chunk: the chunks before the cut are whole
-        assert!((3..10).contains(&scans.len()), "{compression}: {}", scans.len());
+        assert!(
+            (3..10).contains(&scans.len()),
+            "{compression}: {}",
+            scans.len()
+        );
         assert_eq!(scans[2].msg.ranges, scan(0, 271).ranges);
         let losses = rec.losses();
         assert_eq!(losses.len(), 1, "{losses:?}");

@@ -48,7 +48,8 @@ impl RecordingWriter {
             .parent()
             .filter(|p| !p.as_os_str().is_empty())
             .unwrap_or(Path::new("."));
-        let tmp = crate::fsio::temp_in(dir, ".mcap.part").map_err(|e| RecordingError::io(dir, e))?;
+        let tmp =
+            crate::fsio::temp_in(dir, ".mcap.part").map_err(|e| RecordingError::io(dir, e))?;
         let inner = WriteOptions::new()
             .profile("ros2")
             .library(concat!("engage ", env!("CARGO_PKG_VERSION")))

@@ -3,9 +3,11 @@
 //! engage writes (frames, corpus, streams, truth) goes out through here.
 
 mod arff;
+mod mixed;
 mod svmlight;
 
 pub use arff::read_arff;
+pub use mixed::MixedColumn;
 pub use svmlight::read_svmlight;
 
 use std::collections::BTreeMap;

@@ -18,6 +18,24 @@ pub enum DecodeError {
     Format(String),
     #[error("JPEG: {0}")]
     Jpeg(String),
+    #[error(
+        "{width}×{height} pixels is over the limit of {} pixels ({} a side); a damaged header?",
+        MAX_PIXELS,
+        MAX_SIDE
+    )]
+    TooLarge { width: u64, height: u64 },
+}
+
+/// Largest image decoded: 200 megapixels (600 MB of RGB), no side over 65535 (JPEG's own
+/// bound). A header claiming more is refused before any pixel buffer is allocated.
+pub const MAX_PIXELS: u64 = 200_000_000;
+pub const MAX_SIDE: u64 = 65_535;
+
+fn check_size(width: u64, height: u64) -> Result<(), DecodeError> {
+    if width > MAX_SIDE || height > MAX_SIDE || width * height > MAX_PIXELS {
+        return Err(DecodeError::TooLarge { width, height });
+    }
+    Ok(())
 }
 
 /// The colour pixels of an encoded image (any format the `image` crate knows), upright by
@@ -29,6 +47,8 @@ pub fn decode_image(bytes: &[u8], upright: bool) -> Result<DynamicImage, DecodeE
         .map_err(|e| DecodeError::Format(e.to_string()))?;
     let is_jpeg = reader.format() == Some(ImageFormat::Jpeg);
     let mut decoder = reader.into_decoder().map_err(fmt)?;
+    let (w, h) = decoder.dimensions();
+    check_size(w as u64, h as u64)?;
     let orientation = decoder
         .orientation()
         .unwrap_or(image::metadata::Orientation::NoTransforms);
@@ -52,6 +72,7 @@ pub fn decode_jpeg(bytes: &[u8]) -> Result<DynamicImage, DecodeError> {
         let d = mozjpeg::Decompress::new_mem(bytes)?;
         let gray = d.color_space() == mozjpeg::ColorSpace::JCS_GRAYSCALE;
         let (w, h) = (d.width() as u32, d.height() as u32);
+        check_size(w as u64, h as u64).map_err(std::io::Error::other)?;
         if gray {
             let mut s = d.grayscale()?;
             let px: Vec<u8> = s.read_scanlines()?;
@@ -102,6 +123,27 @@ mod tests {
             .encode_image(&face)
             .unwrap();
         out
+    }
+
+    #[test]
+    fn a_header_claiming_a_huge_image_is_refused_before_allocating() {
+        let mut png = include_bytes!("testdata/astronaut_face_96.png").to_vec();
+        // IHDR: width and height, then its CRC over type and data
+        png[16..20].copy_from_slice(&100_000u32.to_be_bytes());
+        png[20..24].copy_from_slice(&100_000u32.to_be_bytes());
+        let crc = crc32fast::hash(&png[12..29]);
+        png[29..33].copy_from_slice(&crc.to_be_bytes());
+        let e = decode_image(&png, true).unwrap_err();
+        assert_eq!(
+            e,
+            DecodeError::TooLarge {
+                width: 100_000,
+                height: 100_000
+            }
+        );
+        // a JPEG's 16-bit sides stay under the side limit; the pixel count is what bounds it
+        assert!(check_size(65_535, 65_535).is_err());
+        assert!(check_size(8_192, 6_144).is_ok());
     }
 
     #[test]
