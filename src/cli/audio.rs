@@ -94,6 +94,7 @@ pub fn run(ctx: &Context, args: AudioArgs) -> anyhow::Result<Outcome> {
     params.check().map_err(|e| anyhow::anyhow!(e))?;
     let pb = ctx.progress(args.files.len() as u64, "audio");
     let mut warnings = 0;
+    let mut failed = 0;
     let mut json = Vec::new();
     if !args.json {
         println!("file,stream,time_s,sad_event,angle_rad,angle_deg,beam_rad,source_confidence");
@@ -110,8 +111,9 @@ pub fn run(ctx: &Context, args: AudioArgs) -> anyhow::Result<Outcome> {
         let (format, note, out): (PcmFormat, Option<String>, Analysis) = match analysed {
             Ok(x) => x,
             Err(e) => {
-                pb.suspend(|| eprintln!("warning: {e:#}"));
+                pb.suspend(|| eprintln!("warning: {}", super::one_line(&e)));
                 warnings += 1;
+                failed += 1;
                 continue;
             }
         };
@@ -156,6 +158,9 @@ pub fn run(ctx: &Context, args: AudioArgs) -> anyhow::Result<Outcome> {
     pb.finish_and_clear();
     if args.json {
         println!("{}", serde_json::to_string_pretty(&json)?);
+    }
+    if failed == args.files.len() {
+        anyhow::bail!("no WAV file could be read ({failed} failed)");
     }
     Ok(Outcome::from_warnings(warnings))
 }

@@ -196,7 +196,7 @@ pub fn run(ctx: &Context, args: BodyArgs) -> anyhow::Result<Outcome> {
         let frames = match read_frames(path, &args.topic) {
             Ok(f) => f,
             Err(e) => {
-                pb.suspend(|| eprintln!("error: {e:#}"));
+                pb.suspend(|| eprintln!("error: {}", super::one_line(&e)));
                 failed += 1;
                 continue;
             }

@@ -106,6 +106,10 @@ pub struct CvArgs {
     /// Print the report as JSON on stdout.
     #[arg(long)]
     pub json: bool,
+    /// Leave out (with a warning) a column of numbers holding some text, instead of
+    /// refusing the table.
+    #[arg(long)]
+    pub skip_text_columns: bool,
     /// Write the report JSON here.
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -128,11 +132,23 @@ pub fn run(ctx: &Context, args: CvArgs) -> anyhow::Result<Outcome> {
                     .with_context(|| format!("{}: not a cv report", p.display()))
             })
             .collect::<anyhow::Result<Vec<_>>>()?;
+        let inputs: Vec<&Path> = parts.iter().map(|p| p.as_path()).collect();
+        engage::fsio::check_not_input(out, &inputs)?;
         let merged = learn::merge_reports(reports)?;
         write_json(out, &merged)?;
         print_summary(&merged);
         return Ok(Outcome::Ok);
     }
+    if let Some(out) = &args.out {
+        let inputs: Vec<&Path> = args
+            .config
+            .iter()
+            .chain(&args.input)
+            .map(|p| p.as_path())
+            .collect();
+        engage::fsio::check_not_input(out, &inputs)?;
+    }
+    let mut left_out = 0;
     let (data, model, spec, seed, source, default_out) = if let Some(cfg) = &args.config {
         let plan = learn::load_experiment(cfg)?;
         let data = plan.dataset()?;
@@ -147,6 +163,15 @@ pub fn run(ctx: &Context, args: CvArgs) -> anyhow::Result<Outcome> {
     } else {
         let input = args.input.as_ref().expect("clap requires --input");
         let table = Table::read(input)?;
+        let mut except = vec![args.class.as_str()];
+        except.extend(args.group.as_deref());
+        let (table, left) = table
+            .numbers_only(&except, args.skip_text_columns)
+            .map_err(anyhow::Error::msg)?;
+        for w in &left {
+            eprintln!("warning: {w}");
+        }
+        left_out = left.len();
         let features = resolve_features(&args.features);
         let data = Dataset::from_table(
             &table,
@@ -202,7 +227,7 @@ pub fn run(ctx: &Context, args: CvArgs) -> anyhow::Result<Outcome> {
     } else {
         print_summary(&report);
     }
-    Ok(Outcome::Ok)
+    Ok(Outcome::from_warnings(left_out))
 }
 
 fn resolve_features(f: &[String]) -> Option<Vec<String>> {

@@ -55,7 +55,10 @@ pub fn load_config(path: Option<&PathBuf>) -> anyhow::Result<ExtractConfig> {
 pub fn run(ctx: &Context, args: ExtractArgs) -> anyhow::Result<Outcome> {
     let cfg = load_config(args.config.as_ref())?;
     if let Some(rec) = &args.recording {
-        let out = args.out.as_ref().expect("clap requires --out with --recording");
+        let out = args
+            .out
+            .as_ref()
+            .expect("clap requires --out with --recording");
         let streams = args.streams.then(|| out.join("streams"));
         let r = extract::extract_to(rec, out, streams.as_deref(), &cfg, true)?;
         println!(
@@ -71,7 +74,10 @@ pub fn run(ctx: &Context, args: ExtractArgs) -> anyhow::Result<Outcome> {
         let skipped: usize = r.skipped.iter().map(|s| s.1).sum();
         return Ok(Outcome::from_warnings(skipped));
     }
-    let corpus = args.corpus.clone().expect("clap requires --corpus or --recording");
+    let corpus = args
+        .corpus
+        .clone()
+        .expect("clap requires --corpus or --recording");
     // the sessions one by one, so that a damaged one is reported and the others done
     let mut sessions: Vec<String> = extract::corpus_recordings(&corpus)?
         .iter()
@@ -141,7 +147,10 @@ pub fn run(ctx: &Context, args: ExtractArgs) -> anyhow::Result<Outcome> {
         );
     }
     for (session, e) in &failed {
-        eprintln!("error: session {session} not extracted: {}", super::one_line(e));
+        eprintln!(
+            "error: session {session} not extracted: {}",
+            super::one_line(e)
+        );
     }
     if !failed.is_empty() && failed.len() == sessions.len() {
         anyhow::bail!("no session could be extracted ({} failed)", failed.len());
@@ -151,7 +160,11 @@ pub fn run(ctx: &Context, args: ExtractArgs) -> anyhow::Result<Outcome> {
             "{} of {} sessions not extracted: {}",
             failed.len(),
             sessions.len(),
-            failed.iter().map(|f| f.0.as_str()).collect::<Vec<_>>().join(", ")
+            failed
+                .iter()
+                .map(|f| f.0.as_str())
+                .collect::<Vec<_>>()
+                .join(", ")
         );
     }
     Ok(Outcome::from_warnings(skipped + failed.len()))

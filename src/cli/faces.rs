@@ -71,6 +71,7 @@ pub fn run(ctx: &Context, args: FacesArgs) -> anyhow::Result<Outcome> {
     let scan = params.scan();
     let pb = ctx.progress(args.images.len() as u64, "faces");
     let mut warnings = 0;
+    let mut failed = 0;
     let mut json = Vec::new();
     if !args.json {
         println!("image,x,y,width,height,neighbors,face_x,face_y");
@@ -80,8 +81,9 @@ pub fn run(ctx: &Context, args: FacesArgs) -> anyhow::Result<Outcome> {
         let img = match open_image(path, args.ignore_orientation) {
             Ok(i) => gray_of_dynamic(&i),
             Err(e) => {
-                pb.suspend(|| eprintln!("warning: {e:#}"));
+                pb.suspend(|| eprintln!("warning: {}", super::one_line(&e)));
                 warnings += 1;
+                failed += 1;
                 continue;
             }
         };
@@ -121,6 +123,9 @@ pub fn run(ctx: &Context, args: FacesArgs) -> anyhow::Result<Outcome> {
     pb.finish_and_clear();
     if args.json {
         println!("{}", serde_json::to_string_pretty(&json)?);
+    }
+    if failed == args.images.len() {
+        anyhow::bail!("no image could be read ({failed} failed)");
     }
     Ok(Outcome::from_warnings(warnings))
 }

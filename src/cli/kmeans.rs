@@ -85,6 +85,9 @@ pub fn run(ctx: &Context, args: KmeansArgs) -> anyhow::Result<Outcome> {
         .as_deref()
         .map(super::mrmr::feature_list)
         .transpose()?;
+    for out in args.out.iter().chain(&args.figure) {
+        engage::fsio::check_not_input(out, &[args.input.as_path()])?;
+    }
     let table = Table::read(&args.input)?;
     let m = FeatureMatrix::from_table(&table, &args.class, features.as_deref())?;
     let pb = ctx.progress(ks.len() as u64, "kmeans");

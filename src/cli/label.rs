@@ -52,6 +52,19 @@ pub fn load_params(path: Option<&PathBuf>) -> anyhow::Result<LabelParams> {
 
 pub fn run(ctx: &Context, args: LabelArgs) -> anyhow::Result<Outcome> {
     let params = load_params(args.params.as_ref())?;
+    if let Some(out) = &args.out {
+        let c = &args.corpus;
+        let (frames, recs, notes) = (c.join("frames"), c.join("recordings"), c.join("notes"));
+        let mut inputs = vec![
+            c.as_path(),
+            frames.as_path(),
+            recs.as_path(),
+            notes.as_path(),
+        ];
+        inputs.extend(args.overrides.as_deref());
+        inputs.extend(args.params.as_deref());
+        engage::fsio::check_not_input(out, &inputs)?;
+    }
     let n = labels::corpus::sessions(&args.corpus)?.len();
     let pb = ctx.progress(n as u64, "label");
     let progress = |s: &str| {

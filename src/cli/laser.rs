@@ -183,7 +183,7 @@ pub fn run(ctx: &Context, args: LaserArgs) -> anyhow::Result<Outcome> {
         let (stream, format) = match track(path, &args, &params) {
             Ok(s) => s,
             Err(e) => {
-                pb.suspend(|| eprintln!("error: {e:#}"));
+                pb.suspend(|| eprintln!("error: {}", super::one_line(&e)));
                 failed += 1;
                 continue;
             }

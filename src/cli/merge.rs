@@ -20,6 +20,8 @@ pub struct MergeArgs {
 }
 
 pub fn run(_ctx: &Context, args: MergeArgs) -> anyhow::Result<Outcome> {
+    let inputs: Vec<&std::path::Path> = args.inputs.iter().map(|p| p.as_path()).collect();
+    engage::fsio::check_not_input(&args.out, &inputs)?;
     let mut merged: Option<Table> = None;
     for p in &args.inputs {
         let t = Table::read(p)?;

@@ -42,6 +42,10 @@ pub struct MrmrArgs {
     /// Print JSON instead of a table.
     #[arg(long)]
     pub json: bool,
+    /// Leave out (with a warning) a column of numbers holding some text, instead of
+    /// refusing the table.
+    #[arg(long)]
+    pub skip_text_columns: bool,
 }
 
 fn parse_method(s: &str) -> Result<Method, String> {
@@ -99,6 +103,12 @@ pub fn run(_ctx: &Context, args: MrmrArgs) -> anyhow::Result<Outcome> {
     };
     let features = args.features.as_deref().map(feature_list).transpose()?;
     let table = Table::read(&args.input)?;
+    let (table, left_out) = table
+        .numbers_only(&[args.class.as_str()], args.skip_text_columns)
+        .map_err(anyhow::Error::msg)?;
+    for w in &left_out {
+        eprintln!("warning: {w}");
+    }
     let m = FeatureMatrix::from_table(&table, &args.class, features.as_deref())?;
     let k = args.k.unwrap_or(m.names.len());
     let t = Instant::now();
@@ -130,7 +140,7 @@ pub fn run(_ctx: &Context, args: MrmrArgs) -> anyhow::Result<Outcome> {
             "ranking": ranked,
         });
         println!("{}", serde_json::to_string_pretty(&v)?);
-        return Ok(Outcome::Ok);
+        return Ok(Outcome::from_warnings(left_out.len()));
     }
     println!(
         "{} ({} rows, {} features, classes {}), method {}",
@@ -161,7 +171,7 @@ pub fn run(_ctx: &Context, args: MrmrArgs) -> anyhow::Result<Outcome> {
             shortfall(args.method)
         );
     }
-    Ok(Outcome::Ok)
+    Ok(Outcome::from_warnings(left_out.len()))
 }
 
 fn shortfall(method: Method) -> &'static str {

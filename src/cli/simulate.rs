@@ -1,7 +1,7 @@
 //! `engage simulate --config FILE --out DIR`: writes a synthetic corpus (recordings, notes,
 //! ground truth, corpus.json) from a simulation config.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::Context as _;
 use clap::Args;
@@ -32,6 +32,63 @@ pub struct SimulateArgs {
     /// Do not write RGB frames (overrides the config).
     #[arg(long)]
     pub no_rgb: bool,
+    /// Replace the simulated corpus already in --out (all of it, with what was derived from
+    /// it); without this a non-empty --out is refused.
+    #[arg(long)]
+    pub force: bool,
+}
+
+/// Whether `dir` holds a corpus `engage simulate` wrote (its `corpus.json` and `truth/`).
+fn is_simulated_corpus(dir: &Path) -> bool {
+    dir.join("corpus.json").is_file() && dir.join("truth").is_dir()
+}
+
+/// Where the new corpus is written: `out` itself when it is empty or absent, else (with
+/// `--force`, over a simulated corpus) a new directory beside it that replaces it at the
+/// end, so that old and new sessions are never mixed.
+fn staging_dir(args: &SimulateArgs) -> anyhow::Result<Option<tempfile::TempDir>> {
+    let out = &args.out;
+    let empty = match std::fs::read_dir(out) {
+        Ok(mut rd) => rd.next().is_none(),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => true,
+        Err(e) => return Err(e).with_context(|| format!("reading {}", out.display())),
+    };
+    if empty {
+        return Ok(None);
+    }
+    if !args.force {
+        anyhow::bail!(
+            "{} is not empty; give another --out, or --force to replace the simulated corpus there",
+            out.display()
+        );
+    }
+    if !is_simulated_corpus(out) {
+        anyhow::bail!(
+            "{} is not a corpus engage simulate wrote (no corpus.json and truth/); not replacing it",
+            out.display()
+        );
+    }
+    let parent = out
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let tmp = tempfile::Builder::new()
+        .prefix(".engage-simulate-")
+        .tempdir_in(parent)
+        .with_context(|| format!("creating a directory in {}", parent.display()))?;
+    Ok(Some(tmp))
+}
+
+/// Puts the finished corpus in `staged` in the place of the old one at `out`.
+fn replace_corpus(staged: tempfile::TempDir, out: &Path) -> anyhow::Result<()> {
+    let staged = staged.keep();
+    let old = staged.with_extension("old");
+    std::fs::rename(out, &old).with_context(|| format!("moving {} aside", out.display()))?;
+    std::fs::rename(&staged, out)
+        .with_context(|| format!("moving the new corpus to {}", out.display()))?;
+    std::fs::remove_dir_all(&old)
+        .with_context(|| format!("removing the old corpus {}", old.display()))?;
+    Ok(())
 }
 
 pub fn run(ctx: &Context, args: SimulateArgs) -> anyhow::Result<Outcome> {
@@ -50,12 +107,16 @@ pub fn run(ctx: &Context, args: SimulateArgs) -> anyhow::Result<Outcome> {
         rgb,
     }
     .apply(&cfg)?;
+    let staged = staging_dir(&args)?;
+    let target = staged
+        .as_ref()
+        .map_or(args.out.clone(), |t| t.path().to_path_buf());
     let pb = ctx.progress(0, "simulate");
     let progress = |done: usize, total: usize| {
         pb.set_length(total as u64);
         pb.set_position(done as u64);
     };
-    let summary = simulate::run(&cfg, args.sessions, &args.out, &progress).with_context(|| {
+    let summary = simulate::run(&cfg, args.sessions, &target, &progress).with_context(|| {
         format!(
             "simulating {} into {}",
             args.config.display(),
@@ -63,6 +124,9 @@ pub fn run(ctx: &Context, args: SimulateArgs) -> anyhow::Result<Outcome> {
         )
     })?;
     pb.finish_and_clear();
+    if let Some(staged) = staged {
+        replace_corpus(staged, &args.out)?;
+    }
     println!(
         "{} sessions, {} participants, {} interactions, {} frames ({:.0} s), recordings {:.1} MB -> {}",
         summary.sessions.len(),
