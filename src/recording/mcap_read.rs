@@ -567,12 +567,14 @@ impl McapFile {
                         Some((ch, t, r)) => {
                             messages.push((ch, t, body_at + r.start..body_at + r.end))
                         }
-                        None => return Ok(Err((
-                            format!(
+                        None => {
+                            return Ok(Err((
+                                format!(
                                 "message at chunk byte {pos} is malformed or of an unknown channel"
                             ),
-                            span,
-                        ))),
+                                span,
+                            )))
+                        }
                     }
                 }
                 _ => {}
