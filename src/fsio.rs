@@ -206,16 +206,19 @@ mod tests {
         let t = dir.path().join("t.csv");
         std::fs::write(&t, b"a\n1\n").unwrap();
         let via_dots = dir.path().join("recordings/../t.csv");
-        assert!(super::check_not_input(&via_dots, &[&t]).is_err());
-        let e = super::check_not_input(&a, &[&t, &rec])
+        assert!(super::check_not_input(&via_dots, &[t.as_path()]).is_err());
+        let e = super::check_not_input(&a, &[t.as_path(), rec.as_path()])
             .unwrap_err()
             .to_string();
         assert!(
             e.contains("s01.mcap") && e.contains("is one of the inputs"),
             "{e}"
         );
-        assert!(super::check_not_input(&dir.path().join("new.csv"), &[&t, &rec]).is_ok());
-        assert!(super::check_not_input(&t, &[&a]).is_ok());
+        assert!(
+            super::check_not_input(&dir.path().join("new.csv"), &[t.as_path(), rec.as_path()])
+                .is_ok()
+        );
+        assert!(super::check_not_input(&t, &[a.as_path()]).is_ok());
     }
 
     #[cfg(unix)]

@@ -108,6 +108,10 @@ pub struct CvArgs {
     /// Print the report as JSON on stdout.
     #[arg(long)]
     pub json: bool,
+    /// Leave out (with a warning) a column of numbers holding some text, instead of
+    /// refusing the table.
+    #[arg(long)]
+    pub skip_text_columns: bool,
     /// Write the report JSON here.
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -150,6 +154,16 @@ pub fn run(ctx: &Context, args: CvArgs) -> anyhow::Result<Outcome> {
         Some(CvCommand::Table { reports, out }) => return tables(reports, out),
         None => {}
     }
+    if let Some(out) = &args.out {
+        let inputs: Vec<&Path> = args
+            .config
+            .iter()
+            .chain(&args.input)
+            .map(|p| p.as_path())
+            .collect();
+        engage::fsio::check_not_input(out, &inputs)?;
+    }
+    let mut left_out = 0;
     let (data, model, spec, seed, source, default_out) = if let Some(cfg) = &args.config {
         let mut plan = load_config(cfg)?;
         if let Some(input) = &args.input {
@@ -172,6 +186,15 @@ pub fn run(ctx: &Context, args: CvArgs) -> anyhow::Result<Outcome> {
     } else {
         let input = args.input.as_ref().expect("clap requires --input");
         let table = Table::read(input)?;
+        let mut except = vec![args.class.as_str()];
+        except.extend(args.group.as_deref());
+        let (table, left) = table
+            .numbers_only(&except, args.skip_text_columns)
+            .map_err(anyhow::Error::msg)?;
+        for w in &left {
+            eprintln!("warning: {w}");
+        }
+        left_out = left.len();
         let features = resolve_features(&args.features)
             .or_else(|| super::mrmr::catalogue_columns(&table, &args.class));
         let data = Dataset::from_table(
@@ -235,7 +258,7 @@ pub fn run(ctx: &Context, args: CvArgs) -> anyhow::Result<Outcome> {
     } else {
         print_summary(&report);
     }
-    Ok(Outcome::Ok)
+    Ok(Outcome::from_warnings(left_out))
 }
 
 /// Reads an experiment config with its `input` and `output` taken relative to the config's
@@ -303,6 +326,8 @@ fn merge(parts: &[PathBuf], out: &Path) -> anyhow::Result<Outcome> {
             Ok(r)
         })
         .collect::<anyhow::Result<Vec<_>>>()?;
+    let inputs: Vec<&Path> = parts.iter().map(|p| p.as_path()).collect();
+    engage::fsio::check_not_input(out, &inputs)?;
     let merged = learn::merge_reports(reports)?;
     write_json(out, &merged)?;
     print_summary(&merged);

@@ -80,6 +80,9 @@ pub fn run(ctx: &Context, args: KmeansArgs) -> anyhow::Result<Outcome> {
         },
     };
     let ks = k_values(&args.k, args.grid)?;
+    for out in args.out.iter().chain(&args.figure) {
+        engage::fsio::check_not_input(out, &[args.input.as_path()])?;
+    }
     let table = Table::read(&args.input)?;
     let features = match args.features.as_deref() {
         Some(spec) => Some(super::mrmr::feature_list(spec)?),

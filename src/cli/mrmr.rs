@@ -47,6 +47,10 @@ pub struct MrmrArgs {
     /// Print JSON instead of a table.
     #[arg(long)]
     pub json: bool,
+    /// Leave out (with a warning) a column of numbers holding some text, instead of
+    /// refusing the table.
+    #[arg(long)]
+    pub skip_text_columns: bool,
 }
 
 fn parse_method(s: &str) -> Result<Method, String> {
@@ -104,6 +108,12 @@ pub fn run(_ctx: &Context, args: MrmrArgs) -> anyhow::Result<Outcome> {
         detect_discrete: !args.discrete && args.threshold.is_none(),
     };
     let table = Table::read(&args.input)?;
+    let (table, left_out) = table
+        .numbers_only(&[args.class.as_str()], args.skip_text_columns)
+        .map_err(anyhow::Error::msg)?;
+    for w in &left_out {
+        eprintln!("warning: {w}");
+    }
     let (features, which) = match args.features.as_deref() {
         Some(spec) => (Some(feature_list(spec)?), format!("--features {spec}")),
         None => match catalogue_columns(&table, &args.class) {
@@ -148,7 +158,7 @@ pub fn run(_ctx: &Context, args: MrmrArgs) -> anyhow::Result<Outcome> {
             "ranking": ranked,
         });
         println!("{}", serde_json::to_string_pretty(&v)?);
-        return Ok(Outcome::Ok);
+        return Ok(Outcome::from_warnings(left_out.len()));
     }
     println!(
         "{} ({} rows, {} features, classes {}), method {}",
@@ -179,7 +189,7 @@ pub fn run(_ctx: &Context, args: MrmrArgs) -> anyhow::Result<Outcome> {
             shortfall(args.method)
         );
     }
-    Ok(Outcome::Ok)
+    Ok(Outcome::from_warnings(left_out.len()))
 }
 
 /// The catalogue's feature columns present in `table` (in catalogue order), when any are.

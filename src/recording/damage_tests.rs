@@ -202,8 +202,11 @@ fn a_chunk_over_the_limit_is_a_named_error() {
         max_record_bytes: 1000,
         ..ReadOptions::default()
     };
-    let rec = Recording::open_with(&path, &Topics::default(), opts).unwrap();
-    let e = times(&rec).unwrap_err();
+    // the summary itself is over such a limit, so the chunks are met at open already
+    let e = match Recording::open_with(&path, &Topics::default(), opts) {
+        Err(e) => e,
+        Ok(rec) => times(&rec).unwrap_err(),
+    };
     assert!(matches!(e, RecordingError::TooLarge { .. }), "{e}");
     let msg = e.to_string();
     assert!(

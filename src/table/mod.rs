@@ -3,10 +3,12 @@
 //! engage writes (frames, corpus, streams, truth) goes out through here.
 
 mod arff;
+mod mixed;
 pub mod rows;
 mod svmlight;
 
 pub use arff::read_arff;
+pub use mixed::MixedColumn;
 pub use rows::{read_metadata, ParquetRows};
 pub use svmlight::read_svmlight;
 
