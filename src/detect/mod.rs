@@ -76,7 +76,7 @@ pub struct DetectOptions {
     pub max_lead_s: f64,
 }
 
-/// Per-frame latency of the decision (model, smoothing, annotation), milliseconds.
+/// Per-frame latency of the decision (feature selection, scaling, model, smoothing), ms.
 #[derive(Debug, Clone, Serialize)]
 pub struct Latency {
     pub median_ms: f64,
@@ -233,6 +233,8 @@ pub fn detect(
         if step.onset {
             onsets.push(f.time_nanos);
         }
+        // the decision itself; writing the annotation is not what a robot waits for
+        kept.latency.push(t0.elapsed().as_secs_f64() * 1e3);
         if let Some(a) = annotator.as_mut() {
             let target = target_col.map(|j| f.values[j]).filter(|v| *v >= 0.0);
             a.frame(
@@ -247,7 +249,6 @@ pub fn detect(
                 },
             )?;
         }
-        kept.latency.push(t0.elapsed().as_secs_f64() * 1e3);
         kept.times.push(f.time_nanos);
         kept.class.push(c[0]);
         kept.scores.extend_from_slice(&s);
