@@ -7,6 +7,10 @@ use std::sync::OnceLock;
 
 use serde::Serialize;
 
+/// The paper's frame period, 80 ms: the default period of the frame clock
+/// (`sync.frame_period_s`) and the period of the simulator's laser and frame-level truth.
+pub const FRAME_PERIOD_NANOS: i64 = 80_000_000;
+
 const FEATURES_CSV: &str = include_str!("../corpus-schema/features.csv");
 
 /// Which part of the paper's feature set a feature belongs to.

@@ -272,7 +272,7 @@ fn mutants_of_a_notes_csv_are_parsed_or_refused_by_line() {
     let text = "time_s,participant,event,arg,text\n\
                 10.000,,session_start,,\n\
                 12.500,P01,enter,A,\"by A, with coat\"\n\
-                15.000,P01,approach,,\n\
+                15.000,P01,comment,,a note\n\
                 30.000,P01,leave,B,\n\
                 40.000,,session_end,,\n";
     let path = Path::new("s01_notes.csv");

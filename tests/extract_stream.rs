@@ -52,11 +52,14 @@ fn streaming_frames_equal_the_whole_stream_frames() {
     ]));
     ok(&engage(&["-q", "extract", "--corpus", c, "--streams"]));
     let frames_dir = corpus.join("frames");
-    let file = std::fs::read_dir(&frames_dir)
+    // the longest session (S01, the passing-by one); directory order is arbitrary
+    let mut files: Vec<_> = std::fs::read_dir(&frames_dir)
         .unwrap()
         .map(|e| e.unwrap().path())
-        .find(|p| p.extension().is_some_and(|e| e == "parquet"))
-        .unwrap();
+        .filter(|p| p.extension().is_some_and(|e| e == "parquet"))
+        .collect();
+    files.sort();
+    let file = files.into_iter().next().unwrap();
     let streamed = Table::read(&file).unwrap();
     let stem = file.file_stem().unwrap().to_string_lossy().into_owned();
     let rec_path = corpus.join("recordings").join(format!("{stem}.mcap"));

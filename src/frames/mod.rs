@@ -9,6 +9,6 @@ pub use clock::{feature_columns, Frame, FrameClock};
 pub use stream::{Person, Sample, SensorStream, Skip};
 pub use sync::{synchronise, SyncParams, TargetPolicy};
 
-/// The paper's frame period, 80 ms: the default of `sync.frame_period_s`, and the period of
-/// the simulator's laser and frame-level truth.
-pub const DEFAULT_FRAME_PERIOD_NANOS: i64 = 80_000_000;
+/// The paper's frame period, 80 ms: the default of `sync.frame_period_s` (defined with the
+/// catalogue, which the simulator shares).
+pub use crate::catalogue::FRAME_PERIOD_NANOS as DEFAULT_FRAME_PERIOD_NANOS;

@@ -261,7 +261,7 @@ fn nothing_readable_is_an_error() {
     let chunks = chunk_offsets(&bytes);
     std::fs::write(&path, &bytes[..chunks[0].0 as usize + 30]).unwrap();
     let rec = Recording::open(&path, &Topics::default()).unwrap();
-    let e = times(&rec).unwrap_err().to_string();
+    let e = rec.each_message(&mut |_, _, _| {}).unwrap_err().to_string();
     assert!(
         e.contains("nothing could be read") && e.contains("n.mcap"),
         "{e}"

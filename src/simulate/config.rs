@@ -9,7 +9,7 @@ use super::SimError;
 
 /// Length of one laser scan period (the corpus frame), nanoseconds: the extraction's
 /// default frame period.
-pub const FRAME_NANOS: i64 = crate::frames::DEFAULT_FRAME_PERIOD_NANOS;
+pub const FRAME_NANOS: i64 = crate::catalogue::FRAME_PERIOD_NANOS;
 /// The same, seconds.
 pub const FRAME_S: f64 = FRAME_NANOS as f64 / 1e9;
 
