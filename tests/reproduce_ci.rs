@@ -221,7 +221,9 @@ fn ci_reproduction_writes_every_table_and_figure() {
     assert!(faces.status.success(), "evaluate faces: {faces:?}");
     let v: serde_json::Value = serde_json::from_slice(&faces.stdout).unwrap();
     let all = &v["overall"];
-    assert!(all["eligible_faces"].as_u64().unwrap() >= 20, "{all}");
+    // The realistic world gives frontal-face truth only to heads within 25 degrees of the
+    // camera axis, so fewer faces are eligible than in the clean world (seed 7: 16).
+    assert!(all["eligible_faces"].as_u64().unwrap() >= 10, "{all}");
     assert!(all["recall"].as_f64().unwrap() >= 0.9, "{all}");
     assert!(
         all["false_positives_per_100_frames"].as_f64().unwrap() <= 1.0,
