@@ -268,7 +268,6 @@ fn mutants_of_recordings_bags_wavs_and_pngs_are_refused_or_read_right() {
 }
 
 #[test]
-#[ignore = "not yet run to completion on this code; run with --ignored"]
 fn mutants_of_a_notes_csv_are_parsed_or_refused_by_line() {
     let text = "time_s,participant,event,arg,text\n\
                 10.000,,session_start,,\n\

@@ -35,7 +35,6 @@ fn ok(out: &std::process::Output) {
 }
 
 #[test]
-#[ignore = "not yet run to completion on this code; run with --ignored"]
 fn streaming_frames_equal_the_whole_stream_frames() {
     let tmp = tempfile::tempdir().unwrap();
     let corpus = tmp.path().join("c");
@@ -44,10 +43,14 @@ fn streaming_frames_equal_the_whole_stream_frames() {
         "-q",
         "simulate",
         "--config",
-        "experiments/sim/tiny.toml",
+        "experiments/sim/ci.toml",
         "--rgb",
-        "--minutes",
+        // the first session of the CI world holds frontal faces (13 for its seed); the tiny
+        // world's minute holds none
+        "--sessions",
         "1",
+        "--minutes",
+        "2",
         "--out",
         c,
     ]));

@@ -152,7 +152,8 @@ pub fn run(
                     emitted,
                     progress: p,
                 } => {
-                    progress[ex] = progress[ex].max(p);
+                    // not monotone: an extractor may start holding input back
+                    progress[ex] = p;
                     (ex, emitted)
                 }
                 Event::Done { ex, emitted } => {
@@ -367,10 +368,11 @@ fn extract(
             }
             ToExtractor::Tick(t) => progress = progress.max(t),
         }
+        // frames from the oldest held input on wait for what it gives
         let event = Event::Out {
             ex,
             emitted,
-            progress,
+            progress: run.held_since().map_or(progress, |h| progress.min(h)),
         };
         if tx.send(event).is_err() {
             return;

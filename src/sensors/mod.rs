@@ -58,6 +58,12 @@ pub trait StreamingExtractor: Send {
     ) -> Result<(), SensorError>;
     /// The recording has ended: the samples still held go to `out`.
     fn finish(&mut self, out: &mut Emitted) -> Result<(), SensorError>;
+    /// The time (robot clock) of the oldest input it holds back that may still give a
+    /// sample, e.g. camera frames waiting for a search window; `None` when it holds none.
+    /// Frames at or after it wait for that sample.
+    fn held_since(&self) -> Option<i64> {
+        None
+    }
 }
 
 /// One small trait shared by the extractors: which channels they read and what they make.

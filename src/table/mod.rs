@@ -408,13 +408,19 @@ fn read_parquet(path: &Path) -> Result<Table, TableError> {
                     v.extend(s);
                 }
                 Column::Int(v) => {
-                    let x = arrow_cast_f64(a).ok_or_else(|| {
-                        fmt(format!(
+                    // read as integers: nanosecond times near 1.4e18 do not survive an f64
+                    let row0 = v.len();
+                    let x = arrow_cast_i64(a).map_err(|r| match r {
+                        Some(r) => fmt(format!(
+                            "column {name:?} row {}: missing value in a column of integers",
+                            row0 + r + 1
+                        )),
+                        None => fmt(format!(
                             "column {name:?}: unsupported type {}",
                             a.data_type()
-                        ))
+                        )),
                     })?;
-                    v.extend(x.into_iter().map(|f| f as i64));
+                    v.extend(x);
                 }
                 Column::Num(v) => {
                     let x = arrow_cast_f64(a).ok_or_else(|| {
@@ -458,6 +464,34 @@ fn arrow_cast_str(a: &ArrayRef) -> Option<Vec<String>> {
             Some(get(s.len(), &|i| s.is_null(i), &|i| s.value(i).to_string()))
         }
         _ => None,
+    }
+}
+
+/// The integers of `a`; `Err(Some(row))` at a null, `Err(None)` for a type that is not an
+/// integer type.
+fn arrow_cast_i64(a: &ArrayRef) -> Result<Vec<i64>, Option<usize>> {
+    use arrow_array::cast::AsArray;
+    use arrow_array::types::*;
+    macro_rules! prim {
+        ($t:ty) => {{
+            let p = a.as_primitive::<$t>();
+            (0..p.len())
+                .map(|i| match p.is_null(i) {
+                    true => Err(Some(i)),
+                    false => Ok(p.value(i) as i64),
+                })
+                .collect()
+        }};
+    }
+    match a.data_type() {
+        DataType::Int64 => prim!(Int64Type),
+        DataType::Int32 => prim!(Int32Type),
+        DataType::Int16 => prim!(Int16Type),
+        DataType::Int8 => prim!(Int8Type),
+        DataType::UInt32 => prim!(UInt32Type),
+        DataType::UInt16 => prim!(UInt16Type),
+        DataType::UInt8 => prim!(UInt8Type),
+        _ => Err(None),
     }
 }
 
@@ -519,7 +553,15 @@ mod tests {
     fn parquet_and_csv_round_trip() {
         let dir = tempfile::tempdir().unwrap();
         let mut t = Table::new();
-        t.push("time", Column::Int(vec![1, 2, 3]));
+        // robot-clock nanoseconds are kept to the nanosecond (an f64 holds them to 256 ns)
+        t.push(
+            "time",
+            Column::Int(vec![
+                1,
+                1_400_032_400_019_750_112,
+                1_400_032_400_053_083_445,
+            ]),
+        );
         t.push("x", Column::Num(vec![0.5, -1.25, 3.0]));
         t.push(
             "label",

@@ -88,7 +88,7 @@ impl<T> FrameTicks<T> {
     }
 
     /// The first tick at or after `t`.
-    fn tick_index(&self, t: i64) -> i64 {
+    pub fn tick_index(&self, t: i64) -> i64 {
         let d = t - self.origin;
         (d.div_euclid(self.period) + i64::from(d.rem_euclid(self.period) != 0)).max(0)
     }

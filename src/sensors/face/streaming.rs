@@ -8,7 +8,7 @@ use std::collections::VecDeque;
 
 use super::extractor::{decode_compressed, decode_image, FaceExtractor};
 use super::extractor::{PERSON_COLUMNS, SCENE_COLUMNS};
-use super::guided::SearchMode;
+use super::guided::{full_interval_nanos, FrameTicks, SearchMode};
 use super::range::{camera_pose, RangeIndex, MAX_TIME_GAP_NANOS};
 use crate::frames::SensorStream;
 use crate::recording::msgs::{
@@ -20,7 +20,7 @@ use crate::sensors::{Emitted, SensorError, StreamingExtractor};
 
 /// How long past a frame's time a missing range sensor is waited for, nanoseconds.
 const EVIDENCE_WAIT_NANOS: i64 = 500_000_000;
-/// Camera time searched at once, nanoseconds (the guided search's full-scan interval).
+/// Camera time gathered before a search, nanoseconds.
 pub const WINDOW_NANOS: i64 = 1_000_000_000;
 
 enum Picture {
@@ -141,13 +141,23 @@ impl FaceStream {
         if ready == 0 || (!all && span < WINDOW_NANOS) {
             return;
         }
-        // a window ends with a whole frame tick, so that its newest image is in it
-        let period = self.ex.frame_period_nanos();
-        let tick = |t: i64| (t - self.origin).div_euclid(period);
+        // A window ends between two frame ticks and two full-scan intervals, so that it holds
+        // the newest image of each of its ticks and the whole of each of its intervals: the
+        // search then picks and carries what the search over the whole recording does.
+        let ticks = FrameTicks::<()>::new(self.origin, self.ex.frame_period_nanos());
+        let interval = full_interval_nanos(&self.ex.params);
+        let apart = |a: i64, b: i64| {
+            ticks.tick_index(a) != ticks.tick_index(b)
+                && (a - self.origin).div_euclid(interval) != (b - self.origin).div_euclid(interval)
+        };
         let mut take = ready;
         if !all && ready < self.pending.len() {
-            let next_tick = tick(self.pending[ready].time_nanos);
-            while take > 0 && tick(self.pending[take - 1].time_nanos) == next_tick {
+            while take > 0
+                && !apart(
+                    self.pending[take - 1].time_nanos,
+                    self.pending[take].time_nanos,
+                )
+            {
                 take -= 1;
             }
             if take == 0 {
@@ -272,5 +282,9 @@ impl StreamingExtractor for FaceStream {
     fn finish(&mut self, out: &mut Emitted) -> Result<(), SensorError> {
         self.drain(true, out);
         Ok(())
+    }
+
+    fn held_since(&self) -> Option<i64> {
+        self.pending.front().map(|p| p.time_nanos)
     }
 }
