@@ -243,6 +243,44 @@ fn trained_model_predicts_and_detects_as_cross_validation_did() {
         rows.len(),
         "engage detect = cross-validation on {held_out}"
     );
+    // the streaming replay makes the frames `engage extract` wrote: engage predict on them
+    // gives the detection's classes and scores, bit for bit
+    let frames_path = corpus.join("frames").join(format!("{held_out}.parquet"));
+    let fp_path = dir.path().join("fp.parquet");
+    ok(
+        &engage([
+            OsStr::new("predict"),
+            "--model".as_ref(),
+            model.as_os_str(),
+            "--input".as_ref(),
+            frames_path.as_os_str(),
+            "--out".as_ref(),
+            fp_path.as_os_str(),
+        ]),
+        "predict on frames",
+    );
+    let fp = Table::read(&fp_path).unwrap();
+    assert_eq!(fp.ints("time_nanos").unwrap(), d_times);
+    assert_eq!(fp.texts("predicted").unwrap(), d_pred);
+    for c in ["will_interact", "interact", "someone_around"] {
+        let col = format!("score_{c}");
+        let (a, b) = (fp.numbers(&col).unwrap(), d.numbers(&col).unwrap());
+        let differ = a
+            .iter()
+            .zip(&b)
+            .filter(|(x, y)| x.to_bits() != y.to_bits())
+            .count();
+        assert_eq!(
+            differ, 0,
+            "{col}: detect and predict differ on {differ} frames"
+        );
+    }
+    assert_eq!(r["frames"].as_u64(), Some(rows.len() as u64));
+    let (lat, comp) = (&r["latency"], &r["compute"]);
+    assert!(
+        lat["median_ms"].as_f64().unwrap() >= comp["median_ms"].as_f64().unwrap(),
+        "the latency after the frame is final includes the decision: {lat} {comp}"
+    );
 
     // onsets (consecutive:5) and the anticipation figure from the out-of-fold predictions
     let expected = onsets(&h_times, &oof_names, 5);

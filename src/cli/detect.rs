@@ -88,9 +88,9 @@ fn secs(t: i64, r: &DetectReport) -> f64 {
 
 fn print_report(r: &DetectReport) {
     println!(
-        "{}: {} frames ({:.0} s) in {:.2} s ({:.0}x real time; extraction {:.2} s), per-frame latency median {:.3} ms, p99 {:.3} ms",
-        r.session, r.frames, r.duration_s, r.wall_seconds, r.realtime_factor, r.extract_seconds,
-        r.latency.median_ms, r.latency.p99_ms
+        "{}: {} frames ({:.0} s) in {:.2} s ({:.0}x real time; decisions {:.2} s), latency from a frame's being final to its decision median {:.3} ms, p99 {:.3} ms (the decision alone median {:.3} ms)",
+        r.session, r.frames, r.duration_s, r.wall_seconds, r.realtime_factor, r.decide_seconds,
+        r.latency.median_ms, r.latency.p99_ms, r.compute.median_ms
     );
     let onsets: Vec<String> = r
         .onsets_nanos

@@ -179,7 +179,7 @@ fn pedestrians(f: &Frame, d: &Decision, header: &Header) -> MarkerArray {
         action: MARKER_DELETEALL,
         ..Marker::default()
     }];
-    for p in f.people {
+    for p in &f.people {
         let (Some(b), Some(r)) = (p.bearing_rad, p.distance_m) else {
             continue;
         };

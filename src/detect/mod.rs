@@ -76,7 +76,7 @@ pub struct DetectOptions {
     pub max_lead_s: f64,
 }
 
-/// Per-frame latency of the decision (feature selection, scaling, model, smoothing), ms.
+/// Per-frame latency, ms.
 #[derive(Debug, Clone, Serialize)]
 pub struct Latency {
     pub median_ms: f64,
@@ -112,11 +112,18 @@ pub struct DetectReport {
     /// Recording time covered by the frames (80 ms each).
     pub duration_s: f64,
     pub wall_seconds: f64,
-    /// Of which the extractors and the synchroniser.
+    /// Wall seconds of the replay outside the decisions: waiting for the reader, the
+    /// extractors and the synchroniser (which run alongside the decisions).
     pub extract_seconds: f64,
+    /// Wall seconds in the decisions and the annotated recording.
+    pub decide_seconds: f64,
     /// Recording seconds per wall second.
     pub realtime_factor: f64,
+    /// From the instant a frame is final (the last extractor it waited for has done with
+    /// the input that completed it) to its smoothed decision: what a robot waits for.
     pub latency: Latency,
+    /// Of which the decision itself (feature selection, scaling, model, smoothing).
+    pub compute: Latency,
     pub smoothing: Smoothing,
     /// Times of the detections' onsets (robot clock).
     pub onsets_nanos: Vec<i64>,
@@ -140,6 +147,7 @@ struct Kept {
     /// The label rules' columns ([`crate::labels::track::REQUIRED_COLUMNS`] but time).
     track: Vec<Vec<f64>>,
     latency: Vec<f64>,
+    compute: Vec<f64>,
 }
 
 /// Runs `model` over the recording at `path`.
@@ -223,7 +231,7 @@ pub fn detect(
     };
     let mut onsets = Vec::new();
     let mut x = vec![0.0; feat_idx.len()];
-    let replayed = replay::replay(path, &opts.extract, &mut |f| {
+    let replayed = replay::replay(path, &opts.extract, &mut |f, ready| {
         let t0 = Instant::now();
         for (v, &j) in x.iter_mut().zip(&feat_idx) {
             *v = f.values[j];
@@ -234,7 +242,8 @@ pub fn detect(
             onsets.push(f.time_nanos);
         }
         // the decision itself; writing the annotation is not what a robot waits for
-        kept.latency.push(t0.elapsed().as_secs_f64() * 1e3);
+        kept.compute.push(t0.elapsed().as_secs_f64() * 1e3);
+        kept.latency.push(ready.elapsed().as_secs_f64() * 1e3);
         if let Some(a) = annotator.as_mut() {
             let target = target_col.map(|j| f.values[j]).filter(|v| *v >= 0.0);
             a.frame(
@@ -292,9 +301,11 @@ pub fn detect(
         frames: replayed.frames,
         duration_s,
         wall_seconds: wall,
-        extract_seconds: replayed.extract_seconds,
+        extract_seconds: replayed.seconds - replayed.on_frame_seconds,
+        decide_seconds: replayed.on_frame_seconds,
         realtime_factor: if wall > 0.0 { duration_s / wall } else { 0.0 },
         latency: latency(&kept.latency),
+        compute: latency(&kept.compute),
         smoothing: opts.smoothing,
         onsets_nanos: onsets,
         first_frame_nanos: kept.times.first().copied().unwrap_or(0),

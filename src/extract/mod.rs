@@ -139,13 +139,24 @@ pub fn replay(
     cfg: &ExtractConfig,
     on_frame: &mut dyn FnMut(&Frame) -> Result<(), ExtractError>,
 ) -> Result<RunReport, ExtractError> {
+    run_recording(path, cfg, &mut |f, _| on_frame(f), None)
+}
+
+/// [`replay`], handing each frame over with the instant it became final (when the last
+/// extractor it waited for had done with the input that completed it): what an online
+/// decision's latency is measured from.
+pub fn replay_timed(
+    path: &Path,
+    cfg: &ExtractConfig,
+    on_frame: &mut dyn FnMut(&Frame, Instant) -> Result<(), ExtractError>,
+) -> Result<RunReport, ExtractError> {
     run_recording(path, cfg, on_frame, None)
 }
 
 fn run_recording(
     path: &Path,
     cfg: &ExtractConfig,
-    on_frame: &mut dyn FnMut(&Frame) -> Result<(), ExtractError>,
+    on_frame: &mut dyn FnMut(&Frame, Instant) -> Result<(), ExtractError>,
     on_sample: Option<&mut dyn FnMut(usize, &Sample) -> Result<(), ExtractError>>,
 ) -> Result<RunReport, ExtractError> {
     cfg.check().map_err(ExtractError::Config)?;
@@ -191,7 +202,7 @@ pub fn extract_recording(
         &on,
         &cfg.sync,
         session_start(&rec),
-        &mut |f| {
+        &mut |f, _| {
             times.push(f.time_nanos);
             rows.push(f.values.clone());
             Ok(())

@@ -15,6 +15,7 @@ use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 use std::sync::mpsc::{sync_channel, Receiver, SyncSender};
 use std::sync::Arc;
+use std::time::Instant;
 
 use super::ExtractError;
 use crate::frames::{Frame, FrameClock, Sample, SensorStream};
@@ -46,10 +47,13 @@ enum Event {
         ex: usize,
         emitted: Emitted,
         progress: i64,
+        /// When the extractor had done with the input this reports.
+        at: Instant,
     },
     Done {
         ex: usize,
         emitted: Emitted,
+        at: Instant,
     },
     Failed(SensorError),
 }
@@ -68,13 +72,15 @@ pub struct RunSummary {
 
 /// Runs `extractors` over `rec` in one pass. `start` is the session start on the robot
 /// clock (`None`: the first laser scan). Each frame goes to `on_frame` as soon as it is
-/// final; each sample to `on_sample` (stream index in [`RunSummary::streams`]) when given.
+/// final, with the instant it became final (when the last extractor it waited for had
+/// done with the input that completed it); each sample to `on_sample` (stream index in
+/// [`RunSummary::streams`]) when given.
 pub fn run(
     rec: &Recording,
     extractors: &[&dyn Extractor],
     sync: &crate::frames::SyncParams,
     start: Option<i64>,
-    on_frame: &mut dyn FnMut(&Frame) -> Result<(), ExtractError>,
+    on_frame: &mut dyn FnMut(&Frame, Instant) -> Result<(), ExtractError>,
     mut on_sample: Option<&mut dyn FnMut(usize, &Sample) -> Result<(), ExtractError>>,
 ) -> Result<RunSummary, ExtractError> {
     let topics_all = rec.topics().clone();
@@ -138,9 +144,10 @@ pub fn run(
         let mut progress = vec![i64::MIN; n];
         let mut done = vec![false; n];
         let sink_err: std::cell::RefCell<Option<ExtractError>> = Default::default();
+        let ready = std::cell::Cell::new(Instant::now());
         let mut sink = |f: &Frame| {
             if sink_err.borrow().is_none() {
-                if let Err(e) = on_frame(f) {
+                if let Err(e) = on_frame(f, ready.get()) {
                     *sink_err.borrow_mut() = Some(e);
                 }
             }
@@ -151,13 +158,16 @@ pub fn run(
                     ex,
                     emitted,
                     progress: p,
+                    at,
                 } => {
                     // not monotone: an extractor may start holding input back
                     progress[ex] = p;
+                    ready.set(at);
                     (ex, emitted)
                 }
-                Event::Done { ex, emitted } => {
+                Event::Done { ex, emitted, at } => {
                     done[ex] = true;
+                    ready.set(at);
                     (ex, emitted)
                 }
                 Event::Failed(e) => {
@@ -204,6 +214,7 @@ pub fn run(
             _ => {}
         }
         if failure.is_none() {
+            ready.set(Instant::now());
             clock.finish(&mut sink);
             if let Some(e) = sink_err.borrow_mut().take() {
                 failure = Some(e);
@@ -373,6 +384,7 @@ fn extract(
             ex,
             emitted,
             progress: run.held_since().map_or(progress, |h| progress.min(h)),
+            at: Instant::now(),
         };
         if tx.send(event).is_err() {
             return;
@@ -380,7 +392,11 @@ fn extract(
     }
     let mut emitted = Emitted::default();
     let event = match run.finish(&mut emitted) {
-        Ok(()) => Event::Done { ex, emitted },
+        Ok(()) => Event::Done {
+            ex,
+            emitted,
+            at: Instant::now(),
+        },
         Err(e) => Event::Failed(e),
     };
     let _ = tx.send(event);

@@ -30,7 +30,7 @@ pub(super) fn write_session(
     cols.extend(frame_columns().into_iter().map(|c| (c, Kind::Num)));
     let mut frames = ParquetRows::create(out, &cols)?;
     let mut row: Vec<Value> = Vec::with_capacity(cols.len());
-    let mut on_frame = |f: &crate::frames::Frame| -> Result<(), ExtractError> {
+    let mut on_frame = |f: &crate::frames::Frame, _| -> Result<(), ExtractError> {
         row.clear();
         row.push(Value::Str(&session));
         row.push(Value::Int(f.time_nanos));
