@@ -128,8 +128,15 @@ struct Run {
     timed_out: bool,
 }
 
-/// Runs the built `engage` with `args` under the memory cap.
+/// Runs the built `engage -q` with `args` under the memory cap.
 fn run(args: &[&str]) -> Run {
+    let mut a = args.to_vec();
+    a.push("-q");
+    run_loud(&a)
+}
+
+/// Runs the built `engage` with `args` under the memory cap, warnings on.
+fn run_loud(args: &[&str]) -> Run {
     let exe = assert_cmd::cargo::cargo_bin("engage");
     let mut cmd = if Path::new("/usr/bin/prlimit").exists() {
         let mut c = Command::new("/usr/bin/prlimit");
@@ -147,7 +154,6 @@ fn run(args: &[&str]) -> Run {
     };
     let mut child = cmd
         .args(args)
-        .arg("-q")
         .env("RUST_BACKTRACE", "0")
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
@@ -292,4 +298,96 @@ fn mutants_of_a_notes_csv_are_parsed_or_refused_by_line() {
             Ok(Ok(_)) => {}
         }
     }
+}
+
+/// 40 scans in plain (uncompressed) chunks of 5, indexed as `rosbag` indexes them.
+fn plain_bag() -> Vec<u8> {
+    let mut w = BagWriter::new("none", 5);
+    let c = w.connection("/scan", "sensor_msgs/LaserScan", ros1::LASER_SCAN_DEF);
+    for i in 0..40 {
+        let s = scan(i);
+        w.message(c, s.header.stamp_nanos, ros1::encode_laser_scan(&s));
+    }
+    w.finish()
+}
+
+fn find_all(hay: &[u8], needle: &[u8]) -> Vec<usize> {
+    hay.windows(needle.len())
+        .enumerate()
+        .filter(|(_, w)| *w == needle)
+        .map(|(i, _)| i)
+        .collect()
+}
+
+fn laser_json(path: &Path) -> Run {
+    run_loud(&["laser", "--json", path.to_str().unwrap()])
+}
+
+#[test]
+fn a_bag_message_stamped_outside_its_chunks_indexed_span_is_a_counted_loss() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut bytes = plain_bag();
+    let intact = dir.path().join("intact.bag");
+    std::fs::write(&intact, &bytes).unwrap();
+    let good = laser_json(&intact);
+    assert_eq!(good.code, Some(0), "{}", good.stderr);
+    assert!(
+        !good.stderr.contains("WARN") && !good.stderr.contains("not read"),
+        "the intact bag and its index are read without a warning: {}",
+        good.stderr
+    );
+    // the receipt time of scan 12 (the third chunk), a flipped bit in its seconds: a plain
+    // chunk carries no checksum, only the index's time span shows it
+    let t = scan(12).header.stamp_nanos;
+    let mut pat = b"time=".to_vec();
+    pat.extend(((t / 1_000_000_000) as u32).to_le_bytes());
+    pat.extend(((t % 1_000_000_000) as u32).to_le_bytes());
+    let at = find_all(&bytes, &pat);
+    assert_eq!(at.len(), 1, "the message header of scan 12");
+    bytes[at[0] + 5 + 1] ^= 0x04; // +1024 s
+    let bad = dir.path().join("stamp.bag");
+    std::fs::write(&bad, &bytes).unwrap();
+    let r = laser_json(&bad);
+    assert_eq!(r.code, Some(3), "exit 3 for a counted loss: {}", r.stderr);
+    assert!(
+        r.stderr.contains(bad.to_str().unwrap())
+            && r.stderr.contains("outside the chunk's indexed span")
+            && r.stderr.contains("bytes "),
+        "{}",
+        r.stderr
+    );
+    // the seven other chunks are read: 35 of the 40 scans
+    let v: serde_json::Value = serde_json::from_slice(&r.stdout).unwrap();
+    let g: serde_json::Value = serde_json::from_slice(&good.stdout).unwrap();
+    let scans = |v: &serde_json::Value| v[0]["scans"].as_u64();
+    assert_eq!(scans(&g), Some(40), "{}", g[0]);
+    assert_eq!(scans(&v), Some(35), "{}", v[0]);
+}
+
+#[test]
+fn a_closed_bag_cut_between_chunks_reports_the_missing_chunks() {
+    let dir = tempfile::tempdir().unwrap();
+    let bytes = plain_bag();
+    // chunk records start 8 bytes before their `op=0x05` field (header length, field length)
+    let chunks: Vec<usize> = find_all(&bytes, b"op=\x05").iter().map(|p| p - 8).collect();
+    assert_eq!(chunks.len(), 8);
+    let cut = dir.path().join("cut.bag");
+    std::fs::write(&cut, &bytes[..chunks[3]]).unwrap();
+    let r = laser_json(&cut);
+    assert_eq!(
+        r.code,
+        Some(3),
+        "a cut at a record boundary is still a loss: {}",
+        r.stderr
+    );
+    assert!(
+        r.stderr.contains(cut.to_str().unwrap())
+            && r.stderr
+                .contains(&format!("the file ends at byte {}", chunks[3]))
+            && r.stderr.contains("counts 8 chunks, 3 were found"),
+        "{}",
+        r.stderr
+    );
+    let v: serde_json::Value = serde_json::from_slice(&r.stdout).unwrap();
+    assert_eq!(v[0]["scans"].as_u64(), Some(15), "{}", v[0]);
 }

@@ -13,7 +13,10 @@
 //! (bz2 and framed lz4 carry checksums; a plain chunk has none, so damage to its message
 //! bytes cannot be seen); reading goes on at the next chunk, found from the index's chunk
 //! infos or by the shape of a chunk header. A bag cut short (no index) yields its complete
-//! chunks.
+//! chunks; when its header says how many chunks it had (a bag closed, then cut), the missing
+//! ones are a [`Loss`]. A message whose receipt time lies outside its chunk's indexed span
+//! (damage a plain chunk cannot show otherwise) makes the chunk a [`Loss`]. An index that
+//! disagrees with the header's counts or points outside the chunks is not used.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -60,6 +63,10 @@ pub struct Bag {
     chunks: Vec<ChunkInfo>,
     /// Where the chunks end: the index position when the index was read, else the file end.
     data_end: u64,
+    /// Chunks the bag header counts (0 for a bag never closed).
+    chunk_count: u32,
+    /// The index position of the header when it lies past the end of the file.
+    index_past_end: Option<u64>,
 }
 
 struct Record<'a> {
@@ -171,6 +178,8 @@ impl Bag {
             connections: BTreeMap::new(),
             chunks: Vec::new(),
             data_end: f.len,
+            chunk_count: 0,
+            index_past_end: None,
         };
         let mut magic = [0u8; 13];
         if !f.read_into(&mut magic)? || magic != BAG_MAGIC {
@@ -187,11 +196,19 @@ impl Bag {
             return Err(bag.corrupt(start, "first record is not the bag header"));
         }
         let index_pos = field(&hf, "index_pos").and_then(u64_of).unwrap_or(0);
+        bag.chunk_count = field(&hf, "chunk_count").and_then(u32_of).unwrap_or(0);
+        let conn_count = field(&hf, "conn_count").and_then(u32_of).unwrap_or(0);
         // an indexed bag lists its connections after the chunks; a bag whose recording was
         // cut short (index_pos 0) has them only inside the chunks
         let indexed = index_pos >= head.next && index_pos < f.len;
+        if index_pos >= f.len {
+            bag.index_past_end = Some(index_pos);
+        }
         if indexed {
-            match bag.read_index(&mut f, index_pos)? {
+            let read = bag
+                .read_index(&mut f, index_pos)?
+                .and_then(|()| bag.check_index(head.next, index_pos, conn_count));
+            match read {
                 Ok(()) => bag.data_end = index_pos,
                 Err(why) => {
                     tracing::warn!(
@@ -265,6 +282,35 @@ impl Bag {
         }
         self.chunks.sort_by_key(|c| c.pos);
         Ok(Ok(()))
+    }
+
+    /// Whether the index agrees with the header's counts and points into the chunks
+    /// (`first..index_pos`); `Err` (why) when not.
+    fn check_index(&self, first: u64, index_pos: u64, conn_count: u32) -> Result<(), String> {
+        if self.connections.len() != conn_count as usize {
+            return Err(format!(
+                "the bag header counts {conn_count} connections, its index at byte {index_pos} has {}",
+                self.connections.len()
+            ));
+        }
+        if self.chunks.len() != self.chunk_count as usize {
+            return Err(format!(
+                "the bag header counts {} chunks, its index at byte {index_pos} has {}",
+                self.chunk_count,
+                self.chunks.len()
+            ));
+        }
+        if let Some(c) = self
+            .chunks
+            .iter()
+            .find(|c| c.pos < first || c.pos >= index_pos || c.start > c.end)
+        {
+            return Err(format!(
+                "a chunk info of the index points to byte {} (the chunks lie in bytes {first}..{index_pos}) or spans times backwards",
+                c.pos
+            ));
+        }
+        Ok(())
     }
 
     fn corrupt(&self, at: u64, what: &str) -> RecordingError {
@@ -357,6 +403,7 @@ impl Bag {
         }
         let mut plain = Vec::new();
         let mut last_time = None;
+        let mut chunks_seen = 0u64;
         loop {
             let r = match self.next_record(&mut file, self.data_end, false)? {
                 Next::End => break,
@@ -391,12 +438,16 @@ impl Bag {
                 f(&rec)?;
                 continue;
             }
+            chunks_seen += 1;
             let span = self
                 .chunks
                 .iter()
                 .find(|c| c.pos == r.at)
                 .map(|c| (c.start, c.end));
-            match self.unchunk(&rec, &mut plain, last_time.or(span.map(|s| s.0)))? {
+            let parsed = self
+                .unchunk(&rec, &mut plain, last_time.or(span.map(|s| s.0)))?
+                .and_then(|inner| within_span(inner, span));
+            match parsed {
                 Ok(inner) => {
                     for ir in &inner {
                         if let Some(t) = ir
@@ -419,6 +470,26 @@ impl Bag {
                     reason: format!("chunk {why}"),
                 }),
             }
+        }
+        if log.is_empty() && chunks_seen < self.chunk_count as u64 {
+            let end = self.data_end;
+            let why = match self.index_past_end {
+                Some(ix) => format!(
+                    "the file ends at byte {end}, before the index its header puts at byte {ix} (cut short)"
+                ),
+                None => "chunks are missing".to_string(),
+            };
+            log.push(Loss {
+                path: self.path.clone(),
+                offset: end,
+                end_offset: end,
+                first_nanos: last_time,
+                last_nanos: None,
+                reason: format!(
+                    "{why}: the bag header counts {} chunks, {chunks_seen} were found",
+                    self.chunk_count
+                ),
+            });
         }
         Ok(())
     }
@@ -529,6 +600,30 @@ impl Bag {
                 (_, None) => Err(self.corrupt(r.at, "message without a receipt time")),
             }
         })
+    }
+}
+
+/// The records of a chunk when every message's receipt time lies in the chunk's indexed
+/// span (when the index gives one); `Err` (why) naming the first that does not.
+fn within_span(
+    inner: Vec<Record<'_>>,
+    span: Option<(i64, i64)>,
+) -> Result<Vec<Record<'_>>, String> {
+    let Some((start, end)) = span else {
+        return Ok(inner);
+    };
+    let outside = inner.iter().find_map(|r| {
+        let t = r.field("time").and_then(time_of)?;
+        (r.op() == Some(OP_MESSAGE) && !(start..=end).contains(&t)).then_some((r.at, t))
+    });
+    match outside {
+        Some((at, t)) => Err(format!(
+            "message at chunk byte {at} has receipt time {:.3} s, outside the chunk's indexed span {:.3}..{:.3} s (damaged)",
+            t as f64 / 1e9,
+            start as f64 / 1e9,
+            end as f64 / 1e9
+        )),
+        None => Ok(inner),
     }
 }
 
@@ -645,11 +740,41 @@ impl BagWriter {
         put_record(out, &h, &d);
     }
 
+    /// The chunk info record (op 0x06) of the chunk at `pos` holding `group`.
+    fn chunk_info(&self, pos: u64, group: &[(u32, i64, Vec<u8>)]) -> Vec<u8> {
+        let start = group.iter().map(|m| m.1).min().unwrap_or(0);
+        let end = group.iter().map(|m| m.1).max().unwrap_or(0);
+        let mut data = Vec::new();
+        for c in &self.connections {
+            data.extend(c.id.to_le_bytes());
+            let n = group.iter().filter(|m| m.0 == c.id).count() as u32;
+            data.extend(n.to_le_bytes());
+        }
+        let mut h = Vec::new();
+        put_field(&mut h, "op", &[OP_CHUNK_INFO]);
+        put_field(&mut h, "ver", &1u32.to_le_bytes());
+        put_field(&mut h, "chunk_pos", &pos.to_le_bytes());
+        put_field(&mut h, "start_time", &time_bytes(start));
+        put_field(&mut h, "end_time", &time_bytes(end));
+        put_field(
+            &mut h,
+            "count",
+            &(self.connections.len() as u32).to_le_bytes(),
+        );
+        let mut out = Vec::new();
+        put_record(&mut out, &h, &data);
+        out
+    }
+
     /// The bag's bytes.
     pub fn finish(self) -> Vec<u8> {
+        // the bag header record is padded to 4096 bytes so it can be rewritten in place
+        let header_len = 4096;
         let mut body = Vec::new();
         let mut chunks = 0u32;
+        let mut infos = Vec::new();
         for group in self.messages.chunks(self.chunk_size) {
+            let chunk_pos = (BAG_MAGIC.len() + header_len + body.len()) as u64;
             let mut plain = Vec::new();
             for c in &self.connections {
                 Self::connection_record(&mut plain, c);
@@ -683,13 +808,15 @@ impl BagWriter {
             put_field(&mut h, "size", &(plain.len() as u32).to_le_bytes());
             put_record(&mut body, &h, &packed);
             chunks += 1;
+            infos.push(self.chunk_info(chunk_pos, group));
         }
         let mut index = Vec::new();
         for c in &self.connections {
             Self::connection_record(&mut index, c);
         }
-        // the bag header record is padded to 4096 bytes so it can be rewritten in place
-        let header_len = 4096;
+        for info in infos {
+            index.extend(info);
+        }
         let index_pos = (BAG_MAGIC.len() + header_len + body.len()) as u64;
         let mut h = Vec::new();
         put_field(&mut h, "op", &[OP_BAG_HEADER]);
