@@ -20,7 +20,8 @@ use crate::sensors::{Emitted, SensorError, StreamingExtractor};
 
 /// How long past a frame's time a missing range sensor is waited for, nanoseconds.
 const EVIDENCE_WAIT_NANOS: i64 = 500_000_000;
-/// Camera time gathered before a search, nanoseconds.
+/// Least camera time gathered before a search, nanoseconds. A window holds as many
+/// full-scan intervals as there are worker threads, so that they are searched in parallel.
 pub const WINDOW_NANOS: i64 = 1_000_000_000;
 
 enum Picture {
@@ -138,7 +139,10 @@ impl FaceStream {
             0 => 0,
             n => self.pending[n - 1].time_nanos - self.pending[0].time_nanos,
         };
-        if ready == 0 || (!all && span < WINDOW_NANOS) {
+        let window = (full_interval_nanos(&self.ex.params)
+            .saturating_mul(rayon::current_num_threads() as i64))
+        .max(WINDOW_NANOS);
+        if ready == 0 || (!all && span < window) {
             return;
         }
         // A window ends between two frame ticks and two full-scan intervals, so that it holds
@@ -214,7 +218,18 @@ impl FaceStream {
         }
     }
 
+    /// Keeps `p`, dropping the image before it when both fall to the same frame tick: only
+    /// the newest image at each tick is searched.
     fn picture(&mut self, p: Stamped<Picture>) {
+        let ticks = FrameTicks::<()>::new(self.origin, self.ex.frame_period_nanos());
+        if self.ex.params.frame_stride <= 1
+            && self.pending.back().is_some_and(|b| {
+                b.time_nanos <= p.time_nanos
+                    && ticks.tick_index(b.time_nanos) == ticks.tick_index(p.time_nanos)
+            })
+        {
+            self.pending.pop_back();
+        }
         self.pending.push_back(p);
     }
 }
