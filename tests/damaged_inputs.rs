@@ -28,7 +28,7 @@ fn scan(i: usize) -> LaserScan {
         header: Header::new(1_000_000_000 + i as i64 * 80_000_000, "laser"),
         angle_min: -1.57,
         angle_max: 1.57,
-        angle_increment: 3.14 / (n as f32 - 1.0),
+        angle_increment: std::f32::consts::PI / (n as f32 - 1.0),
         scan_time: 0.08,
         range_min: 0.02,
         range_max: 30.0,

@@ -554,13 +554,11 @@ impl McapFile {
             };
             let body_at = pos + OPLEN as usize;
             match opc {
-                op::SCHEMA | op::CHANNEL => {
-                    if self.definition(opc, body).is_none() {
-                        return Ok(Err((
-                            format!("definition at chunk byte {pos} is malformed"),
-                            span,
-                        )));
-                    }
+                op::SCHEMA | op::CHANNEL if self.definition(opc, body).is_none() => {
+                    return Ok(Err((
+                        format!("definition at chunk byte {pos} is malformed"),
+                        span,
+                    )));
                 }
                 op::MESSAGE => {
                     match parse_message(body).filter(|m| self.channels.contains_key(&m.0)) {
