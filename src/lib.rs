@@ -19,6 +19,7 @@
 )]
 
 pub mod catalogue;
+pub mod config;
 pub mod detect;
 pub mod evaluate;
 pub mod extract;

@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use anyhow::Context as _;
 use clap::{Args, Subcommand, ValueEnum};
 use engage::catalogue::catalogue;
-use engage::learn::experiment::{apply_labels, plan, LabelMap, RawExperiment};
+use engage::learn::experiment::{apply_labels, LabelMap};
 use engage::learn::{
     self, CvReport, Dataset, FoldKind, FoldSpec, Gamma, Kernel, Metrics, MlpParams, ModelSpec,
     SvmParams,
@@ -265,19 +265,13 @@ pub fn run(ctx: &Context, args: CvArgs) -> anyhow::Result<Outcome> {
 /// directory (the default output, `results/<name>.json`, stays relative to the working
 /// directory).
 fn load_config(path: &Path) -> anyhow::Result<learn::ExperimentPlan> {
-    let text =
-        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
-    let mut raw: RawExperiment = toml::from_str(&text).map_err(|e| {
-        anyhow::anyhow!(
-            "{}: {e}\n(a reproduce config such as experiments/paper.toml is run by `engage reproduce`; \
-             `engage cv --config` takes the cv configs of experiments/cv/)",
-            path.display()
-        )
-    })?;
-    let dir = path.parent().unwrap_or(Path::new(""));
-    raw.input = dir.join(&raw.input);
-    raw.output = raw.output.map(|o| dir.join(o));
-    Ok(plan(raw, path)?)
+    learn::experiment::load_experiment_beside(path).map_err(|e| match e {
+        learn::LearnError::File(engage::config::ConfigError::Parse { .. }) => anyhow::anyhow!(
+            "{e}\n(a reproduce config such as experiments/paper.toml is run by `engage reproduce`; \
+             `engage cv --config` takes the cv configs of experiments/cv/)"
+        ),
+        e => e.into(),
+    })
 }
 
 fn read_report(p: &Path) -> anyhow::Result<CvReport> {

@@ -65,21 +65,10 @@ pub fn parse_size(s: &str) -> Result<u64, String> {
     Ok((x * mult as f64) as u64)
 }
 
+/// The checked extraction settings of `--config` (its `[extract]` table or the bare
+/// fields), or the defaults.
 pub fn load_config(path: Option<&PathBuf>) -> anyhow::Result<ExtractConfig> {
-    let Some(p) = path else {
-        return Ok(ExtractConfig::default());
-    };
-    let text = std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?;
-    let value: toml::Value =
-        toml::from_str(&text).with_context(|| format!("parsing {}", p.display()))?;
-    let table = value.get("extract").cloned().unwrap_or(value);
-    let cfg: ExtractConfig = table
-        .try_into()
-        .with_context(|| format!("{}: [extract]", p.display()))?;
-    cfg.check()
-        .map_err(anyhow::Error::msg)
-        .with_context(|| p.display().to_string())?;
-    Ok(cfg)
+    Ok(engage::config::load(path.map(PathBuf::as_path))?)
 }
 
 pub fn run(ctx: &Context, args: ExtractArgs) -> anyhow::Result<Outcome> {

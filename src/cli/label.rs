@@ -3,7 +3,6 @@
 
 use std::path::PathBuf;
 
-use anyhow::Context as _;
 use clap::Args;
 use engage::labels::{self, LabelOptions, LabelParams};
 
@@ -41,18 +40,7 @@ pub struct LabelArgs {
 
 /// Reads labeling parameters from a TOML file: its `[label]` table, or the bare fields.
 pub fn load_params(path: Option<&PathBuf>) -> anyhow::Result<LabelParams> {
-    let Some(p) = path else {
-        return Ok(LabelParams::default());
-    };
-    let text = std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?;
-    let value: toml::Value =
-        toml::from_str(&text).with_context(|| format!("parsing {}", p.display()))?;
-    let table = value.get("label").cloned().unwrap_or(value);
-    let params: LabelParams = table
-        .try_into()
-        .with_context(|| format!("{}: [label]", p.display()))?;
-    params.check().with_context(|| p.display().to_string())?;
-    Ok(params)
+    Ok(engage::config::load(path.map(PathBuf::as_path))?)
 }
 
 pub fn run(ctx: &Context, args: LabelArgs) -> anyhow::Result<Outcome> {

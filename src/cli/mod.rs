@@ -169,18 +169,14 @@ impl Context {
     }
 }
 
-/// Parameters of type `T` from a TOML file holding the fields of their config table, or the
-/// defaults without a file; `what` names them in errors.
-pub fn params_from_toml<T: serde::de::DeserializeOwned + Default>(
+/// Checked parameters of type `T` from a TOML file (the bare fields, or an experiment
+/// config holding their table), or the defaults without a file; `what` names them in errors.
+pub fn params_from_toml<T: engage::config::Params>(
     path: Option<&std::path::Path>,
     what: &str,
 ) -> anyhow::Result<T> {
     use anyhow::Context as _;
-    let Some(p) = path else {
-        return Ok(T::default());
-    };
-    let text = std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?;
-    toml::from_str(&text).with_context(|| format!("{}: {what}", p.display()))
+    engage::config::load(path).with_context(|| what.to_string())
 }
 
 /// Warns on stderr of the first ten things of `path` that were skipped (`lines`, each a

@@ -1,6 +1,7 @@
 //! The `[extract]` configuration: topic names, synchronisation and each extractor's
 //! parameters, read from TOML with unknown keys rejected.
 
+use crate::config::ParamError;
 use serde::{Deserialize, Serialize};
 
 use crate::frames::SyncParams;
@@ -31,7 +32,7 @@ pub struct ExtractConfig {
 
 impl ExtractConfig {
     /// Checks every section; the message names the bad value.
-    pub fn check(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<(), ParamError> {
         self.sync.check()?;
         self.laser.check()?;
         self.body.check().map_err(|e| e.to_string())?;

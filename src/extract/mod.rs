@@ -46,6 +46,8 @@ pub enum ExtractError {
     },
     #[error("{0}")]
     Config(String),
+    #[error(transparent)]
+    Param(#[from] crate::config::ParamError),
     #[error("no recordings (*.mcap or ROS 1 *.bag) in {0}")]
     Empty(PathBuf),
     #[error("session {session:?} is not in {dir} (sessions: {available})")]
@@ -148,7 +150,7 @@ fn run_recording(
     on_frame: &mut dyn FnMut(&Frame) -> Result<(), ExtractError>,
     on_sample: Option<&mut dyn FnMut(usize, &Sample) -> Result<(), ExtractError>>,
 ) -> Result<RunReport, ExtractError> {
-    cfg.check().map_err(ExtractError::Config)?;
+    cfg.check()?;
     let rec = Recording::open(path, &cfg.topics)?;
     let all = extractors(cfg)?;
     let on = enabled(&rec, &all)?;
@@ -406,7 +408,7 @@ pub fn extract_corpus(
     cfg: &ExtractConfig,
     tick: &(dyn Fn(&str) + Sync),
 ) -> Result<Vec<SessionReport>, ExtractError> {
-    cfg.check().map_err(ExtractError::Config)?;
+    cfg.check()?;
     let mut recs = corpus_recordings(&job.corpus)?;
     if !job.sessions.is_empty() {
         let stems: Vec<String> = recs

@@ -18,7 +18,7 @@ pub(super) fn write_session(
     stream_dir: Option<&Path>,
     hashes: &[(&str, &String)],
 ) -> Result<RunReport, ExtractError> {
-    cfg.check().map_err(ExtractError::Config)?;
+    cfg.check()?;
     let rec = Recording::open(path, &cfg.topics)?;
     let all = super::extractors(cfg)?;
     let on = super::enabled(&rec, &all)?;

@@ -56,7 +56,7 @@ impl FrameClock {
         params: &SyncParams,
         start: Option<i64>,
     ) -> Result<Self, SyncError> {
-        params.check().map_err(SyncError::Params)?;
+        params.check()?;
         let laser = streams
             .iter()
             .position(|s| s.name == "laser")

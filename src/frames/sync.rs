@@ -8,6 +8,7 @@
 //! to the robot by default) and the body and face features of that same person when they
 //! can be associated by bearing. The policy is written down in `corpus-schema/sync.md`.
 
+use crate::config::ParamError;
 use serde::{Deserialize, Serialize};
 
 use super::stream::{Person, Sample, SensorStream};
@@ -83,7 +84,7 @@ impl Default for SyncParams {
 
 impl SyncParams {
     /// Checks every value; the message names the bad one.
-    pub fn check(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<(), ParamError> {
         for (name, v) in [
             ("stale_laser_s", self.stale_laser_s),
             ("stale_body_s", self.stale_body_s),
@@ -92,33 +93,39 @@ impl SyncParams {
             ("stale_sound_source_s", self.stale_sound_source_s),
         ] {
             if !(v.is_finite() && v >= 0.0) {
-                return Err(format!(
-                    "sync.{name} = {v} must be a non-negative number of seconds"
+                return Err(ParamError::new(
+                    format!("sync.{name}"),
+                    v,
+                    "must be a non-negative number of seconds",
                 ));
             }
         }
         if !(self.frame_period_s.is_finite() && (0.001..=10.0).contains(&self.frame_period_s)) {
-            return Err(format!(
-                "sync.frame_period_s = {} must be between 0.001 and 10 seconds",
-                self.frame_period_s
+            return Err(ParamError::new(
+                "sync.frame_period_s",
+                self.frame_period_s,
+                "must be between 0.001 and 10 seconds",
             ));
         }
         if !(self.settle_s.is_finite() && (0.0..=60.0).contains(&self.settle_s)) {
-            return Err(format!(
-                "sync.settle_s = {} must be between 0 and 60 seconds",
-                self.settle_s
+            return Err(ParamError::new(
+                "sync.settle_s",
+                self.settle_s,
+                "must be between 0 and 60 seconds",
             ));
         }
         if !(self.association_deg > 0.0 && self.association_deg <= 180.0) {
-            return Err(format!(
-                "sync.association_deg = {} must be in (0, 180]",
-                self.association_deg
+            return Err(ParamError::new(
+                "sync.association_deg",
+                self.association_deg,
+                "must be in (0, 180]",
             ));
         }
         if !(self.kinect_hfov_deg > 0.0 && self.kinect_hfov_deg < 360.0) {
-            return Err(format!(
-                "sync.kinect_hfov_deg = {} must be in (0, 360)",
-                self.kinect_hfov_deg
+            return Err(ParamError::new(
+                "sync.kinect_hfov_deg",
+                self.kinect_hfov_deg,
+                "must be in (0, 360)",
             ));
         }
         Ok(())
@@ -152,8 +159,8 @@ impl SyncParams {
 pub enum SyncError {
     #[error("no laser stream: frames follow the pedestrians the laser tracks")]
     NoLaser,
-    #[error("{0}")]
-    Params(String),
+    #[error(transparent)]
+    Params(#[from] ParamError),
 }
 
 /// Where a stream's columns go in the 99-feature row.
@@ -321,7 +328,7 @@ pub fn synchronise(
     streams: &[SensorStream],
     params: &SyncParams,
 ) -> Result<Table, SyncError> {
-    params.check().map_err(SyncError::Params)?;
+    params.check()?;
     let laser = streams
         .iter()
         .find(|s| s.name == "laser")

@@ -69,16 +69,21 @@ pub struct ExperimentPlan {
     pub output: PathBuf,
 }
 
-/// Reads and checks an experiment config.
+/// Reads and checks an experiment config; `input` and `output` are taken as written
+/// (relative to the working directory).
 pub fn load_experiment(path: &Path) -> Result<ExperimentPlan, LearnError> {
-    let text = std::fs::read_to_string(path).map_err(|e| LearnError::Io {
-        path: path.to_path_buf(),
-        source: e,
-    })?;
-    let raw: RawExperiment = toml::from_str(&text).map_err(|e| LearnError::Config {
-        path: path.to_path_buf(),
-        detail: e.to_string(),
-    })?;
+    let raw: RawExperiment = crate::config::parse(path, &crate::config::read(path)?)?;
+    plan(raw, path)
+}
+
+/// Reads and checks an experiment config with its `input` and `output` taken relative to
+/// the config's directory (the default output, `results/<name>.json`, stays relative to
+/// the working directory).
+pub fn load_experiment_beside(path: &Path) -> Result<ExperimentPlan, LearnError> {
+    let mut raw: RawExperiment = crate::config::parse(path, &crate::config::read(path)?)?;
+    let dir = path.parent().unwrap_or(Path::new(""));
+    raw.input = dir.join(&raw.input);
+    raw.output = raw.output.map(|o| dir.join(o));
     plan(raw, path)
 }
 

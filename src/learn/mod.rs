@@ -76,6 +76,9 @@ pub enum LearnError {
     Merge(String),
     #[error("{path}: {detail}")]
     Config { path: PathBuf, detail: String },
+    /// The file could not be read or is not an experiment config (an unknown key included).
+    #[error(transparent)]
+    File(#[from] crate::config::ConfigError),
     #[error("{path}: {source}")]
     Io {
         path: PathBuf,

@@ -1,6 +1,7 @@
 //! The reproduce configuration (`experiments/*.toml`): raw TOML with unknown keys rejected,
 //! checked into a [`Plan`] that the stages run. Every default is documented on its field.
 
+use crate::config::ParamError;
 use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
@@ -203,9 +204,8 @@ fn load_value(path: &Path, depth: usize) -> Result<toml::Value, String> {
     if depth > 8 {
         return Err(format!("{}: `base` chain too deep", path.display()));
     }
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let mut value: toml::Value =
-        toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    let text = crate::config::read(path).map_err(|e| e.to_string())?;
+    let mut value: toml::Value = crate::config::parse(path, &text).map_err(|e| e.to_string())?;
     let base = value.as_table_mut().and_then(|t| t.remove("base"));
     match base {
         None => Ok(value),
@@ -260,48 +260,65 @@ impl ReproduceConfig {
         Ok(cfg)
     }
 
-    pub fn check(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<(), ParamError> {
         self.extract.check()?;
         if self.cv.folds < 2 {
-            return Err(format!("cv.folds = {} must be at least 2", self.cv.folds));
+            return Err(ParamError::new(
+                "cv.folds",
+                self.cv.folds,
+                "must be at least 2",
+            ));
         }
         if !["paper", "stratified", "group"].contains(&self.cv.fold_kind.as_str()) {
-            return Err(format!(
-                "cv.fold_kind = {:?} must be paper, stratified or group",
-                self.cv.fold_kind
+            return Err(ParamError::new(
+                "cv.fold_kind",
+                format!("{:?}", self.cv.fold_kind),
+                "must be paper, stratified or group",
             ));
         }
         if !(self.cv.svm_c > 0.0) {
-            return Err(format!("cv.svm_c = {} must be positive", self.cv.svm_c));
+            return Err(ParamError::new(
+                "cv.svm_c",
+                self.cv.svm_c,
+                "must be positive",
+            ));
         }
         if !["miq", "mid", "fcq", "fcd"].contains(&self.mrmr.method.as_str()) {
-            return Err(format!(
-                "mrmr.method = {:?} must be miq, mid, fcq or fcd",
-                self.mrmr.method
+            return Err(ParamError::new(
+                "mrmr.method",
+                format!("{:?}", self.mrmr.method),
+                "must be miq, mid, fcq or fcd",
             ));
         }
         if self.mrmr.curve_max_k == 0 || self.mrmr.curve_max_k > 32 {
-            return Err(format!(
-                "mrmr.curve_max_k = {} must be in 1..=32",
-                self.mrmr.curve_max_k
+            return Err(ParamError::new(
+                "mrmr.curve_max_k",
+                self.mrmr.curve_max_k,
+                "must be in 1..=32",
             ));
         }
         if self.kmeans.k_min < 2 || self.kmeans.k_max < self.kmeans.k_min || self.kmeans.grid == 0 {
-            return Err(format!(
-                "kmeans: k_min = {}, k_max = {}, grid = {} must satisfy 2 <= k_min <= k_max, grid >= 1",
-                self.kmeans.k_min, self.kmeans.k_max, self.kmeans.grid
+            return Err(ParamError::new(
+                "kmeans.k_min/k_max/grid",
+                format!(
+                    "{}/{}/{}",
+                    self.kmeans.k_min, self.kmeans.k_max, self.kmeans.grid
+                ),
+                "must satisfy 2 <= k_min <= k_max, grid >= 1",
             ));
         }
         if self.kmeans.classes.len() != 2 {
-            return Err(format!(
-                "kmeans.classes = {:?} must name two classes",
-                self.kmeans.classes
+            return Err(ParamError::new(
+                "kmeans.classes",
+                format!("{:?}", self.kmeans.classes),
+                "must name two classes",
             ));
         }
         if !["top7", "multimodal"].contains(&self.kmeans.features.as_str()) {
-            return Err(format!(
-                "kmeans.features = {:?} must be top7 or multimodal",
-                self.kmeans.features
+            return Err(ParamError::new(
+                "kmeans.features",
+                format!("{:?}", self.kmeans.features),
+                "must be top7 or multimodal",
             ));
         }
         Ok(())

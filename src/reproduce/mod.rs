@@ -29,6 +29,8 @@ pub enum ReproduceError {
     },
     #[error("{0}")]
     Config(String),
+    #[error(transparent)]
+    Param(#[from] crate::config::ParamError),
     #[error("{0} has no recordings and the config names no simulation to make them")]
     NoCorpus(PathBuf),
     #[error(transparent)]
@@ -130,7 +132,7 @@ pub fn run(
     opts: &RunOptions,
     on_event: &(dyn Fn(Event) + Sync),
 ) -> Result<RunSummary, ReproduceError> {
-    cfg.check().map_err(ReproduceError::Config)?;
+    cfg.check()?;
     let start = Instant::now();
     let out_dir = opts.out.clone().unwrap_or_else(|| cfg.out.clone());
     let corpus_dir = opts

@@ -26,6 +26,8 @@ pub enum SensorError {
     },
     #[error("{0}")]
     Config(String),
+    #[error(transparent)]
+    Param(#[from] crate::config::ParamError),
 }
 
 /// What an incremental extractor hands on after a message: samples and skips, each with

@@ -1,6 +1,7 @@
 //! The simulator's configuration: what corpus to plan (participants, interactions, duration)
 //! and how the robot's sensors behave. Loaded from `experiments/sim/*.toml`.
 
+use crate::config::ParamError;
 use std::path::Path;
 
 use serde::{Deserialize, Serialize};
@@ -180,9 +181,9 @@ impl SimConfig {
             path: source.to_path_buf(),
             detail: e.to_string(),
         })?;
-        c.check().map_err(|detail| SimError::Config {
+        c.check().map_err(|e| SimError::Param {
             path: source.to_path_buf(),
-            detail,
+            source: e,
         })?;
         Ok(c)
     }
@@ -197,129 +198,162 @@ impl SimConfig {
     }
 
     /// Names the first bad value.
-    pub fn check(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<(), ParamError> {
         let p = &self.plan;
         if p.participants == 0 {
-            return Err("plan.participants must be at least 1".into());
+            return Err(ParamError::new(
+                "plan.participants",
+                p.participants,
+                "must be at least 1",
+            ));
         }
         if p.both_scenarios > p.participants {
-            return Err(format!(
-                "plan.both_scenarios = {} exceeds plan.participants = {}",
-                p.both_scenarios, p.participants
+            return Err(ParamError::new(
+                "plan.both_scenarios",
+                p.both_scenarios,
+                format!("exceeds plan.participants = {}", p.participants),
             ));
         }
         if p.interacting_participants > p.participants
             || p.interacting_participants > p.interactions
         {
-            return Err(format!(
-                "plan.interacting_participants = {} must be at most participants ({}) and interactions ({})",
-                p.interacting_participants, p.participants, p.interactions
+            return Err(ParamError::new(
+                "plan.interacting_participants",
+                p.interacting_participants,
+                format!(
+                    "must be at most participants ({}) and interactions ({})",
+                    p.participants, p.interactions
+                ),
             ));
         }
         if p.interactions > 2 * p.interacting_participants {
-            return Err(format!(
-                "plan.interactions = {} exceeds 2 per interacting participant",
-                p.interactions
+            return Err(ParamError::new(
+                "plan.interactions",
+                p.interactions,
+                "exceeds 2 per interacting participant",
             ));
         }
         if p.group_min < 2 || p.group_max < p.group_min {
-            return Err(format!(
-                "plan.group_min = {} / group_max = {} must satisfy 2 <= min <= max",
-                p.group_min, p.group_max
+            return Err(ParamError::new(
+                "plan.group_min",
+                p.group_min,
+                format!("/ group_max = {} must satisfy 2 <= min <= max", p.group_max),
             ));
         }
         if !(p.play_min_s > 5.0 && p.play_max_s >= p.play_min_s) {
-            return Err(format!(
-                "plan.play_min_s = {} / play_max_s = {} must satisfy 5 < min <= max",
-                p.play_min_s, p.play_max_s
+            return Err(ParamError::new(
+                "plan.play_min_s",
+                p.play_min_s,
+                format!(
+                    "/ play_max_s = {} must satisfy 5 < min <= max",
+                    p.play_max_s
+                ),
             ));
         }
         if p.crossings_max < p.crossings_min {
-            return Err(format!(
-                "plan.crossings_max = {} is below crossings_min = {}",
-                p.crossings_max, p.crossings_min
+            return Err(ParamError::new(
+                "plan.crossings_max",
+                p.crossings_max,
+                format!("is below crossings_min = {}", p.crossings_min),
             ));
         }
         if p.total_frames < 100 {
-            return Err(format!(
-                "plan.total_frames = {} is too short (at least 100)",
-                p.total_frames
+            return Err(ParamError::new(
+                "plan.total_frames",
+                p.total_frames,
+                "is too short (at least 100)",
             ));
         }
         let s = &self.sensors;
         if !(0.05..=2.0).contains(&s.laser_resolution_deg) {
-            return Err(format!(
-                "sensors.laser_resolution_deg = {} is outside 0.05..2",
-                s.laser_resolution_deg
+            return Err(ParamError::new(
+                "sensors.laser_resolution_deg",
+                s.laser_resolution_deg,
+                "is outside 0.05..2",
             ));
         }
         if !(1.0..=60.0).contains(&s.laser_range_max_m) {
-            return Err(format!(
-                "sensors.laser_range_max_m = {} is outside 1..60",
-                s.laser_range_max_m
+            return Err(ParamError::new(
+                "sensors.laser_range_max_m",
+                s.laser_range_max_m,
+                "is outside 1..60",
             ));
         }
         if !(0.0..0.5).contains(&s.laser_dropout) || s.laser_noise_m < 0.0 {
-            return Err(format!(
-                "sensors.laser_dropout = {} / laser_noise_m = {} out of range",
-                s.laser_dropout, s.laser_noise_m
+            return Err(ParamError::new(
+                "sensors.laser_dropout",
+                s.laser_dropout,
+                format!("/ laser_noise_m = {} out of range", s.laser_noise_m),
             ));
         }
         if !(1.0..=60.0).contains(&s.kinect_rate_hz) {
-            return Err(format!(
-                "sensors.kinect_rate_hz = {} is outside 1..60",
-                s.kinect_rate_hz
+            return Err(ParamError::new(
+                "sensors.kinect_rate_hz",
+                s.kinect_rate_hz,
+                "is outside 1..60",
             ));
         }
         if s.joint_noise_m < 0.0 || s.inferred_noise_m < 0.0 {
-            return Err("sensors.joint_noise_m and inferred_noise_m must be >= 0".into());
+            return Err(ParamError::new(
+                "sensors.joint_noise_m/inferred_noise_m",
+                format!("{}/{}", s.joint_noise_m, s.inferred_noise_m),
+                "must be >= 0",
+            ));
         }
         if s.rgb_width < 64 || s.rgb_height < 48 || s.rgb_width > 1920 || s.rgb_height > 1080 {
-            return Err(format!(
-                "sensors.rgb_width x rgb_height = {} x {} is outside 64x48..1920x1080",
-                s.rgb_width, s.rgb_height
+            return Err(ParamError::new(
+                "sensors.rgb_width x rgb_height",
+                s.rgb_width,
+                format!("x {} is outside 64x48..1920x1080", s.rgb_height),
             ));
         }
         if !(0.5..=30.0).contains(&s.rgb_rate_hz) {
-            return Err(format!(
-                "sensors.rgb_rate_hz = {} is outside 0.5..30",
-                s.rgb_rate_hz
+            return Err(ParamError::new(
+                "sensors.rgb_rate_hz",
+                s.rgb_rate_hz,
+                "is outside 0.5..30",
             ));
         }
         if s.rgb_format != "jpeg" && s.rgb_format != "raw" {
-            return Err(format!(
-                "sensors.rgb_format = {:?} is not \"jpeg\" or \"raw\"",
-                s.rgb_format
+            return Err(ParamError::new(
+                "sensors.rgb_format",
+                format!("{:?}", s.rgb_format),
+                "is not \"jpeg\" or \"raw\"",
             ));
         }
         if !(1..=100).contains(&s.jpeg_quality) {
-            return Err(format!(
-                "sensors.jpeg_quality = {} is outside 1..100",
-                s.jpeg_quality
+            return Err(ParamError::new(
+                "sensors.jpeg_quality",
+                s.jpeg_quality,
+                "is outside 1..100",
             ));
         }
         if !(0.05..=0.5).contains(&s.face_box_m) {
-            return Err(format!(
-                "sensors.face_box_m = {} is outside 0.05..0.5",
-                s.face_box_m
+            return Err(ParamError::new(
+                "sensors.face_box_m",
+                s.face_box_m,
+                "is outside 0.05..0.5",
             ));
         }
         if !(10..=1000).contains(&s.audio_block_ms) || 16_000 * s.audio_block_ms % 1000 != 0 {
-            return Err(format!(
-                "sensors.audio_block_ms = {} must be 10..1000",
-                s.audio_block_ms
+            return Err(ParamError::new(
+                "sensors.audio_block_ms",
+                s.audio_block_ms,
+                "must be 10..1000",
             ));
         }
         if s.noise_level < 0.0 || s.speech_level <= 0.0 || s.speech_level > 20_000.0 {
-            return Err(format!(
-                "sensors.noise_level = {} / speech_level = {} out of range",
-                s.noise_level, s.speech_level
+            return Err(ParamError::new(
+                "sensors.noise_level",
+                s.noise_level,
+                format!("/ speech_level = {} out of range", s.speech_level),
             ));
         }
         if !(1..=19).contains(&s.zstd_level) {
-            return Err(format!(
-                "sensors.zstd_level = {} is outside 1..19",
-                s.zstd_level
+            return Err(ParamError::new(
+                "sensors.zstd_level",
+                s.zstd_level,
+                "is outside 1..19",
             ));
         }
         Ok(())

@@ -34,6 +34,11 @@ pub use world::World;
 pub enum SimError {
     #[error("{path}: bad simulation config: {detail}")]
     Config { path: PathBuf, detail: String },
+    #[error("{path}: bad simulation config: {source}")]
+    Param {
+        path: PathBuf,
+        source: crate::config::ParamError,
+    },
     #[error("cannot plan the corpus: {detail}")]
     Plan { detail: String },
     #[error("{path}: {source}")]
@@ -94,9 +99,9 @@ impl Overrides {
         if let Some(p) = self.profile {
             c.profile = p;
         }
-        c.check().map_err(|detail| SimError::Config {
+        c.check().map_err(|source| SimError::Param {
             path: PathBuf::from("<command line>"),
-            detail,
+            source,
         })?;
         Ok(c)
     }

@@ -56,7 +56,7 @@ impl AudioAnalyser {
         geometry: Option<&ArrayGeometry>,
         params: &AudioParams,
     ) -> Result<Self, AudioError> {
-        params.check().map_err(AudioError::Params)?;
+        params.check()?;
         if format.channels == 0 {
             return Err(AudioError::Format("0 channels".into()));
         }

@@ -7,6 +7,7 @@
 //! the array's left, counter-clockwise seen from above, the same as a ROS bearing in the
 //! `kinect` frame.
 
+use crate::config::ParamError;
 use std::path::Path;
 
 use serde::{Deserialize, Serialize};
@@ -88,23 +89,25 @@ impl ArrayGeometry {
     }
 
     /// At least two microphones, finite positions, not all in one horizontal point.
-    pub fn check(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<(), ParamError> {
         if self.mics.len() < 2 {
-            return Err(format!(
-                "the array needs at least 2 microphones, has {}",
-                self.mics.len()
+            return Err(ParamError::new(
+                "geometry.mic (count)",
+                self.mics.len(),
+                "must be at least 2 (the array needs at least 2 microphones)",
             ));
         }
         for (i, m) in self.mics.iter().enumerate() {
             if !(m.x.is_finite() && m.y.is_finite() && m.z.is_finite()) {
-                return Err(format!(
-                    "microphone {i} has a non-finite position ({}, {}, {})",
-                    m.x, m.y, m.z
+                return Err(ParamError::new(
+                    format!("geometry.mic[{i}]"),
+                    format!("({}, {}, {})", m.x, m.y, m.z),
+                    "must be a finite position",
                 ));
             }
         }
         if self.aperture_m() < 1e-3 {
-            return Err("the microphones are less than 1 mm apart in the horizontal plane".into());
+            return Err(ParamError::new("geometry.aperture_m", self.aperture_m(), "must be at least 0.001 (the microphones are less than 1 mm apart in the horizontal plane)"));
         }
         Ok(())
     }

@@ -8,6 +8,7 @@
 //! [`geometry`], [`analyser`] puts both on the blocks' timeline, [`synth`] makes array
 //! signals of a known direction for tests and benchmarks. Definitions: `corpus-schema/audio.md`.
 
+use crate::config::ParamError;
 use std::f64::consts::PI;
 
 use serde::{Deserialize, Serialize};
@@ -46,6 +47,8 @@ pub enum AudioError {
     Geometry(String),
     #[error("audio parameters: {0}")]
     Params(String),
+    #[error("audio parameters: {0}")]
+    Param(#[from] crate::config::ParamError),
 }
 
 /// Wraps an angle to (−π, π].
@@ -102,20 +105,22 @@ impl Default for AudioParams {
 }
 
 impl AudioParams {
-    pub fn check(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<(), ParamError> {
         self.sad.check()?;
         self.ssl.check()?;
         self.geometry.check()?;
         if !(self.window_ms >= 10.0 && self.window_ms <= 10_000.0) {
-            return Err(format!(
-                "window_ms = {} is not in 10..=10000",
-                self.window_ms
+            return Err(ParamError::new(
+                "window_ms",
+                self.window_ms,
+                "is not in 10..=10000",
             ));
         }
         if !(self.max_jitter_ms >= 0.0 && self.max_jitter_ms <= 1000.0) {
-            return Err(format!(
-                "max_jitter_ms = {} is not in 0..=1000",
-                self.max_jitter_ms
+            return Err(ParamError::new(
+                "max_jitter_ms",
+                self.max_jitter_ms,
+                "is not in 0..=1000",
             ));
         }
         Ok(())
@@ -130,7 +135,7 @@ pub struct AudioExtractor {
 
 impl AudioExtractor {
     pub fn new(params: AudioParams) -> Result<Self, SensorError> {
-        params.check().map_err(SensorError::Config)?;
+        params.check()?;
         Ok(Self { params })
     }
 

@@ -3,6 +3,7 @@
 //! hangover that holds a speech decision for a few frames after the detector drops it.
 //! Audio at a rate the detector does not take is converted to 16 kHz first ([`Resampler`]).
 
+use crate::config::ParamError;
 use serde::{Deserialize, Serialize};
 use webrtc_vad::{SampleRate, Vad, VadMode};
 
@@ -37,14 +38,19 @@ impl Default for SadParams {
 }
 
 impl SadParams {
-    pub fn check(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<(), ParamError> {
         if self.mode > 3 {
-            return Err(format!("sad.mode = {} is out of range 0..=3", self.mode));
+            return Err(ParamError::new(
+                "sad.mode",
+                self.mode,
+                "is out of range 0..=3",
+            ));
         }
         if self.hangover_frames > 1000 {
-            return Err(format!(
-                "sad.hangover_frames = {} is more than 10 s",
-                self.hangover_frames
+            return Err(ParamError::new(
+                "sad.hangover_frames",
+                self.hangover_frames,
+                "is more than 10 s",
             ));
         }
         Ok(())
@@ -74,7 +80,7 @@ impl SpeechDetector {
     /// A detector for mono audio at `sample_rate` Hz: one of [`SAD_RATES`] directly, any
     /// other rate from [`MIN_SAD_RATE`] up through conversion to 16 kHz.
     pub fn new(params: &SadParams, sample_rate: u32) -> Result<Self, AudioError> {
-        params.check().map_err(AudioError::Params)?;
+        params.check()?;
         if sample_rate < MIN_SAD_RATE {
             return Err(AudioError::SadRate(sample_rate));
         }

@@ -7,6 +7,7 @@
 //! refined by golden-section search on the exact response; the confidence is how far that
 //! peak stands above the mean response (see `corpus-schema/audio.md`).
 
+use crate::config::ParamError;
 use std::f64::consts::PI;
 use std::sync::Arc;
 
@@ -88,65 +89,78 @@ impl Default for SslParams {
 }
 
 impl SslParams {
-    pub fn check(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<(), ParamError> {
         if !self.frame_len.is_power_of_two() || !(64..=16384).contains(&self.frame_len) {
-            return Err(format!(
-                "ssl.frame_len = {} is not a power of two in 64..=16384",
-                self.frame_len
+            return Err(ParamError::new(
+                "ssl.frame_len",
+                self.frame_len,
+                "is not a power of two in 64..=16384",
             ));
         }
         if self.hop == 0 || self.hop > self.frame_len {
-            return Err(format!(
-                "ssl.hop = {} is not in 1..=frame_len ({})",
-                self.hop, self.frame_len
+            return Err(ParamError::new(
+                "ssl.hop",
+                self.hop,
+                format!("is not in 1..=frame_len ({})", self.frame_len),
             ));
         }
         if !(1..=32).contains(&self.interp) {
-            return Err(format!("ssl.interp = {} is not in 1..=32", self.interp));
+            return Err(ParamError::new(
+                "ssl.interp",
+                self.interp,
+                "is not in 1..=32",
+            ));
         }
         if !(self.min_freq_hz >= 0.0 && self.max_freq_hz > self.min_freq_hz) {
-            return Err(format!(
-                "ssl band {}..{} Hz is empty",
-                self.min_freq_hz, self.max_freq_hz
+            return Err(ParamError::new(
+                "ssl.min_freq_hz..max_freq_hz",
+                format!("{}..{}", self.min_freq_hz, self.max_freq_hz),
+                "must be a non-empty band (0 <= min < max Hz)",
             ));
         }
         if !(self.grid_deg > 0.0 && self.grid_deg <= 30.0) {
-            return Err(format!(
-                "ssl.grid_deg = {} is not in (0, 30]",
-                self.grid_deg
+            return Err(ParamError::new(
+                "ssl.grid_deg",
+                self.grid_deg,
+                "is not in (0, 30]",
             ));
         }
         if !(self.min_rms >= 0.0) {
-            return Err(format!("ssl.min_rms = {} is negative", self.min_rms));
+            return Err(ParamError::new("ssl.min_rms", self.min_rms, "is negative"));
         }
         if !(1..=1000).contains(&self.noise_windows) {
-            return Err(format!(
-                "ssl.noise_windows = {} is not in 1..=1000",
-                self.noise_windows
+            return Err(ParamError::new(
+                "ssl.noise_windows",
+                self.noise_windows,
+                "is not in 1..=1000",
             ));
         }
         if !(self.noise_floor_factor >= 1.0 && self.noise_floor_factor <= 100.0) {
-            return Err(format!(
-                "ssl.noise_floor_factor = {} is not in 1..=100",
-                self.noise_floor_factor
+            return Err(ParamError::new(
+                "ssl.noise_floor_factor",
+                self.noise_floor_factor,
+                "is not in 1..=100",
             ));
         }
         if !(0.0..1.0).contains(&self.noise_csd_smoothing) {
-            return Err(format!(
-                "ssl.noise_csd_smoothing = {} is not in [0, 1)",
-                self.noise_csd_smoothing
+            return Err(ParamError::new(
+                "ssl.noise_csd_smoothing",
+                self.noise_csd_smoothing,
+                "is not in [0, 1)",
             ));
         }
         if !(self.noise_only_ratio >= 1.0 && self.noise_only_ratio <= 100.0) {
-            return Err(format!(
-                "ssl.noise_only_ratio = {} is not in 1..=100",
-                self.noise_only_ratio
+            return Err(ParamError::new(
+                "ssl.noise_only_ratio",
+                self.noise_only_ratio,
+                "is not in 1..=100",
             ));
         }
         if !(self.noise_weight_floor > 0.0 && self.noise_weight_floor <= 1.0) {
-            return Err(format!(
-                "ssl.noise_weight_floor = {} is not in (0, 1]",
-                self.noise_weight_floor
+            return Err(ParamError::new(
+                "ssl.noise_weight_floor",
+                self.noise_weight_floor,
+                "is not in (0, 1]",
             ));
         }
         Ok(())
@@ -291,8 +305,10 @@ impl Localizer {
         params: &SslParams,
         sample_rate: u32,
     ) -> Result<Self, AudioError> {
-        params.check().map_err(AudioError::Params)?;
-        geometry.check().map_err(AudioError::Geometry)?;
+        params.check()?;
+        geometry
+            .check()
+            .map_err(|e| AudioError::Geometry(e.to_string()))?;
         let n = params.frame_len;
         let m = n * params.interp;
         let fs = sample_rate as f64;

@@ -82,7 +82,7 @@ pub struct BodyParams {
 
 impl BodyParams {
     pub fn check(&self) -> Result<(), SensorError> {
-        self.stance.check().map_err(SensorError::Config)
+        Ok(self.stance.check()?)
     }
 }
 

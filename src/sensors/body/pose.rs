@@ -2,6 +2,7 @@
 //! shoulder segments (centre and rotation about the vertical axis), the torques between
 //! them and the skeleton distance. Definitions, signs and units: `corpus-schema/body.md`.
 
+use crate::config::ParamError;
 use std::f64::consts::PI;
 
 use serde::{Deserialize, Serialize};
@@ -49,30 +50,34 @@ impl Default for StanceParams {
 }
 
 impl StanceParams {
-    pub fn check(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<(), ParamError> {
         let pos = |v: f64| v.is_finite() && v > 0.0;
         if !(pos(self.tracked_sd_m) && pos(self.inferred_sd_m)) {
-            return Err(format!(
-                "body.stance tracked_sd_m = {} / inferred_sd_m = {} must be > 0",
-                self.tracked_sd_m, self.inferred_sd_m
+            return Err(ParamError::new(
+                "body.stance.tracked_sd_m/inferred_sd_m",
+                format!("{}/{}", self.tracked_sd_m, self.inferred_sd_m),
+                "must both be > 0",
             ));
         }
         if !(pos(self.hip_twist_sd_rad) && self.hip_twist_sd_rad <= PI) {
-            return Err(format!(
-                "body.stance.hip_twist_sd_rad = {} is not in (0, π]",
-                self.hip_twist_sd_rad
+            return Err(ParamError::new(
+                "body.stance.hip_twist_sd_rad",
+                self.hip_twist_sd_rad,
+                "is not in (0, π]",
             ));
         }
         if !(self.smoothing_ms.is_finite() && (0.0..=2000.0).contains(&self.smoothing_ms)) {
-            return Err(format!(
-                "body.stance.smoothing_ms = {} is not in 0..=2000",
-                self.smoothing_ms
+            return Err(ParamError::new(
+                "body.stance.smoothing_ms",
+                self.smoothing_ms,
+                "is not in 0..=2000",
             ));
         }
         if !(self.shank_thigh_ratio.is_finite() && (0.3..=3.0).contains(&self.shank_thigh_ratio)) {
-            return Err(format!(
-                "body.stance.shank_thigh_ratio = {} is not in 0.3..=3",
-                self.shank_thigh_ratio
+            return Err(ParamError::new(
+                "body.stance.shank_thigh_ratio",
+                self.shank_thigh_ratio,
+                "is not in 0.3..=3",
             ));
         }
         Ok(())
