@@ -90,6 +90,23 @@ pub fn run(ctx: &Context, args: ExtractArgs) -> anyhow::Result<Outcome> {
         if let Some(s) = streams {
             println!("streams in {}", s.display());
         }
+        for w in &r.warnings {
+            match &w.first {
+                Some(first) => eprintln!(
+                    "warning: {}: {}: {} skipped: {} (first {first})",
+                    rec.display(),
+                    w.stream,
+                    w.count,
+                    w.kind
+                ),
+                None => eprintln!(
+                    "warning: {}: {}: {} samples arrived after a later one and were not used",
+                    rec.display(),
+                    w.stream,
+                    w.count
+                ),
+            }
+        }
         let skipped: usize = r.skipped.iter().map(|s| s.1).sum();
         return Ok(Outcome::from_warnings(skipped));
     }

@@ -180,68 +180,9 @@ fn write_rows(rows: &[SeparationRow], out: &Path) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// A line of the figure: legend, colour, value of a row.
-type Series = (
-    &'static str,
-    plotters::style::RGBColor,
-    fn(&SeparationRow) -> f64,
-);
-
+/// Writes the separation figure (SVG, drawn by `report` with its embedded font).
 fn draw(rows: &[SeparationRow], params: &SeparationParams, path: &Path) -> anyhow::Result<()> {
-    use plotters::prelude::*;
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (800, 480)).into_drawing_area();
-        root.fill(&WHITE)?;
-        let kmin = rows.iter().map(|r| r.k).min().unwrap_or(1).max(1) as f64;
-        let kmax = (rows.iter().map(|r| r.k).max().unwrap_or(2) as f64).max(kmin * 1.01);
-        let title = format!(
-            "{} vs {}: separation over k-means clusters",
-            params.classes[0], params.classes[1]
-        );
-        let mut chart = ChartBuilder::on(&root)
-            .caption(title, ("sans-serif", 18))
-            .margin(12)
-            .x_label_area_size(40)
-            .y_label_area_size(50)
-            .build_cartesian_2d((kmin..kmax).log_scale(), 0.0..1.0)?;
-        chart
-            .configure_mesh()
-            .x_desc("k (clusters)")
-            .y_desc("share / score")
-            .draw()?;
-        let series: [Series; 5] = [
-            ("frames in dominated clusters", BLACK, |r| {
-                r.measures.dominated_share
-            }),
-            ("class A in A-dominated", BLUE, |r| {
-                r.measures.dominated_share_a
-            }),
-            ("class B in B-dominated", RED, |r| {
-                r.measures.dominated_share_b
-            }),
-            ("NMI", GREEN, |r| r.measures.nmi),
-            ("Cramér's V", MAGENTA, |r| r.measures.cramers_v),
-        ];
-        for (name, color, f) in series {
-            chart
-                .draw_series(LineSeries::new(
-                    rows.iter().map(|r| (r.k as f64, f(r))),
-                    color.stroke_width(2),
-                ))?
-                .label(name)
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2))
-                });
-        }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .position(SeriesLabelPosition::UpperLeft)
-            .draw()?;
-        root.present()?;
-    }
+    let svg = engage::report::kmeans::separation_chart(rows, &params.classes).to_svg()?;
     engage::fsio::write_bytes_atomic(path, svg.as_bytes())?;
     Ok(())
 }

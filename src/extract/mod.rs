@@ -8,7 +8,10 @@
 mod config;
 mod hash;
 pub mod pipeline;
+mod warnings;
 mod writer;
+
+pub use warnings::Warning;
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -70,6 +73,8 @@ pub struct SessionReport {
     pub extractors: Vec<String>,
     /// Counted skips per stream (messages an extractor could not use).
     pub skipped: Vec<(String, usize)>,
+    /// The skips and late samples by stream and kind, with the first of each.
+    pub warnings: Vec<Warning>,
     /// True when an up-to-date output was found and kept.
     pub resumed: bool,
     pub seconds: f64,
@@ -130,6 +135,8 @@ pub struct RunReport {
     pub extractors: Vec<String>,
     /// Counted skips per stream (messages an extractor could not use, samples too late).
     pub skipped: Vec<(String, usize)>,
+    /// The same by stream and kind, with the first of each.
+    pub warnings: Vec<Warning>,
 }
 
 /// Replays a recording frame by frame: every frame of the clock goes to `on_frame` as soon
@@ -173,6 +180,7 @@ fn run_recording(
             .zip(&summary.late)
             .map(|(s, late)| (s.name.clone(), s.skipped.len() + late))
             .collect(),
+        warnings: warnings::warnings(&summary.streams, &summary.late),
     })
 }
 
@@ -293,6 +301,7 @@ pub fn extract_to(
                 duration_s: old.n_rows() as f64 * period,
                 extractors: Vec::new(),
                 skipped: Vec::new(),
+                warnings: Vec::new(),
                 resumed: true,
                 seconds: start.elapsed().as_secs_f64(),
             });
@@ -308,6 +317,7 @@ pub fn extract_to(
         duration_s: r.duration_s,
         extractors: r.extractors,
         skipped: r.skipped,
+        warnings: r.warnings,
         resumed: false,
         seconds: start.elapsed().as_secs_f64(),
     })

@@ -97,6 +97,7 @@ pub(super) fn write_session(
             .zip(&summary.late)
             .map(|(s, late)| (s.name.clone(), s.skipped.len() + late))
             .collect(),
+        warnings: super::warnings::warnings(&summary.streams, &summary.late),
     })
 }
 

@@ -5,6 +5,7 @@
 
 pub mod cv;
 pub mod figure;
+pub mod kmeans;
 pub mod table;
 
 pub use figure::{svg_to_png, BarChart, LineChart, Series};

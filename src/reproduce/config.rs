@@ -392,7 +392,12 @@ mod tests {
         assert!(e.contains("sed"), "{e}");
         let mut c: ReproduceConfig = toml::from_str("").unwrap();
         c.cv.folds = 1;
-        assert!(c.check().unwrap_err().contains("cv.folds = 1"));
+        let e = c.check().unwrap_err();
+        assert_eq!((e.name.as_str(), e.value.as_str()), ("cv.folds", "1"));
+        assert!(
+            e.to_string().contains("cv.folds = 1 must be at least 2"),
+            "{e}"
+        );
         let c: ReproduceConfig =
             toml::from_str("[kmeans]\nk_min = 2\nk_max = 1500\ngrid = 5").unwrap();
         assert_eq!(c.kmeans_grid(), vec![2, 10, 55, 287, 1500]);

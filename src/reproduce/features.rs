@@ -376,37 +376,7 @@ pub fn kmeans(run: &mut Run) -> Result<(), ReproduceError> {
             format!("{:.3}", x.cramers_v),
         ]);
     }
-    let chart = LineChart {
-        title: format!("Separation of {} and {} by k-means", classes[0], classes[1]),
-        x_label: "k (clusters)".into(),
-        y_label: "measure".into(),
-        series: vec![
-            Series {
-                name: "share of frames in dominated clusters".into(),
-                points: rows
-                    .iter()
-                    .map(|r| (r.k as f64, r.measures.dominated_share))
-                    .collect(),
-                reference: false,
-            },
-            Series {
-                name: "normalised mutual information".into(),
-                points: rows.iter().map(|r| (r.k as f64, r.measures.nmi)).collect(),
-                reference: false,
-            },
-            Series {
-                name: "Cramér's V".into(),
-                points: rows
-                    .iter()
-                    .map(|r| (r.k as f64, r.measures.cramers_v))
-                    .collect(),
-                reference: false,
-            },
-        ],
-        y_range: Some((0.0, 1.0)),
-        log_x: true,
-        reverse_x: false,
-    };
+    let chart = crate::report::kmeans::separation_chart(&rows, &classes);
     let mut body = format!("Features z-scored; k-means++ seeding (seed {}), Lloyd iterations with bounds, one initialisation per k.\n\n", run.cfg.seed);
     body.push_str(&run.out.table(t));
     body.push_str(&run.out.figure(

@@ -191,7 +191,8 @@ fn formats_and_parameters_are_checked() {
     assert!(matches!(r, Err(AudioError::SadRate(4_000))));
     let mut bad = AudioParams::default();
     bad.sad.mode = 4;
-    assert!(bad.check().unwrap_err().contains("sad.mode = 4"));
+    let e = bad.check().unwrap_err();
+    assert_eq!((e.name.as_str(), e.value.as_str()), ("sad.mode", "4"));
     assert!(ArrayGeometry {
         name: String::new(),
         mics: vec![Mic {
