@@ -8,7 +8,10 @@
 mod config;
 mod hash;
 pub mod pipeline;
+mod warnings;
 mod writer;
+
+pub use warnings::Warning;
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -46,6 +49,8 @@ pub enum ExtractError {
     },
     #[error("{0}")]
     Config(String),
+    #[error(transparent)]
+    Param(#[from] crate::config::ParamError),
     #[error("no recordings (*.mcap or ROS 1 *.bag) in {0}")]
     Empty(PathBuf),
     #[error("session {session:?} is not in {dir} (sessions: {available})")]
@@ -68,6 +73,8 @@ pub struct SessionReport {
     pub extractors: Vec<String>,
     /// Counted skips per stream (messages an extractor could not use).
     pub skipped: Vec<(String, usize)>,
+    /// The skips and late samples by stream and kind, with the first of each.
+    pub warnings: Vec<Warning>,
     /// True when an up-to-date output was found and kept.
     pub resumed: bool,
     pub seconds: f64,
@@ -128,6 +135,8 @@ pub struct RunReport {
     pub extractors: Vec<String>,
     /// Counted skips per stream (messages an extractor could not use, samples too late).
     pub skipped: Vec<(String, usize)>,
+    /// The same by stream and kind, with the first of each.
+    pub warnings: Vec<Warning>,
 }
 
 /// Replays a recording frame by frame: every frame of the clock goes to `on_frame` as soon
@@ -159,7 +168,7 @@ fn run_recording(
     on_frame: &mut dyn FnMut(&Frame, Instant) -> Result<(), ExtractError>,
     on_sample: Option<&mut dyn FnMut(usize, &Sample) -> Result<(), ExtractError>>,
 ) -> Result<RunReport, ExtractError> {
-    cfg.check().map_err(ExtractError::Config)?;
+    cfg.check()?;
     let rec = Recording::open(path, &cfg.topics)?;
     let all = extractors(cfg)?;
     let on = enabled(&rec, &all)?;
@@ -182,6 +191,7 @@ fn run_recording(
             .zip(&summary.late)
             .map(|(s, late)| (s.name.clone(), s.skipped.len() + late))
             .collect(),
+        warnings: warnings::warnings(&summary.streams, &summary.late),
     })
 }
 
@@ -302,6 +312,7 @@ pub fn extract_to(
                 duration_s: old.n_rows() as f64 * period,
                 extractors: Vec::new(),
                 skipped: Vec::new(),
+                warnings: Vec::new(),
                 resumed: true,
                 seconds: start.elapsed().as_secs_f64(),
             });
@@ -317,6 +328,7 @@ pub fn extract_to(
         duration_s: r.duration_s,
         extractors: r.extractors,
         skipped: r.skipped,
+        warnings: r.warnings,
         resumed: false,
         seconds: start.elapsed().as_secs_f64(),
     })
@@ -417,7 +429,7 @@ pub fn extract_corpus(
     cfg: &ExtractConfig,
     tick: &(dyn Fn(&str) + Sync),
 ) -> Result<Vec<SessionReport>, ExtractError> {
-    cfg.check().map_err(ExtractError::Config)?;
+    cfg.check()?;
     let mut recs = corpus_recordings(&job.corpus)?;
     if !job.sessions.is_empty() {
         let stems: Vec<String> = recs
