@@ -1,7 +1,10 @@
 //! `cargo bench --bench laser`: throughput of the laser pedestrian tracker (background
-//! subtraction, feet, Kalman tracking, feet pairing) on ray-cast 1081-beam scans of a room with
-//! three walkers, as scans per second on one core and as a multiple of the laser's 12.5 Hz.
-//! With `ENGAGE_BENCH_CORPUS=DIR`, also times the tracker on the scans of DIR/recordings/*.mcap.
+//! subtraction, clusters, leg detector, Kalman tracking, feet pairing) on ray-cast 1081-beam
+//! scans of a room with three walkers, on the same room seen by a 768-beam 270° scanner, and,
+//! when `../shared/data/laser/` is beside the repository, on the real 768-beam scans of the
+//! `leg_tracker` training bags; as scans per second on one core and as a multiple of the
+//! laser's 12.5 Hz. With `ENGAGE_BENCH_CORPUS=DIR`, also times the tracker on the scans of
+//! DIR/recordings/*.mcap.
 
 use std::time::Instant;
 
@@ -81,6 +84,49 @@ fn main() {
         let s = track_scans(&scans, None, &[], &params).expect("valid params");
         s.samples.iter().map(|x| x.people.len()).sum()
     });
+    let mut scene768 = scene.clone();
+    scene768.beams = 768;
+    scene768.angle_increment = 270f64.to_radians() / 767.0;
+    let frames768 = scene768.render(2500, 7);
+    let scans768 = scans_of(&scene768, &frames768);
+    time(
+        "synthetic (3 walkers, 768 beams over 270°)",
+        scans768.len(),
+        || {
+            let s = track_scans(&scans768, None, &[], &params).expect("valid params");
+            s.samples.iter().map(|x| x.people.len()).sum()
+        },
+    );
+    let training = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../shared/data/laser/leg_tracker/training");
+    if training.is_dir() {
+        let topics = Topics {
+            laser: "/training_scan".into(),
+            ..Topics::default()
+        };
+        let bags: Vec<Vec<Stamped<LaserScan>>> = (1..=7)
+            .map(|k| training.join(format!("positive_{k}_extracted.bag")))
+            .filter(|p| p.exists())
+            .map(|p| {
+                Recording::open(&p, &topics)
+                    .and_then(|r| r.laser_scans())
+                    .expect("training bag")
+            })
+            .collect();
+        let n: usize = bags.iter().map(Vec::len).sum();
+        time("real leg_tracker scans (768 beams over 270°)", n, || {
+            bags.iter()
+                .map(|b| {
+                    track_scans(b, None, &[], &params)
+                        .expect("valid")
+                        .samples
+                        .iter()
+                        .map(|x| x.people.len())
+                        .sum::<usize>()
+                })
+                .sum()
+        });
+    }
     if let Ok(dir) = std::env::var("ENGAGE_BENCH_CORPUS") {
         let rec_dir = std::path::Path::new(&dir).join("recordings");
         let mut sessions = Vec::new();

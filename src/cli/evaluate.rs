@@ -6,6 +6,8 @@ use std::path::PathBuf;
 
 use clap::{Args, Subcommand};
 use engage::evaluate::laser::{evaluate_laser, LaserScores};
+use engage::evaluate::laser_real::{evaluate_recording, TruthFrame};
+use engage::recording::Topics;
 use engage::sensors::laser::LaserParams;
 
 use super::{params_from_toml, Context, Outcome};
@@ -68,25 +70,53 @@ pub struct LabelsEvalArgs {
 }
 
 #[derive(Debug, Args, PartialEq)]
+#[command(group(clap::ArgGroup::new("input").required(true).args(["corpus", "recording"])))]
 pub struct LaserEvalArgs {
     /// A simulated corpus (DIR/recordings/*.mcap and DIR/truth/).
     #[arg(long)]
-    pub corpus: PathBuf,
+    pub corpus: Option<PathBuf>,
+    /// A real recording (MCAP or ROS 1 bag) with hand-annotated people in --truth.
+    #[arg(long, requires = "truth")]
+    pub recording: Option<PathBuf>,
+    /// Truth CSV of --recording: columns scan_stamp_s (the scan's header stamp, s),
+    /// person_id, x, y (metres, laser frame unless --truth-frame robot); others ignored.
+    #[arg(long, requires = "recording")]
+    pub truth: Option<PathBuf>,
+    /// Frame of the truth positions: laser (the scans' frame) or robot (base_link).
+    #[arg(long, value_enum, default_value = "laser")]
+    pub truth_frame: TruthFrameArg,
+    /// Laser topic of --recording.
+    #[arg(long, default_value = "/scan")]
+    pub topic: String,
+    /// Odometry topic of --recording (absent: a robot standing still).
+    #[arg(long, default_value = "/odom")]
+    pub odom_topic: String,
+    /// Distance within which a truth position counts as found, for the recall (metres).
+    #[arg(long, default_value_t = 0.5)]
+    pub recall_within: f64,
     /// Print JSON instead of a table.
     #[arg(long)]
     pub json: bool,
     /// Tracker parameters (TOML, the fields of the laser parameters); defaults otherwise.
     #[arg(long)]
     pub params: Option<PathBuf>,
-    /// Only true people this close to the robot count (metres).
+    /// Only true people this close to the robot count (metres; --corpus only).
     #[arg(long, default_value_t = 4.0)]
     pub radius: f64,
-    /// Largest distance between a track and a true person that corresponds (metres).
-    #[arg(long, default_value_t = 0.5)]
-    pub gate: f64,
+    /// Largest distance between a track and a true person that corresponds (metres; default
+    /// 0.5 with --corpus, the benchmark's 0.75 with --recording).
+    #[arg(long)]
+    pub gate: Option<f64>,
     /// Also write each session's native-rate tracks to DIR/<session>_laser.parquet.
     #[arg(long)]
     pub tracks_out: Option<PathBuf>,
+}
+
+/// `--truth-frame` values.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum TruthFrameArg {
+    Laser,
+    Robot,
 }
 
 pub fn run(ctx: &Context, args: EvaluateArgs) -> anyhow::Result<Outcome> {
@@ -267,18 +297,24 @@ fn run_labels(args: LabelsEvalArgs) -> anyhow::Result<Outcome> {
 
 fn run_laser(_ctx: &Context, args: LaserEvalArgs) -> anyhow::Result<Outcome> {
     let params: LaserParams = params_from_toml(args.params.as_deref(), "laser parameters")?;
-    if !(args.radius > 0.0 && args.gate > 0.0) {
+    let gate = args
+        .gate
+        .unwrap_or(if args.recording.is_some() { 0.75 } else { 0.5 });
+    if !(args.radius > 0.0 && gate > 0.0 && args.recall_within > 0.0) {
         anyhow::bail!(
-            "--radius {} and --gate {} must be positive",
+            "--radius {}, --gate {gate} and --recall-within {} must be positive",
             args.radius,
-            args.gate
+            args.recall_within
         );
     }
+    let Some(corpus) = args.corpus.as_deref() else {
+        return run_laser_recording(&args, &params, gate);
+    };
     let ev = evaluate_laser(
-        &args.corpus,
+        corpus,
         &params,
         args.radius,
-        args.gate,
+        gate,
         args.tracks_out.as_deref(),
     )?;
     if args.json {
@@ -339,6 +375,63 @@ fn run_laser(_ctx: &Context, args: LaserEvalArgs) -> anyhow::Result<Outcome> {
     Ok(Outcome::Ok)
 }
 
+fn run_laser_recording(
+    args: &LaserEvalArgs,
+    params: &LaserParams,
+    gate: f64,
+) -> anyhow::Result<Outcome> {
+    let (rec, truth) = (
+        args.recording.as_deref().expect("clap: input group"),
+        args.truth.as_deref().expect("clap: requires"),
+    );
+    let topics = Topics {
+        laser: args.topic.clone(),
+        odom: args.odom_topic.clone(),
+        ..Topics::default()
+    };
+    let frame = match args.truth_frame {
+        TruthFrameArg::Laser => TruthFrame::Laser,
+        TruthFrameArg::Robot => TruthFrame::Robot,
+    };
+    let ev = evaluate_recording(rec, &topics, truth, frame, params, gate, args.recall_within)?;
+    if args.json {
+        return print_json(&ev);
+    }
+    let s = &ev.scores;
+    println!(
+        "laser tracking on {} against {} ({:?} frame)",
+        rec.display(),
+        truth.display(),
+        frame
+    );
+    println!(
+        "scans {}, truth positions {}, tracks per scan {:.3}",
+        s.scans, s.objects, s.tracks_per_scan
+    );
+    println!(
+        "CLEAR-MOT at {gate} m: MOTA {:.3}, MOTP {:.3} m, matched {}, misses {}, false positives {}, id switches {}",
+        s.mota, s.motp_m, s.matched, s.misses, s.false_positives, s.id_switches
+    );
+    println!(
+        "recall within {} m: {:.3}, median error {:.3} m",
+        ev.recall_m, s.recall, s.median_error_m
+    );
+    if s.truth_without_scan > 0 {
+        println!(
+            "{} truth position(s) had no reported scan (counted as misses)",
+            s.truth_without_scan
+        );
+    }
+    if s.skipped_scans > 0 {
+        println!(
+            "{} scan(s) skipped (see the laser stream's skip reasons)",
+            s.skipped_scans
+        );
+        return Ok(Outcome::Warnings(s.skipped_scans as usize));
+    }
+    Ok(Outcome::Ok)
+}
+
 #[cfg(test)]
 mod tests {
     use super::super::{Cli, Command, GlobalArgs};
@@ -360,16 +453,41 @@ mod tests {
                 },
                 command: Command::Evaluate(EvaluateArgs {
                     stage: EvaluateStage::Laser(LaserEvalArgs {
-                        corpus: "/tmp/c".into(),
+                        corpus: Some("/tmp/c".into()),
+                        recording: None,
+                        truth: None,
+                        truth_frame: TruthFrameArg::Laser,
+                        topic: "/scan".into(),
+                        odom_topic: "/odom".into(),
+                        recall_within: 0.5,
                         json: true,
                         params: None,
                         radius: 3.0,
-                        gate: 0.5,
+                        gate: None,
                         tracks_out: None,
                     })
                 }),
             }
         );
         assert!(Cli::try_parse_from(["engage", "evaluate", "laser"]).is_err());
+        // a recording needs its truth, and not a corpus as well
+        for bad in [
+            &["--recording", "a.bag"][..],
+            &["--recording", "a.bag", "--truth", "t.csv", "--corpus", "c"][..],
+        ] {
+            let mut a = vec!["engage", "evaluate", "laser"];
+            a.extend(bad);
+            assert!(Cli::try_parse_from(a).is_err(), "{bad:?}");
+        }
+        let ok = Cli::try_parse_from([
+            "engage",
+            "evaluate",
+            "laser",
+            "--recording",
+            "a.bag",
+            "--truth",
+            "t.csv",
+        ]);
+        assert!(ok.is_ok());
     }
 }

@@ -232,6 +232,73 @@ pub fn run(ctx: &Context, args: LaserArgs) -> anyhow::Result<Outcome> {
     Ok(Outcome::from_warnings(failed + skipped))
 }
 
+#[derive(Debug, Args, PartialEq)]
+pub struct TrainLegsArgs {
+    /// Directory of labelled bags: positive_*_extracted.bag (/training_scan and
+    /// /leg_cluster_positions) and negative_*.bag (every cluster a non-leg). The last positive
+    /// bag by name and the last 30 % of each negative topic's scans are held out.
+    #[arg(long)]
+    pub data: PathBuf,
+    /// Where to write the model (JSON; engage ships src/sensors/laser/leg_forest.json).
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Number of trees.
+    #[arg(long, default_value_t = 30)]
+    pub trees: usize,
+    /// Deepest tree level.
+    #[arg(long, default_value_t = 10)]
+    pub depth: usize,
+    /// Negatives per positive in each tree's bootstrap (0: all of them).
+    #[arg(long, default_value_t = 0)]
+    pub neg_per_pos: usize,
+    /// Smallest leaf.
+    #[arg(long, default_value_t = 3)]
+    pub min_leaf: usize,
+    /// Random seed (bootstrap samples and features tried per split).
+    #[arg(long, default_value_t = 7)]
+    pub seed: u64,
+}
+
+/// `engage train-legs`: trains the leg detector, prints the held-out precision and recall,
+/// writes the model.
+pub fn run_train_legs(ctx: &Context, args: TrainLegsArgs) -> anyhow::Result<Outcome> {
+    use engage::sensors::laser::forest::ForestParams;
+    use engage::sensors::laser::train::{read_samples_counted, train};
+    let pb = ctx.progress(2, "train-legs");
+    let (samples, ref_inc, held, labelled) = read_samples_counted(&args.data)
+        .with_context(|| format!("reading {}", args.data.display()))?;
+    pb.inc(1);
+    pb.suspend(|| {
+        eprintln!(
+            "{} of {} labelled leg positions matched a cluster",
+            labelled.0, labelled.1
+        )
+    });
+    let fp = ForestParams {
+        trees: args.trees,
+        max_depth: args.depth,
+        min_leaf: args.min_leaf,
+        neg_per_pos: args.neg_per_pos,
+        seed: args.seed,
+        ..ForestParams::default()
+    };
+    let (forest, report) = train(&samples, ref_inc, &held, &fp);
+    pb.finish_and_clear();
+    engage::fsio::write_bytes_atomic(&args.out, serde_json::to_string(&forest)?.as_bytes())
+        .with_context(|| format!("writing {}", args.out.display()))?;
+    println!(
+        "leg detector: trained on {} legs, {} non-legs; held out {} ({} legs) and {} non-legs: precision {:.4}, recall {:.4}",
+        report.train_positives,
+        report.train_negatives,
+        report.heldout_bag,
+        report.heldout_positives,
+        report.heldout_negatives,
+        report.precision,
+        report.recall
+    );
+    Ok(Outcome::Ok)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -79,6 +79,8 @@ pub enum Command {
     Body(body::BodyArgs),
     /// Print the pedestrians the laser tracker follows in a recording or a CARMEN log.
     Laser(laser::LaserArgs),
+    /// Train the laser's leg detector on labelled scans (the leg_tracker training bags).
+    TrainLegs(laser::TrainLegsArgs),
     /// Join tables with the same columns (per-session or per-job outputs).
     Merge(merge::MergeArgs),
     /// Print the feature catalogue and the label set.
@@ -222,6 +224,7 @@ pub fn dispatch(ctx: &Context, command: Command) -> anyhow::Result<Outcome> {
         Command::Faces(a) => faces::run(ctx, a),
         Command::Body(a) => body::run(ctx, a),
         Command::Laser(a) => laser::run(ctx, a),
+        Command::TrainLegs(a) => laser::run_train_legs(ctx, a),
         Command::Completions(a) => completions::run(ctx, a),
         Command::Cv(a) => cv::run(ctx, a),
         Command::Evaluate(a) => evaluate::run(ctx, a),

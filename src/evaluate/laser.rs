@@ -37,6 +37,12 @@ pub enum LaserEvalError {
     NoSessions { dir: PathBuf },
     #[error("{path}: missing truth file (expected DIR/truth/<session>_people.parquet)")]
     MissingTruth { path: PathBuf },
+    #[error("{path}: line {line}: {detail}")]
+    Truth {
+        path: PathBuf,
+        line: usize,
+        detail: String,
+    },
     #[error("{path}: {source}")]
     Io {
         path: PathBuf,

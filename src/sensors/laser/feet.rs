@@ -1,8 +1,18 @@
-//! Feet detection: consecutive foreground returns are grouped into clusters (split where
-//! successive points jump apart), clusters as wide as a shin are kept, and each gives a foot
-//! position at the shin axis, in the laser frame.
+//! Feet detection: the scan is cut into clusters ([`Clusterer`]), clusters as wide as a shin
+//! are kept, each is scored by the leg detector (a random forest on its shape, [`Forest`]),
+//! and gives a foot position at the shin axis, in the laser frame.
+//!
+//! Which clusters are feet depends on what the background model can say. While the robot is
+//! immobile (and a background exists), a foreground cluster is a foot as in the paper, and a
+//! cluster the detector calls a leg is one too, but may only continue a foot track (so that a
+//! person tracked while the robot drove is kept when it stops, while chair and table legs
+//! standing there from the start make no new tracks). Otherwise (the robot moves, or no
+//! background yet) a foot is a cluster the detector calls a leg.
 
-use super::background::{reading, BeamGeometry, Reading};
+use std::sync::OnceLock;
+
+use super::forest::Forest;
+use super::legs::{centroid, features, Clusterer, FEATURE_NAMES};
 use super::params::LaserParams;
 use crate::recording::msgs::LaserScan;
 
@@ -16,130 +26,94 @@ pub struct FootDetection {
     pub last_beam: usize,
     /// Chord between the end points plus one beam footprint, metres.
     pub width_m: f64,
+    /// Probability that the cluster is a leg, by its shape.
+    pub leg_prob: f64,
+    /// May start a new foot track.
+    pub fresh: bool,
 }
 
-/// Clusters foreground returns into feet; keeps trigonometric tables of the beam layout.
+/// The leg detector engage ships (`leg_forest.json`, made by `engage train-legs`).
+pub fn leg_forest() -> &'static Forest {
+    static FOREST: OnceLock<Forest> = OnceLock::new();
+    FOREST.get_or_init(|| {
+        let f: Forest = serde_json::from_str(include_str!("leg_forest.json"))
+            .expect("the shipped leg_forest.json parses");
+        assert!(
+            f.features.iter().map(String::as_str).eq(FEATURE_NAMES),
+            "leg_forest.json was trained on other features"
+        );
+        f
+    })
+}
+
+/// Clusters scans into feet.
 #[derive(Debug, Clone, Default)]
 pub struct FeetDetector {
-    geometry: Option<BeamGeometry>,
-    cos: Vec<f64>,
-    sin: Vec<f64>,
-}
-
-struct Cluster {
-    first: usize,
-    last: usize,
-    n: usize,
-    sum: [f64; 2],
-    sum_r: f64,
-    first_pt: [f64; 2],
-    last_pt: [f64; 2],
+    clusters: Clusterer,
 }
 
 impl FeetDetector {
-    fn tables(&mut self, g: &BeamGeometry) {
-        if self.geometry.is_some_and(|h| h.same_as(g)) {
-            return;
-        }
-        self.cos = (0..g.count)
-            .map(|i| (g.angle_min + i as f64 * g.angle_increment).cos())
-            .collect();
-        self.sin = (0..g.count)
-            .map(|i| (g.angle_min + i as f64 * g.angle_increment).sin())
-            .collect();
-        self.geometry = Some(*g);
-    }
-
-    /// Feet of `scan` given its foreground mask `fg`, appended to `out` (cleared first).
+    /// Feet of `scan` appended to `out` (cleared first). `fg` is the background model's
+    /// foreground mask when the robot is immobile (see the module doc), else `None`.
     pub fn detect(
         &mut self,
         scan: &LaserScan,
-        fg: &[bool],
+        fg: Option<&[bool]>,
         p: &LaserParams,
         out: &mut Vec<FootDetection>,
     ) {
         out.clear();
-        let g = BeamGeometry::of(scan);
-        self.tables(&g);
-        let inc = g.angle_increment.abs();
-        let mut cur: Option<Cluster> = None;
-        for i in 0..g.count {
-            let hit = match (
-                fg[i],
-                reading(scan.ranges[i], scan.range_min, scan.range_max),
-            ) {
-                (true, Reading::Hit(r)) => Some(r as f64),
-                _ => None,
-            };
-            match hit {
-                Some(r) => {
-                    let pt = [r * self.cos[i], r * self.sin[i]];
-                    let jump = p.cluster_jump_m.max(p.cluster_jump_beams * r * inc);
-                    let joins = cur.as_ref().is_some_and(|c| {
-                        i - c.last - 1 <= p.cluster_max_gap_beams as usize
-                            && dist(pt, c.last_pt) < jump
-                    });
-                    if joins {
-                        let c = cur.as_mut().expect("checked");
-                        c.last = i;
-                        c.n += 1;
-                        c.sum[0] += pt[0];
-                        c.sum[1] += pt[1];
-                        c.sum_r += r;
-                        c.last_pt = pt;
-                    } else {
-                        if let Some(c) = cur.take() {
-                            self.finish(&c, inc, p, out);
-                        }
-                        cur = Some(Cluster {
-                            first: i,
-                            last: i,
-                            n: 1,
-                            sum: pt,
-                            sum_r: r,
-                            first_pt: pt,
-                            last_pt: pt,
-                        });
-                    }
-                }
-                None => {
-                    if cur
-                        .as_ref()
-                        .is_some_and(|c| i - c.last > p.cluster_max_gap_beams as usize)
-                    {
-                        let c = cur.take().expect("checked");
-                        self.finish(&c, inc, p, out);
-                    }
-                }
+        let forest = leg_forest();
+        let inc = (scan.angle_increment as f64).abs();
+        self.clusters.cluster(scan, None, p);
+        for s in &self.clusters.spans {
+            let pts = self.clusters.points(s);
+            let n = pts.len();
+            let mean_r = pts.iter().map(|q| q[0].hypot(q[1])).sum::<f64>() / n as f64;
+            if n < min_points(p, mean_r, inc) {
+                continue;
             }
+            let width = dist(pts[0], pts[n - 1]) + mean_r * inc;
+            if width < p.foot_min_width_m || width > p.foot_max_width_m {
+                continue;
+            }
+            let c = centroid(pts);
+            let range = c[0].hypot(c[1]);
+            if range <= 0.0 || range > p.max_range_m {
+                continue;
+            }
+            let leg_prob = if n >= 3 {
+                forest.predict(&features(pts, inc, forest.reference_increment_rad))
+            } else if min_points(p, mean_r, inc) < 3 {
+                // Too far, or too coarse a scanner, for a shape: a shin-wide cluster is a leg
+                // as likely as not.
+                p.leg_min_prob
+            } else {
+                0.0
+            };
+            let leg = leg_prob >= p.leg_min_prob;
+            let (keep, fresh) = match fg {
+                Some(fg) => {
+                    let n_fg = (s.first..=s.last).filter(|&i| fg[i]).count();
+                    let is_fg = 2 * n_fg >= n;
+                    (is_fg || leg, is_fg)
+                }
+                None => (leg, leg),
+            };
+            if !keep {
+                continue;
+            }
+            let push = std::f64::consts::FRAC_PI_4 * p.shin_radius_m;
+            let k = (range + push) / range;
+            out.push(FootDetection {
+                pos: [c[0] * k, c[1] * k],
+                first_beam: s.first,
+                last_beam: s.last,
+                width_m: width,
+                leg_prob,
+                fresh,
+            });
         }
-        if let Some(c) = cur.take() {
-            self.finish(&c, inc, p, out);
-        }
-    }
-
-    fn finish(&self, c: &Cluster, inc: f64, p: &LaserParams, out: &mut Vec<FootDetection>) {
-        let mean_r = c.sum_r / c.n as f64;
-        if c.n < min_points(p, mean_r, inc) {
-            return;
-        }
-        let width = dist(c.first_pt, c.last_pt) + mean_r * inc;
-        if width < p.foot_min_width_m || width > p.foot_max_width_m {
-            return;
-        }
-        let centroid = [c.sum[0] / c.n as f64, c.sum[1] / c.n as f64];
-        let range = (centroid[0] * centroid[0] + centroid[1] * centroid[1]).sqrt();
-        if range <= 0.0 || range > p.max_range_m {
-            return;
-        }
-        let push = std::f64::consts::FRAC_PI_4 * p.shin_radius_m;
-        let k = (range + push) / range;
-        out.push(FootDetection {
-            pos: [centroid[0] * k, centroid[1] * k],
-            first_beam: c.first,
-            last_beam: c.last,
-            width_m: width,
-        });
     }
 }
 
@@ -195,7 +169,7 @@ mod tests {
         let s = scan_of(&shins, 0.05, 721);
         let fg: Vec<bool> = s.ranges.iter().map(|&r| r < 5.0).collect();
         let mut out = Vec::new();
-        FeetDetector::default().detect(&s, &fg, &p, &mut out);
+        FeetDetector::default().detect(&s, Some(&fg), &p, &mut out);
         assert_eq!(out.len(), 2, "{out:?}");
         // Beams go from right (-y) to left (+y).
         for (f, c) in out.iter().zip([shins[1], shins[0]]) {
@@ -217,12 +191,12 @@ mod tests {
         far.ranges[180] = 6.5;
         let fg: Vec<bool> = (0..361).map(|i| i == 180).collect();
         let mut out = Vec::new();
-        FeetDetector::default().detect(&far, &fg, &p, &mut out);
+        FeetDetector::default().detect(&far, Some(&fg), &p, &mut out);
         assert_eq!(out.len(), 1, "{out:?}");
         assert!((out[0].pos[0] - (6.5 + std::f64::consts::FRAC_PI_4 * 0.05)).abs() < 1e-9);
         let mut near = s;
         near.ranges[180] = 2.0;
-        FeetDetector::default().detect(&near, &fg, &p, &mut out);
+        FeetDetector::default().detect(&near, Some(&fg), &p, &mut out);
         assert!(out.is_empty(), "{out:?}");
     }
 
@@ -236,11 +210,11 @@ mod tests {
             *f = true;
         }
         let mut out = Vec::new();
-        FeetDetector::default().detect(&s, &fg, &p, &mut out);
+        FeetDetector::default().detect(&s, Some(&fg), &p, &mut out);
         assert_eq!(out.len(), 1);
         let mut fg1 = vec![false; s.ranges.len()];
         fg1[10] = true;
-        FeetDetector::default().detect(&s, &fg1, &p, &mut out);
+        FeetDetector::default().detect(&s, Some(&fg1), &p, &mut out);
         assert!(out.is_empty());
     }
 }

@@ -15,12 +15,15 @@
 pub mod assign;
 pub mod background;
 pub mod feet;
+pub mod forest;
 pub mod imm;
 pub mod kalman;
+pub mod legs;
 pub mod params;
 pub mod pedestrians;
 pub mod pose;
 pub mod tracker;
+pub mod train;
 
 #[cfg(test)]
 mod tests;
@@ -98,7 +101,10 @@ pub struct LaserTracker {
     fg: Vec<bool>,
     dets: Vec<FootDetection>,
     world: Vec<[f64; 2]>,
+    info: Vec<(f64, bool)>,
     owned: Vec<bool>,
+    /// The base pose where the robot last stopped, and since when it stands there.
+    still: Option<(Affine2, i64)>,
 }
 
 impl LaserTracker {
@@ -123,7 +129,9 @@ impl LaserTracker {
             fg: Vec::new(),
             dets: Vec::new(),
             world: Vec::new(),
+            info: Vec::new(),
             owned: Vec::new(),
+            still: None,
         })
     }
 
@@ -182,6 +190,7 @@ impl LaserTracker {
             ));
         }
         let laser_to_odom = base_to_odom.compose(&self.mount);
+        let immobile = self.immobile(time_nanos, base_to_odom);
         let p = &self.params;
         let dt = self
             .last_time
@@ -212,11 +221,16 @@ impl LaserTracker {
         }
         let bg = self.background.as_mut().expect("set above");
         bg.classify(scan, p, &mut self.fg);
-        self.feet.detect(scan, &self.fg, p, &mut self.dets);
+        let fg = immobile.then_some(&self.fg[..]);
+        self.feet.detect(scan, fg, p, &mut self.dets);
         self.world.clear();
         self.world
             .extend(self.dets.iter().map(|d| laser_to_odom.apply(d.pos)));
-        self.foot_tracks.step(time_nanos, dt, &self.world, p);
+        self.info.clear();
+        self.info
+            .extend(self.dets.iter().map(|d| (d.leg_prob, d.fresh)));
+        self.foot_tracks
+            .step(time_nanos, dt, &self.world, &self.info, p);
         self.peds.step(time_nanos, dt, &mut self.foot_tracks, p);
         // Beams of feet that belong to pedestrians are never absorbed into the background.
         self.owned.clear();
@@ -230,6 +244,26 @@ impl LaserTracker {
         }
         bg.update(scan, time_nanos, &self.owned, p);
         Ok(self.sample(time_nanos, base_to_odom))
+    }
+
+    /// Whether the robot has stood still (within 5 cm and 3°) for `still_secs`: only then
+    /// does the background model say what is new in the scene.
+    fn immobile(&mut self, time_nanos: i64, base_to_odom: &Affine2) -> bool {
+        let moved = |a: &Affine2| {
+            let d = (a.t[0] - base_to_odom.t[0]).hypot(a.t[1] - base_to_odom.t[1]);
+            let turn = (a.a[0][0] * base_to_odom.a[1][0] - a.a[1][0] * base_to_odom.a[0][0])
+                .atan2(a.a[0][0] * base_to_odom.a[0][0] + a.a[1][0] * base_to_odom.a[1][0]);
+            d > 0.05 || turn.abs() > 3f64.to_radians()
+        };
+        // A recording starts with the robot presumed standing, until odometry says otherwise.
+        let start = time_nanos - (self.params.still_secs * 1e9) as i64;
+        match self.still {
+            Some((pose, _)) if !moved(&pose) => {}
+            Some(_) => self.still = Some((*base_to_odom, time_nanos)),
+            None => self.still = Some((*base_to_odom, start)),
+        }
+        let since = self.still.map_or(time_nanos, |s| s.1);
+        (time_nanos - since) as f64 / 1e9 >= self.params.still_secs
     }
 
     fn sample(&self, time_nanos: i64, base_to_odom: &Affine2) -> Sample {

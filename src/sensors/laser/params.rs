@@ -64,6 +64,13 @@ pub struct LaserParams {
     pub shin_radius_m: f64,
     /// Feet farther than this from the laser are ignored. Default 8 m.
     pub max_range_m: f64,
+    /// A cluster is a leg when the leg detector gives it at least this probability.
+    /// Default 0.5.
+    pub leg_min_prob: f64,
+    /// The robot counts as immobile (and the background model is used) once its odometry
+    /// pose has stayed within 5 cm and 3° for this long; without odometry it always is.
+    /// Default 2 s.
+    pub still_secs: f64,
 
     // --- foot tracks ---
     /// Foot Kalman filter model. Default constant velocity.
@@ -84,6 +91,9 @@ pub struct LaserParams {
     pub foot_lateral_gate_m: f64,
     /// A foot track unseen this long is deleted. Default 0.4 s.
     pub foot_coast_secs: f64,
+    /// Time constant of a foot track's leg score, the running mean of its detections' leg
+    /// probabilities. Default 0.5 s.
+    pub leg_score_secs: f64,
 
     // --- pedestrians (feet pairing) ---
     /// Feet closer than this form a candidate pedestrian. Default 1.0 m (the paper's value).
@@ -95,11 +105,17 @@ pub struct LaserParams {
     pub leg_space_max_m: f64,
     /// Largest standard deviation of the space between legs over the window. Default 0.07 m.
     pub leg_space_std_m: f64,
-    /// Length of the confirmation window in scans. Default 5.
-    pub pair_window_scans: u32,
-    /// A candidate is confirmed only while moving at least this fast (the paper initialises
-    /// pedestrians in movement). Default 0.20 m/s.
+    /// Length of the confirmation window. Default 0.32 s (5 scans at 12.5 Hz).
+    pub pair_window_secs: f64,
+    /// A candidate moving at least this fast is confirmed on its space between legs (the
+    /// paper initialises pedestrians in movement); a slower one, a person standing, on the
+    /// shape of its legs. Default 0.20 m/s.
     pub init_min_speed_mps: f64,
+    /// A standing candidate is confirmed when both feet have a leg score of at least this
+    /// and were seen over the whole window. Default 0.6.
+    pub leg_confirm_prob: f64,
+    /// Largest distance between the feet of a standing candidate. Default 0.6 m.
+    pub stand_max_m: f64,
     /// Smoothing weight of the newest main direction vector. Default 0.4.
     pub direction_smoothing: f64,
     /// A free foot this close to a pedestrian that has lost a foot is paired back to it (when
@@ -149,7 +165,7 @@ impl Default for LaserParams {
             bg_absorb_secs: 20.0,
             bg_reveal_scans: 2,
             bg_open_reveal_secs: 1.0,
-            cluster_jump_m: 0.10,
+            cluster_jump_m: 0.13,
             cluster_jump_beams: 3.0,
             cluster_max_gap_beams: 1,
             foot_min_points: 2,
@@ -157,6 +173,8 @@ impl Default for LaserParams {
             foot_max_width_m: 0.35,
             shin_radius_m: 0.05,
             max_range_m: 8.0,
+            leg_min_prob: 0.5,
+            still_secs: 2.0,
             foot_model: MotionModel::ConstantVelocity,
             foot_process_noise: 60.0,
             foot_meas_sigma_m: 0.03,
@@ -165,13 +183,16 @@ impl Default for LaserParams {
             foot_gate_max_m: 0.45,
             foot_lateral_gate_m: 0.20,
             foot_coast_secs: 0.4,
+            leg_score_secs: 0.5,
             pair_max_m: 1.0,
             leg_space_nominal_m: 0.30,
             leg_space_min_m: 0.02,
             leg_space_max_m: 0.50,
             leg_space_std_m: 0.07,
-            pair_window_scans: 5,
+            pair_window_secs: 0.32,
             init_min_speed_mps: 0.20,
+            leg_confirm_prob: 0.6,
+            stand_max_m: 0.6,
             direction_smoothing: 0.4,
             reattach_max_m: 0.5,
             ped_max_speed_mps: 2.0,
@@ -215,6 +236,9 @@ impl LaserParams {
             ("ped_meas_sigma_two_m", self.ped_meas_sigma_two_m),
             ("ped_meas_sigma_one_m", self.ped_meas_sigma_one_m),
             ("max_gap_secs", self.max_gap_secs),
+            ("leg_score_secs", self.leg_score_secs),
+            ("pair_window_secs", self.pair_window_secs),
+            ("stand_max_m", self.stand_max_m),
         ];
         for (name, v) in positive {
             if !(v.is_finite() && v > 0.0) {
@@ -232,6 +256,7 @@ impl LaserParams {
             ("ped_max_speed_mps", self.ped_max_speed_mps),
             ("ped_grace_secs", self.ped_grace_secs),
             ("ped_merge_m", self.ped_merge_m),
+            ("still_secs", self.still_secs),
         ];
         for (name, v) in non_negative {
             if !(v.is_finite() && v >= 0.0) {
@@ -239,6 +264,8 @@ impl LaserParams {
             }
         }
         for (name, v) in [
+            ("leg_min_prob", self.leg_min_prob),
+            ("leg_confirm_prob", self.leg_confirm_prob),
             ("bg_learn_rate", self.bg_learn_rate),
             ("direction_smoothing", self.direction_smoothing),
         ] {
@@ -260,12 +287,6 @@ impl LaserParams {
         }
         if self.foot_min_points == 0 {
             return Err("laser.foot_min_points = 0 must be at least 1".into());
-        }
-        if self.pair_window_scans < 2 {
-            return Err(format!(
-                "laser.pair_window_scans = {} must be at least 2",
-                self.pair_window_scans
-            ));
         }
         if self.bg_reveal_scans == 0 {
             return Err("laser.bg_reveal_scans = 0 must be at least 1".into());

@@ -1,11 +1,15 @@
 //! Pedestrians by feet pairing, as in the paper's two-stage filter:
 //! 1. every scan, free feet (owned by no pedestrian) less than `pair_max_m` apart form
 //!    candidate pairs;
-//! 2. a candidate becomes a pedestrian when, over `pair_window_scans` scans, its space between
-//!    legs stays about constant and plausible while it moves. The space between legs is the
-//!    sum of the distances of both feet to the main direction vector, the sum of the two foot
-//!    direction vectors, drawn through the feet midpoint; that sum is the feet separation
-//!    across the walking direction.
+//! 2. a moving candidate becomes a pedestrian when, over `pair_window_secs`, its space between
+//!    legs stays about constant and plausible. The space between legs is the sum of the
+//!    distances of both feet to the main direction vector, the sum of the two foot direction
+//!    vectors, drawn through the feet midpoint; that sum is the feet separation across the
+//!    walking direction;
+//! 3. a candidate that stands (slower than `init_min_speed_mps`) becomes a pedestrian when
+//!    both its feet were seen over the whole window, their distance stayed below
+//!    `stand_max_m`, and the leg detector scores both as legs (leg score at least
+//!    `leg_confirm_prob`): people who stand are found by the shape of their legs.
 //!
 //! A pedestrian that loses a foot keeps going on the other and pairs a free foot back when
 //! one appears near it; with both feet lost it coasts `ped_grace_secs`, then it is deleted.
@@ -41,7 +45,11 @@ pub struct Pedestrian {
 struct Candidate {
     a: u64,
     b: u64,
-    spaces: VecDeque<f64>,
+    /// Time of the first scan of the pair (s).
+    since: f64,
+    /// Timed spaces between legs and feet distances over the window.
+    spaces: VecDeque<(f64, f64)>,
+    dists: VecDeque<(f64, f64)>,
     /// Smoothed main direction vector (sum of the foot speeds).
     dir: [f64; 2],
     /// Feet midpoints over the window (time in seconds, position): the initial speed of a
@@ -261,7 +269,9 @@ impl PedestrianTracker {
         for c in &mut self.candidates {
             c.updated = false;
         }
-        let window = p.pair_window_scans as usize;
+        let now = time_nanos as f64 / 1e9;
+        // Entries older than the window go (1 ms of slack for stamp jitter).
+        let oldest = now - p.pair_window_secs - 1e-3;
         for (i, fa) in free.iter().enumerate() {
             for fb in &free[i + 1..] {
                 if !(fa.seen() || fb.seen()) {
@@ -286,7 +296,9 @@ impl PedestrianTracker {
                         self.candidates.push(Candidate {
                             a,
                             b,
+                            since: now,
                             spaces: VecDeque::new(),
+                            dists: VecDeque::new(),
                             dir: d,
                             mids: VecDeque::new(),
                             updated: false,
@@ -301,16 +313,20 @@ impl PedestrianTracker {
                     (1.0 - w) * c.dir[1] + w * d[1],
                 ];
                 if let Some(s) = leg_space(pa, pb, c.dir) {
-                    c.spaces.push_back(s);
-                    if c.spaces.len() > window {
-                        c.spaces.pop_front();
-                    }
+                    c.spaces.push_back((now, s));
                 }
-                c.mids.push_back((
-                    time_nanos as f64 / 1e9,
-                    [(pa[0] + pb[0]) / 2.0, (pa[1] + pb[1]) / 2.0],
-                ));
-                if c.mids.len() > window {
+                if fa.seen() && fb.seen() {
+                    c.dists.push_back((now, dist(pa, pb)));
+                }
+                c.mids
+                    .push_back((now, [(pa[0] + pb[0]) / 2.0, (pa[1] + pb[1]) / 2.0]));
+                while c.spaces.front().is_some_and(|e| e.0 < oldest) {
+                    c.spaces.pop_front();
+                }
+                while c.dists.front().is_some_and(|e| e.0 < oldest) {
+                    c.dists.pop_front();
+                }
+                while c.mids.front().is_some_and(|e| e.0 < oldest) {
                     c.mids.pop_front();
                 }
                 c.updated = true;
@@ -319,29 +335,56 @@ impl PedestrianTracker {
         self.candidates.retain(|c| c.updated);
     }
 
-    /// Turns stable, moving candidates into pedestrians, best leg space first.
+    /// Turns stable candidates into pedestrians (moving: on their space between legs;
+    /// standing: on the shape of their legs), best leg space first.
     fn confirm(&mut self, time_nanos: i64, feet: &FootTracker, p: &LaserParams) {
-        let window = p.pair_window_scans as usize;
-        let plausible = |c: &Candidate| -> Option<(f64, f64)> {
-            if c.spaces.len() < 2 {
+        let now = time_nanos as f64 / 1e9;
+        let full = |c: &Candidate| now - c.since >= p.pair_window_secs - 1e-3;
+        let stats = |v: &VecDeque<(f64, f64)>| -> Option<(f64, f64)> {
+            if v.len() < 2 {
                 return None;
             }
-            let n = c.spaces.len() as f64;
-            let mean = c.spaces.iter().sum::<f64>() / n;
-            let std = (c.spaces.iter().map(|s| (s - mean).powi(2)).sum::<f64>() / n).sqrt();
-            (std <= p.leg_space_std_m && mean >= p.leg_space_min_m && mean <= p.leg_space_max_m)
-                .then_some((mean, std))
+            let n = v.len() as f64;
+            let mean = v.iter().map(|e| e.1).sum::<f64>() / n;
+            let std = (v.iter().map(|e| (e.1 - mean).powi(2)).sum::<f64>() / n).sqrt();
+            Some((mean, std))
         };
+        let walking = |c: &Candidate| -> Option<(f64, f64)> {
+            stats(&c.spaces).filter(|&(mean, std)| {
+                std <= p.leg_space_std_m && mean >= p.leg_space_min_m && mean <= p.leg_space_max_m
+            })
+        };
+        let legs_ok = |id: u64| {
+            feet.get(id).is_some_and(|f| {
+                f.leg_score >= p.leg_confirm_prob
+                    && now - f.born_nanos as f64 / 1e9 >= p.pair_window_secs - 1e-3
+            })
+        };
+        let standing = |c: &Candidate| -> Option<(f64, f64)> {
+            let (mean, std) = stats(&c.dists)?;
+            let seen_all = c.dists.len() + 1 >= c.mids.len();
+            (seen_all
+                && c.dists.iter().all(|e| e.1 <= p.stand_max_m)
+                && legs_ok(c.a)
+                && legs_ok(c.b))
+            .then_some((mean.min(p.leg_space_max_m), std))
+        };
+        let plausible = |c: &Candidate| walking(c).or_else(|| standing(c));
         let mut ready: Vec<(f64, usize)> = Vec::new();
         for (k, c) in self.candidates.iter().enumerate() {
-            let Some((mean, std)) = plausible(c) else {
-                continue;
-            };
-            // The two foot speeds sum to twice the walking speed on average.
-            let speed = 0.5 * (c.dir[0] * c.dir[0] + c.dir[1] * c.dir[1]).sqrt();
-            if c.spaces.len() < window || speed < p.init_min_speed_mps {
+            if !full(c) {
                 continue;
             }
+            // The two foot speeds sum to twice the walking speed on average.
+            let speed = 0.5 * (c.dir[0] * c.dir[0] + c.dir[1] * c.dir[1]).sqrt();
+            let found = if speed >= p.init_min_speed_mps {
+                walking(c)
+            } else {
+                standing(c)
+            };
+            let Some((mean, std)) = found else {
+                continue;
+            };
             // Two people side by side: the inner feet look like a pedestrian too, but pairing
             // them would leave both outer feet alone while each has a plausible partner.
             let partners = |f: u64| -> Vec<u64> {

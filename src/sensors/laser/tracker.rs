@@ -25,6 +25,11 @@ pub struct FootTrack {
     pub owner: Option<u64>,
     /// Unit walking direction of that pedestrian when it moves (narrows the gate across it).
     pub walk_dir: Option<[f64; 2]>,
+    /// Running mean of the leg probabilities of its detections (time constant
+    /// `leg_score_secs`).
+    pub leg_score: f64,
+    /// When it was first seen.
+    pub born_nanos: i64,
 }
 
 impl FootTrack {
@@ -59,8 +64,18 @@ impl FootTracker {
     }
 
     /// Advances every track by `dt` seconds and associates the detections `dets`
-    /// (tracking-frame positions) seen at `time_nanos`.
-    pub fn step(&mut self, time_nanos: i64, dt: f64, dets: &[[f64; 2]], p: &LaserParams) {
+    /// (tracking-frame positions) seen at `time_nanos`; `info` gives each detection's leg
+    /// probability and whether it may start a track (empty: 1 and yes).
+    pub fn step(
+        &mut self,
+        time_nanos: i64,
+        dt: f64,
+        dets: &[[f64; 2]],
+        info: &[(f64, bool)],
+        p: &LaserParams,
+    ) {
+        let info_of = |j: usize| info.get(j).copied().unwrap_or((1.0, true));
+        let blend = 1.0 - (-dt / p.leg_score_secs).exp();
         let sigma = p.foot_meas_sigma_m;
         for t in &mut self.tracks {
             t.kf.predict(dt);
@@ -98,6 +113,7 @@ impl FootTracker {
                     let j = cols[c];
                     let t = &mut self.tracks[k];
                     t.kf.update(dets[j], sigma);
+                    t.leg_score += blend * (info_of(j).0 - t.leg_score);
                     t.detection = Some(j);
                     t.last_seen_nanos = time_nanos;
                     t.hits += 1;
@@ -109,7 +125,7 @@ impl FootTracker {
             t.missed = if t.seen() { 0 } else { t.missed + 1 };
         }
         for (j, d) in dets.iter().enumerate() {
-            if !used[j] {
+            if !used[j] && info_of(j).1 {
                 self.next_id += 1;
                 let acc_sigma = if p.foot_model == MotionModel::ConstantAcceleration {
                     5.0
@@ -133,6 +149,8 @@ impl FootTracker {
                     detection: Some(j),
                     owner: None,
                     walk_dir: None,
+                    leg_score: info_of(j).0,
+                    born_nanos: time_nanos,
                 });
             }
         }
@@ -156,7 +174,13 @@ mod tests {
         for k in 0..30 {
             let t = k as f64 * dt;
             let dets = [[2.0, -0.6 + 0.5 * t], [2.4, 0.6 - 0.5 * t]];
-            ft.step((t * 1e9) as i64, if k == 0 { 0.0 } else { dt }, &dets, &p);
+            ft.step(
+                (t * 1e9) as i64,
+                if k == 0 { 0.0 } else { dt },
+                &dets,
+                &[],
+                &p,
+            );
             let mut by_det: Vec<(usize, u64)> = ft
                 .tracks
                 .iter()
@@ -177,11 +201,11 @@ mod tests {
             ..Default::default()
         };
         let mut ft = FootTracker::default();
-        ft.step(0, 0.0, &[[1.0, 0.0]], &p);
-        ft.step(80_000_000, 0.08, &[], &p);
-        ft.step(160_000_000, 0.08, &[], &p);
+        ft.step(0, 0.0, &[[1.0, 0.0]], &[], &p);
+        ft.step(80_000_000, 0.08, &[], &[], &p);
+        ft.step(160_000_000, 0.08, &[], &[], &p);
         assert_eq!(ft.tracks.len(), 1);
-        ft.step(240_000_000, 0.08, &[], &p);
+        ft.step(240_000_000, 0.08, &[], &[], &p);
         assert!(ft.tracks.is_empty());
     }
 }

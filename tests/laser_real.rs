@@ -1,0 +1,113 @@
+//! The laser tracker on real scans (`../shared/data/laser/` beside the repository; each test
+//! is skipped with a note when that directory is absent): the shipped leg detector on the
+//! clusters it was not trained on, `engage train-legs` itself, and `engage evaluate laser`
+//! on the annotated person-following benchmark.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+use engage::sensors::laser::feet::leg_forest;
+use engage::sensors::laser::train::read_samples;
+
+fn data() -> Option<PathBuf> {
+    let d = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/data/laser");
+    if d.is_dir() {
+        Some(d)
+    } else {
+        eprintln!("note: {} not found; real laser test skipped", d.display());
+        None
+    }
+}
+
+#[test]
+fn the_shipped_leg_detector_scores_the_held_out_clusters() {
+    let Some(d) = data() else { return };
+    let (samples, _, held) = read_samples(&d.join("leg_tracker/training")).unwrap();
+    let f = leg_forest();
+    let (mut tp, mut fp, mut fn_) = (0, 0, 0);
+    for s in samples.iter().filter(|s| s.held_out) {
+        match (f.predict(&s.x) >= 0.5, s.leg) {
+            (true, true) => tp += 1,
+            (true, false) => fp += 1,
+            (false, true) => fn_ += 1,
+            _ => {}
+        }
+    }
+    let (precision, recall) = (tp as f64 / (tp + fp) as f64, tp as f64 / (tp + fn_) as f64);
+    eprintln!("held out {held}: precision {precision:.4}, recall {recall:.4} ({tp} tp, {fp} fp, {fn_} fn)");
+    assert!(tp + fn_ > 500, "held-out legs: {}", tp + fn_);
+    assert!(precision >= 0.9 && recall >= 0.9, "{precision} {recall}");
+}
+
+#[test]
+fn train_legs_writes_a_model_that_generalises() {
+    let Some(d) = data() else { return };
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("legs.json");
+    let run = Command::new(env!("CARGO_BIN_EXE_engage"))
+        .args(["-q", "train-legs", "--trees", "8", "--data"])
+        .arg(d.join("leg_tracker/training"))
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let text = String::from_utf8_lossy(&run.stdout).to_string();
+    let num = |key: &str| -> f64 {
+        let at = text.find(key).unwrap_or_else(|| panic!("{key} in {text}")) + key.len();
+        text[at..]
+            .trim_start()
+            .split([',', ' ', '\n'])
+            .next()
+            .unwrap()
+            .parse()
+            .unwrap()
+    };
+    assert!(num("precision") >= 0.9 && num("recall") >= 0.9, "{text}");
+    let model: engage::sensors::laser::forest::Forest =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    assert_eq!(model.trees.len(), 8);
+    assert!(
+        model.provenance.contains("positive_7"),
+        "{}",
+        model.provenance
+    );
+}
+
+#[test]
+fn the_person_following_benchmark_is_tracked() {
+    let Some(d) = data() else { return };
+    let b = d.join("benchmark");
+    let run = Command::new(env!("CARGO_BIN_EXE_engage"))
+        .args([
+            "-q",
+            "evaluate",
+            "laser",
+            "--json",
+            "--topic",
+            "/scan_base2",
+            "--recording",
+        ])
+        .arg(b.join("person_following_outdoor_1.bag"))
+        .arg("--truth")
+        .arg(b.join("person_following_outdoor_1_ground_truth.csv"))
+        .output()
+        .unwrap();
+    assert!(
+        run.status.code().is_some_and(|c| c == 0 || c == 3),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&run.stdout).unwrap();
+    let s = &v["scores"];
+    let f = |k: &str| s[k].as_f64().unwrap();
+    eprintln!("benchmark: {s}");
+    assert_eq!(s["objects"].as_u64(), Some(6179));
+    assert!(f("recall") >= 0.95, "{s}");
+    assert!(f("median_error_m") <= 0.15, "{s}");
+    assert!(f("mota") >= 0.85, "{s}");
+}
