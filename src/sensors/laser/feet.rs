@@ -96,7 +96,9 @@ impl FeetDetector {
                 Some(fg) => {
                     let n_fg = (s.first..=s.last).filter(|&i| fg[i]).count();
                     let is_fg = 2 * n_fg >= n;
-                    (is_fg || leg, is_fg)
+                    // New in the scene and shaped like a leg: clutter uncovered or
+                    // displaced by a moving scanner is new too, but not leg-shaped.
+                    (is_fg || leg, is_fg && leg)
                 }
                 None => (leg, leg),
             };

@@ -114,6 +114,10 @@ pub struct LaserParams {
     /// A standing candidate is confirmed when both feet have a leg score of at least this
     /// and were seen over the whole window. Default 0.6.
     pub leg_confirm_prob: f64,
+    /// A walking candidate is confirmed only when the mean leg score of its two feet is at
+    /// least this: clutter that moves in the scanner frame (a scanner on a robot that drives
+    /// without odometry) has the motion of a person but not the shape of legs. Default 0.5.
+    pub walk_confirm_prob: f64,
     /// Largest distance between the feet of a standing candidate. Default 0.6 m.
     pub stand_max_m: f64,
     /// Smoothing weight of the newest main direction vector. Default 0.4.
@@ -192,6 +196,7 @@ impl Default for LaserParams {
             pair_window_secs: 0.32,
             init_min_speed_mps: 0.20,
             leg_confirm_prob: 0.6,
+            walk_confirm_prob: 0.5,
             stand_max_m: 0.6,
             direction_smoothing: 0.4,
             reattach_max_m: 0.5,
@@ -266,6 +271,7 @@ impl LaserParams {
         for (name, v) in [
             ("leg_min_prob", self.leg_min_prob),
             ("leg_confirm_prob", self.leg_confirm_prob),
+            ("walk_confirm_prob", self.walk_confirm_prob),
             ("bg_learn_rate", self.bg_learn_rate),
             ("direction_smoothing", self.direction_smoothing),
         ] {

@@ -360,6 +360,10 @@ impl PedestrianTracker {
                     && now - f.born_nanos as f64 / 1e9 >= p.pair_window_secs - 1e-3
             })
         };
+        let walk_legs_ok = |c: &Candidate| {
+            let score = |id: u64| feet.get(id).map_or(0.0, |f| f.leg_score);
+            0.5 * (score(c.a) + score(c.b)) >= p.walk_confirm_prob
+        };
         let standing = |c: &Candidate| -> Option<(f64, f64)> {
             let (mean, std) = stats(&c.dists)?;
             let seen_all = c.dists.len() + 1 >= c.mids.len();
@@ -378,7 +382,7 @@ impl PedestrianTracker {
             // The two foot speeds sum to twice the walking speed on average.
             let speed = 0.5 * (c.dir[0] * c.dir[0] + c.dir[1] * c.dir[1]).sqrt();
             let found = if speed >= p.init_min_speed_mps {
-                walking(c)
+                walking(c).filter(|_| walk_legs_ok(c))
             } else {
                 standing(c)
             };
