@@ -98,9 +98,12 @@ impl FeetDetector {
                     let is_fg = 2 * n_fg >= n;
                     // New in the scene and shaped like a leg: clutter uncovered or
                     // displaced by a moving scanner is new too, but not leg-shaped.
-                    (is_fg || leg, is_fg && leg)
+                    (is_fg || leg, is_fg && leg_prob >= p.leg_fresh_prob)
                 }
-                None => (leg, leg),
+                None => {
+                    let fresh = leg_prob >= p.leg_fresh_prob;
+                    (leg || fresh, fresh)
+                }
             };
             if !keep {
                 continue;

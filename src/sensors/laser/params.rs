@@ -67,6 +67,11 @@ pub struct LaserParams {
     /// A cluster is a leg when the leg detector gives it at least this probability.
     /// Default 0.5.
     pub leg_min_prob: f64,
+    /// A cluster starts a new foot track only when the leg detector gives it at least this
+    /// (with a background: and it is new in the scene). Lower than `leg_min_prob`: it only
+    /// has to be not clearly something else, since a person is confirmed over several scans.
+    /// Default 0.25.
+    pub leg_fresh_prob: f64,
     /// The robot counts as immobile (and the background model is used) once its odometry
     /// pose has stayed within 5 cm and 3° for this long; without odometry it always is.
     /// Default 2 s.
@@ -178,6 +183,7 @@ impl Default for LaserParams {
             shin_radius_m: 0.05,
             max_range_m: 8.0,
             leg_min_prob: 0.5,
+            leg_fresh_prob: 0.25,
             still_secs: 2.0,
             foot_model: MotionModel::ConstantVelocity,
             foot_process_noise: 60.0,
@@ -272,6 +278,7 @@ impl LaserParams {
             ("leg_min_prob", self.leg_min_prob),
             ("leg_confirm_prob", self.leg_confirm_prob),
             ("walk_confirm_prob", self.walk_confirm_prob),
+            ("leg_fresh_prob", self.leg_fresh_prob),
             ("bg_learn_rate", self.bg_learn_rate),
             ("direction_smoothing", self.direction_smoothing),
         ] {
