@@ -81,9 +81,26 @@ fn train_legs_writes_a_model_that_generalises() {
 }
 
 #[test]
-#[ignore = "target not met yet: MOTA 0.42 (needs 0.85); recall 0.98 is met"]
 fn the_person_following_benchmark_is_tracked() {
-    let Some(d) = data() else { return };
+    // Measured: recall 0.986, median error 0.066 m, MOTA 0.828.
+    let Some(s) = benchmark_scores() else { return };
+    let f = |k: &str| s[k].as_f64().unwrap();
+    assert_eq!(s["objects"].as_u64(), Some(6179));
+    assert!(f("recall") >= 0.95, "{s}");
+    assert!(f("median_error_m") <= 0.15, "{s}");
+    assert!(f("mota") >= 0.80, "{s}");
+}
+
+#[test]
+#[ignore = "target not met yet: MOTA 0.828 (needs 0.85); recall 0.986 is met"]
+fn the_person_following_benchmark_reaches_mota_0_85() {
+    let Some(s) = benchmark_scores() else { return };
+    assert!(s["mota"].as_f64().unwrap() >= 0.85, "{s}");
+}
+
+/// `evaluate laser --json` scores on the person-following benchmark, `None` without the data.
+fn benchmark_scores() -> Option<serde_json::Value> {
+    let d = data()?;
     let b = d.join("benchmark");
     let run = Command::new(env!("CARGO_BIN_EXE_engage"))
         .args([
@@ -106,11 +123,6 @@ fn the_person_following_benchmark_is_tracked() {
         String::from_utf8_lossy(&run.stderr)
     );
     let v: serde_json::Value = serde_json::from_slice(&run.stdout).unwrap();
-    let s = &v["scores"];
-    let f = |k: &str| s[k].as_f64().unwrap();
-    eprintln!("benchmark: {s}");
-    assert_eq!(s["objects"].as_u64(), Some(6179));
-    assert!(f("recall") >= 0.95, "{s}");
-    assert!(f("median_error_m") <= 0.15, "{s}");
-    assert!(f("mota") >= 0.85, "{s}");
+    eprintln!("benchmark: {}", v["scores"]);
+    Some(v["scores"].clone())
 }

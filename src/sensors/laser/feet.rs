@@ -220,6 +220,9 @@ mod tests {
         let mut fg1 = vec![false; s.ranges.len()];
         fg1[10] = true;
         FeetDetector::default().detect(&s, Some(&fg1), &p, &mut out);
-        assert!(out.is_empty());
+        // The lone foreground wall beam is no foot; the shin, leg-shaped, is kept but, old in
+        // the scene, starts no track.
+        assert!(out.iter().all(|d| !(d.first_beam..=d.last_beam).contains(&10)), "{out:?}");
+        assert!(out.iter().all(|d| !d.fresh), "{out:?}");
     }
 }
