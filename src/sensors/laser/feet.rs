@@ -222,7 +222,11 @@ mod tests {
         FeetDetector::default().detect(&s, Some(&fg1), &p, &mut out);
         // The lone foreground wall beam is no foot; the shin, leg-shaped, is kept but, old in
         // the scene, starts no track.
-        assert!(out.iter().all(|d| !(d.first_beam..=d.last_beam).contains(&10)), "{out:?}");
+        assert!(
+            out.iter()
+                .all(|d| !(d.first_beam..=d.last_beam).contains(&10)),
+            "{out:?}"
+        );
         assert!(out.iter().all(|d| !d.fresh), "{out:?}");
     }
 }
