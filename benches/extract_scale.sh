@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Extraction at the real corpus's scale: simulates one session of raw 640x480 RGB at 30 Hz
-# (plus audio, skeletons, laser) for each length given (minutes; default 0.6, 2.4 and 6,
-# about 1, 4 and 10 GB of recording), extracts it under /usr/bin/time -v and prints the
+# (plus audio, skeletons, laser) for each plan length given (simulated minutes of the tiny plan,
+# whose first session is measured; default 0.6, 11 and 38: a first session of 47 s, 2 min
+# and 7 min, about 1, 3 and 10 GB or more of recording), extracts it under /usr/bin/time -v and prints the
 # recording's size, the peak resident memory and the throughput. Each corpus is deleted
 # after it is measured.
 #
 #   benches/extract_scale.sh [MINUTES...]
-#   WORK=/big/disk benches/extract_scale.sh 0.6 2.4 6
+#   WORK=/big/disk benches/extract_scale.sh 0.6 11 38
 #
 # Targets (issue 14): peak RSS <= 2 GB, flat within 20 % across sizes, >= 150 MB/s on 2 cores.
 set -euo pipefail
@@ -17,7 +18,7 @@ WORK=${WORK:-$(mktemp -d "${TMPDIR:-/tmp}/engage-scale.XXXXXX")}
 mkdir -p "$WORK"
 trap 'rm -rf "$WORK"' EXIT
 SIZES=("$@")
-[ ${#SIZES[@]} -eq 0 ] && SIZES=(0.6 2.4 6)
+[ ${#SIZES[@]} -eq 0 ] && SIZES=(0.6 11 38)
 CFG="$WORK/scale.toml"
 # the tiny corpus's single session, with the Kinect's RGB raw at 30 Hz
 sed -e 's/^rgb = false/rgb = true\nrgb_width = 640\nrgb_height = 480\nrgb_rate_hz = 30.0\nrgb_format = "raw"/' \
