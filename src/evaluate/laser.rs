@@ -319,7 +319,7 @@ pub fn evaluate_laser(
     gate_m: f64,
     tracks_out: Option<&Path>,
 ) -> Result<LaserEvaluation, LaserEvalError> {
-    params.check().map_err(SensorError::Config)?;
+    params.check().map_err(SensorError::from)?;
     let ids = super::sessions(dir).map_err(|source| LaserEvalError::Io {
         path: dir.join("recordings"),
         source,

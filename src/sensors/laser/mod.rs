@@ -110,7 +110,7 @@ impl LaserTracker {
     /// A tracker for a laser mounted at `laser_pose` on the robot (`None`: laser frame =
     /// robot frame). Checks the parameters.
     pub fn new(params: LaserParams, laser_pose: Option<&Transform>) -> Result<Self, SensorError> {
-        params.check().map_err(SensorError::Config)?;
+        params.check()?;
         let mount = laser_pose.map_or(Affine2::IDENTITY, Affine2::from_transform);
         if mount.inverse().is_none() {
             return Err(SensorError::Config(

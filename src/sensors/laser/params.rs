@@ -1,6 +1,7 @@
 //! Every tunable of the laser pedestrian tracker, with its documented default and a
 //! `check()` that names a bad value. Read from TOML (`[laser]` tables) or built in code.
 
+use crate::config::ParamError;
 use serde::{Deserialize, Serialize};
 
 /// Motion model of a Kalman filter (per axis: position, speed, acceleration).
@@ -222,7 +223,7 @@ impl Default for LaserParams {
 
 impl LaserParams {
     /// Checks every value; the error names the field and the value.
-    pub fn check(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<(), ParamError> {
         let positive = [
             ("bg_margin_m", self.bg_margin_m),
             ("bg_absorb_secs", self.bg_absorb_secs),
@@ -253,7 +254,11 @@ impl LaserParams {
         ];
         for (name, v) in positive {
             if !(v.is_finite() && v > 0.0) {
-                return Err(format!("laser.{name} = {v} must be a positive number"));
+                return Err(ParamError::new(
+                    format!("laser.{name}"),
+                    v,
+                    "must be a positive number",
+                ));
             }
         }
         let non_negative = [
@@ -271,7 +276,11 @@ impl LaserParams {
         ];
         for (name, v) in non_negative {
             if !(v.is_finite() && v >= 0.0) {
-                return Err(format!("laser.{name} = {v} must be a non-negative number"));
+                return Err(ParamError::new(
+                    format!("laser.{name}"),
+                    v,
+                    "must be a non-negative number",
+                ));
             }
         }
         for (name, v) in [
@@ -283,26 +292,40 @@ impl LaserParams {
             ("direction_smoothing", self.direction_smoothing),
         ] {
             if !(v > 0.0 && v <= 1.0) {
-                return Err(format!("laser.{name} = {v} must be in (0, 1]"));
+                return Err(ParamError::new(
+                    format!("laser.{name}"),
+                    v,
+                    "must be in (0, 1]",
+                ));
             }
         }
         if self.foot_min_width_m >= self.foot_max_width_m {
-            return Err(format!(
-                "laser.foot_min_width_m = {} must be below foot_max_width_m = {}",
-                self.foot_min_width_m, self.foot_max_width_m
+            return Err(ParamError::new(
+                "laser.foot_min_width_m",
+                self.foot_min_width_m,
+                format!("must be below foot_max_width_m = {}", self.foot_max_width_m),
             ));
         }
         if self.leg_space_min_m >= self.leg_space_max_m {
-            return Err(format!(
-                "laser.leg_space_min_m = {} must be below leg_space_max_m = {}",
-                self.leg_space_min_m, self.leg_space_max_m
+            return Err(ParamError::new(
+                "laser.leg_space_min_m",
+                self.leg_space_min_m,
+                format!("must be below leg_space_max_m = {}", self.leg_space_max_m),
             ));
         }
         if self.foot_min_points == 0 {
-            return Err("laser.foot_min_points = 0 must be at least 1".into());
+            return Err(ParamError::new(
+                "laser.foot_min_points",
+                0,
+                "must be at least 1",
+            ));
         }
         if self.bg_reveal_scans == 0 {
-            return Err("laser.bg_reveal_scans = 0 must be at least 1".into());
+            return Err(ParamError::new(
+                "laser.bg_reveal_scans",
+                0,
+                "must be at least 1",
+            ));
         }
         Ok(())
     }

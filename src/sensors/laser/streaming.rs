@@ -29,7 +29,7 @@ pub struct LaserStream {
 
 impl LaserStream {
     pub fn new(params: LaserParams, recording: &Recording) -> Result<Self, SensorError> {
-        params.check().map_err(SensorError::Config)?;
+        params.check()?;
         let t = recording.topics();
         Ok(Self {
             params,

@@ -353,7 +353,11 @@ fn parameters_are_checked() {
         foot_min_width_m: 0.5,
         ..Default::default()
     };
-    assert!(p.check().unwrap_err().contains("foot_min_width_m"));
+    assert!(p
+        .check()
+        .unwrap_err()
+        .to_string()
+        .contains("foot_min_width_m"));
     assert!(track_scans(&[], None, &[], &p).is_err());
     let t: LaserParams =
         toml::from_str("pair_max_m = 0.8\nped_model = \"constant_velocity\"").unwrap();
