@@ -26,7 +26,7 @@ use serde::Serialize;
 use super::laser::LaserEvalError;
 use crate::recording::msgs::Odometry;
 use crate::recording::{Recording, Topics};
-use crate::sensors::laser::pose::Affine2;
+use crate::sensors::laser::pose::{odometry_from_tf, Affine2};
 use crate::sensors::laser::{assign::assign, laser_mount, track_scans, LaserParams};
 
 /// The frame of the truth's positions.
@@ -266,9 +266,10 @@ pub fn evaluate_recording(
     let topics = rec.topics().clone();
     let scans = rec.laser_scans()?;
     let transforms = rec.static_transforms()?;
-    let odom = rec
-        .read::<Odometry>(&topics.odom, |m| m.header.stamp_nanos)?
-        .unwrap_or_default();
+    let odom = match rec.read::<Odometry>(&topics.odom, |m| m.header.stamp_nanos)? {
+        Some(odom) => odom,
+        None => odometry_from_tf(&transforms),
+    };
     let frame_id = scans.first().map_or("", |s| s.msg.header.frame_id.as_str());
     let mount = laser_mount(&transforms, frame_id);
     let stream = track_scans(&scans, mount.as_ref(), &odom, params)?;

@@ -4,10 +4,11 @@
 //!
 //! Which clusters are feet depends on what the background model can say. While the robot is
 //! immobile (and a background exists), a foreground cluster is a foot as in the paper, and a
-//! cluster the detector calls a leg is one too, but may only continue a foot track (so that a
-//! person tracked while the robot drove is kept when it stops, while chair and table legs
-//! standing there from the start make no new tracks). Otherwise (the robot moves, or no
-//! background yet) a foot is a cluster the detector calls a leg.
+//! cluster the detector calls a leg is one too; a known (background) cluster starts a foot
+//! track only when it is as leg-shaped as the confirmed legs of a standing person
+//! (`leg_confirm_prob`), so that a person who stood in view from the start is found while
+//! the chair and table legs there, less leg-shaped, make no new tracks. Otherwise (the robot
+//! moves, or no background yet) a foot is a cluster the detector calls a leg.
 
 use std::sync::OnceLock;
 
@@ -97,8 +98,13 @@ impl FeetDetector {
                     let n_fg = (s.first..=s.last).filter(|&i| fg[i]).count();
                     let is_fg = 2 * n_fg >= n;
                     // New in the scene and shaped like a leg: clutter uncovered or
-                    // displaced by a moving scanner is new too, but not leg-shaped.
-                    (is_fg || leg, is_fg && leg_prob >= p.leg_fresh_prob)
+                    // displaced by a moving scanner is new too, but not leg-shaped. A
+                    // cluster as leg-shaped as a standing person's confirmed legs starts a
+                    // track even where the background knows it: a person who stood there
+                    // since the recording began is part of the first background.
+                    let fresh =
+                        (is_fg && leg_prob >= p.leg_fresh_prob) || leg_prob >= p.leg_confirm_prob;
+                    (is_fg || leg, fresh)
                 }
                 None => {
                     let fresh = leg_prob >= p.leg_fresh_prob;
@@ -220,13 +226,26 @@ mod tests {
         let mut fg1 = vec![false; s.ranges.len()];
         fg1[10] = true;
         FeetDetector::default().detect(&s, Some(&fg1), &p, &mut out);
-        // The lone foreground wall beam is no foot; the shin, leg-shaped, is kept but, old in
-        // the scene, starts no track.
+        // The lone foreground wall beam is no foot; the shin, leg-shaped, is kept and, old in
+        // the scene, starts a track only when it is as leg-shaped as a standing person's
+        // confirmed legs.
         assert!(
             out.iter()
                 .all(|d| !(d.first_beam..=d.last_beam).contains(&10)),
             "{out:?}"
         );
+        assert_eq!(out.len(), 1, "{out:?}");
+        assert!(out[0].leg_prob >= p.leg_min_prob, "{out:?}");
+        assert_eq!(
+            out[0].fresh,
+            out[0].leg_prob >= p.leg_confirm_prob,
+            "{out:?}"
+        );
+        let strict = LaserParams {
+            leg_confirm_prob: 1.01,
+            ..p.clone()
+        };
+        FeetDetector::default().detect(&s, Some(&fg1), &strict, &mut out);
         assert!(out.iter().all(|d| !d.fresh), "{out:?}");
     }
 }

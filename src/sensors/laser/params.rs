@@ -118,7 +118,8 @@ pub struct LaserParams {
     /// shape of its legs. Default 0.20 m/s.
     pub init_min_speed_mps: f64,
     /// A standing candidate is confirmed when both feet have a leg score of at least this
-    /// and were seen over the whole window. Default 0.6.
+    /// and were seen over the whole window; a cluster the background already knows starts a
+    /// foot track only when its leg probability reaches this. Default 0.6.
     pub leg_confirm_prob: f64,
     /// A walking candidate is confirmed only when the mean leg score of its two feet is at
     /// least this: clutter that moves in the scanner frame (a scanner on a robot that drives

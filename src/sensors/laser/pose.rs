@@ -1,9 +1,39 @@
 //! Planar poses of the laser: its mount on the robot (from `/tf_static`, projected onto the
 //! floor plane so that a tilted or upside-down laser still maps correctly) and the robot's
-//! pose in the odometry frame at any scan time (interpolated between odometry messages).
+//! pose in the odometry frame at any scan time (interpolated between odometry messages, or
+//! between the `odom → base_link` transforms of `/tf` when a recording has no odometry topic,
+//! as many ROS 1 recordings do).
 
-use crate::recording::msgs::{Odometry, Transform};
+use crate::recording::msgs::{Header, Odometry, Transform, TransformStamped};
+use crate::recording::topics::frame;
 use crate::recording::Stamped;
+
+/// The robot's pose as odometry, when `t` is the `odom → base_link` (or `base_footprint`)
+/// transform of `/tf`: stamped with its header stamp, no twist.
+pub fn odometry_of(t: &TransformStamped) -> Option<Stamped<Odometry>> {
+    let norm = |s: &str| s.trim_start_matches('/').to_string();
+    let child = norm(&t.child_frame_id);
+    let base = child == frame::ROBOT || child == "base_footprint";
+    if !(base && norm(&t.header.frame_id) == frame::ODOM) {
+        return None;
+    }
+    Some(Stamped {
+        time_nanos: t.header.stamp_nanos,
+        msg: Odometry {
+            header: Header::new(t.header.stamp_nanos, frame::ODOM),
+            child_frame_id: child,
+            pose: t.transform,
+            twist: [0.0; 6],
+        },
+    })
+}
+
+/// The odometry carried by a recording's transforms (see [`odometry_of`]), in time order.
+pub fn odometry_from_tf(transforms: &[TransformStamped]) -> Vec<Stamped<Odometry>> {
+    let mut out: Vec<Stamped<Odometry>> = transforms.iter().filter_map(odometry_of).collect();
+    out.sort_by_key(|o| o.time_nanos);
+    out
+}
 
 /// A planar affine map `p ↦ A p + t` (a rigid motion, or a projected 3-D rotation).
 #[derive(Debug, Clone, Copy, PartialEq)]

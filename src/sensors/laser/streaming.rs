@@ -1,11 +1,15 @@
 //! The laser extractor as a stream: scans are tracked one at a time as they arrive. A scan
 //! waits only for the odometry message after it (its pose is interpolated between the
-//! surrounding ones, as [`OdomTrack`] does), at most [`ODOM_WAIT_NANOS`]; the laser's mount
-//! comes from the static transforms received before the first scan.
+//! surrounding ones, as [`OdomTrack`] does), at most [`ODOM_WAIT_NANOS`]. The laser's mount
+//! comes from the transforms received before the first scan is tracked; that scan waits for
+//! a transform of its frame as long as for odometry, since a ROS 1 recording republishes its
+//! static transforms on `/tf` and may begin with scans. Without an odometry topic, the
+//! `odom → base_link` transforms of that topic are the odometry. Only the newest transform of
+//! each child frame is kept, so memory does not grow with a `/tf` that streams all along.
 
 use std::collections::VecDeque;
 
-use super::pose::OdomTrack;
+use super::pose::{odometry_of, OdomTrack};
 use super::{laser_mount, LaserParams, LaserTracker, PERSON_COLUMNS, SCENE_COLUMNS};
 use crate::frames::SensorStream;
 use crate::recording::msgs::{LaserScan, Odometry, TfMessage, TransformStamped};
@@ -49,9 +53,16 @@ impl LaserStream {
         let odom_last = self.odom.back().map(|o| o.time_nanos);
         while let Some(s) = self.pending.front() {
             let t = s.time_nanos;
+            // Odometry from `/tf` is awaited for the first scan too, so that the track does
+            // not start at an identity pose and jump.
+            let expects_odom = self.odom_dec.is_some()
+                || !self.odom.is_empty()
+                || (self.tf.is_some() && self.tracker.is_none());
+            let expects_mount = self.tracker.is_none()
+                && self.tf.is_some()
+                && laser_mount(&self.transforms, &s.msg.header.frame_id).is_none();
             let ready = all
-                || self.odom_dec.is_none()
-                || odom_last.is_some_and(|o| o > t)
+                || ((!expects_odom || odom_last.is_some_and(|o| o > t)) && !expects_mount)
                 || newest - t > ODOM_WAIT_NANOS;
             if !ready {
                 break;
@@ -100,7 +111,22 @@ impl StreamingExtractor for LaserStream {
             }
         } else if let Some(d) = self.tf.as_mut().filter(|d| d.topic() == topic) {
             if let Ok(m) = d.decode(log_time_nanos, payload)? {
-                self.transforms.extend(m.msg.transforms);
+                for tf in m.msg.transforms {
+                    if let Some(o) = odometry_of(&tf).filter(|_| self.odom_dec.is_none()) {
+                        if self.odom.back().is_none_or(|b| b.time_nanos < o.time_nanos) {
+                            self.odom.push_back(o);
+                        }
+                        continue;
+                    }
+                    match self
+                        .transforms
+                        .iter_mut()
+                        .find(|k| k.child_frame_id == tf.child_frame_id)
+                    {
+                        Some(known) => *known = tf,
+                        None => self.transforms.push(tf),
+                    }
+                }
             }
         }
         self.drain(false, out)

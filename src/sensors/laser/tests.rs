@@ -447,3 +447,49 @@ fn the_mount_composes_a_chain_of_static_transforms() {
     )];
     assert!((laser_mount(&footprint, "laser").unwrap().translation[0] - 0.2).abs() < 1e-12);
 }
+
+#[test]
+fn a_recording_with_its_odometry_and_mount_only_on_tf_is_tracked_in_the_world() {
+    // A ROS 1-era recording: no /odom and no /tf_static; /tf carries odom → base_link and the
+    // laser's mount, each published just after the scan it belongs to.
+    use crate::recording::{RecordingWriter, WriterOptions};
+    let mut scene = Scene::room(vec![straight_walker()]);
+    scene.robot_motion = Some(([0.15, 0.05], 0.12));
+    scene.mount = (0.25, 0.05, 0.3);
+    let frames = scene.render(130, 19);
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("tf1.mcap");
+    let topics = Topics::default();
+    let mut w = RecordingWriter::create(&path, &WriterOptions::default()).unwrap();
+    for (s, f) in scans(&scene, &frames).iter().zip(&frames) {
+        w.write(&topics.laser, s.time_nanos, &s.msg).unwrap();
+        let tf = TfMessage {
+            transforms: vec![
+                TransformStamped {
+                    header: Header::new(f.time_nanos, frame::ODOM),
+                    child_frame_id: frame::ROBOT.into(),
+                    transform: Transform::from_xyz_yaw([f.robot.0, f.robot.1, 0.0], f.robot.2),
+                },
+                TransformStamped {
+                    header: Header::new(f.time_nanos, frame::ROBOT),
+                    child_frame_id: frame::LASER.into(),
+                    transform: Transform::from_xyz_yaw([0.25, 0.05, 0.2], 0.3),
+                },
+            ],
+        };
+        w.write("/tf", s.time_nanos + 1_000_000, &tf).unwrap();
+    }
+    w.finish().unwrap();
+    let rec = Recording::open(&path, &topics).unwrap();
+    assert_eq!(rec.topics().tf_static, "/tf");
+    let out = LaserExtractor::default().extract(&rec).unwrap();
+    assert_eq!(out[0].samples.len(), 130);
+    let s = score(&out[0], &frames, 1, 4.0, 1.5);
+    assert!(s.pos_rmse() < 0.06, "{s:?}");
+    assert!(s.vel_rmse() < 0.2, "{s:?}");
+    assert_eq!(s.false_positives, 0, "{s:?}");
+    assert_eq!(s.ids[0].len(), 1, "{s:?}");
+    // the same through the whole-recording path of `engage evaluate laser`
+    let odom = super::pose::odometry_from_tf(&rec.static_transforms().unwrap());
+    assert_eq!(odom.len(), 130);
+}
