@@ -180,10 +180,7 @@ impl Default for SensorParams {
 impl SimConfig {
     /// Parses a TOML config and checks it.
     pub fn from_toml_str(text: &str, source: &Path) -> Result<Self, SimError> {
-        let c: SimConfig = toml::from_str(text).map_err(|e| SimError::Config {
-            path: source.to_path_buf(),
-            detail: e.to_string(),
-        })?;
+        let c: SimConfig = crate::config::parse(source, text)?;
         c.check().map_err(|e| SimError::Param {
             path: source.to_path_buf(),
             source: e,
@@ -193,11 +190,7 @@ impl SimConfig {
 
     /// Reads and checks a TOML config file.
     pub fn load(path: &Path) -> Result<Self, SimError> {
-        let text = std::fs::read_to_string(path).map_err(|e| SimError::Io {
-            path: path.to_path_buf(),
-            source: e,
-        })?;
-        Self::from_toml_str(&text, path)
+        Self::from_toml_str(&crate::config::read(path)?, path)
     }
 
     /// Names the first bad value.

@@ -36,8 +36,10 @@ pub use world::World;
 /// Why a simulation could not be done.
 #[derive(Debug, thiserror::Error)]
 pub enum SimError {
-    #[error("{path}: bad simulation config: {detail}")]
-    Config { path: PathBuf, detail: String },
+    /// The file could not be read, is not TOML, or has an unknown key (the message names
+    /// the file, and the parser's names the line and key).
+    #[error("bad simulation config: {0}")]
+    Config(#[from] crate::config::ConfigError),
     #[error("{path}: bad simulation config: {source}")]
     Param {
         path: PathBuf,

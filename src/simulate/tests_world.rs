@@ -30,7 +30,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
     ("table", &["Column", "Table", "TableError"]),
     ("fsio", &["write_bytes_atomic"]),
     ("catalogue", &["FRAME_PERIOD_NANOS", "Label"]),
-    ("config", &["ParamError"]),
+    ("config", &["ConfigError", "ParamError", "parse", "read"]),
 ];
 
 /// Text that would mean reading a recording, a feature table or an extractor's output.
