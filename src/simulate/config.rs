@@ -48,6 +48,11 @@ pub struct SimConfig {
     pub sensors: SensorParams,
     /// The room the microphones hear (`[acoustics]`, `src/simulate/room.rs`).
     pub acoustics: super::room::AcousticsParams,
+    /// A robot that drives (`[drive]`, `src/simulate/drive.rs`); off by default.
+    pub drive: super::drive::DriveParams,
+    /// People standing in the room from the start (`[bystanders]`,
+    /// `src/simulate/bystanders.rs`); none by default.
+    pub bystanders: super::bystanders::BystanderParams,
 }
 
 impl Default for SimConfig {
@@ -58,6 +63,8 @@ impl Default for SimConfig {
             plan: PlanParams::default(),
             sensors: SensorParams::default(),
             acoustics: super::room::AcousticsParams::default(),
+            drive: super::drive::DriveParams::default(),
+            bystanders: super::bystanders::BystanderParams::default(),
         }
     }
 }
@@ -268,6 +275,22 @@ impl SimConfig {
             ));
         }
         self.acoustics.check()?;
+        self.drive.check()?;
+        self.bystanders.check()?;
+        if self.drive.enabled && self.sensors.rgb {
+            return Err(ParamError::new(
+                "sensors.rgb",
+                true,
+                "is not simulated for a driving robot (drive.enabled): the camera's background is the room seen from home",
+            ));
+        }
+        if self.drive.enabled && self.sensors.audio && self.acoustics.reverberant(self.profile) {
+            return Err(ParamError::new(
+                "acoustics.room",
+                "reverberant",
+                "is not simulated for a driving robot (drive.enabled): set acoustics.room = \"anechoic\" or sensors.audio = false",
+            ));
+        }
         let s = &self.sensors;
         if !(0.05..=2.0).contains(&s.laser_resolution_deg) {
             return Err(ParamError::new(

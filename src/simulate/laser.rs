@@ -13,7 +13,7 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
 
 use super::config::SensorParams;
-use super::world::{ray_circle, ray_segment, Circle, World, P2};
+use super::world::{ray_circle, ray_segment, wrap, Circle, World, P2};
 
 /// The `realistic` laser's effects. Every number is a guess stated in
 /// `corpus-schema/simulation.md` (the phenomena: Hebert & Krotkov 1992 for mixed pixels at
@@ -53,6 +53,8 @@ pub struct Target {
 #[derive(Debug, Clone)]
 pub struct Laser {
     pub origin: P2,
+    /// Direction of the laser's x axis in the coordinates of `origin`, rad (0 at home).
+    pub heading: f64,
     pub angle_min: f64,
     pub increment: f64,
     pub range_min: f64,
@@ -65,12 +67,25 @@ pub struct Laser {
 
 impl Laser {
     pub fn new(world: &World, p: &SensorParams) -> Self {
+        Self::placed(world, p, [world.laser[0], world.laser[1]], 0.0)
+    }
+
+    /// The laser of a robot base at `pose` (room x, y, yaw): its mount on the base placed in
+    /// the room, the static scene ray-cast from there.
+    pub fn at_pose(world: &World, p: &SensorParams, pose: [f64; 3]) -> Self {
+        let (s, c) = pose[2].sin_cos();
+        let (lx, ly) = (world.laser[0], world.laser[1]);
+        let origin = [pose[0] + c * lx - s * ly, pose[1] + s * lx + c * ly];
+        Self::placed(world, p, origin, pose[2])
+    }
+
+    fn placed(world: &World, p: &SensorParams, origin: P2, heading: f64) -> Self {
         let half = 135f64.to_radians();
         let increment = p.laser_resolution_deg.to_radians();
         let n = (2.0 * half / increment).round() as usize + 1;
-        let origin = [world.laser[0], world.laser[1]];
         let mut l = Self {
             origin,
+            heading,
             angle_min: -half,
             increment,
             range_min: 0.02,
@@ -102,7 +117,10 @@ impl Laser {
     }
 
     fn dir(&self, i: usize) -> P2 {
-        let a = self.angle_min + i as f64 * self.increment;
+        let mut a = self.angle_min + i as f64 * self.increment;
+        if self.heading != 0.0 {
+            a += self.heading;
+        }
         [a.cos(), a.sin()]
     }
 
@@ -123,7 +141,10 @@ impl Laser {
             if d <= c.r {
                 continue;
             }
-            let bearing = dy.atan2(dx);
+            let mut bearing = dy.atan2(dx);
+            if self.heading != 0.0 {
+                bearing = wrap(bearing - self.heading);
+            }
             let half = (c.r / d).asin();
             let lo = ((bearing - half - self.angle_min) / self.increment)
                 .floor()

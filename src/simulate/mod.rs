@@ -6,7 +6,9 @@
 
 pub mod audio;
 pub mod behaviour;
+pub mod bystanders;
 pub mod config;
+pub mod drive;
 pub mod kinect;
 pub mod laser;
 pub mod motion;
@@ -20,6 +22,8 @@ pub mod world;
 
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod tests_drive;
 #[cfg(test)]
 mod tests_world;
 

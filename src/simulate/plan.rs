@@ -174,7 +174,7 @@ pub fn session_seed(seed: u64, index: usize, stream: u64) -> u64 {
     x ^ (x >> 31)
 }
 
-fn traits(rng: &mut ChaCha8Rng) -> Traits {
+pub(super) fn traits(rng: &mut ChaCha8Rng) -> Traits {
     let stature_m: f64 = rng.gen_range(1.55..1.92);
     let colour = |rng: &mut ChaCha8Rng| {
         [
@@ -373,6 +373,9 @@ pub fn plan(cfg: &SimConfig, world: &World) -> Result<CorpusPlan, SimError> {
         for n in last.notes.iter_mut() {
             n.time_nanos = n.time_nanos.min(end);
         }
+    }
+    for s in sessions.iter_mut() {
+        super::bystanders::add(cfg, world, s);
     }
     Ok(CorpusPlan {
         participants,

@@ -8,6 +8,7 @@
 
 mod audio_stage;
 mod camera;
+mod odom;
 mod outbox;
 mod scan;
 mod skeleton;
@@ -20,6 +21,7 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
 use super::config::{SimConfig, FRAME_NANOS};
+use super::drive::{to_robot, RobotPath};
 use super::motion::{joints, speaking, state, BodyState, HEAD, TORSO};
 use super::plan::{session_seed, Attention, SessionPlan};
 use super::world::{wrap, World};
@@ -52,6 +54,9 @@ pub struct Ctx<'a> {
     pub start: i64,
     /// Session length, nanoseconds.
     pub dur: i64,
+    /// The base's true path when the robot drives (`None`: at the origin throughout, where
+    /// the room's coordinates are the robot frame).
+    pub robot: Option<RobotPath>,
 }
 
 impl Ctx<'_> {
@@ -60,14 +65,39 @@ impl Ctx<'_> {
         ChaCha8Rng::seed_from_u64(session_seed(self.cfg.seed, self.plan.index, stream))
     }
 
-    /// The scene at session time `t`.
+    /// The scene at session time `t`, in the robot frame (what the sensors see).
     pub fn scene(&self, t: i64) -> (Vec<Option<BodyState>>, Vec<bool>) {
+        let (mut st, sp) = scene(self.plan, self.world, t);
+        if let Some(r) = &self.robot {
+            let pose = r.at(t);
+            for b in st.iter_mut().flatten() {
+                *b = in_robot_frame(b, &pose);
+            }
+        }
+        (st, sp)
+    }
+
+    /// The scene at session time `t` in room coordinates (the robot frame when it does not
+    /// drive).
+    pub fn scene_room(&self, t: i64) -> (Vec<Option<BodyState>>, Vec<bool>) {
         scene(self.plan, self.world, t)
     }
 
     /// Session time `t` on the Kinect's clock.
     pub fn kinect_stamp(&self, t: i64) -> i64 {
         t + self.plan.kinect_lead_nanos
+    }
+}
+
+/// A body given in room coordinates, seen from the robot at `pose`.
+pub fn in_robot_frame(b: &BodyState, pose: &super::drive::Pose) -> BodyState {
+    BodyState {
+        pos: to_robot(pose, b.pos),
+        legs: [to_robot(pose, b.legs[0]), to_robot(pose, b.legs[1])],
+        yaw: b.yaw.map(|y| wrap(y - pose[2])),
+        sitting: b.sitting,
+        seat: to_robot(pose, b.seat),
+        att: b.att,
     }
 }
 
@@ -110,6 +140,10 @@ pub fn simulate(
         plan,
         start: plan.start_nanos,
         dur: plan.duration_nanos(),
+        robot: cfg
+            .drive
+            .enabled
+            .then(|| RobotPath::plan(&cfg.drive, world, plan)),
     };
     let rec_path = out.join("recordings").join(format!("{}.mcap", plan.id));
     let (mut w, abs_notes) = tables::open_recording(&ctx, &rec_path)?;
@@ -119,6 +153,7 @@ pub fn simulate(
     let mut sound = sp.audio.then(|| audio_stage::AudioStage::new(&ctx));
     let mut rgb = sp.rgb.then(|| camera::RgbStage::new(&ctx));
     let mut tablet = touch::TouchStage::new(&ctx);
+    let mut wheels = ctx.robot.as_ref().map(|r| odom::OdomStage::new(&ctx, r));
     let mut outbox = Outbox::default();
 
     for f in 0..plan.n_frames as i64 {
@@ -133,6 +168,9 @@ pub fn simulate(
             a.step(&ctx, t_end, &mut outbox);
         }
         tablet.step(&ctx, t_end, &mut outbox);
+        if let Some(o) = wheels.as_mut() {
+            o.step(&ctx, t_end, &mut outbox);
+        }
         outbox.write_before(&mut w, ctx.start + t_end)?;
     }
     outbox.write_all(&mut w)?;

@@ -2,7 +2,8 @@
 //! time, then written in log-time order (ties keep the order of posting).
 
 use crate::recording::msgs::{
-    AudioDataStamped, CompressedImage, Image, LaserScan, Skeletons, SoundSource, Touch,
+    AudioDataStamped, CompressedImage, Image, LaserScan, Odometry, Skeletons, SoundSource,
+    TfMessage, Touch,
 };
 use crate::recording::{RecordingWriter, Topics};
 use crate::simulate::SimError;
@@ -16,6 +17,9 @@ pub enum Msg {
     Touch(Touch),
     Raw(Image),
     Jpeg(CompressedImage),
+    Odom(Odometry),
+    /// On `/tf` (the dynamic transforms).
+    Tf(TfMessage),
 }
 
 /// Messages waiting to be written, with their log times (robot clock, nanoseconds).
@@ -57,6 +61,8 @@ impl Outbox {
                 Msg::Touch(x) => w.write(&t.touches, lt, &x)?,
                 Msg::Raw(x) => w.write(&t.rgb, lt, &x)?,
                 Msg::Jpeg(x) => w.write(&t.rgb_compressed, lt, &x)?,
+                Msg::Odom(x) => w.write(&t.odom, lt, &x)?,
+                Msg::Tf(x) => w.write(super::odom::TF_TOPIC, lt, &x)?,
             }
         }
         Ok(())

@@ -10,10 +10,11 @@ use std::path::Path;
 use rand_chacha::ChaCha8Rng;
 
 use super::skeleton::KinectStage;
-use super::{Ctx, Msg, Outbox};
+use super::{in_robot_frame, Ctx, Msg, Outbox};
 use crate::recording::msgs::{Header, LaserScan};
 use crate::recording::topics::frame;
 use crate::simulate::config::{Profile, FRAME_NANOS, FRAME_S};
+use crate::simulate::drive::{vec_to_robot, Pose};
 use crate::simulate::laser::{self, Laser, Target};
 use crate::simulate::motion::{BodyState, HEAD, HIP, SHOULDER, STANCE, TORSO};
 use crate::simulate::plan::PersonPlan;
@@ -28,6 +29,8 @@ const HALF_FRAME_NANOS: i64 = FRAME_NANOS / 2;
 /// The laser and the truth tables written at its rate.
 pub struct ScanStage {
     laser: Laser,
+    /// The base pose `laser` was placed at (a driving robot only).
+    pose: Option<Pose>,
     rng: ChaCha8Rng,
     people_rows: Rows,
     frame_rows: Rows,
@@ -72,6 +75,7 @@ impl ScanStage {
     pub fn new(ctx: &Ctx) -> Self {
         Self {
             laser: Laser::new(ctx.world, &ctx.cfg.sensors),
+            pose: None,
             rng: ctx.rng(3),
             people_rows: Rows::new(truth::PEOPLE),
             frame_rows: Rows::new(truth::FRAMES),
@@ -89,7 +93,15 @@ impl ScanStage {
     /// The scan of frame `t` and its truth rows; the Kinect columns of the people table
     /// come from `kinect`'s latest depth frame.
     pub fn step(&mut self, ctx: &Ctx, t: i64, kinect: &KinectStage, out: &mut Outbox) {
-        let (st, spk) = ctx.scene(t);
+        // the laser casts in room coordinates, from wherever the base is
+        let (st, spk) = ctx.scene_room(t);
+        let pose = ctx.robot.as_ref().map(|r| r.at(t));
+        if let Some(p) = pose {
+            if self.pose != Some(p) {
+                self.laser = Laser::at_pose(ctx.world, &ctx.cfg.sensors, p);
+                self.pose = Some(p);
+            }
+        }
         let ranges = if self.realistic {
             let targets = targets(&st, &ctx.plan.people, &self.clothing);
             self.laser
@@ -104,7 +116,7 @@ impl ScanStage {
             ctx.start + t + 2_000_000,
             Msg::Scan(self.message(ctx, t, ranges)),
         );
-        self.truth(ctx, t, &st, &spk, kinect);
+        self.truth(ctx, t, &st, &spk, kinect, pose);
     }
 
     fn message(&self, ctx: &Ctx, t: i64, ranges: Vec<f32>) -> LaserScan {
@@ -124,6 +136,8 @@ impl ScanStage {
         }
     }
 
+    /// The truth rows of scan `t`; `st` is the scene in room coordinates, `pose` the base's
+    /// true pose when it drives (the rows are in its robot frame, velocities in its axes).
     fn truth(
         &mut self,
         ctx: &Ctx,
@@ -131,10 +145,11 @@ impl ScanStage {
         st: &[Option<BodyState>],
         spk: &[bool],
         kinect: &KinectStage,
+        pose: Option<Pose>,
     ) {
         let plan = ctx.plan;
-        let (st_a, _) = ctx.scene((t - HALF_FRAME_NANOS).max(0));
-        let (st_b, _) = ctx.scene(t + HALF_FRAME_NANOS);
+        let (st_a, _) = ctx.scene_room((t - HALF_FRAME_NANOS).max(0));
+        let (st_b, _) = ctx.scene_room(t + HALF_FRAME_NANOS);
         let mut present = 0usize;
         let mut nearest: Option<(f64, usize)> = None;
         for (i, b) in st.iter().enumerate() {
@@ -143,10 +158,6 @@ impl ScanStage {
                 continue;
             }
             present += 1;
-            let d = b.pos[0].hypot(b.pos[1]);
-            if nearest.is_none_or(|(nd, _)| d < nd) {
-                nearest = Some((d, i));
-            }
             let v = match (&st_a[i], &st_b[i]) {
                 (Some(a), Some(c)) => [
                     (c.pos[0] - a.pos[0]) / FRAME_S,
@@ -154,7 +165,15 @@ impl ScanStage {
                 ],
                 _ => [0.0, 0.0],
             };
-            let row = person_row(ctx, t, i, b, v, spk[i], kinect.seen(i));
+            let (b, v) = match &pose {
+                Some(p) => (in_robot_frame(b, p), vec_to_robot(p, v)),
+                None => (b.clone(), v),
+            };
+            let d = b.pos[0].hypot(b.pos[1]);
+            if nearest.is_none_or(|(nd, _)| d < nd) {
+                nearest = Some((d, i));
+            }
+            let row = person_row(ctx, t, i, &b, v, spk[i], kinect.seen(i));
             self.people_rows.push(row);
         }
         let label = label_at(plan, present, t);

@@ -111,7 +111,11 @@ pub fn write_speech(ctx: &Ctx, tdir: &Path) -> Result<(), SimError> {
     all_utt.sort();
     for (s, i, e) in all_utt {
         let b = state(&plan.people[i], ctx.world, s)
-            .map(|b| b.pos[1].atan2(b.pos[0]))
+            .map(|b| match &ctx.robot {
+                Some(r) => crate::simulate::drive::to_robot(&r.at(s), b.pos),
+                None => b.pos,
+            })
+            .map(|p| p[1].atan2(p[0]))
             .unwrap_or(f64::NAN);
         speech.push(vec![
             Cell::S(plan.people[i].id.clone()),

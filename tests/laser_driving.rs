@@ -1,0 +1,196 @@
+//! The simulator's driving robot with people standing from the start
+//! (`experiments/sim/driving.toml`): what the recording carries is what a real ROS robot
+//! records (`/odom`, `/tf`), the truth is where the laser's returns are, and the laser
+//! tracker is scored on it with `engage evaluate laser`.
+
+use std::path::Path;
+use std::process::Command;
+
+use engage::recording::msgs::{Odometry, TfMessage};
+use engage::recording::{Recording, Topics};
+use engage::table::Table;
+
+fn engage(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_engage"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn simulate(out: &Path) {
+    let sim = engage(&[
+        "-q",
+        "simulate",
+        "--config",
+        "experiments/sim/driving.toml",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(sim.status.success(), "{sim:?}");
+}
+
+/// (MOTA, misses, false positives, identity switches, objects) over the whole corpus.
+fn evaluate(corpus: &Path) -> (f64, u64, u64, u64, u64) {
+    let ev = engage(&[
+        "-q",
+        "evaluate",
+        "laser",
+        "--json",
+        "--corpus",
+        corpus.to_str().unwrap(),
+    ]);
+    assert!(ev.status.success(), "{ev:?}");
+    let v: serde_json::Value = serde_json::from_slice(&ev.stdout).unwrap();
+    let o = &v["overall"];
+    let u = |k: &str| o[k].as_u64().unwrap();
+    (
+        o["mota"].as_f64().unwrap(),
+        u("misses"),
+        u("false_positives"),
+        u("id_switches"),
+        u("objects"),
+    )
+}
+
+#[test]
+fn a_driving_robot_records_odometry_and_tf_that_agree_with_its_laser_and_truth() {
+    let dir = tempfile::tempdir().unwrap();
+    let corpus = dir.path();
+    simulate(corpus);
+    let mut travelled = 0.0;
+    let (mut seen, mut near_rows) = (0usize, 0usize);
+    let (mut standing_first, mut bystanders_met) = (0usize, 0usize);
+    for s in ["S01", "S02"] {
+        let rec = Recording::open(
+            &corpus.join("recordings").join(format!("{s}.mcap")),
+            &Topics::default(),
+        )
+        .unwrap();
+        let odom = rec
+            .read::<Odometry>("/odom", |m| m.header.stamp_nanos)
+            .unwrap()
+            .expect("an /odom topic");
+        let tf = rec
+            .read::<TfMessage>("/tf", |_| 0)
+            .unwrap()
+            .expect("a /tf topic");
+        assert_eq!(odom.len(), tf.len());
+        for (o, t) in odom.iter().zip(&tf) {
+            assert_eq!(o.msg.header.frame_id, "odom");
+            assert_eq!(o.msg.child_frame_id, "base_link");
+            let x = &t.msg.transforms[0];
+            assert_eq!(
+                (x.header.frame_id.as_str(), x.child_frame_id.as_str()),
+                ("odom", "base_link")
+            );
+            assert_eq!(x.transform, o.msg.pose);
+            assert_eq!(x.header.stamp_nanos, o.msg.header.stamp_nanos);
+        }
+        // 25 Hz, at most 0.4 m/s and 0.5 rad/s (plus the odometry's error)
+        for w in odom.windows(2) {
+            let dt = (w[1].msg.header.stamp_nanos - w[0].msg.header.stamp_nanos) as f64 / 1e9;
+            assert!((dt - 0.04).abs() < 1e-6, "{dt}");
+            let (a, b) = (&w[0].msg.pose, &w[1].msg.pose);
+            let d =
+                (b.translation[0] - a.translation[0]).hypot(b.translation[1] - a.translation[1]);
+            assert!(d / dt < 0.45, "{} m/s", d / dt);
+            let dyaw = (b.yaw() - a.yaw() + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
+                - std::f64::consts::PI;
+            assert!(dyaw.abs() / dt < 0.56, "{} rad/s", dyaw / dt);
+            travelled += d;
+        }
+
+        // Every true person within 3 m of the robot has laser returns at their shins: the
+        // truth is in the robot frame of the scan's own time.
+        let scans = rec.laser_scans().unwrap();
+        let truth = Table::read(&corpus.join("truth").join(format!("{s}_people.parquet"))).unwrap();
+        let (tt, tx, ty) = (
+            truth.numbers("time_nanos").unwrap(),
+            truth.numbers("x_m").unwrap(),
+            truth.numbers("y_m").unwrap(),
+        );
+        let person = truth.texts("person").unwrap();
+        let mut first_seen: std::collections::HashMap<String, bool> = Default::default();
+        let vx = truth.numbers("vx_mps").unwrap();
+        let vy = truth.numbers("vy_mps").unwrap();
+        let mut k = 0;
+        for sc in &scans {
+            while k < tt.len() && (tt[k] as i64) < sc.time_nanos {
+                k += 1;
+            }
+            let mut j = k;
+            while j < tt.len() && tt[j] as i64 == sc.time_nanos {
+                let (x, y) = (tx[j], ty[j]);
+                let d = x.hypot(y);
+                if d < 3.0 && y.atan2(x).abs() < 2.3 {
+                    near_rows += 1;
+                    let m = &sc.msg;
+                    let hit = m.ranges.iter().enumerate().any(|(i, &r)| {
+                        if !r.is_finite() {
+                            return false;
+                        }
+                        let a = m.angle_min as f64 + i as f64 * m.angle_increment as f64;
+                        // laser at (0.10, 0) on the base, facing forward
+                        let (px, py) = (0.10 + r as f64 * a.cos(), r as f64 * a.sin());
+                        (px - x).hypot(py - y) < 0.3
+                    });
+                    seen += hit as usize;
+                    if !first_seen.contains_key(&person[j]) {
+                        first_seen.insert(person[j].clone(), vx[j].hypot(vy[j]) < 0.05);
+                    }
+                }
+                j += 1;
+            }
+        }
+        standing_first += first_seen
+            .iter()
+            .filter(|(p, &still)| p.contains('B') && still)
+            .count();
+        bystanders_met += first_seen.keys().filter(|p| p.contains('B')).count();
+    }
+    assert!(
+        travelled > 30.0,
+        "the robot drove {travelled:.1} m in 6 minutes"
+    );
+    eprintln!("{standing_first} of {bystanders_met} bystanders standing when first in view");
+    let share = seen as f64 / near_rows.max(1) as f64;
+    assert!(
+        near_rows > 500 && share > 0.85,
+        "{seen} of {near_rows} true positions within 3 m in front have a return within 0.3 m"
+    );
+    assert!(
+        standing_first * 2 >= bystanders_met,
+        "{standing_first} of {bystanders_met} bystanders were standing when they first came \
+         into the laser's view within 3 m"
+    );
+}
+
+/// Today's tracker on the driving robot with standing people (`driving.toml`: seed 11, two
+/// sessions, six minutes, `realistic`, within 4 m, gate 0.5 m): measured MOTA 0.203, recall
+/// 0.454 (11133 objects, 6084 misses, 2747 false positives, 46 identity switches). The
+/// target of issue 15 is 0.90.
+#[test]
+#[ignore = "target; measured MOTA 0.203 with today's tracker"]
+fn the_laser_tracker_follows_standing_people_from_a_driving_robot() {
+    let dir = tempfile::tempdir().unwrap();
+    simulate(dir.path());
+    let (mota, misses, fp, idsw, objects) = evaluate(dir.path());
+    assert!(
+        mota >= 0.90,
+        "MOTA {mota:.3}: {misses} misses, {fp} false positives, {idsw} switches of {objects}"
+    );
+}
+
+/// A floor a little under today's figure (MOTA 0.203, see above), so that a regression shows.
+#[test]
+fn the_laser_tracker_on_a_driving_robot_keeps_its_floor() {
+    let dir = tempfile::tempdir().unwrap();
+    simulate(dir.path());
+    let (mota, misses, fp, idsw, objects) = evaluate(dir.path());
+    assert!(objects > 8000, "{objects} objects");
+    assert!(
+        mota >= 0.15,
+        "MOTA {mota:.3}: {misses} misses, {fp} false positives, {idsw} switches of {objects}"
+    );
+}
