@@ -167,11 +167,11 @@ fn a_driving_robot_records_odometry_and_tf_that_agree_with_its_laser_and_truth()
 }
 
 /// Today's tracker on the driving robot with standing people (`driving.toml`: seed 11, two
-/// sessions, six minutes, `realistic`, within 4 m, gate 0.5 m): measured MOTA 0.203, recall
-/// 0.454 (11133 objects, 6084 misses, 2747 false positives, 46 identity switches). The
+/// sessions, six minutes, `realistic`, within 4 m, gate 0.5 m): measured MOTA 0.207, recall
+/// 0.461 (11133 objects, 6004 misses, 2777 false positives, 48 identity switches). The
 /// target of issue 15 is 0.90.
 #[test]
-#[ignore = "target; measured MOTA 0.203 with today's tracker"]
+#[ignore = "target; measured MOTA 0.207 with today's tracker"]
 fn the_laser_tracker_follows_standing_people_from_a_driving_robot() {
     let dir = tempfile::tempdir().unwrap();
     simulate(dir.path());
@@ -182,7 +182,7 @@ fn the_laser_tracker_follows_standing_people_from_a_driving_robot() {
     );
 }
 
-/// A floor a little under today's figure (MOTA 0.203, see above), so that a regression shows.
+/// A floor a little under today's figure (MOTA 0.207, see above), so that a regression shows.
 #[test]
 fn the_laser_tracker_on_a_driving_robot_keeps_its_floor() {
     let dir = tempfile::tempdir().unwrap();

@@ -7,6 +7,8 @@
 //! Their draws come from a random stream of their own (stream 10 of the session), so a
 //! config without bystanders plans exactly what it planned before.
 
+use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
+
 use rand::seq::SliceRandom;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -77,13 +79,13 @@ impl BystanderParams {
 /// (rad): beside walls and furniture, 0.3–0.5 m from them, at least 0.6 m from every edge
 /// of the walking graph and from the chairs (`bystanders` tests).
 pub const SPOTS: [(P2, f64); 7] = [
-    ([-0.6, -0.8], 0.8),  // the back-right corner, beside the robot's home
-    ([1.3, -0.95], 1.57), // against the right wall, in front of the robot
-    ([6.5, 1.4], 3.14),   // in front of the sofa
-    ([5.6, 2.25], -1.57), // by the far wall, behind the table
-    ([7.1, -0.8], 2.8),   // the corner beside the sofa
-    ([-0.6, 4.6], 0.0),   // by the kitchen's left wall
-    ([2.3, 2.4], -2.36),  // between the sideboard and the kitchen island
+    ([-0.6, -0.8], 0.8),            // the back-right corner, beside the robot's home
+    ([1.3, -0.95], FRAC_PI_2),      // against the right wall, in front of the robot
+    ([6.5, 1.4], PI),               // in front of the sofa
+    ([5.6, 2.25], -FRAC_PI_2),      // by the far wall, behind the table
+    ([7.1, -0.8], 2.8),             // the corner beside the sofa
+    ([-0.6, 4.6], 0.0),             // by the kitchen's left wall
+    ([2.3, 2.4], -3.0 * FRAC_PI_4), // between the sideboard and the kitchen island
 ];
 
 /// Adds `cfg.bystanders.count` bystanders to session `plan` (named `<session>B1`, ...).
@@ -114,13 +116,10 @@ pub fn add(cfg: &SimConfig, world: &World, plan: &mut SessionPlan) {
         })
         .collect();
     // stands and walks in time order across bystanders, so spots are never shared
-    loop {
-        let Some(k) = (0..people.len())
-            .filter(|&k| people[k].1 < end)
-            .min_by_key(|&k| people[k].1)
-        else {
-            break;
-        };
+    while let Some(k) = (0..people.len())
+        .filter(|&k| people[k].1 < end)
+        .min_by_key(|&k| people[k].1)
+    {
         let t0 = people[k].1;
         let (pos, out) = SPOTS[at[k]];
         let yaw = if rng.gen_bool(bp.facing_route) {
@@ -144,9 +143,8 @@ pub fn add(cfg: &SimConfig, world: &World, plan: &mut SessionPlan) {
         }
         // walk to a free spot by the graph
         let j = rng.gen_range(0..free.len());
-        let to = free[j];
-        free[j] = at[k];
-        at[k] = to;
+        std::mem::swap(&mut free[j], &mut at[k]);
+        let to = at[k];
         let target = SPOTS[to].0;
         let mut path = vec![pos];
         for q in world.route(world.nearest_node(pos), world.nearest_node(target)) {

@@ -122,6 +122,7 @@ fn odometry_is_exact_without_error_and_drifts_little_with_it() {
         worst = worst.max(err / driven);
         assert!(wrap(r[2] - q[2]).abs() < 0.2, "yaw error {}", r[2] - q[2]);
     }
+    eprintln!("worst odometry position error over 8 seeds: {worst:.4} of the distance");
     assert!(
         worst > 1e-4 && worst < 0.05,
         "worst drift {worst:.4} of the distance"
