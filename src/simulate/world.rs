@@ -1,7 +1,8 @@
 //! The home-like room of the experiment, in room coordinates (the robot frame of the robot at
-//! home: at the origin, x forward, y left; the robot stays there unless it drives, `drive.rs`): an L-shaped room with doors A, B and C, a living room with a table
-//! and four chairs near B, a kitchen with a sink near C, an empty space near A, walls and
-//! furniture as laser obstacles, the waypoints people walk through, and the sensor poses.
+//! home: at the origin, x forward, y left; it stays there unless it drives, `drive.rs`): an
+//! L-shaped room with doors A, B and C, a living room with a table and four chairs near B, a
+//! kitchen with a sink near C, an empty space near A, walls and furniture as laser
+//! obstacles, the waypoints people walk through, and the sensor poses.
 
 use std::f64::consts::PI;
 
