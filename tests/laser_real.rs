@@ -126,3 +126,76 @@ fn benchmark_scores() -> Option<serde_json::Value> {
     eprintln!("benchmark: {}", v["scores"]);
     Some(v["scores"].clone())
 }
+
+/// Person positions of a labelled training bag: each labelled leg paired with the nearest
+/// other leg within 0.6 m (their midpoint), or alone; with the scans they belong to.
+fn labelled_people(
+    path: &std::path::Path,
+) -> (
+    Vec<engage::recording::Stamped<engage::recording::msgs::LaserScan>>,
+    Vec<Vec<[f64; 2]>>,
+) {
+    use engage::recording::{Recording, Topics};
+    use engage::sensors::laser::train::decode_pose_array;
+    let topics = Topics {
+        laser: "/training_scan".into(),
+        ..Topics::default()
+    };
+    let rec = Recording::open(path, &topics).unwrap();
+    let scans = rec.laser_scans().unwrap();
+    let mut raw = rec.read_raw(&["/leg_cluster_positions"]).unwrap();
+    let people = raw
+        .remove("/leg_cluster_positions")
+        .unwrap()
+        .iter()
+        .map(|m| {
+            let mut legs = decode_pose_array(&m.data).unwrap();
+            let mut out = Vec::new();
+            while let Some(a) = legs.pop() {
+                let d = |b: &[f64; 2]| (a[0] - b[0]).hypot(a[1] - b[1]);
+                match (0..legs.len()).min_by(|&i, &j| d(&legs[i]).total_cmp(&d(&legs[j]))) {
+                    Some(k) if d(&legs[k]) < 0.6 => {
+                        let b = legs.remove(k);
+                        out.push([(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0]);
+                    }
+                    _ => out.push(a),
+                }
+            }
+            out
+        })
+        .collect::<Vec<_>>();
+    assert_eq!(scans.len(), people.len());
+    (scans, people)
+}
+
+#[test]
+fn a_person_standing_in_view_from_the_start_is_tracked_on_the_held_out_bag() {
+    // positive_7 is the bag the shipped leg detector was not trained on. Its person stands
+    // 0.6 m from the scanner for the first 9 s, then walks off and back. Before a leg-shaped
+    // cluster the background knows could start a track, 0.60 of its labelled positions had a
+    // track within 0.5 m (the first 9 s none); now 0.80.
+    use engage::sensors::laser::{track_scans, LaserParams};
+    let Some(d) = data() else { return };
+    let (scans, people) = labelled_people(&d.join("leg_tracker/training/positive_7_extracted.bag"));
+    let stream = track_scans(&scans, None, &[], &LaserParams::default()).unwrap();
+    assert_eq!(stream.samples.len(), scans.len());
+    let (mut found, mut total, mut early) = (0usize, 0usize, 0usize);
+    let t0 = scans[0].time_nanos;
+    for ((sample, scan), truth) in stream.samples.iter().zip(&scans).zip(&people) {
+        assert_eq!(sample.time_nanos, scan.time_nanos);
+        for p in truth {
+            total += 1;
+            let near = sample
+                .people
+                .iter()
+                .any(|q| (q.values[1] - p[0]).hypot(q.values[2] - p[1]) < 0.5);
+            found += near as usize;
+            early += (near && scan.time_nanos - t0 < 8_000_000_000) as usize;
+        }
+    }
+    let recall = found as f64 / total as f64;
+    eprintln!("positive_7: {found} of {total} labelled people tracked ({recall:.3}), {early} in the first 8 s");
+    assert!(total > 250, "{total}");
+    assert!(recall >= 0.75, "{recall}");
+    assert!(early >= 40, "{early}");
+}

@@ -80,8 +80,8 @@ impl ArrayGeometry {
     /// Reads and checks a geometry TOML file.
     pub fn from_toml_file(path: &Path) -> Result<Self, AudioError> {
         let bad = |e: crate::config::ConfigError| AudioError::Geometry(e.to_string());
-        let g: Self = crate::config::parse(path, &crate::config::read(path).map_err(bad)?)
-            .map_err(bad)?;
+        let g: Self =
+            crate::config::parse(path, &crate::config::read(path).map_err(bad)?).map_err(bad)?;
         g.check()
             .map_err(|e| AudioError::Geometry(format!("{}: {e}", path.display())))?;
         Ok(g)
