@@ -11,6 +11,7 @@ use rayon::prelude::*;
 use super::cascade::{Cascade, HaarFeature};
 use super::group::{group_rectangles, Grouped};
 use super::integral::Integral;
+use super::lanes::Row;
 use super::pyramid::GrayImage;
 use super::Rect;
 
@@ -44,9 +45,9 @@ pub(crate) struct Level {
 
 /// A feature's rectangle corners as offsets from the window's top-left table entry.
 #[derive(Debug, Clone, Copy)]
-struct OptFeature {
-    ofs: [[u32; 4]; 3],
-    weight: [f32; 3],
+pub(super) struct OptFeature {
+    pub(super) ofs: [[u32; 4]; 3],
+    pub(super) weight: [f32; 3],
 }
 
 impl OptFeature {
@@ -76,7 +77,7 @@ impl OptFeature {
     /// `t` is the table from the window's top-left entry; it must hold every offset (checked
     /// once per window by the caller's slice of `reach` entries).
     #[inline(always)]
-    fn calc(&self, t: &[i32]) -> f32 {
+    pub(super) fn calc(&self, t: &[i32]) -> f32 {
         let s = |o: &[u32; 4]| {
             debug_assert!(o.iter().all(|&i| (i as usize) < t.len()));
             // SAFETY: every offset is below `Prepared::reach` (asserted when the cascade is
@@ -98,11 +99,11 @@ impl OptFeature {
 /// A one-node tree with its feature inlined, so that a stage is one contiguous run of
 /// memory (the shipped cascade is made of stumps only).
 #[derive(Debug, Clone, Copy)]
-struct Stump {
-    feature: OptFeature,
-    threshold: f32,
-    left: f32,
-    right: f32,
+pub(super) struct Stump {
+    pub(super) feature: OptFeature,
+    pub(super) threshold: f32,
+    pub(super) left: f32,
+    pub(super) right: f32,
 }
 
 /// The cascade flattened for one table stride.
@@ -111,12 +112,14 @@ pub(crate) struct Prepared<'a> {
     features: Vec<OptFeature>,
     /// When every tree is a stump: the stumps in stage order and each stage's end index and
     /// threshold.
-    stumps: Option<(Vec<Stump>, Vec<(usize, f64)>)>,
+    pub(super) stumps: Option<(Vec<Stump>, Vec<(usize, f64)>)>,
     /// Inner normalisation rectangle (1, 1, w-2, h-2) corners and its area.
-    norm_ofs: [usize; 4],
-    norm_area: f64,
+    pub(super) norm_ofs: [usize; 4],
+    pub(super) norm_area: f64,
     /// Largest table offset a window touches, for a cheap bounds test.
-    reach: usize,
+    pub(super) reach: usize,
+    /// Whether rows are evaluated in SIMD lanes ([`super::lanes`]; AVX2 detected at run time).
+    pub(super) lanes: bool,
 }
 
 impl<'a> Prepared<'a> {
@@ -174,6 +177,7 @@ impl<'a> Prepared<'a> {
             norm_ofs,
             norm_area: ((w - 2) * (h - 2)) as f64,
             reach,
+            lanes: super::lanes::available(),
         }
     }
 
@@ -183,6 +187,17 @@ impl<'a> Prepared<'a> {
     pub(crate) fn run_at(&self, ii: &Integral, base: usize) -> i32 {
         let sum = &ii.sum[base..base + self.reach];
         let sq = &ii.sqsum[base..base + self.reach];
+        match self.inv_norm(sum, sq) {
+            Some(inv) => self.run_from(sum, inv, 0),
+            None => -1,
+        }
+    }
+
+    /// The window's normalisation factor (one over `area` times its inner rectangle's
+    /// standard deviation), `None` when its standard deviation is at most 10 grey levels.
+    /// `sum` and `sq` are the tables from the window's top-left entry, `reach` entries.
+    #[inline(always)]
+    pub(super) fn inv_norm(&self, sum: &[i32], sq: &[i32]) -> Option<f32> {
         let o = &self.norm_ofs;
         let valsum = sum[o[0]] - sum[o[1]] - sum[o[2]] + sum[o[3]];
         let valsq = sq[o[0]]
@@ -191,18 +206,26 @@ impl<'a> Prepared<'a> {
             .wrapping_add(sq[o[3]]) as u32;
         let nf = self.norm_area * valsq as f64 - valsum as f64 * valsum as f64;
         if nf <= 0.0 {
-            return -1;
+            return None;
         }
         let inv = (1.0 / nf.sqrt()) as f32;
         // Windows whose standard deviation is at most 10 grey levels are not evaluated.
         if self.norm_area * inv as f64 >= 0.1 {
-            return -1;
+            return None;
         }
+        Some(inv)
+    }
+
+    /// The stages from `first` on of a window normalised by `inv`, with [`Self::run_at`]'s
+    /// result codes. `sum` is the table from the window's top-left entry, `reach` entries.
+    #[inline]
+    pub(super) fn run_from(&self, sum: &[i32], inv: f32, first: usize) -> i32 {
+        assert!(sum.len() >= self.reach);
         if let Some((stumps, ends)) = &self.stumps {
             // OpenCV's `predictOrderedStump`: the same arithmetic as the tree walk below
             // (the f32 value compared with the f32 threshold is the f64 comparison).
-            let mut start = 0;
-            for (k, &(end, threshold)) in ends.iter().enumerate() {
+            let mut start = if first == 0 { 0 } else { ends[first - 1].0 };
+            for (k, &(end, threshold)) in ends.iter().enumerate().skip(first) {
                 let mut acc = 0.0f64;
                 for st in &stumps[start..end] {
                     let v = st.feature.calc(sum) * inv;
@@ -215,7 +238,7 @@ impl<'a> Prepared<'a> {
             }
             return 1;
         }
-        for (k, stage) in self.cascade.stages.iter().enumerate() {
+        for (k, stage) in self.cascade.stages.iter().enumerate().skip(first) {
             let mut acc = 0.0f64;
             for tree in &stage.trees {
                 let mut idx = 0i32;
@@ -348,9 +371,22 @@ impl<'a> Plan<'a> {
 
 /// Raw windows (before grouping) of every level, in level then row order.
 pub fn raw_windows(cascade: &Cascade, img: &GrayImage, p: &ScanParams) -> Vec<Rect> {
-    let Some(plan) = Plan::new(cascade, img.width, img.height, p) else {
+    raw_windows_lanes(cascade, img, p, true)
+}
+
+/// [`raw_windows`], with the rows evaluated in SIMD lanes when `lanes` and the machine has
+/// them, else window by window (the two give the same windows).
+pub(crate) fn raw_windows_lanes(
+    cascade: &Cascade,
+    img: &GrayImage,
+    p: &ScanParams,
+    lanes: bool,
+) -> Vec<Rect> {
+    let Some(mut plan) = Plan::new(cascade, img.width, img.height, p) else {
         return Vec::new();
     };
+    plan.prep.lanes &= lanes;
+    let plan = plan;
     let per_level: Vec<Vec<Rect>> = plan
         .levels
         .par_iter()
@@ -359,17 +395,17 @@ pub fn raw_windows(cascade: &Cascade, img: &GrayImage, p: &ScanParams) -> Vec<Re
             let ii = Integral::new(&small, plan.stride);
             let (x_end, y_end) = plan.extent(l);
             let mut found = Vec::new();
+            let mut row = Row::new(&plan.prep, &ii, l.step);
             for y in (0..y_end).step_by(l.step) {
-                let mut x = 0;
-                while x < x_end {
-                    let r = plan.prep.run_at(&ii, y * plan.stride + x);
+                row.start(y * plan.stride, x_end.div_ceil(l.step));
+                let mut i = 0;
+                while i * l.step < x_end {
+                    let r = row.at(i);
                     if r > 0 {
-                        found.push(plan.window_box(l, x, y));
+                        found.push(plan.window_box(l, i * l.step, y));
                     }
-                    if r == 0 {
-                        x += l.step;
-                    }
-                    x += l.step;
+                    // a stage-0 rejection skips the next window
+                    i += if r == 0 { 2 } else { 1 };
                 }
             }
             found

@@ -22,6 +22,7 @@ pub mod extractor;
 pub mod group;
 pub mod guided;
 pub mod integral;
+mod lanes;
 pub mod pyramid;
 pub mod range;
 pub mod scan_regions;

@@ -21,6 +21,7 @@
 
 use super::detect::{detect_multi_scale, group_and_clip, Detection, Level, Plan, ScanParams};
 use super::integral::Integral;
+use super::lanes::Row;
 use super::pyramid::{Crop, GrayImage};
 use super::{Cascade, Rect};
 
@@ -204,6 +205,9 @@ fn scan_level(plan: &Plan<'_>, l: &Level, spans: &[Span], img: &GrayImage, out: 
         };
         let small = img.resize_crop(l.width, l.height, crop);
         let ii = Integral::new(&small, plan.stride);
+        // windows of a crop row on the level's grid
+        let n = (small.width + 1).saturating_sub(ww).div_ceil(st);
+        let mut cached = Row::new(&plan.prep, &ii, st);
         let mut found = Vec::new();
         let mut ok = true;
         for y in (y0..=y1).step_by(st) {
@@ -216,11 +220,9 @@ fn scan_level(plan: &Plan<'_>, l: &Level, spans: &[Span], img: &GrayImage, out: 
                 continue;
             }
             row.sort_unstable();
-            let base = (y - y0) * plan.stride;
-            let walk = Walk {
-                plan,
-                ii: &ii,
-                base,
+            cached.start((y - y0) * plan.stride, n);
+            let mut walk = Walk {
+                row: &mut cached,
                 from,
                 step: st,
             };
@@ -250,24 +252,22 @@ fn merge(sorted: Vec<(usize, usize)>) -> Vec<(usize, usize)> {
 }
 
 /// One row of a level's crop, whose first column is level column `from`.
-struct Walk<'p, 'c> {
-    plan: &'p Plan<'c>,
-    ii: &'p Integral,
-    base: usize,
+struct Walk<'r, 'p, 'c> {
+    row: &'r mut Row<'p, 'c>,
     from: usize,
     step: usize,
 }
 
-impl Walk<'_, '_> {
+impl Walk<'_, '_, '_> {
     /// The stage result at level column `x` and the next position of the full scan's walk.
-    fn next(&self, x: usize) -> (i32, usize) {
-        let r = self.plan.prep.run_at(self.ii, self.base + x - self.from);
+    fn next(&mut self, x: usize) -> (i32, usize) {
+        let r = self.row.at((x - self.from) / self.step);
         (r, x + if r == 0 { 2 * self.step } else { self.step })
     }
 
     /// Calls `hit` for each passing window of the full scan's walk inside `intervals`
     /// (sorted, disjoint, inclusive). `false` when the walk could not be known from the crop.
-    fn row(&self, intervals: &[(usize, usize)], hit: &mut impl FnMut(usize)) -> bool {
+    fn row(&mut self, intervals: &[(usize, usize)], hit: &mut impl FnMut(usize)) -> bool {
         let st = self.step;
         let mut x = None::<usize>;
         for &(a, b) in intervals {
@@ -295,7 +295,7 @@ impl Walk<'_, '_> {
     /// candidate walks started left of `a` meet, every evaluation before `a` (so neither
     /// visits a position between `a` and the meeting). `None` when they do not meet before
     /// `a` and the crop does not reach the row's start.
-    fn sync(&self, a: usize) -> Option<usize> {
+    fn sync(&mut self, a: usize) -> Option<usize> {
         let st = self.step;
         let start = a.saturating_sub(SYNC_STEPS * st) / st * st;
         if start < self.from {
