@@ -4,18 +4,11 @@
 //! sensors give is unchanged.
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
+mod common;
+use common::engage;
 
 use engage::recording::{Recording, RecordingWriter, Topics, WriterOptions};
 use engage::table::{Column, Table};
-
-fn engage(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_engage"))
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .args(args)
-        .output()
-        .unwrap()
-}
 
 fn run_ok(args: &[&str]) {
     let out = engage(args);

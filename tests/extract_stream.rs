@@ -2,19 +2,12 @@
 //! gives the frames of the whole-stream path: every extractor run over the whole recording,
 //! then synchronised at once. Also: `--streams` runs resume, and `--memory-limit` is checked.
 
-use std::process::Command;
+mod common;
+use common::engage;
 
 use engage::extract::ExtractConfig;
 use engage::recording::Recording;
 use engage::table::{Column, Table};
-
-fn engage(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_engage"))
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .args(args)
-        .output()
-        .unwrap()
-}
 
 /// Equal columns, NaN equal to NaN.
 fn same(a: &Column, b: &Column) -> bool {

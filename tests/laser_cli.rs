@@ -4,20 +4,13 @@
 
 use std::fmt::Write as _;
 use std::path::Path;
-use std::process::Command;
+mod common;
+use common::engage;
 
 use engage::recording::msgs::LaserScan;
 use engage::recording::topics::frame;
 use engage::recording::{Recording, Stamped, Topics};
 use engage::sensors::body::pose_in_robot;
-
-fn engage(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_engage"))
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .args(args)
-        .output()
-        .unwrap()
-}
 
 /// The scans as ROBOTLASER1 lines, with the robot at the origin and the laser at its mount.
 fn carmen_log(scans: &[Stamped<LaserScan>], mount: (f64, f64, f64)) -> String {

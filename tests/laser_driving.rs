@@ -4,19 +4,12 @@
 //! tracker is scored on it with `engage evaluate laser`.
 
 use std::path::Path;
-use std::process::Command;
+mod common;
+use common::engage;
 
 use engage::recording::msgs::{Odometry, TfMessage};
 use engage::recording::{Recording, Topics};
 use engage::table::Table;
-
-fn engage(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_engage"))
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .args(args)
-        .output()
-        .unwrap()
-}
 
 fn simulate(out: &Path) {
     let sim = engage(&[
