@@ -243,24 +243,14 @@ fn tally_stream(stream: &SensorStream, truth: &[TruePerson], radius_m: f64, gate
                 }
             }
         }
-        let (rows, free): (Vec<usize>, Vec<usize>) = (
-            (0..gts.len()).filter(|&g| m[g].is_none()).collect(),
-            (0..tracks.len()).filter(|&k| !taken[k]).collect(),
+        match_rest(
+            gts.len(),
+            tracks.len(),
+            |g, k| d(gts[g], k),
+            gate_m,
+            &mut m,
+            &mut taken,
         );
-        let cost: Vec<f64> = rows
-            .iter()
-            .flat_map(|&g| free.iter().map(move |&k| (g, k)))
-            .map(|(g, k)| d(gts[g], k))
-            .collect();
-        for (r, c) in rows
-            .iter()
-            .zip(assign(&cost, rows.len(), free.len(), gate_m))
-        {
-            if let Some(c) = c {
-                m[*r] = Some(free[c]);
-                taken[free[c]] = true;
-            }
-        }
         prev.clear();
         for (gi, g) in gts.iter().enumerate() {
             if let Some(k) = m[gi] {
@@ -308,6 +298,33 @@ fn tally_stream(stream: &SensorStream, truth: &[TruePerson], radius_m: f64, gate
     }
     t.s.true_tracks = seen_inside.len() as u64;
     t
+}
+
+/// One CLEAR-MOT frame's new correspondences: the Hungarian assignment, on `dist(truth,
+/// track)` within `gate`, of the `n_truth` true people not yet matched in `m` to the
+/// `n_tracks` tracks not yet `taken` (both scorers keep the previous frame's correspondences
+/// first, then call this).
+pub(crate) fn match_rest(
+    n_truth: usize,
+    n_tracks: usize,
+    dist: impl Fn(usize, usize) -> f64,
+    gate: f64,
+    m: &mut [Option<usize>],
+    taken: &mut [bool],
+) {
+    let rows: Vec<usize> = (0..n_truth).filter(|&g| m[g].is_none()).collect();
+    let free: Vec<usize> = (0..n_tracks).filter(|&k| !taken[k]).collect();
+    let cost: Vec<f64> = rows
+        .iter()
+        .flat_map(|&g| free.iter().map(move |&k| (g, k)))
+        .map(|(g, k)| dist(g, k))
+        .collect();
+    for (r, c) in rows.iter().zip(assign(&cost, rows.len(), free.len(), gate)) {
+        if let Some(c) = c {
+            m[*r] = Some(free[c]);
+            taken[free[c]] = true;
+        }
+    }
 }
 
 /// Runs the laser extractor on every session of a simulated corpus and scores it; with

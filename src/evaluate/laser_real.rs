@@ -23,11 +23,11 @@ use std::path::{Path, PathBuf};
 
 use serde::Serialize;
 
-use super::laser::LaserEvalError;
+use super::laser::{match_rest, LaserEvalError};
 use crate::recording::msgs::Odometry;
 use crate::recording::{Recording, Topics};
 use crate::sensors::laser::pose::{odometry_from_tf, Affine2};
-use crate::sensors::laser::{assign::assign, laser_mount, track_scans, LaserParams};
+use crate::sensors::laser::{laser_mount, track_scans, LaserParams};
 
 /// The frame of the truth's positions.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -154,19 +154,8 @@ fn match_frame(
     m: &mut [Option<usize>],
     taken: &mut [bool],
 ) {
-    let rows: Vec<usize> = (0..truth.len()).filter(|&g| m[g].is_none()).collect();
-    let free: Vec<usize> = (0..tracks.len()).filter(|&k| !taken[k]).collect();
-    let cost: Vec<f64> = rows
-        .iter()
-        .flat_map(|&g| free.iter().map(move |&k| (g, k)))
-        .map(|(g, k)| d(truth[g].1, tracks[k].1))
-        .collect();
-    for (r, c) in rows.iter().zip(assign(&cost, rows.len(), free.len(), gate)) {
-        if let Some(c) = c {
-            m[*r] = Some(free[c]);
-            taken[free[c]] = true;
-        }
-    }
+    let dist = |g: usize, k: usize| d(truth[g].1, tracks[k].1);
+    match_rest(truth.len(), tracks.len(), dist, gate, m, taken);
 }
 
 /// Scores frames in time order; `unplaced` truth rows had no frame (misses).
