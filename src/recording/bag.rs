@@ -412,14 +412,9 @@ impl Bag {
                 Next::Bad { at, why } => {
                     let resume = self.resync(&mut file, at + 1)?;
                     let span = self.span_between(at, resume);
-                    log.push(Loss {
-                        path: self.path.clone(),
-                        offset: at,
-                        end_offset: resume.unwrap_or(file.len),
-                        first_nanos: span.map(|s| s.0).or(last_time),
-                        last_nanos: span.map(|s| s.1),
-                        reason: why,
-                    });
+                    log.push(Loss::skipped(
+                        &self.path, at, resume, file.len, span, last_time, why,
+                    ));
                     match resume {
                         Some(p) => {
                             file.seek(p)?;

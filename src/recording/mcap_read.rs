@@ -325,14 +325,9 @@ impl McapFile {
                     crc = None;
                     let resume = self.resync(f, at + 1, end)?;
                     let span = self.span_between(at, resume);
-                    log.push(Loss {
-                        path: path.clone(),
-                        offset: at,
-                        end_offset: resume.unwrap_or(f.len),
-                        first_nanos: span.map(|s| s.0).or(last_time),
-                        last_nanos: span.map(|s| s.1),
-                        reason: why,
-                    });
+                    log.push(Loss::skipped(
+                        &path, at, resume, f.len, span, last_time, why,
+                    ));
                     match resume {
                         Some(r) => {
                             f.seek(r)?;

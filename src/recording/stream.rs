@@ -75,6 +75,31 @@ pub struct Loss {
     pub reason: String,
 }
 
+impl Loss {
+    /// The bytes from a damaged record at `at` to where reading resumed (`resume`; `None`:
+    /// nowhere before `file_len`). `span` is the log-time span of the messages the readers'
+    /// indexes place in those bytes, when known; else the loss starts after `last_read`, the
+    /// last message read before it.
+    pub fn skipped(
+        path: &std::path::Path,
+        at: u64,
+        resume: Option<u64>,
+        file_len: u64,
+        span: Option<(i64, i64)>,
+        last_read: Option<i64>,
+        reason: String,
+    ) -> Self {
+        Self {
+            path: path.to_path_buf(),
+            offset: at,
+            end_offset: resume.unwrap_or(file_len),
+            first_nanos: span.map(|s| s.0).or(last_read),
+            last_nanos: span.map(|s| s.1),
+            reason,
+        }
+    }
+}
+
 fn secs(t: i64) -> String {
     format!("{:.3} s", t as f64 / 1e9)
 }
