@@ -9,6 +9,7 @@ pub mod behaviour;
 pub mod bystanders;
 pub mod config;
 pub mod drive;
+pub mod face_sprites;
 pub mod kinect;
 pub mod laser;
 pub mod motion;
@@ -24,6 +25,8 @@ pub mod world;
 mod tests;
 #[cfg(test)]
 mod tests_drive;
+#[cfg(test)]
+mod tests_faces;
 #[cfg(test)]
 mod tests_world;
 

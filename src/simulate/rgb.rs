@@ -1,16 +1,18 @@
 //! The Kinect RGB camera (optional): a pinhole camera at the Kinect origin (the Kinect v1
 //! RGB intrinsics, [`FOCAL_640_PX`]) that draws a textured room, the participants' bodies, and, when a
-//! participant faces the camera, a real face photograph (the public-domain NASA portrait of
-//! `assets/face.png`) scaled to the face's projected size with a brightness change, then adds
-//! the sensor's temporal noise. Each face's truth box comes from the head's geometry through
-//! the camera model ([`face_truth`]), never from what a detector finds on the picture.
+//! participant faces the camera, their face photograph (one of several public-domain
+//! portraits, [`super::face_sprites`]) scaled to the face's projected size, lit with the
+//! participant's gain and shading and blurred along the head's image motion during the
+//! exposure, then adds the sensor's temporal noise. Each face's truth box comes from the
+//! head's geometry through the camera model ([`face_truth`]), never from what a detector
+//! finds on the picture.
 
 use std::sync::OnceLock;
 
-use image::RgbImage;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 
+use super::face_sprites::{portraits, HeadLayer, Look};
 use super::motion::{BodyState, HEAD};
 use super::world::wrap;
 use crate::recording::msgs::{joint, KINECT_JOINTS};
@@ -41,8 +43,6 @@ pub const FACE_FRONTAL_VISIBLE_MIN: f64 = 0.9;
 /// be bit-identical, which no camera delivers.
 pub const SENSOR_NOISE_SD: f64 = 2.5;
 
-/// Colour of the neck of the oval head (the portrait's skin tone).
-const SKIN: [u8; 3] = [190, 140, 110];
 /// Semi-axes of the oval face mask as fractions of the portrait side, and its feathered
 /// edge as a fraction of the radius: a face about 0.20 m wide (with the ears' shadow) and
 /// 0.24 m tall (chin to crown, hair included) on the 0.22 m portrait, close to the adult
@@ -51,7 +51,6 @@ const OVAL: (f64, f64, f64) = (0.44, 0.52, 0.12);
 /// Background owner of a pixel in the ownership buffer.
 const NOBODY: u16 = u16::MAX;
 
-static SPRITE: OnceLock<RgbImage> = OnceLock::new();
 static NOISE: OnceLock<Vec<i8>> = OnceLock::new();
 
 /// 65536 rounded normal samples of [`SENSOR_NOISE_SD`] (fixed seed), indexed by 16 random
@@ -65,14 +64,6 @@ fn noise_table() -> &'static [i8] {
         (0..1 << 16)
             .map(|_| n.sample(&mut r).round().clamp(-127.0, 127.0) as i8)
             .collect()
-    })
-}
-
-fn sprite() -> &'static RgbImage {
-    SPRITE.get_or_init(|| {
-        image::load_from_memory(include_bytes!("assets/face.png"))
-            .expect("embedded face sprite is a valid PNG")
-            .to_rgb8()
     })
 }
 
@@ -170,6 +161,11 @@ pub struct Figure<'a> {
     pub joints: [[f64; 3]; KINECT_JOINTS],
     pub shirt: [u8; 3],
     pub trousers: [u8; 3],
+    /// Face, gain and shading for the session.
+    pub look: Look,
+    /// The Head joint and the head's yaw at the start and at the end of the exposure (`None`:
+    /// no exposure time, no blur).
+    pub exposure: Option<[([f64; 3], f64); 2]>,
 }
 
 /// Draws frames of one session.
@@ -283,74 +279,22 @@ impl Renderer {
         }
     }
 
-    #[allow(clippy::too_many_arguments)]
-    fn fill_ellipse(
-        &self,
-        img: &mut [u8],
-        own: (&mut [u16], u16),
-        cx: f64,
-        cy: f64,
-        rx: f64,
-        ry: f64,
-        col: [u8; 3],
-    ) {
-        let (w, h) = (self.cam.width as i64, self.cam.height as i64);
-        for y in ((cy - ry).floor() as i64).max(0)..((cy + ry).ceil() as i64).min(h) {
-            for x in ((cx - rx).floor() as i64).max(0)..((cx + rx).ceil() as i64).min(w) {
-                let (dx, dy) = ((x as f64 + 0.5 - cx) / rx, (y as f64 + 0.5 - cy) / ry);
-                if dx * dx + dy * dy <= 1.0 {
-                    let i = ((y * w + x) * 3) as usize;
-                    img[i..i + 3].copy_from_slice(&col);
-                    own.0[(y * w + x) as usize] = own.1;
-                }
+    /// Image motion of the head during the exposure, pixels (u right, v down): of the face
+    /// centre when the face is drawn, else of the Head joint.
+    fn head_motion(&self, fig: &Figure, face: bool) -> (f64, f64) {
+        let Some([(h0, y0), (h1, y1)]) = fig.exposure else {
+            return (0.0, 0.0);
+        };
+        let at = |h: [f64; 3], yaw: f64| {
+            if face {
+                face_truth(&self.cam, h, yaw).map(|g| (g.u_px, g.v_px))
+            } else {
+                self.cam.project(h).map(|p| (p.0, p.1))
             }
-        }
-    }
-
-    /// Pastes the face sprite, bilinearly scaled to `side` pixels, centred at (cx, cy).
-    #[allow(clippy::too_many_arguments)]
-    fn paste_face(
-        &self,
-        img: &mut [u8],
-        own: (&mut [u16], u16),
-        cx: f64,
-        cy: f64,
-        side: f64,
-        gain: f64,
-    ) {
-        let s = sprite();
-        let (sw, sh) = (s.width() as f64, s.height() as f64);
-        let (w, h) = (self.cam.width as i64, self.cam.height as i64);
-        let (x0, y0) = (cx - side / 2.0, cy - side / 2.0);
-        for y in (y0.floor() as i64).max(0)..((y0 + side).ceil() as i64).min(h) {
-            for x in (x0.floor() as i64).max(0)..((x0 + side).ceil() as i64).min(w) {
-                let u = ((x as f64 + 0.5 - x0) / side * sw - 0.5).clamp(0.0, sw - 1.0);
-                let v = ((y as f64 + 0.5 - y0) / side * sh - 0.5).clamp(0.0, sh - 1.0);
-                let (ui, vi) = (u.floor() as u32, v.floor() as u32);
-                let (u1, v1) = ((ui + 1).min(s.width() - 1), (vi + 1).min(s.height() - 1));
-                let (fu, fv) = (u - ui as f64, v - vi as f64);
-                let alpha = if self.oval {
-                    let r = (((x as f64 + 0.5 - cx) / (OVAL.0 * side)).powi(2)
-                        + ((y as f64 + 0.5 - cy) / (OVAL.1 * side)).powi(2))
-                    .sqrt();
-                    ((1.0 - r) / OVAL.2 + 0.5).clamp(0.0, 1.0)
-                } else {
-                    1.0
-                };
-                if alpha <= 0.0 {
-                    continue;
-                }
-                let i = ((y * w + x) * 3) as usize;
-                for ch in 0..3 {
-                    let p = |a: u32, b: u32| s.get_pixel(a, b)[ch] as f64;
-                    let val = (p(ui, vi) * (1.0 - fu) + p(u1, vi) * fu) * (1.0 - fv)
-                        + (p(ui, v1) * (1.0 - fu) + p(u1, v1) * fu) * fv;
-                    let under = img[i + ch] as f64;
-                    img[i + ch] =
-                        (alpha * val * gain + (1.0 - alpha) * under).clamp(0.0, 255.0) as u8;
-                }
-                own.0[(y * w + x) as usize] = own.1;
-            }
+        };
+        match (at(h0, y0), at(h1, y1)) {
+            (Some(a), Some(b)) => (b.0 - a.0, b.1 - a.1),
+            _ => (0.0, 0.0),
         }
     }
 
@@ -403,8 +347,10 @@ impl Renderer {
             let side = cam.f * self.face_box_m / head.2;
             let geo = face_truth(cam, j[joint::HEAD], fig.body.yaw[HEAD]);
             let turned_to_cam = geo.is_some_and(|g| g.frontal());
+            let look = fig.look;
+            let portrait = &portraits()[look.face % portraits().len()];
             if self.oval {
-                // the neck, from under the chin to the shoulders
+                // the neck, from under the chin to the shoulders, in the portrait's skin
                 self.fill_rect(
                     &mut img,
                     (&mut owner, id),
@@ -412,41 +358,52 @@ impl Renderer {
                     head.1 + side * 0.3,
                     head.0 + side * 0.17,
                     sc.1,
-                    SKIN,
-                    0.9,
+                    portrait.skin,
+                    0.9 * look.gain,
                 );
             }
-            match geo.filter(|_| turned_to_cam) {
+            let frontal_geo = geo.filter(|_| turned_to_cam);
+            let motion = self.head_motion(fig, frontal_geo.is_some());
+            let margin = 0.5 * motion.0.hypot(motion.1) + 1.0;
+            let layer = match frontal_geo {
                 Some(g) => {
-                    let gain = rng.gen_range(0.75..1.2);
                     let side = cam.f * self.face_box_m / g.depth_m;
                     // hair around the face: wider and taller than the face oval
-                    let (ry, rx, lift) = if self.oval {
+                    let (ry, rx, lift): (f64, f64, f64) = if self.oval {
                         (0.62, 0.56, 0.08)
                     } else {
                         (0.6, 0.5, 0.1)
                     };
-                    self.fill_ellipse(
-                        &mut img,
-                        (&mut owner, id),
+                    let (hx, hy) = (side * rx.max(0.5), side * (ry + lift).max(0.5));
+                    let mut l = HeadLayer::new(g.u_px, g.v_px, hx, hy, margin);
+                    l.ellipse(
                         g.u_px,
                         g.v_px - side * lift,
                         side * rx,
                         side * ry,
-                        [70, 50, 35],
+                        portrait.hair,
                     );
-                    self.paste_face(&mut img, (&mut owner, id), g.u_px, g.v_px, side, gain);
+                    l.portrait(
+                        &portrait.image,
+                        g.u_px,
+                        g.v_px,
+                        side,
+                        self.oval.then_some(OVAL),
+                    );
+                    l.light(&look, g.u_px, side * rx);
+                    l
                 }
-                None => self.fill_ellipse(
-                    &mut img,
-                    (&mut owner, id),
-                    head.0,
-                    head.1,
-                    side * 0.45,
-                    side * 0.55,
-                    [60, 45, 30],
-                ),
-            }
+                None => {
+                    let mut l = HeadLayer::new(head.0, head.1, side * 0.45, side * 0.55, margin);
+                    let back = portrait.hair.map(|c| (c as f64 * 0.85) as u8);
+                    l.ellipse(head.0, head.1, side * 0.45, side * 0.55, back);
+                    l.light(&look, head.0, side * 0.45);
+                    l
+                }
+            };
+            let mut layer = layer;
+            layer.blur(motion);
+            layer.composite(&mut img, cam.width, cam.height, (&mut owner, id));
             let Some(g) = geo else { continue };
             let inside = g.u_px >= 0.0
                 && g.u_px < cam.width as f64

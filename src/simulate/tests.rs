@@ -9,6 +9,7 @@ use super::audio::{
     add_delayed, fractional_filters, mic_delay, synth_utterance, RoomNoise, CHANNELS, MIC_X_M,
 };
 use super::config::SimConfig;
+use super::face_sprites::Look;
 use super::kinect::{views, Tracker, TrackerRules, CLEAN, REALISTIC};
 use super::laser::Laser;
 use super::motion::BodyState;
@@ -126,6 +127,8 @@ fn a_face_pixel_size_falls_with_distance() {
             joints: super::motion::joints(&b, 1.75),
             shirt: [200, 30, 30],
             trousers: [20, 20, 90],
+            look: Look::plain(0),
+            exposure: None,
         };
         let (img, faces) = r.render(&[fig], &mut rng);
         assert_eq!(img.len(), 320 * 240 * 3);
@@ -161,6 +164,8 @@ fn a_face_pixel_size_falls_with_distance() {
         joints: super::motion::joints(&b, 1.75),
         shirt: [0; 3],
         trousers: [0; 3],
+        look: Look::plain(0),
+        exposure: None,
     };
     let (_, faces) = r.render(&[fig], &mut rng);
     assert!(!faces[0].frontal);

@@ -6,9 +6,10 @@ use std::path::Path;
 use rand_chacha::ChaCha8Rng;
 
 use super::{Ctx, Msg, Outbox};
-use crate::recording::msgs::{CompressedImage, Header, Image};
+use crate::recording::msgs::{joint, CompressedImage, Header, Image};
 use crate::simulate::config::Profile;
-use crate::simulate::motion::joints;
+use crate::simulate::face_sprites::Lighting;
+use crate::simulate::motion::{joints, BodyState, HEAD};
 use crate::simulate::plan::SEC;
 use crate::simulate::rgb::{Camera, Face, Figure, Renderer};
 use crate::simulate::truth::{self, Cell, Rows};
@@ -17,9 +18,14 @@ use crate::simulate::SimError;
 /// Delay from exposure to the frame's message in the log, nanoseconds.
 const LOG_DELAY_NANOS: i64 = 30_000_000;
 
+/// The random stream of the participants' looks and the camera's exposure (its own, so the
+/// other streams draw what they drew before faces and light were added).
+const LOOK_STREAM: u64 = 10;
+
 /// The camera between frames.
 pub struct RgbStage {
     renderer: Renderer,
+    lighting: Lighting,
     rng: ChaCha8Rng,
     period: i64,
     next: i64,
@@ -36,8 +42,14 @@ impl RgbStage {
             &mut rng,
         )
         .with_oval_head(ctx.cfg.profile == Profile::Realistic);
+        let lighting = Lighting::draw(
+            ctx.plan.people.len(),
+            ctx.cfg.profile == Profile::Realistic,
+            &mut ctx.rng(LOOK_STREAM),
+        );
         Self {
             renderer,
+            lighting,
             rng,
             period: (SEC as f64 / sp.rgb_rate_hz).round() as i64,
             next: 0,
@@ -61,6 +73,13 @@ impl RgbStage {
 
     fn frame(&mut self, ctx: &Ctx, tr: i64) -> Result<Msg, SimError> {
         let (st, _) = ctx.scene(tr);
+        // the exposure, centred on the frame's time
+        let half = (self.lighting.exposure_s * SEC as f64 / 2.0).round() as i64;
+        let ends = (half > 0).then(|| [ctx.scene((tr - half).max(0)).0, ctx.scene(tr + half).0]);
+        let head_at = |b: &BodyState, i: usize| {
+            let stature = ctx.plan.people[i].traits.stature_m;
+            (joints(b, stature)[joint::HEAD], b.yaw[HEAD])
+        };
         let figs: Vec<Figure> = st
             .iter()
             .enumerate()
@@ -73,6 +92,10 @@ impl RgbStage {
                     joints: joints(b, p.traits.stature_m),
                     shirt: p.traits.shirt,
                     trousers: p.traits.trousers,
+                    look: self.lighting.looks[i],
+                    exposure: ends.as_ref().and_then(|e| {
+                        Some([head_at(e[0][i].as_ref()?, i), head_at(e[1][i].as_ref()?, i)])
+                    }),
                 })
             })
             .collect();
