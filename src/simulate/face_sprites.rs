@@ -16,7 +16,7 @@ use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 
 /// The portraits (`assets/LICENCES.md`), each 96 x 96 and framed alike: the eye midpoint at
-/// 0.49 of the width and 0.40 of the height, the eyes 0.365 of the width apart; with the
+/// 0.50 of the width and 0.40 of the height, the eyes 0.35 of the width apart; with the
 /// hair colour around it, chosen by eye from the photograph (a cap's for Hopper's).
 const PORTRAITS: [(&str, &[u8], [u8; 3]); 4] = [
     ("collins", include_bytes!("assets/face.png"), [70, 50, 35]),
