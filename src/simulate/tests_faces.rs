@@ -13,7 +13,7 @@ use crate::recording::msgs::joint;
 fn every_portrait_loads_and_differs_from_the_others() {
     let ps = portraits();
     assert_eq!(ps.len(), FACES);
-    assert!(FACES >= 4);
+    const { assert!(FACES >= 4) };
     for p in ps {
         assert_eq!((p.image.width(), p.image.height()), (96, 96), "{}", p.name);
     }
