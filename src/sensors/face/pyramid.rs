@@ -123,58 +123,41 @@ impl GrayImage {
         if self.width as f64 / width as f64 == 2.0 && self.height as f64 / height as f64 == 2.0 {
             return self.halve(c);
         }
-        let xs = exact_axis(self.width, width);
-        let ys = exact_axis(self.height, height);
-        // Horizontal pass of one source row into 8.8 fixed point, for the crop's columns.
-        let hrow = |sy: usize, out: &mut [u32]| {
-            let s = &self.data[sy * self.width..(sy + 1) * self.width];
-            let last = s[xs.ofs[width - 1]] as u32 * 256;
-            for (o, dx) in out.iter_mut().zip(c.x0..c.x1) {
-                *o = if dx < xs.min {
-                    s[0] as u32 * 256
-                } else if dx < xs.max {
-                    let (i, (c0, c1)) = (xs.ofs[dx], xs.coef[dx]);
-                    s[i] as u32 * c0 + s[i + 1] as u32 * c1
-                } else {
-                    last
-                };
-            }
-        };
+        // Both passes are exact integer arithmetic (8.8 fixed point each way, one rounding
+        // at the end), so the vertical pass can come first: it runs along contiguous source
+        // rows (vectorised), and the gathering horizontal pass then runs once per
+        // destination pixel.
+        let xs = axis(self.width, width, c.x0, c.x1);
+        let ys = axis(self.height, height, c.y0, c.y1);
+        // source columns the crop reads: `sx0..=sx1`, plus one zero for the weight-0 reads
+        // past the last column
+        let sx0 = xs.first().map_or(0, |t| t.ofs as usize);
+        let sx1 = xs
+            .last()
+            .map_or(0, |t| (t.ofs as usize + 1).min(self.width - 1));
+        let mut vert = vec![0u16; sx1 + 2 - sx0];
         let mut data = vec![0u8; cw * ch];
-        let mut r0 = vec![0u32; cw];
-        let mut r1 = vec![0u32; cw];
-        let mut rows = (usize::MAX, usize::MAX);
-        for dy in c.y0..c.y1 {
-            let (s0, s1, (b0, b1)) = if dy < ys.min {
-                (0, 0, (256, 0))
-            } else if dy < ys.max {
-                (ys.ofs[dy], ys.ofs[dy] + 1, ys.coef[dy])
+        for (y, ty) in ys.iter().enumerate() {
+            let s0 = ty.ofs as usize * self.width;
+            let r0 = &self.data[s0 + sx0..=s0 + sx1];
+            let v = &mut vert[..=sx1 - sx0];
+            if ty.c1 == 0 {
+                for (v, &a) in v.iter_mut().zip(r0) {
+                    *v = a as u16 * 256;
+                }
             } else {
-                (self.height - 1, self.height - 1, (256, 0))
-            };
-            if rows.0 != s0 {
-                if rows.1 == s0 {
-                    std::mem::swap(&mut r0, &mut r1);
-                    rows.1 = usize::MAX;
-                } else {
-                    hrow(s0, &mut r0);
+                let s1 = s0 + self.width;
+                let r1 = &self.data[s1 + sx0..=s1 + sx1];
+                let (b0, b1) = (ty.c0, ty.c1);
+                for ((v, &a), &b) in v.iter_mut().zip(r0).zip(r1) {
+                    *v = a as u16 * b0 + b as u16 * b1;
                 }
-                rows.0 = s0;
             }
-            if rows.1 != s1 {
-                if s1 == s0 {
-                    r1.copy_from_slice(&r0);
-                } else {
-                    hrow(s1, &mut r1);
-                }
-                rows.1 = s1;
-            }
-            let y = dy - c.y0;
-            for (d, (&a, &b)) in data[y * cw..(y + 1) * cw]
-                .iter_mut()
-                .zip(r0.iter().zip(&r1))
-            {
-                *d = ((a * b0 + b * b1 + (1 << 15)) >> 16).min(255) as u8;
+            let out = &mut data[y * cw..(y + 1) * cw];
+            for (d, t) in out.iter_mut().zip(&xs) {
+                let i = t.ofs as usize - sx0;
+                let (a, b) = (vert[i] as u32, vert[i + 1] as u32);
+                *d = ((a * t.c0 as u32 + b * t.c1 as u32 + (1 << 15)) >> 16) as u8;
             }
         }
         GrayImage {
@@ -236,44 +219,44 @@ impl Crop {
     }
 }
 
-/// One axis of `INTER_LINEAR_EXACT`: per destination pixel the first source pixel and the
-/// two 8-bit weights; pixels before `min` repeat the first source pixel, from `max` on the last.
-struct ExactAxis {
-    ofs: Vec<usize>,
-    coef: Vec<(u32, u32)>,
-    min: usize,
-    max: usize,
+/// One destination pixel of an `INTER_LINEAR_EXACT` axis: the first source pixel and the two
+/// 8-bit weights (summing to 256) of it and the next.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct Tap {
+    ofs: u32,
+    c0: u16,
+    c1: u16,
 }
 
-fn exact_axis(src: usize, dst: usize) -> ExactAxis {
+/// The taps of destination pixels `d0..d1` of an axis of `src` pixels scaled to `dst`
+/// (OpenCV's coefficients: `f64` source coordinates rounded to 8 fractional bits). Pixels
+/// left of the first source pixel's centre repeat it, and so do those right of the last
+/// one's, as weight (256, 0) taps; the second tap of an edge pixel may lie past the source.
+fn axis(src: usize, dst: usize, d0: usize, d1: usize) -> Vec<Tap> {
     let scale = 1.0 / (dst as f64 / src as f64);
-    let mut a = ExactAxis {
-        ofs: Vec::with_capacity(dst),
-        coef: Vec::with_capacity(dst),
-        min: 0,
-        max: dst,
+    let edge = |ofs: usize| Tap {
+        ofs: ofs as u32,
+        c0: 256,
+        c1: 0,
     };
-    for d in 0..dst {
-        let f = scale * (d as f64 + 0.5) - 0.5;
-        let i = f.floor();
-        if i >= 0.0 && src > 1 {
-            let i = i as usize;
-            if i < src - 1 {
-                let c1 = ((f - i as f64) * 256.0).round_ties_even() as u32;
-                a.ofs.push(i);
-                a.coef.push((256 - c1, c1));
+    (d0..d1)
+        .map(|d| {
+            let f = scale * (d as f64 + 0.5) - 0.5;
+            let i = f.floor();
+            if i < 0.0 || src <= 1 {
+                edge(0)
+            } else if (i as usize) < src - 1 {
+                let c1 = ((f - i) * 256.0).round_ties_even() as u16;
+                Tap {
+                    ofs: i as u32,
+                    c0: 256 - c1,
+                    c1,
+                }
             } else {
-                a.ofs.push(src - 1);
-                a.coef.push((256, 0));
-                a.max = a.max.min(d);
+                edge(src - 1)
             }
-        } else {
-            a.ofs.push(0);
-            a.coef.push((256, 0));
-            a.min = a.min.max(d + 1);
-        }
-    }
-    a
+        })
+        .collect()
 }
 
 #[cfg(test)]
@@ -309,6 +292,60 @@ mod tests {
         let img = GrayImage::new(5, 1, vec![0, 10, 20, 30, 40]).unwrap();
         assert_eq!(img.resize_linear_exact(2, 1).data, vec![8, 33]);
         assert_eq!(img.resize_linear_exact(5, 1), img);
+    }
+
+    /// `INTER_LINEAR_EXACT` written out per destination pixel, horizontal pass first as
+    /// OpenCV computes it: the weights of source coordinate `f`, edges clamped.
+    fn reference(img: &GrayImage, w: usize, h: usize) -> GrayImage {
+        let taps = |src: usize, dst: usize, d: usize| -> (usize, usize, u32, u32) {
+            let f = src as f64 / dst as f64 * (d as f64 + 0.5) - 0.5;
+            let i = f.floor();
+            if i < 0.0 || src == 1 {
+                (0, 0, 256, 0)
+            } else if i as usize >= src - 1 {
+                (src - 1, src - 1, 256, 0)
+            } else {
+                let c1 = ((f - i) * 256.0).round_ties_even() as u32;
+                (i as usize, i as usize + 1, 256 - c1, c1)
+            }
+        };
+        let mut data = Vec::with_capacity(w * h);
+        for dy in 0..h {
+            let (y0, y1, b0, b1) = taps(img.height, h, dy);
+            for dx in 0..w {
+                let (x0, x1, c0, c1) = taps(img.width, w, dx);
+                let row = |y: usize| img.at(x0, y) as u32 * c0 + img.at(x1, y) as u32 * c1;
+                data.push(((row(y0) * b0 + row(y1) * b1 + (1 << 15)) >> 16) as u8);
+            }
+        }
+        GrayImage::new(w, h, data).unwrap()
+    }
+
+    #[test]
+    fn resize_is_the_horizontal_first_fixed_point_bilinear() {
+        let mut s = 99u32;
+        let data = (0..211 * 157)
+            .map(|_| {
+                s ^= s << 13;
+                s ^= s >> 17;
+                s ^= s << 5;
+                s as u8
+            })
+            .collect();
+        let img = GrayImage::new(211, 157, data).unwrap();
+        // the detector's pyramid (1.1^k), odd factors, up-scaling and one-pixel sides
+        let mut sizes: Vec<(usize, usize)> = (1..30)
+            .map(|k| {
+                let f = 1.1f64.powi(k);
+                ((211.0 / f).round() as usize, (157.0 / f).round() as usize)
+            })
+            .collect();
+        sizes.extend([(1, 1), (1, 40), (60, 1), (300, 200), (212, 157), (105, 79), (2, 3)]);
+        for (w, h) in sizes {
+            assert_eq!(img.resize_linear_exact(w, h), reference(&img, w, h), "{w}x{h}");
+        }
+        let thin = GrayImage::new(1, 5, vec![0, 50, 100, 150, 255]).unwrap();
+        assert_eq!(thin.resize_linear_exact(3, 2), reference(&thin, 3, 2));
     }
 
     #[test]
