@@ -11,6 +11,8 @@ use std::io::Cursor;
 
 use image::{DynamicImage, ImageDecoder as _, ImageFormat, ImageReader};
 
+use super::pyramid::{ChannelOrder, GrayImage};
+
 /// Why an image could not be decoded.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum DecodeError {
@@ -103,6 +105,114 @@ pub fn decode_jpeg(bytes: &[u8]) -> Result<DynamicImage, DecodeError> {
     }
 }
 
+/// A JPEG's gray pixels: what [`decode_jpeg`] then OpenCV's `COLOR_RGB2GRAY` give, bit for
+/// bit, without the RGB image. A colour (YCbCr) file is decoded to libjpeg's upsampled
+/// YCbCr rows (its colour conversion is then a copy) and each row goes to gray through
+/// libjpeg's own YCbCr-to-RGB integer tables and clamping, then OpenCV's luma weights
+/// ([`ycc_to_gray`]); a gray file is its luma; CMYK, YCCK and RGB files take the RGB path.
+pub fn decode_jpeg_gray(bytes: &[u8]) -> Result<GrayImage, DecodeError> {
+    let run = std::panic::catch_unwind(|| -> std::io::Result<Option<GrayImage>> {
+        let d = mozjpeg::Decompress::new_mem(bytes)?;
+        let space = d.color_space();
+        let (w, h) = (d.width(), d.height());
+        check_size(w as u64, h as u64).map_err(std::io::Error::other)?;
+        if space == mozjpeg::ColorSpace::JCS_GRAYSCALE {
+            let mut s = d.grayscale()?;
+            let px: Vec<u8> = s.read_scanlines()?;
+            s.finish()?;
+            return Ok(Some(GrayImage::new(w, h, px).ok_or_else(short)?));
+        }
+        if space != mozjpeg::ColorSpace::JCS_YCbCr {
+            return Ok(None);
+        }
+        let mut s = d.to_colorspace(mozjpeg::ColorSpace::JCS_YCbCr)?;
+        let tables = YccTables::new();
+        let mut row = vec![0u8; w * 3];
+        let mut gray = vec![0u8; w * h];
+        for out in gray.chunks_exact_mut(w.max(1)) {
+            s.read_scanlines_into(&mut row[..])?;
+            tables.row_to_gray(&row, out);
+        }
+        s.finish()?;
+        Ok(Some(GrayImage::new(w, h, gray).ok_or_else(short)?))
+    });
+    match run {
+        Ok(Ok(Some(g))) => Ok(g),
+        Ok(Ok(None)) => {
+            let img = decode_jpeg(bytes)?.to_rgb8();
+            let (w, h) = (img.width() as usize, img.height() as usize);
+            Ok(
+                GrayImage::from_color(w, h, w * 3, img.as_raw(), ChannelOrder::Rgb)
+                    .expect("rgb8 buffer fills the image"),
+            )
+        }
+        Ok(Err(e)) => Err(DecodeError::Jpeg(e.to_string())),
+        Err(payload) => Err(DecodeError::Jpeg(
+            payload
+                .downcast_ref::<String>()
+                .cloned()
+                .or_else(|| payload.downcast_ref::<&str>().map(|s| s.to_string()))
+                .unwrap_or_else(|| "libjpeg failed".into()),
+        )),
+    }
+}
+
+/// libjpeg's YCbCr-to-RGB tables (`jdcolor.c`, `build_ycc_rgb_table`: 16 fractional bits,
+/// `FIX(x) = x * 65536 + 0.5` truncated).
+struct YccTables {
+    cr_r: [i32; 256],
+    cb_b: [i32; 256],
+    cr_g: [i32; 256],
+    cb_g: [i32; 256],
+}
+
+impl YccTables {
+    fn new() -> Self {
+        const SCALEBITS: u32 = 16;
+        const ONE_HALF: i64 = 1 << (SCALEBITS - 1);
+        let fix = |x: f64| (x * (1i64 << SCALEBITS) as f64 + 0.5) as i64;
+        let mut t = Self {
+            cr_r: [0; 256],
+            cb_b: [0; 256],
+            cr_g: [0; 256],
+            cb_g: [0; 256],
+        };
+        for i in 0..256usize {
+            let x = i as i64 - 128;
+            t.cr_r[i] = ((fix(1.40200) * x + ONE_HALF) >> SCALEBITS) as i32;
+            t.cb_b[i] = ((fix(1.77200) * x + ONE_HALF) >> SCALEBITS) as i32;
+            t.cr_g[i] = (-fix(0.71414) * x) as i32;
+            t.cb_g[i] = (-fix(0.34414) * x + ONE_HALF) as i32;
+        }
+        t
+    }
+
+    /// One row of interleaved YCbCr to gray.
+    fn row_to_gray(&self, ycc: &[u8], out: &mut [u8]) {
+        for (o, p) in out.iter_mut().zip(ycc.chunks_exact(3)) {
+            *o = self.gray(p[0], p[1], p[2]);
+        }
+    }
+
+    /// [`ycc_to_gray`] with these tables.
+    #[inline(always)]
+    fn gray(&self, y: u8, cb: u8, cr: u8) -> u8 {
+        let (y, cb, cr) = (y as i32, cb as usize, cr as usize);
+        // libjpeg's range limit is a clamp to 0..=255 for these sums
+        let lim = |v: i32| v.clamp(0, 255) as u32;
+        let r = lim(y + self.cr_r[cr]);
+        let g = lim(y + ((self.cb_g[cb] + self.cr_g[cr]) >> 16));
+        let b = lim(y + self.cb_b[cb]);
+        super::pyramid::luma(r, g, b)
+    }
+}
+
+/// The gray level OpenCV's `COLOR_RGB2GRAY` gives for the RGB pixel libjpeg's
+/// `ycc_rgb_convert` makes of (`y`, `cb`, `cr`).
+pub fn ycc_to_gray(y: u8, cb: u8, cr: u8) -> u8 {
+    YccTables::new().gray(y, cb, cr)
+}
+
 fn short() -> std::io::Error {
     std::io::Error::new(
         std::io::ErrorKind::UnexpectedEof,
@@ -123,6 +233,88 @@ mod tests {
             .encode_image(&face)
             .unwrap();
         out
+    }
+
+    /// A colourful `w` x `h` picture: gradients, saturated patches (libjpeg's clamping) and
+    /// noise, JPEG-encoded by libjpeg with chroma blocks of `cb` and `cr` pixels.
+    fn ycc_jpeg(w: usize, h: usize, cb: (u8, u8), cr: (u8, u8), quality: f32) -> Vec<u8> {
+        let mut s = 7u32;
+        let mut px = Vec::with_capacity(w * h * 3);
+        for y in 0..h {
+            for x in 0..w {
+                s ^= s << 13;
+                s ^= s >> 17;
+                s ^= s << 5;
+                let n = (s % 48) as usize;
+                let patch = (x / 9 + y / 7) % 4;
+                let rgb = match patch {
+                    0 => [255, (x * 5 % 256) as u8, 0],
+                    1 => [0, 0, 255 - (y * 3 % 200) as u8],
+                    _ => [
+                        ((x * 255 / w + n) % 256) as u8,
+                        ((y * 255 / h + 2 * n) % 256) as u8,
+                        ((x + y + 3 * n) % 256) as u8,
+                    ],
+                };
+                px.extend(rgb);
+            }
+        }
+        let mut c = mozjpeg::Compress::new(mozjpeg::ColorSpace::JCS_RGB);
+        c.set_size(w, h);
+        c.set_quality(quality);
+        c.set_chroma_sampling_pixel_sizes(cb, cr);
+        let mut c = c.start_compress(Vec::new()).unwrap();
+        c.write_scanlines(&px).unwrap();
+        c.finish().unwrap()
+    }
+
+    /// The gray image of the RGB decoding, with OpenCV's weights (what `imread` then
+    /// `cvtColor` give).
+    fn gray_via_rgb(bytes: &[u8]) -> GrayImage {
+        let rgb = decode_jpeg(bytes).unwrap().to_rgb8();
+        let (w, h) = (rgb.width() as usize, rgb.height() as usize);
+        GrayImage::from_color(w, h, w * 3, rgb.as_raw(), ChannelOrder::Rgb).unwrap()
+    }
+
+    #[test]
+    fn gray_from_ycbcr_rows_is_gray_of_the_rgb_decoding() {
+        let mut differ = 0usize;
+        for (w, h) in [(97, 61), (64, 48), (1, 1), (33, 130)] {
+            for (cb, cr) in [((1, 1), (1, 1)), ((2, 2), (2, 2)), ((2, 1), (2, 1)), ((1, 2), (1, 2))]
+            {
+                for q in [30.0, 85.0, 100.0] {
+                    let jpg = ycc_jpeg(w, h, cb, cr, q);
+                    let want = gray_via_rgb(&jpg);
+                    let got = decode_jpeg_gray(&jpg).unwrap();
+                    assert_eq!(got, want, "{w}x{h} chroma {cb:?} quality {q}");
+                    // the gray is not the luma plane: the clamped RGB moves it
+                    let mut y = mozjpeg::Decompress::new_mem(&jpg)
+                        .unwrap()
+                        .to_colorspace(mozjpeg::ColorSpace::JCS_YCbCr)
+                        .unwrap();
+                    let ycc: Vec<u8> = y.read_scanlines().unwrap();
+                    differ += ycc
+                        .chunks_exact(3)
+                        .zip(&got.data)
+                        .filter(|(p, &g)| p[0] != g)
+                        .count();
+                }
+            }
+        }
+        assert!(differ > 1000, "{differ} pixels whose gray is not their luma");
+        // a gray JPEG is its luma
+        let g = gray_via_rgb(&test_jpeg());
+        let mut c = mozjpeg::Compress::new(mozjpeg::ColorSpace::JCS_GRAYSCALE);
+        c.set_size(g.width, g.height);
+        let mut c = c.start_compress(Vec::new()).unwrap();
+        c.write_scanlines(&g.data).unwrap();
+        let jpg = c.finish().unwrap();
+        assert_eq!(
+            decode_jpeg_gray(&jpg).unwrap().data,
+            decode_jpeg(&jpg).unwrap().to_luma8().into_raw()
+        );
+        assert!(decode_jpeg_gray(&jpg[..40]).is_err());
+        assert!(decode_jpeg_gray(b"not a jpeg").is_err());
     }
 
     #[test]

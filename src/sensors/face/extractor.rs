@@ -293,16 +293,16 @@ pub fn decode_compressed(msg: &CompressedImage) -> Result<GrayImage, FaceError> 
             detail: "not jpeg or png".into(),
         });
     };
-    let img = if format == image::ImageFormat::Jpeg {
-        // libjpeg-turbo's pixels, as OpenCV's decoder gives them
-        super::decode::decode_jpeg(&msg.data).map_err(|e| e.to_string())
-    } else {
-        image::load_from_memory_with_format(&msg.data, format).map_err(|e| e.to_string())
-    }
-    .map_err(|detail| FaceError::Decode {
+    let err = |detail: String| FaceError::Decode {
         format: msg.format.clone(),
         detail,
-    })?;
+    };
+    if format == image::ImageFormat::Jpeg {
+        // libjpeg-turbo's pixels, as OpenCV's decoder gives them, straight to gray
+        return super::decode::decode_jpeg_gray(&msg.data).map_err(|e| err(e.to_string()));
+    }
+    let img =
+        image::load_from_memory_with_format(&msg.data, format).map_err(|e| err(e.to_string()))?;
     Ok(gray_of_dynamic(&img))
 }
 

@@ -24,6 +24,12 @@ const G2Y: u32 = 19235;
 const R2Y: u32 = 9798;
 const GRAY_SHIFT: u32 = 15;
 
+/// OpenCV's fixed-point luma of an 8-bit RGB pixel.
+#[inline(always)]
+pub(crate) fn luma(r: u32, g: u32, b: u32) -> u8 {
+    ((b * B2Y + g * G2Y + r * R2Y + (1 << (GRAY_SHIFT - 1))) >> GRAY_SHIFT) as u8
+}
+
 impl GrayImage {
     /// A gray image from its pixels; `None` when `data` is not `width * height` long.
     pub fn new(width: usize, height: usize, data: Vec<u8>) -> Option<Self> {
@@ -52,10 +58,10 @@ impl GrayImage {
         let mut out = Vec::with_capacity(width * height);
         for y in 0..height {
             let row = &data[y * step..y * step + width * 3];
-            out.extend(row.chunks_exact(3).map(|p| {
-                let v = p[bi] as u32 * B2Y + p[1] as u32 * G2Y + p[ri] as u32 * R2Y;
-                ((v + (1 << (GRAY_SHIFT - 1))) >> GRAY_SHIFT) as u8
-            }));
+            out.extend(
+                row.chunks_exact(3)
+                    .map(|p| luma(p[ri] as u32, p[1] as u32, p[bi] as u32)),
+            );
         }
         Some(Self {
             width,
