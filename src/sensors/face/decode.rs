@@ -317,6 +317,34 @@ mod tests {
         assert!(decode_jpeg_gray(b"not a jpeg").is_err());
     }
 
+    /// JPEGs written by OpenCV 4.14 (`cv2.imencode`, quality 85, chroma 4:2:0, 4:4:4 and
+    /// 4:2:2) of the astronaut crop with saturated patches, and OpenCV's gray of each
+    /// (`cv2.imdecode` in colour, its libjpeg-turbo 3.1 with SIMD, then `COLOR_BGR2GRAY`).
+    #[test]
+    fn jpeg_gray_is_opencv_imdecode_then_cvtcolor() {
+        let cases: [(&[u8], &[u8]); 3] = [
+            (
+                include_bytes!("testdata/astronaut_420.jpg"),
+                include_bytes!("testdata/astronaut_420_opencv_gray.png"),
+            ),
+            (
+                include_bytes!("testdata/astronaut_444.jpg"),
+                include_bytes!("testdata/astronaut_444_opencv_gray.png"),
+            ),
+            (
+                include_bytes!("testdata/astronaut_422.jpg"),
+                include_bytes!("testdata/astronaut_422_opencv_gray.png"),
+            ),
+        ];
+        for (jpg, png) in cases {
+            let want = image::load_from_memory(png).unwrap().to_luma8();
+            let got = decode_jpeg_gray(jpg).unwrap();
+            assert_eq!((got.width, got.height), (131, 97));
+            assert!(got.data == want.as_raw().as_slice(), "pixels differ from OpenCV's");
+            assert_eq!(gray_via_rgb(jpg), got);
+        }
+    }
+
     #[test]
     fn a_header_claiming_a_huge_image_is_refused_before_allocating() {
         let mut png = include_bytes!("testdata/astronaut_face_96.png").to_vec();
