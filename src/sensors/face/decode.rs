@@ -280,8 +280,12 @@ mod tests {
     fn gray_from_ycbcr_rows_is_gray_of_the_rgb_decoding() {
         let mut differ = 0usize;
         for (w, h) in [(97, 61), (64, 48), (1, 1), (33, 130)] {
-            for (cb, cr) in [((1, 1), (1, 1)), ((2, 2), (2, 2)), ((2, 1), (2, 1)), ((1, 2), (1, 2))]
-            {
+            for (cb, cr) in [
+                ((1, 1), (1, 1)),
+                ((2, 2), (2, 2)),
+                ((2, 1), (2, 1)),
+                ((1, 2), (1, 2)),
+            ] {
                 for q in [30.0, 85.0, 100.0] {
                     let jpg = ycc_jpeg(w, h, cb, cr, q);
                     let want = gray_via_rgb(&jpg);
@@ -301,7 +305,10 @@ mod tests {
                 }
             }
         }
-        assert!(differ > 1000, "{differ} pixels whose gray is not their luma");
+        assert!(
+            differ > 1000,
+            "{differ} pixels whose gray is not their luma"
+        );
         // a gray JPEG is its luma
         let g = gray_via_rgb(&test_jpeg());
         let mut c = mozjpeg::Compress::new(mozjpeg::ColorSpace::JCS_GRAYSCALE);
@@ -340,7 +347,10 @@ mod tests {
             let want = image::load_from_memory(png).unwrap().to_luma8();
             let got = decode_jpeg_gray(jpg).unwrap();
             assert_eq!((got.width, got.height), (131, 97));
-            assert!(got.data == want.as_raw().as_slice(), "pixels differ from OpenCV's");
+            assert!(
+                got.data == want.as_raw().as_slice(),
+                "pixels differ from OpenCV's"
+            );
             assert_eq!(gray_via_rgb(jpg), got);
         }
     }

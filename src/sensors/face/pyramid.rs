@@ -346,9 +346,21 @@ mod tests {
                 ((211.0 / f).round() as usize, (157.0 / f).round() as usize)
             })
             .collect();
-        sizes.extend([(1, 1), (1, 40), (60, 1), (300, 200), (212, 157), (105, 79), (2, 3)]);
+        sizes.extend([
+            (1, 1),
+            (1, 40),
+            (60, 1),
+            (300, 200),
+            (212, 157),
+            (105, 79),
+            (2, 3),
+        ]);
         for (w, h) in sizes {
-            assert_eq!(img.resize_linear_exact(w, h), reference(&img, w, h), "{w}x{h}");
+            assert_eq!(
+                img.resize_linear_exact(w, h),
+                reference(&img, w, h),
+                "{w}x{h}"
+            );
         }
         let thin = GrayImage::new(1, 5, vec![0, 50, 100, 150, 255]).unwrap();
         assert_eq!(thin.resize_linear_exact(3, 2), reference(&thin, 3, 2));
