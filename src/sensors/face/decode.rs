@@ -1,9 +1,11 @@
 //! Image files and compressed camera frames decoded to exactly the pixels OpenCV's `imread`
 //! gives, so that the detector's boxes on a researcher's JPEG photos are OpenCV's boxes.
 //!
-//! JPEG goes through libjpeg-turbo's decoder (the `mozjpeg` build of it, without SIMD: its
-//! integer IDCT and "fancy" chroma upsampling are OpenCV's defaults, and the SIMD paths are
-//! bit-exact to them); decoders differ by ±1 on some pixels otherwise, which moves boxes.
+//! JPEG goes through libjpeg-turbo's decoder (the `mozjpeg` build of it, with its SIMD code
+//! when `nasm` was installed at build time, else its C code; the two are bit-exact, and its
+//! integer IDCT and "fancy" chroma upsampling are OpenCV's defaults); decoders differ by ±1
+//! on some pixels otherwise, which moves boxes. Camera frames go straight to gray
+//! ([`decode_jpeg_gray`]), tested against OpenCV's own decoding of OpenCV-written files.
 //! PNG and the other formats go through the `image` crate (lossless, so identical). The
 //! EXIF orientation is applied as `imread` does unless asked not to.
 
