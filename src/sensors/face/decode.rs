@@ -97,13 +97,7 @@ pub fn decode_jpeg(bytes: &[u8]) -> Result<DynamicImage, DecodeError> {
     match run {
         Ok(Ok(img)) => Ok(img),
         Ok(Err(e)) => Err(DecodeError::Jpeg(e.to_string())),
-        Err(payload) => Err(DecodeError::Jpeg(
-            payload
-                .downcast_ref::<String>()
-                .cloned()
-                .or_else(|| payload.downcast_ref::<&str>().map(|s| s.to_string()))
-                .unwrap_or_else(|| "libjpeg failed".into()),
-        )),
+        Err(payload) => Err(libjpeg_panic(payload)),
     }
 }
 
@@ -149,13 +143,7 @@ pub fn decode_jpeg_gray(bytes: &[u8]) -> Result<GrayImage, DecodeError> {
             )
         }
         Ok(Err(e)) => Err(DecodeError::Jpeg(e.to_string())),
-        Err(payload) => Err(DecodeError::Jpeg(
-            payload
-                .downcast_ref::<String>()
-                .cloned()
-                .or_else(|| payload.downcast_ref::<&str>().map(|s| s.to_string()))
-                .unwrap_or_else(|| "libjpeg failed".into()),
-        )),
+        Err(payload) => Err(libjpeg_panic(payload)),
     }
 }
 
@@ -219,6 +207,17 @@ fn short() -> std::io::Error {
     std::io::Error::new(
         std::io::ErrorKind::UnexpectedEof,
         "fewer scanlines than the header says",
+    )
+}
+
+/// The error of a libjpeg failure, which mozjpeg raises as a panic: its message.
+fn libjpeg_panic(payload: Box<dyn std::any::Any + Send>) -> DecodeError {
+    DecodeError::Jpeg(
+        payload
+            .downcast_ref::<String>()
+            .cloned()
+            .or_else(|| payload.downcast_ref::<&str>().map(|s| s.to_string()))
+            .unwrap_or_else(|| "libjpeg failed".into()),
     )
 }
 
