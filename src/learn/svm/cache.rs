@@ -91,32 +91,57 @@ impl Cache {
 
     /// Mirrors a swap of indices `i` and `j`; columns that cover only one of them are dropped.
     pub fn swap_index(&mut self, i: usize, j: usize) {
-        if i == j {
+        self.swap_indices(&[(i, j)]);
+    }
+
+    /// Mirrors a sequence of index swaps, as [`Cache::swap_index`] on each in turn. The
+    /// columns are relinked swap by swap, their entries permuted afterwards one column at a
+    /// time (every swap in order over one column stays in that column's cache lines).
+    pub fn swap_indices(&mut self, swaps: &[(usize, usize)]) {
+        let mut lo = usize::MAX;
+        for &(i, j) in swaps {
+            if i == j {
+                continue;
+            }
+            lo = lo.min(i.min(j));
+            let (li, lj) = (self.cols[i].len(), self.cols[j].len());
+            if li > 0 {
+                self.unlink(i);
+            }
+            if lj > 0 {
+                self.unlink(j);
+            }
+            self.cols.swap(i, j);
+            if lj > 0 {
+                self.push_back(i);
+            }
+            if li > 0 {
+                self.push_back(j);
+            }
+        }
+        if lo == usize::MAX {
             return;
         }
-        let (li, lj) = (self.cols[i].len(), self.cols[j].len());
-        if li > 0 {
-            self.unlink(i);
-        }
-        if lj > 0 {
-            self.unlink(j);
-        }
-        self.cols.swap(i, j);
-        if lj > 0 {
-            self.push_back(i);
-        }
-        if li > 0 {
-            self.push_back(j);
-        }
-        let (a, b) = if i < j { (i, j) } else { (j, i) };
         let mut h = self.next[self.head];
         while h != self.head {
             let nx = self.next[h];
             let len = self.cols[h].len();
-            if len > a {
-                if len > b {
-                    self.cols[h].swap(a, b);
-                } else {
+            if len > lo {
+                let col = &mut self.cols[h];
+                let mut dropped = false;
+                for &(i, j) in swaps {
+                    let (a, b) = if i < j { (i, j) } else { (j, i) };
+                    if a == b || len <= a {
+                        continue;
+                    }
+                    if len > b {
+                        col.swap(a, b);
+                    } else {
+                        dropped = true;
+                        break;
+                    }
+                }
+                if dropped {
                     self.unlink(h);
                     self.free += len;
                     self.cols[h] = Vec::new();
@@ -157,5 +182,48 @@ mod tests {
         c.request(2, 4);
         c.swap_index(0, 1);
         assert_eq!(c.col(2).len(), 4);
+    }
+}
+
+#[cfg(test)]
+mod batch_tests {
+    use super::*;
+
+    fn state(c: &Cache) -> (Vec<Vec<f32>>, Vec<usize>, usize) {
+        let mut order = Vec::new();
+        let mut h = c.next[c.head];
+        while h != c.head {
+            order.push(h);
+            h = c.next[h];
+        }
+        (c.cols.clone(), order, c.free)
+    }
+
+    #[test]
+    fn batched_swaps_equal_swaps_one_by_one() {
+        // Columns of mixed lengths, shrinking-like swaps (low index up, high index down) and
+        // arbitrary ones: the batch ends in the same columns, LRU order and free space.
+        let l = 12;
+        let make = || {
+            let mut c = Cache::new(l, 4 * 80);
+            for (i, len) in [(0, 12), (3, 7), (5, 12), (6, 4), (8, 10), (11, 9), (2, 1)] {
+                c.request(i, len);
+                for (t, v) in c.col_mut(i).iter_mut().enumerate() {
+                    *v = (100 * i + t) as f32;
+                }
+            }
+            c
+        };
+        let swaps = [(1, 11), (2, 10), (4, 9), (6, 6), (7, 8), (0, 3), (9, 5)];
+        let mut one = make();
+        for &(i, j) in &swaps {
+            one.swap_index(i, j);
+        }
+        let mut batch = make();
+        batch.swap_indices(&swaps);
+        assert_eq!(state(&batch), state(&one));
+        // Something was both permuted and dropped.
+        assert!(one.cols.iter().any(|c| c.len() == 12 && c[1] != c[0] + 1.0));
+        assert!(one.cols.iter().filter(|c| !c.is_empty()).count() < 7);
     }
 }

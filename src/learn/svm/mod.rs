@@ -4,6 +4,7 @@
 
 pub mod cache;
 pub mod kernel;
+mod select;
 pub mod smo;
 
 use std::collections::BTreeMap;

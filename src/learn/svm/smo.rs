@@ -7,8 +7,7 @@ use super::cache::Cache;
 use super::kernel::{KernelFn, Rows};
 
 const TAU: f64 = 1e-12;
-const LOWER: u8 = 0;
-const UPPER: u8 = 1;
+use super::select::{self, LOWER, UPPER};
 const FREE: u8 = 2;
 
 /// The solved binary problem, in the caller's row order.
@@ -144,63 +143,25 @@ impl Solver {
         };
     }
 
-    #[allow(clippy::needless_range_loop)]
     fn select_working_set(&mut self) -> Option<(usize, usize)> {
-        let mut gmax = f64::NEG_INFINITY;
-        let mut gmax2 = f64::NEG_INFINITY;
-        let mut imax = usize::MAX;
-        for t in 0..self.active {
-            if self.y[t] == 1 {
-                if self.status[t] != UPPER && -self.g[t] >= gmax {
-                    gmax = -self.g[t];
-                    imax = t;
-                }
-            } else if self.status[t] != LOWER && self.g[t] >= gmax {
-                gmax = self.g[t];
-                imax = t;
-            }
-        }
-        if imax == usize::MAX {
+        let a = self.active;
+        let (i, gmax) = select::select_i(&self.y[..a], &self.g[..a], &self.status[..a])?;
+        self.fill(i, a);
+        let (j, gmax2) = select::select_j(
+            &self.y[..a],
+            &self.g[..a],
+            &self.status[..a],
+            &self.qd[..a],
+            &self.cache.col(i)[..a],
+            self.qd[i],
+            self.y[i] as f64,
+            gmax,
+            TAU,
+        );
+        if gmax + gmax2 < self.eps {
             return None;
         }
-        let i = imax;
-        self.fill(i, self.active);
-        let qi = self.cache.col(i);
-        let yi = self.y[i] as f64;
-        let mut jmin = usize::MAX;
-        let mut obj_min = f64::INFINITY;
-        for t in 0..self.active {
-            let (grad_diff, quad) = if self.y[t] == 1 {
-                if self.status[t] == LOWER {
-                    continue;
-                }
-                gmax2 = gmax2.max(self.g[t]);
-                (
-                    gmax + self.g[t],
-                    self.qd[i] + self.qd[t] - 2.0 * yi * qi[t] as f64,
-                )
-            } else {
-                if self.status[t] == UPPER {
-                    continue;
-                }
-                gmax2 = gmax2.max(-self.g[t]);
-                (
-                    gmax - self.g[t],
-                    self.qd[i] + self.qd[t] + 2.0 * yi * qi[t] as f64,
-                )
-            };
-            if grad_diff > 0.0 {
-                let obj = -(grad_diff * grad_diff) / if quad > 0.0 { quad } else { TAU };
-                if obj <= obj_min {
-                    jmin = t;
-                    obj_min = obj;
-                }
-            }
-        }
-        if gmax + gmax2 < self.eps || jmin == usize::MAX {
-            return None;
-        }
-        Some((i, jmin))
+        Some((i, j?))
     }
 
     fn step(&mut self, i: usize, j: usize) {
@@ -328,8 +289,9 @@ impl Solver {
         }
     }
 
+    /// Swaps indices `i` and `j` everywhere but in the cache (the caller mirrors the swaps
+    /// there, all of a shrinking pass at once).
     fn swap_index(&mut self, i: usize, j: usize) {
-        self.cache.swap_index(i, j);
         self.rows.swap(i, j);
         self.y.swap(i, j);
         self.g.swap(i, j);
@@ -367,6 +329,7 @@ impl Solver {
             self.reconstruct_gradient();
             self.active = self.l;
         }
+        let mut swaps = Vec::new();
         let mut t = 0;
         while t < self.active {
             if self.be_shrunk(t, gmax1, gmax2) {
@@ -374,6 +337,7 @@ impl Solver {
                 while self.active > t {
                     if !self.be_shrunk(self.active, gmax1, gmax2) {
                         self.swap_index(t, self.active);
+                        swaps.push((t, self.active));
                         break;
                     }
                     self.active -= 1;
@@ -381,6 +345,7 @@ impl Solver {
             }
             t += 1;
         }
+        self.cache.swap_indices(&swaps);
     }
 
     fn rho(&self) -> f64 {
