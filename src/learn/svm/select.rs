@@ -1,5 +1,7 @@
 //! The two scans of second-order working-set selection over the active set, written
-//! branch-free in lanes so they vectorise (AVX2 when the CPU has it, detected at run time).
+//! branch-free in four lanes (compare and select, no jumps on the data), compiled for AVX2
+//! when the CPU has it (detected at run time). The compiler keeps them scalar for now (no
+//! packed instructions in the profile); what they save is the mispredicted branches.
 //! They pick the same pair as the plain loops, ties included: the last index of the maximal
 //! violation for `i`, the last index of the minimal objective for `j`.
 
