@@ -160,11 +160,11 @@ fn a_driving_robot_records_odometry_and_tf_that_agree_with_its_laser_and_truth()
 }
 
 /// Today's tracker on the driving robot with standing people (`driving.toml`: seed 11, two
-/// sessions, six minutes, `realistic`, within 4 m, gate 0.5 m): measured MOTA 0.207, recall
-/// 0.461 (11133 objects, 6004 misses, 2777 false positives, 48 identity switches). The
-/// target of issue 15 is 0.90.
+/// sessions, six minutes, `realistic`, within 4 m, gate 0.5 m): measured MOTA 0.359, recall
+/// 0.551 (11133 objects, 4995 misses, 2107 false positives, 39 identity switches; 0.207
+/// before the simulated laser had the real scanners' noise). The target of issue 15 is 0.90.
 #[test]
-#[ignore = "target; measured MOTA 0.207 with today's tracker"]
+#[ignore = "target; measured MOTA 0.359 with today's tracker"]
 fn the_laser_tracker_follows_standing_people_from_a_driving_robot() {
     let dir = tempfile::tempdir().unwrap();
     simulate(dir.path());
@@ -175,7 +175,7 @@ fn the_laser_tracker_follows_standing_people_from_a_driving_robot() {
     );
 }
 
-/// A floor a little under today's figure (MOTA 0.207, see above), so that a regression shows.
+/// A floor a little under today's figure (MOTA 0.359, see above), so that a regression shows.
 #[test]
 fn the_laser_tracker_on_a_driving_robot_keeps_its_floor() {
     let dir = tempfile::tempdir().unwrap();
@@ -183,7 +183,7 @@ fn the_laser_tracker_on_a_driving_robot_keeps_its_floor() {
     let (mota, misses, fp, idsw, objects) = evaluate(dir.path());
     assert!(objects > 8000, "{objects} objects");
     assert!(
-        mota >= 0.15,
+        mota >= 0.30,
         "MOTA {mota:.3}: {misses} misses, {fp} false positives, {idsw} switches of {objects}"
     );
 }

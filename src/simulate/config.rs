@@ -123,7 +123,8 @@ pub struct SensorParams {
     pub laser_resolution_deg: f64,
     /// Laser range limit, metres. Default 8.0.
     pub laser_range_max_m: f64,
-    /// Laser range noise (standard deviation), metres. Default 0.01.
+    /// Laser range noise (standard deviation), metres. Default 0.003, as measured on real
+    /// 0.35° scanners (`corpus-schema/simulation.md`, *Sensors*).
     pub laser_noise_m: f64,
     /// Probability that a beam returns nothing. Default 0.01.
     pub laser_dropout: f64,
@@ -163,7 +164,7 @@ impl Default for SensorParams {
         Self {
             laser_resolution_deg: 0.5,
             laser_range_max_m: 8.0,
-            laser_noise_m: 0.01,
+            laser_noise_m: 0.003,
             laser_dropout: 0.01,
             kinect_rate_hz: 30.0,
             joint_noise_m: 0.012,

@@ -15,14 +15,19 @@ use rand_distr::{Distribution, Normal};
 use super::config::SensorParams;
 use super::world::{ray_circle, ray_segment, wrap, Circle, World, P2};
 
-/// The `realistic` laser's effects. Every number is a guess stated in
-/// `corpus-schema/simulation.md` (the phenomena: Hebert & Krotkov 1992 for mixed pixels at
-/// edges; Hokuyo UTM-30LX and URG-04LX datasheets for range noise and for lower detection
-/// on dark surfaces; the exact rates are not published for fabric at shin height).
+/// The `realistic` laser's effects, each stated with its source in
+/// `corpus-schema/simulation.md`: range noise and its correlation between neighbouring beams
+/// as measured on real scans of the kind the tracker meets (`tests/laser_noise.rs`); the rest
+/// guesses (Hebert & Krotkov 1992 for mixed pixels at edges; Hokuyo datasheets for lower
+/// detection on dark surfaces; the exact rates are not published for fabric at shin height).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Realism {
     /// Extra range noise per metre of range (standard deviation), metres per metre.
     pub noise_per_m: f64,
+    /// Correlation of the range noise of neighbouring beams (the noise is a first-order
+    /// autoregression along the scan): real scanners' errors are not independent from beam
+    /// to beam, so a surface keeps a smooth outline.
+    pub noise_beam_corr: f64,
     /// Range jump between neighbouring beams that makes an edge, metres.
     pub edge_jump_m: f64,
     /// Chance that a beam on the near side of an edge returns a mixed range.
@@ -34,7 +39,8 @@ pub struct Realism {
 
 /// The `realistic` profile's laser.
 pub const REALISTIC: Realism = Realism {
-    noise_per_m: 0.004,
+    noise_per_m: 0.0005,
+    noise_beam_corr: 0.5,
     edge_jump_m: 0.2,
     mixed_pixel: 0.5,
     dark_dropout_0: 0.05,
@@ -193,8 +199,15 @@ impl Laser {
         let truth = self.trace_owned(&circles, &mut owner);
         let std = Normal::new(0.0, 1.0).expect("valid normal");
         let n = truth.len();
+        let (rho, fresh) = (
+            re.noise_beam_corr,
+            (1.0 - re.noise_beam_corr.powi(2)).sqrt(),
+        );
+        let mut e = std.sample(rng);
         (0..n)
             .map(|i| {
+                // unit-variance noise, correlated with the previous beam's
+                e = rho * e + fresh * std.sample(rng);
                 let t = truth[i];
                 if !t.is_finite() || t > self.range_max || rng.gen_bool(self.dropout) {
                     return f32::INFINITY;
@@ -221,7 +234,7 @@ impl Laser {
                     return f32::INFINITY;
                 }
                 let sd = self.noise + re.noise_per_m * r;
-                (r + sd * std.sample(rng)).max(self.range_min) as f32
+                (r + sd * e).max(self.range_min) as f32
             })
             .collect()
     }

@@ -223,9 +223,10 @@ fn bystanders_stand_from_the_start_and_never_share_a_spot() {
     }
 }
 
-/// SHA-256 of `tiny.toml`'s recordings and people tables (clean and realistic), written
-/// before the driving robot and the bystanders existed (commit 566e319): with both off, the
-/// simulator writes the same bytes. A different platform maths library may change them; the
+/// SHA-256 of `tiny.toml`'s recordings and people tables (clean and realistic): with the
+/// driving robot and the bystanders off, the simulator writes the bytes it wrote before they
+/// existed (commit 566e319; the recordings' hashes re-taken when the laser's range noise
+/// became the measured one, the truth tables unchanged). A different platform maths library may change them; the
 /// same-seed test in `tests.rs` then still holds.
 #[cfg(all(target_arch = "x86_64", target_os = "linux"))]
 #[test]
@@ -234,12 +235,12 @@ fn an_immobile_robot_writes_the_bytes_it_wrote_before_driving_existed() {
         (
             Profile::Clean,
             "recordings/S01.mcap",
-            "c4f3bb6908ff5611837f0e11abcc99a953784f28c77be9309669e6cb72063ba6",
+            "fa6810e082d5609a4e4b5fa9ea9d346772b5a2de96a86c3115724793bbef7516",
         ),
         (
             Profile::Clean,
             "recordings/S02.mcap",
-            "a9b8b955b4747e42c15524d518a6b6cd7a4ccf70d4882a94bb7bffae582e4161",
+            "5fcb9dd49a44bf29115f955fc7c9151f10fec0361735ceb2357ac01bf642cd4b",
         ),
         (
             Profile::Clean,
@@ -254,12 +255,12 @@ fn an_immobile_robot_writes_the_bytes_it_wrote_before_driving_existed() {
         (
             Profile::Realistic,
             "recordings/S01.mcap",
-            "7ed38ef22031640014267170bfc39db7ea366ed8767754eef425eb94363c5901",
+            "c37250bc009ee1a974a7921e28da0a766171f99a4f5bdaeb25835e8a33288bc1",
         ),
         (
             Profile::Realistic,
             "recordings/S02.mcap",
-            "18b8cfce1991006514749528ac0a4b0c64075aa4799af6d72218039fd8c2ff24",
+            "a9abe177bc7a5a59802443c490c7eb416c133653297dd7f7f00b2a7a4e94e97f",
         ),
         (
             Profile::Realistic,

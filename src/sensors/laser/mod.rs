@@ -230,7 +230,8 @@ impl LaserTracker {
             .extend(self.dets.iter().map(|d| (d.leg_prob, d.fresh)));
         self.foot_tracks
             .step(time_nanos, dt, &self.world, &self.info, p);
-        self.peds.step(time_nanos, dt, &mut self.foot_tracks, p);
+        self.peds
+            .step(time_nanos, dt, &mut self.foot_tracks, p, !immobile);
         // Beams of feet that belong to pedestrians are never absorbed into the background.
         self.owned.clear();
         self.owned.resize(g.count, false);

@@ -127,6 +127,14 @@ pub struct LaserParams {
     pub walk_confirm_prob: f64,
     /// Largest distance between the feet of a standing candidate. Default 0.6 m.
     pub stand_max_m: f64,
+    /// A person who stands side-on to the laser shows one leg: the other is behind it. A
+    /// free foot track that stands, has no other free foot within `stand_max_m`, was seen
+    /// in every scan for `lone_confirm_secs` and has a leg score of at least
+    /// `lone_confirm_prob` becomes a pedestrian on that one leg (the other is paired back
+    /// when it shows). One leg is weaker evidence than two, so it must be more leg-shaped
+    /// and seen for longer. Defaults 1.0 s and 0.8.
+    pub lone_confirm_secs: f64,
+    pub lone_confirm_prob: f64,
     /// Smoothing weight of the newest main direction vector. Default 0.4.
     pub direction_smoothing: f64,
     /// A free foot this close to a pedestrian that has lost a foot is paired back to it (when
@@ -206,6 +214,8 @@ impl Default for LaserParams {
             leg_confirm_prob: 0.6,
             walk_confirm_prob: 0.5,
             stand_max_m: 0.6,
+            lone_confirm_secs: 1.0,
+            lone_confirm_prob: 0.8,
             direction_smoothing: 0.4,
             reattach_max_m: 0.5,
             ped_max_speed_mps: 2.0,
@@ -252,6 +262,7 @@ impl LaserParams {
             ("leg_score_secs", self.leg_score_secs),
             ("pair_window_secs", self.pair_window_secs),
             ("stand_max_m", self.stand_max_m),
+            ("lone_confirm_secs", self.lone_confirm_secs),
         ];
         for (name, v) in positive {
             if !(v.is_finite() && v > 0.0) {
@@ -289,6 +300,7 @@ impl LaserParams {
             ("leg_confirm_prob", self.leg_confirm_prob),
             ("walk_confirm_prob", self.walk_confirm_prob),
             ("leg_fresh_prob", self.leg_fresh_prob),
+            ("lone_confirm_prob", self.lone_confirm_prob),
             ("bg_learn_rate", self.bg_learn_rate),
             ("direction_smoothing", self.direction_smoothing),
         ] {

@@ -9,7 +9,11 @@
 //! 3. a candidate that stands (slower than `init_min_speed_mps`) becomes a pedestrian when
 //!    both its feet were seen over the whole window, their distance stayed below
 //!    `stand_max_m`, and the leg detector scores both as legs (leg score at least
-//!    `leg_confirm_prob`): people who stand are found by the shape of their legs.
+//!    `leg_confirm_prob`): people who stand are found by the shape of their legs;
+//! 4. while the robot moves (no background model), a free foot that stands alone (no other free foot within `stand_max_m`), seen in every
+//!    scan for `lone_confirm_secs` with a leg score of at least `lone_confirm_prob`, becomes a
+//!    pedestrian on that leg: someone side-on to the laser, whose far leg is hidden behind
+//!    the near one.
 //!
 //! A pedestrian that loses a foot keeps going on the other and pairs a free foot back when
 //! one appears near it; with both feet lost it coasts `ped_grace_secs`, then it is deleted.
@@ -107,8 +111,19 @@ impl PedestrianTracker {
     }
 
     /// Pairs, confirms, updates and deletes pedestrians after the feet of the scan at
-    /// `time_nanos` were associated (`dt` seconds after the previous scan).
-    pub fn step(&mut self, time_nanos: i64, dt: f64, feet: &mut FootTracker, p: &LaserParams) {
+    /// `time_nanos` were associated (`dt` seconds after the previous scan). `lone_legs`:
+    /// whether a lone standing leg may become a pedestrian (step 4 of the module doc) — only
+    /// while no background model says what is new, since with one a person side-on to the
+    /// laser was tracked as they walked in, and what stood there from the start on one
+    /// leg-shaped outline is more likely furniture.
+    pub fn step(
+        &mut self,
+        time_nanos: i64,
+        dt: f64,
+        feet: &mut FootTracker,
+        p: &LaserParams,
+        lone_legs: bool,
+    ) {
         let grace = (p.ped_grace_secs * 1e9) as i64;
         for ped in &mut self.peds {
             ped.kf.predict(dt);
@@ -117,6 +132,9 @@ impl PedestrianTracker {
         self.reattach(time_nanos, feet, p);
         self.pair(time_nanos, feet, p);
         self.confirm(time_nanos, feet, p);
+        if lone_legs {
+            self.confirm_lone(time_nanos, feet, p);
+        }
         for ped in &mut self.peds {
             let seen: Vec<[f64; 2]> = ped
                 .feet
@@ -454,6 +472,72 @@ impl PedestrianTracker {
         }
         self.candidates
             .retain(|c| !taken.contains(&c.a) && !taken.contains(&c.b));
+    }
+
+    /// Turns a free foot that stands alone, leg-shaped, seen in every scan for
+    /// `lone_confirm_secs`, into a pedestrian on one leg (a person side-on to the laser).
+    fn confirm_lone(&mut self, time_nanos: i64, feet: &FootTracker, p: &LaserParams) {
+        let owned: Vec<u64> = self
+            .peds
+            .iter()
+            .flat_map(|q| q.feet.iter().copied())
+            .collect();
+        let free: Vec<_> = feet
+            .tracks
+            .iter()
+            .filter(|f| !owned.contains(&f.id))
+            .collect();
+        let window = (p.lone_confirm_secs * 1e9) as i64;
+        let mut lone: Vec<u64> = Vec::new();
+        for f in &free {
+            let v = f.kf.vel();
+            let standing = (v[0] * v[0] + v[1] * v[1]).sqrt() < p.init_min_speed_mps;
+            let steady = f.seen_since_nanos != i64::MAX
+                && time_nanos - f.seen_since_nanos >= window - 1_000_000;
+            let alone = free
+                .iter()
+                .all(|o| o.id == f.id || dist(o.kf.pos(), f.kf.pos()) >= p.stand_max_m);
+            if standing && steady && alone && f.leg_score >= p.lone_confirm_prob {
+                lone.push(f.id);
+            }
+        }
+        for id in lone {
+            let f = feet.get(id).expect("free foot");
+            let pos = f.kf.pos();
+            // A person already there (coasting on lost feet) takes the foot back instead.
+            if self
+                .peds
+                .iter()
+                .any(|q| dist(q.kf.pos(), pos) < p.reattach_max_m)
+            {
+                continue;
+            }
+            self.next_id += 1;
+            let acc_sigma = if p.ped_model == MotionModel::ConstantAcceleration {
+                1.0
+            } else {
+                0.0
+            };
+            self.peds.push(Pedestrian {
+                id: self.next_id,
+                kf: Imm::new(
+                    p.ped_model,
+                    p.ped_process_noise,
+                    p.ped_manoeuvre_noise,
+                    p.ped_manoeuvre_rate_hz,
+                    pos,
+                    [0.0, 0.0],
+                    p.ped_meas_sigma_one_m,
+                    0.5,
+                    acc_sigma,
+                ),
+                pos,
+                feet: vec![id],
+                last_seen_nanos: time_nanos,
+                feet_seen: 0,
+            });
+            self.candidates.retain(|c| c.a != id && c.b != id);
+        }
     }
 
     /// Two pedestrians on the same spot are one: the older keeps its id and takes the feet.

@@ -30,6 +30,8 @@ pub struct FootTrack {
     pub leg_score: f64,
     /// When it was first seen.
     pub born_nanos: i64,
+    /// Since when it has been seen in every scan (the scan after its last miss).
+    pub seen_since_nanos: i64,
 }
 
 impl FootTrack {
@@ -123,6 +125,11 @@ impl FootTracker {
         }
         for t in &mut self.tracks {
             t.missed = if t.seen() { 0 } else { t.missed + 1 };
+            if !t.seen() {
+                t.seen_since_nanos = i64::MAX;
+            } else if t.seen_since_nanos == i64::MAX {
+                t.seen_since_nanos = time_nanos;
+            }
         }
         for (j, d) in dets.iter().enumerate() {
             if !used[j] && info_of(j).1 {
@@ -151,6 +158,7 @@ impl FootTracker {
                     walk_dir: None,
                     leg_score: info_of(j).0,
                     born_nanos: time_nanos,
+                    seen_since_nanos: time_nanos,
                 });
             }
         }
