@@ -152,6 +152,8 @@ fn the_simulated_laser_noise_is_the_real_scanners_noise() {
     let real_sigma = median(&mut sig);
     let mut c1: Vec<f64> = real.iter().map(|n| n.corr1).collect();
     let real_corr = median(&mut c1);
+    let mut c2: Vec<f64> = real.iter().map(|n| n.corr2).collect();
+    let real_corr2 = median(&mut c2);
 
     // Simulated: the realistic world with the robot at home, the same estimator.
     let dir = tempfile::tempdir().unwrap();
@@ -178,5 +180,10 @@ fn the_simulated_laser_noise_is_the_real_scanners_noise() {
         (s.corr1 - real_corr).abs() < 0.15,
         "simulated neighbour correlation {} against the real {real_corr}",
         s.corr1
+    );
+    assert!(
+        (s.corr2 - real_corr2).abs() < 0.2,
+        "simulated correlation two beams apart {} against the real {real_corr2}",
+        s.corr2
     );
 }
