@@ -10,6 +10,7 @@ pub mod bystanders;
 pub mod config;
 pub mod drive;
 pub mod face_sprites;
+pub mod jpeg;
 pub mod kinect;
 pub mod laser;
 pub mod motion;
@@ -32,8 +33,7 @@ mod tests_world;
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
-
-use rayon::prelude::*;
+use std::sync::Mutex;
 
 pub use config::{PlanParams, Profile, SensorParams, SimConfig, FRAME_NANOS};
 pub use plan::{CorpusPlan, SessionPlan};
@@ -63,8 +63,11 @@ pub enum SimError {
     Recording(#[from] crate::recording::RecordingError),
     #[error(transparent)]
     Table(#[from] crate::table::TableError),
-    #[error("session {session}: cannot encode an RGB frame: {detail}")]
-    Encode { session: String, detail: String },
+    #[error("session {session}: cannot encode an RGB frame: {source}")]
+    Encode {
+        session: String,
+        source: jpeg::JpegError,
+    },
 }
 
 /// What a whole simulation produced (also written as `corpus.json`).
@@ -146,15 +149,28 @@ pub fn run(
     })?;
     let done = AtomicUsize::new(0);
     progress(0, n);
-    let results: Vec<Result<SessionSummary, SimError>> = todo
-        .par_iter()
-        .map(|s| {
-            let r = session::simulate(cfg, &world, s, out);
-            progress(done.fetch_add(1, Ordering::SeqCst) + 1, n);
-            r
-        })
-        .collect();
-    let sessions: Vec<SessionSummary> = results.into_iter().collect::<Result<_, _>>()?;
+    // Longest sessions first, each worker taking the next when it is free (a long session
+    // started last would leave the other cores idle); a session's output depends on its
+    // plan alone, and the summaries keep plan order.
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by_key(|&i| std::cmp::Reverse(todo[i].n_frames));
+    let next = AtomicUsize::new(0);
+    let results = Mutex::new(Vec::with_capacity(n));
+    rayon::scope(|sc| {
+        for _ in 0..rayon::current_num_threads().min(n) {
+            sc.spawn(|_| {
+                while let Some(&i) = order.get(next.fetch_add(1, Ordering::SeqCst)) {
+                    let r = session::simulate(cfg, &world, &todo[i], out);
+                    progress(done.fetch_add(1, Ordering::SeqCst) + 1, n);
+                    results.lock().expect("no worker panicked").push((i, r));
+                }
+            });
+        }
+    });
+    let mut results = results.into_inner().expect("no worker panicked");
+    results.sort_by_key(|r| r.0);
+    let sessions: Vec<SessionSummary> =
+        results.into_iter().map(|r| r.1).collect::<Result<_, _>>()?;
     let mut people: Vec<&String> = sessions
         .iter()
         .flat_map(|s| s.participants.iter())

@@ -260,3 +260,60 @@ fn a_hand_placed_moving_lit_head_keeps_the_hand_computed_truth_box() {
         ratio(&img_shaded)
     );
 }
+
+/// Peak signal-to-noise ratio of `a` against `b`, dB.
+fn psnr(a: &[u8], b: &[u8]) -> f64 {
+    let mse = a
+        .iter()
+        .zip(b)
+        .map(|(&x, &y)| (x as f64 - y as f64).powi(2))
+        .sum::<f64>()
+        / a.len() as f64;
+    10.0 * (255.0f64.powi(2) / mse).log10()
+}
+
+#[test]
+fn a_rendered_frame_decodes_alike_from_libjpeg_turbo_and_the_previous_encoder() {
+    use crate::sensors::face::decode::decode_jpeg;
+    let cam = Camera::new(640, 480, [0.0, 0.0, 1.1]);
+    let mut rng = ChaCha8Rng::seed_from_u64(3);
+    let r = Renderer::new(cam, 0.22, &mut rng).with_oval_head(true);
+    let (a, b) = (standing([2.05, 0.3], 3.1), standing([3.2, -0.6], 2.8));
+    fn fig(body: &crate::simulate::motion::BodyState, face: usize) -> Figure<'_> {
+        Figure {
+            person: face,
+            body,
+            joints: joints(body, 1.75),
+            shirt: [200, 30, 30],
+            trousers: [20, 20, 90],
+            look: Look {
+                face,
+                gain: 1.1,
+                shade: 0.3,
+            },
+            exposure: None,
+        }
+    }
+    let (img, faces) = r.render(&[fig(&a, 1), fig(&b, 3)], &mut rng);
+    assert_eq!(faces.len(), 2);
+    let ours = crate::simulate::jpeg::encode_rgb(&img, 640, 480, 85).unwrap();
+    let mut theirs = Vec::new();
+    image::codecs::jpeg::JpegEncoder::new_with_quality(&mut theirs, 85)
+        .encode(&img, 640, 480, image::ExtendedColorType::Rgb8)
+        .unwrap();
+    let da = decode_jpeg(&ours).unwrap().to_rgb8();
+    let db = decode_jpeg(&theirs).unwrap().to_rgb8();
+    let between = psnr(da.as_raw(), db.as_raw());
+    let (to_src_a, to_src_b) = (psnr(da.as_raw(), &img), psnr(db.as_raw(), &img));
+    eprintln!(
+        "PSNR between the decoded frames {between:.2} dB; against the rendered frame: \
+         libjpeg-turbo {to_src_a:.2} dB, previous encoder {to_src_b:.2} dB; sizes {} and {} bytes",
+        ours.len(),
+        theirs.len()
+    );
+    assert!(between >= 40.0, "{between:.2} dB");
+    assert!(
+        to_src_a >= to_src_b - 0.5,
+        "{to_src_a:.2} vs {to_src_b:.2} dB"
+    );
+}

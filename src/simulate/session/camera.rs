@@ -9,6 +9,7 @@ use super::{Ctx, Msg, Outbox};
 use crate::recording::msgs::{joint, CompressedImage, Header, Image};
 use crate::simulate::config::Profile;
 use crate::simulate::face_sprites::Lighting;
+use crate::simulate::jpeg;
 use crate::simulate::motion::{joints, BodyState, HEAD};
 use crate::simulate::plan::SEC;
 use crate::simulate::rgb::{Camera, Face, Figure, Renderer};
@@ -140,12 +141,10 @@ fn encode(ctx: &Ctx, cam: &Camera, header: Header, data: Vec<u8>) -> Result<Msg,
             data,
         }));
     }
-    let mut buf = Vec::new();
-    image::codecs::jpeg::JpegEncoder::new_with_quality(&mut buf, sp.jpeg_quality)
-        .encode(&data, wd, ht, image::ExtendedColorType::Rgb8)
-        .map_err(|e| SimError::Encode {
+    let buf =
+        jpeg::encode_rgb(&data, wd, ht, sp.jpeg_quality).map_err(|source| SimError::Encode {
             session: ctx.plan.id.clone(),
-            detail: e.to_string(),
+            source,
         })?;
     Ok(Msg::Jpeg(CompressedImage {
         header,
