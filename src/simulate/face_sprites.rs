@@ -182,14 +182,21 @@ pub fn motion_blur(src: &[f32], w: usize, h: usize, ch: usize, d: (f64, f64)) ->
     }
     let n = len.ceil() as usize + 1;
     let mut out = vec![0.0f32; src.len()];
-    let at = |x: i64, y: i64, c: usize| -> f32 {
-        if x < 0 || y < 0 || x >= w as i64 || y >= h as i64 {
-            0.0
-        } else {
-            src[(y as usize * w + x as usize) * ch + c]
-        }
-    };
+    if w == 0 || h == 0 {
+        return out;
+    }
+    // The source inside a border of zeros wider than any shift (at most |d| / 2, plus the
+    // interpolation's next pixel): every sample reads the padded copy, where outside the
+    // image reads 0, the same values as testing each sample's bounds.
+    let m = (len / 2.0).ceil() as usize + 2;
+    let (pw, ph) = (w + 2 * m, h + 2 * m);
+    let mut pad = vec![0.0f32; pw * ph * ch];
+    for (y, row) in src.chunks_exact(w * ch).enumerate() {
+        let o = ((y + m) * pw + m) * ch;
+        pad[o..o + w * ch].copy_from_slice(row);
+    }
     let wk = 1.0 / n as f32;
+    let span = w * ch;
     for k in 0..n {
         // the midpoints of n equal slices of the segment
         let t = (k as f64 + 0.5) / n as f64 - 0.5;
@@ -197,15 +204,17 @@ pub fn motion_blur(src: &[f32], w: usize, h: usize, ch: usize, d: (f64, f64)) ->
         let (sx, sy) = (-t * d.0, -t * d.1);
         let (ix, iy) = (sx.floor() as i64, sy.floor() as i64);
         let (fx, fy) = ((sx - ix as f64) as f32, (sy - iy as f64) as f32);
-        for y in 0..h as i64 {
-            for x in 0..w as i64 {
-                let o = (y as usize * w + x as usize) * ch;
-                let (qx, qy) = (x + ix, y + iy);
-                for c in 0..ch {
-                    let v = (at(qx, qy, c) * (1.0 - fx) + at(qx + 1, qy, c) * fx) * (1.0 - fy)
-                        + (at(qx, qy + 1, c) * (1.0 - fx) + at(qx + 1, qy + 1, c) * fx) * fy;
-                    out[o + c] += wk * v;
-                }
+        let (gx, gy) = (1.0 - fx, 1.0 - fy);
+        // column of the first sample of a row in the padded copy
+        let c0 = (m as i64 + ix) as usize * ch;
+        for (y, o) in out.chunks_exact_mut(span).enumerate() {
+            let r0 = (y as i64 + iy + m as i64) as usize * pw * ch + c0;
+            let r1 = r0 + pw * ch;
+            let (a, b) = (&pad[r0..r0 + span], &pad[r0 + ch..r0 + ch + span]);
+            let (c, e) = (&pad[r1..r1 + span], &pad[r1 + ch..r1 + ch + span]);
+            for q in 0..span {
+                let v = (a[q] * gx + b[q] * fx) * gy + (c[q] * gx + e[q] * fx) * fy;
+                o[q] += wk * v;
             }
         }
     }
@@ -299,6 +308,7 @@ impl HeadLayer {
         let (sw, sh) = (s.width() as f64, s.height() as f64);
         let (x0, y0) = (cx - side / 2.0, cy - side / 2.0);
         let (xs, ys) = self.span(x0, x0 + side, y0, y0 + side);
+        let (raw, sw_px) = (s.as_raw(), s.width() as usize);
         for j in ys {
             for i in xs.clone() {
                 let (x, y) = ((i + self.x0) as f64 + 0.5, (j + self.y0) as f64 + 0.5);
@@ -320,7 +330,7 @@ impl HeadLayer {
                 let (u1, v1) = ((ui + 1).min(s.width() - 1), (vi + 1).min(s.height() - 1));
                 let (fu, fv) = (u - ui as f64, v - vi as f64);
                 let col = [0, 1, 2].map(|ch| {
-                    let p = |a: u32, b: u32| s.get_pixel(a, b)[ch] as f64;
+                    let p = |a: u32, b: u32| raw[(b as usize * sw_px + a as usize) * 3 + ch] as f64;
                     (p(ui, vi) * (1.0 - fu) + p(u1, vi) * fu) * (1.0 - fv)
                         + (p(ui, v1) * (1.0 - fu) + p(u1, v1) * fu) * fv
                 });
@@ -332,12 +342,16 @@ impl HeadLayer {
     /// Lights the layer with `look`: its light factor across the head, `s` = -1 at
     /// `cx - half` to 1 at `cx + half`.
     pub fn light(&mut self, look: &Look, cx: f64, half: f64) {
-        for j in 0..self.h {
-            for i in 0..self.w {
+        // the factor depends on the column only
+        let ks: Vec<f32> = (0..self.w)
+            .map(|i| {
                 let x = (i as i64 + self.x0) as f64 + 0.5;
-                let k = look.light((x - cx) / half.max(1e-9)) as f32;
-                let p = &mut self.px[(j * self.w + i) * 4..(j * self.w + i) * 4 + 3];
-                p.iter_mut().for_each(|v| *v *= k);
+                look.light((x - cx) / half.max(1e-9)) as f32
+            })
+            .collect();
+        for row in self.px.chunks_exact_mut(self.w * 4) {
+            for (p, &k) in row.chunks_exact_mut(4).zip(&ks) {
+                p[..3].iter_mut().for_each(|v| *v *= k);
             }
         }
     }

@@ -267,15 +267,20 @@ impl Renderer {
             (y0.min(y1).floor() as i64).max(0),
             (y0.max(y1).ceil() as i64).min(h),
         );
-        for y in ya..yb {
-            for x in xa..xb {
+        if xa >= xb {
+            return;
+        }
+        // the colour depends on the column only
+        let row: Vec<u8> = (xa..xb)
+            .flat_map(|x| {
                 let k = shade * (0.85 + 0.15 * ((x - xa) as f64 / (xb - xa).max(1) as f64));
-                let i = ((y * w + x) * 3) as usize;
-                for ch in 0..3 {
-                    img[i + ch] = (col[ch] as f64 * k).clamp(0.0, 255.0) as u8;
-                }
-                own.0[(y * w + x) as usize] = own.1;
-            }
+                col.map(|c| (c as f64 * k).clamp(0.0, 255.0) as u8)
+            })
+            .collect();
+        for y in ya..yb {
+            let i = (y * w + xa) as usize;
+            img[i * 3..(i + row.len() / 3) * 3].copy_from_slice(&row);
+            own.0[i..i + row.len() / 3].fill(own.1);
         }
     }
 
@@ -458,14 +463,21 @@ impl Renderer {
 
     /// Adds [`SENSOR_NOISE_SD`] noise to every value, rounded and clamped to 8 bits.
     fn add_noise(&self, img: &mut [u8], rng: &mut ChaCha8Rng) {
-        let table = noise_table();
-        for chunk in img.chunks_mut(4) {
-            let mut bits = rng.gen::<u64>();
+        let table: &[i8; 1 << 16] = noise_table().try_into().expect("65536 samples");
+        let add = |chunk: &mut [u8], mut bits: u64| {
             for v in chunk {
                 let n = table[(bits & 0xffff) as usize] as i16;
                 *v = (*v as i16 + n).clamp(0, 255) as u8;
                 bits >>= 16;
             }
+        };
+        let mut chunks = img.chunks_exact_mut(4);
+        for chunk in &mut chunks {
+            add(chunk, rng.gen::<u64>());
+        }
+        let rest = chunks.into_remainder();
+        if !rest.is_empty() {
+            add(rest, rng.gen::<u64>());
         }
     }
 }
