@@ -69,7 +69,6 @@ pub fn encode_rgb(px: &[u8], width: u32, height: u32, quality: u8) -> Result<Vec
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sensors::face::decode::decode_jpeg;
 
     /// A picture with gradients, edges, saturated patches and noise, like a camera frame.
     fn picture(w: u32, h: u32) -> Vec<u8> {
@@ -111,8 +110,8 @@ mod tests {
         image::codecs::jpeg::JpegEncoder::new_with_quality(&mut theirs, 85)
             .encode(&px, w, h, image::ExtendedColorType::Rgb8)
             .unwrap();
-        let a = decode_jpeg(&ours).unwrap().to_rgb8();
-        let b = decode_jpeg(&theirs).unwrap().to_rgb8();
+        let a = image::load_from_memory(&ours).unwrap().to_rgb8();
+        let b = image::load_from_memory(&theirs).unwrap().to_rgb8();
         assert_eq!((a.width(), a.height()), (w, h));
         // the same frame to within JPEG's own rounding of each other
         let between = psnr(a.as_raw(), b.as_raw());

@@ -274,7 +274,6 @@ fn psnr(a: &[u8], b: &[u8]) -> f64 {
 
 #[test]
 fn a_rendered_frame_decodes_alike_from_libjpeg_turbo_and_the_previous_encoder() {
-    use crate::sensors::face::decode::decode_jpeg;
     let cam = Camera::new(640, 480, [0.0, 0.0, 1.1]);
     let mut rng = ChaCha8Rng::seed_from_u64(3);
     let r = Renderer::new(cam, 0.22, &mut rng).with_oval_head(true);
@@ -301,8 +300,8 @@ fn a_rendered_frame_decodes_alike_from_libjpeg_turbo_and_the_previous_encoder() 
     image::codecs::jpeg::JpegEncoder::new_with_quality(&mut theirs, 85)
         .encode(&img, 640, 480, image::ExtendedColorType::Rgb8)
         .unwrap();
-    let da = decode_jpeg(&ours).unwrap().to_rgb8();
-    let db = decode_jpeg(&theirs).unwrap().to_rgb8();
+    let da = image::load_from_memory(&ours).unwrap().to_rgb8();
+    let db = image::load_from_memory(&theirs).unwrap().to_rgb8();
     let between = psnr(da.as_raw(), db.as_raw());
     let (to_src_a, to_src_b) = (psnr(da.as_raw(), &img), psnr(db.as_raw(), &img));
     eprintln!(
