@@ -27,6 +27,7 @@ pub mod frames;
 pub mod fsio;
 pub mod labels;
 pub mod learn;
+pub mod libjpeg;
 pub mod recording;
 pub mod report;
 pub mod reproduce;

@@ -56,13 +56,7 @@ pub fn encode_rgb(px: &[u8], width: u32, height: u32, quality: u8) -> Result<Vec
     match run {
         Ok(Ok(bytes)) => Ok(bytes),
         Ok(Err(e)) => Err(JpegError::Libjpeg(e.to_string())),
-        Err(payload) => Err(JpegError::Libjpeg(
-            payload
-                .downcast_ref::<String>()
-                .cloned()
-                .or_else(|| payload.downcast_ref::<&str>().map(|s| s.to_string()))
-                .unwrap_or_else(|| "libjpeg failed".into()),
-        )),
+        Err(payload) => Err(JpegError::Libjpeg(crate::libjpeg::panic_message(payload))),
     }
 }
 

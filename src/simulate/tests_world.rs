@@ -11,7 +11,7 @@ use super::world::{wrap, World};
 
 /// The crate items the simulator may use, by module: the recording writer and message types
 /// (the format it writes), the table writer, the atomic file helper, the frame period and
-/// class names, and the parameter error. Anything else (an extractor, the labeling, a
+/// class names, the parameter error, and libjpeg's error message. Anything else (an extractor, the labeling, a
 /// reader) is refused.
 const ALLOWED: &[(&str, &[&str])] = &[
     (
@@ -31,6 +31,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
     ("fsio", &["write_bytes_atomic"]),
     ("catalogue", &["FRAME_PERIOD_NANOS", "Label"]),
     ("config", &["ConfigError", "ParamError", "parse", "read"]),
+    ("libjpeg", &["panic_message"]),
 ];
 
 /// Text that would mean reading a recording, a feature table or an extractor's output.

@@ -212,13 +212,7 @@ fn short() -> std::io::Error {
 
 /// The error of a libjpeg failure, which mozjpeg raises as a panic: its message.
 fn libjpeg_panic(payload: Box<dyn std::any::Any + Send>) -> DecodeError {
-    DecodeError::Jpeg(
-        payload
-            .downcast_ref::<String>()
-            .cloned()
-            .or_else(|| payload.downcast_ref::<&str>().map(|s| s.to_string()))
-            .unwrap_or_else(|| "libjpeg failed".into()),
-    )
+    DecodeError::Jpeg(crate::libjpeg::panic_message(payload))
 }
 
 #[cfg(test)]

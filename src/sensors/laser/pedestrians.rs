@@ -443,30 +443,7 @@ impl PedestrianTracker {
             let mid = [(pa[0] + pb[0]) / 2.0, (pa[1] + pb[1]) / 2.0];
             let c = &self.candidates[k];
             let vel = slope(&c.mids).unwrap_or([0.5 * c.dir[0], 0.5 * c.dir[1]]);
-            self.next_id += 1;
-            let acc_sigma = if p.ped_model == MotionModel::ConstantAcceleration {
-                1.0
-            } else {
-                0.0
-            };
-            self.peds.push(Pedestrian {
-                id: self.next_id,
-                kf: Imm::new(
-                    p.ped_model,
-                    p.ped_process_noise,
-                    p.ped_manoeuvre_noise,
-                    p.ped_manoeuvre_rate_hz,
-                    mid,
-                    vel,
-                    p.ped_meas_sigma_two_m,
-                    0.5,
-                    acc_sigma,
-                ),
-                pos: mid,
-                feet: vec![a, b],
-                last_seen_nanos: time_nanos,
-                feet_seen: 0,
-            });
+            self.start(mid, vel, vec![a, b], time_nanos, p);
             taken.push(a);
             taken.push(b);
         }
@@ -512,32 +489,50 @@ impl PedestrianTracker {
             {
                 continue;
             }
-            self.next_id += 1;
-            let acc_sigma = if p.ped_model == MotionModel::ConstantAcceleration {
-                1.0
-            } else {
-                0.0
-            };
-            self.peds.push(Pedestrian {
-                id: self.next_id,
-                kf: Imm::new(
-                    p.ped_model,
-                    p.ped_process_noise,
-                    p.ped_manoeuvre_noise,
-                    p.ped_manoeuvre_rate_hz,
-                    pos,
-                    [0.0, 0.0],
-                    p.ped_meas_sigma_one_m,
-                    0.5,
-                    acc_sigma,
-                ),
-                pos,
-                feet: vec![id],
-                last_seen_nanos: time_nanos,
-                feet_seen: 0,
-            });
+            self.start(pos, [0.0, 0.0], vec![id], time_nanos, p);
             self.candidates.retain(|c| c.a != id && c.b != id);
         }
+    }
+
+    /// A new pedestrian at `pos` moving at `vel`, on `feet` (two, or one: its position is then
+    /// known less well).
+    fn start(
+        &mut self,
+        pos: [f64; 2],
+        vel: [f64; 2],
+        feet: Vec<u64>,
+        time_nanos: i64,
+        p: &LaserParams,
+    ) {
+        self.next_id += 1;
+        let acc_sigma = if p.ped_model == MotionModel::ConstantAcceleration {
+            1.0
+        } else {
+            0.0
+        };
+        let sigma = if feet.len() >= 2 {
+            p.ped_meas_sigma_two_m
+        } else {
+            p.ped_meas_sigma_one_m
+        };
+        self.peds.push(Pedestrian {
+            id: self.next_id,
+            kf: Imm::new(
+                p.ped_model,
+                p.ped_process_noise,
+                p.ped_manoeuvre_noise,
+                p.ped_manoeuvre_rate_hz,
+                pos,
+                vel,
+                sigma,
+                0.5,
+                acc_sigma,
+            ),
+            pos,
+            feet,
+            last_seen_nanos: time_nanos,
+            feet_seen: 0,
+        });
     }
 
     /// Two pedestrians on the same spot are one: the older keeps its id and takes the feet.
