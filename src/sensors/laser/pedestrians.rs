@@ -25,7 +25,7 @@ use std::collections::VecDeque;
 
 use super::imm::Imm;
 use super::params::{LaserParams, MotionModel};
-use super::tracker::FootTracker;
+use super::tracker::{FootTrack, FootTracker};
 
 /// One tracked pedestrian.
 #[derive(Debug, Clone)]
@@ -272,18 +272,22 @@ impl PedestrianTracker {
             .retain(|c| !taken.contains(&c.a) && !taken.contains(&c.b));
     }
 
-    /// Updates the candidate pairs of free feet.
-    fn pair(&mut self, time_nanos: i64, feet: &FootTracker, p: &LaserParams) {
+    /// The foot tracks no pedestrian owns.
+    fn free_feet<'f>(&self, feet: &'f FootTracker) -> Vec<&'f FootTrack> {
         let owned: Vec<u64> = self
             .peds
             .iter()
             .flat_map(|q| q.feet.iter().copied())
             .collect();
-        let free: Vec<_> = feet
-            .tracks
+        feet.tracks
             .iter()
             .filter(|f| !owned.contains(&f.id))
-            .collect();
+            .collect()
+    }
+
+    /// Updates the candidate pairs of free feet.
+    fn pair(&mut self, time_nanos: i64, feet: &FootTracker, p: &LaserParams) {
+        let free = self.free_feet(feet);
         for c in &mut self.candidates {
             c.updated = false;
         }
@@ -454,16 +458,7 @@ impl PedestrianTracker {
     /// Turns a free foot that stands alone, leg-shaped, seen in every scan for
     /// `lone_confirm_secs`, into a pedestrian on one leg (a person side-on to the laser).
     fn confirm_lone(&mut self, time_nanos: i64, feet: &FootTracker, p: &LaserParams) {
-        let owned: Vec<u64> = self
-            .peds
-            .iter()
-            .flat_map(|q| q.feet.iter().copied())
-            .collect();
-        let free: Vec<_> = feet
-            .tracks
-            .iter()
-            .filter(|f| !owned.contains(&f.id))
-            .collect();
+        let free = self.free_feet(feet);
         let window = (p.lone_confirm_secs * 1e9) as i64;
         let mut lone: Vec<u64> = Vec::new();
         for f in &free {
