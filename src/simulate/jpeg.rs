@@ -61,7 +61,7 @@ pub fn encode_rgb(px: &[u8], width: u32, height: u32, quality: u8) -> Result<Vec
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
     /// A picture with gradients, edges, saturated patches and noise, like a camera frame.
@@ -85,7 +85,8 @@ mod tests {
         px
     }
 
-    fn psnr(a: &[u8], b: &[u8]) -> f64 {
+    /// Peak signal-to-noise ratio of `a` against `b`, dB.
+    pub(crate) fn psnr(a: &[u8], b: &[u8]) -> f64 {
         let mse = a
             .iter()
             .zip(b)

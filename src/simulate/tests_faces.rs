@@ -261,16 +261,7 @@ fn a_hand_placed_moving_lit_head_keeps_the_hand_computed_truth_box() {
     );
 }
 
-/// Peak signal-to-noise ratio of `a` against `b`, dB.
-fn psnr(a: &[u8], b: &[u8]) -> f64 {
-    let mse = a
-        .iter()
-        .zip(b)
-        .map(|(&x, &y)| (x as f64 - y as f64).powi(2))
-        .sum::<f64>()
-        / a.len() as f64;
-    10.0 * (255.0f64.powi(2) / mse).log10()
-}
+use super::jpeg::tests::psnr;
 
 #[test]
 fn a_rendered_frame_decodes_alike_from_libjpeg_turbo_and_the_previous_encoder() {
