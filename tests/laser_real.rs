@@ -81,6 +81,32 @@ fn train_legs_writes_a_model_that_generalises() {
 }
 
 #[test]
+fn legs_seen_beyond_the_labelled_5_m_are_found_only_by_a_detector_trained_on_copies() {
+    // The labelled legs lie within 5 m; the held-out legs moved to 5-8 m and re-sampled at the
+    // scanner's resolution. Measured: the shipped detector's recall there 0.000 (it learned
+    // that nothing beyond 5 m is a leg); trained on the copies too 0.721, at precision 0.083.
+    use engage::sensors::laser::forest::ForestParams;
+    use engage::sensors::laser::train::train;
+    let Some(d) = data() else { return };
+    let (samples, ref_inc, held) = read_samples(&d.join("leg_tracker/training")).unwrap();
+    let fp = ForestParams {
+        neg_per_pos: 1,
+        ..ForestParams::default()
+    };
+    let (shipped_like, plain) = train(&samples, ref_inc, &held, &fp, false);
+    assert_eq!(
+        shipped_like.trees,
+        leg_forest().trees,
+        "the shipped detector is the default training's"
+    );
+    assert!(plain.far_recall < 0.05, "{plain:?}");
+    assert!((plain.precision - 0.1224).abs() < 1e-4 && (plain.recall - 0.8820).abs() < 1e-4);
+    let (_, copies) = train(&samples, ref_inc, &held, &fp, true);
+    assert!(copies.far_recall > 0.6, "{copies:?}");
+    assert!(copies.recall > 0.85, "{copies:?}");
+}
+
+#[test]
 fn the_person_following_benchmark_is_tracked() {
     // Measured: recall 0.986, median error 0.066 m, MOTA 0.828.
     let Some(s) = benchmark_scores() else { return };

@@ -242,8 +242,9 @@ pub struct TrainLegsArgs {
     /// Deepest tree level.
     #[arg(long, default_value_t = 10)]
     pub depth: usize,
-    /// Negatives per positive in each tree's bootstrap (0: all of them).
-    #[arg(long, default_value_t = 0)]
+    /// Negatives per positive in each tree's bootstrap (0: all of them, the classes' natural
+    /// proportion of about 25 non-legs per leg, which gives a detector that finds few legs).
+    #[arg(long, default_value_t = 1)]
     pub neg_per_pos: usize,
     /// Smallest leaf.
     #[arg(long, default_value_t = 3)]
@@ -251,6 +252,13 @@ pub struct TrainLegsArgs {
     /// Random seed (bootstrap samples and features tried per split).
     #[arg(long, default_value_t = 7)]
     pub seed: u64,
+    /// Copies of every cluster seen farther away, up to 8 m: those of the held-out clusters
+    /// beyond 5 m are scored apart (0: none).
+    #[arg(long, default_value_t = engage::sensors::laser::train::FARTHER_COPIES)]
+    pub farther_copies: usize,
+    /// Train on the copies too (a detector for legs beyond 5 m, with more false alarms there).
+    #[arg(long)]
+    pub train_on_copies: bool,
 }
 
 /// `engage train-legs`: trains the leg detector, prints the held-out precision and recall,
@@ -259,7 +267,7 @@ pub fn run_train_legs(ctx: &Context, args: TrainLegsArgs) -> anyhow::Result<Outc
     use engage::sensors::laser::forest::ForestParams;
     use engage::sensors::laser::train::{read_samples_counted, train};
     let pb = ctx.progress(2, "train-legs");
-    let (samples, ref_inc, held, labelled) = read_samples_counted(&args.data)
+    let (samples, ref_inc, held, labelled) = read_samples_counted(&args.data, args.farther_copies)
         .with_context(|| format!("reading {}", args.data.display()))?;
     pb.inc(1);
     pb.suspend(|| {
@@ -276,19 +284,21 @@ pub fn run_train_legs(ctx: &Context, args: TrainLegsArgs) -> anyhow::Result<Outc
         seed: args.seed,
         ..ForestParams::default()
     };
-    let (forest, report) = train(&samples, ref_inc, &held, &fp);
+    let (forest, report) = train(&samples, ref_inc, &held, &fp, args.train_on_copies);
     pb.finish_and_clear();
     engage::fsio::write_bytes_atomic(&args.out, serde_json::to_string(&forest)?.as_bytes())
         .with_context(|| format!("writing {}", args.out.display()))?;
     println!(
-        "leg detector: trained on {} legs, {} non-legs; held out {} ({} legs) and {} non-legs: precision {:.4}, recall {:.4}",
+        "leg detector: trained on {} legs, {} non-legs; held out {} ({} legs) and {} non-legs: precision {:.4}, recall {:.4}; held-out clusters and their copies beyond 5 m: precision {:.4}, recall {:.4}",
         report.train_positives,
         report.train_negatives,
         report.heldout_bag,
         report.heldout_positives,
         report.heldout_negatives,
         report.precision,
-        report.recall
+        report.recall,
+        report.far_precision,
+        report.far_recall
     );
     Ok(Outcome::Ok)
 }

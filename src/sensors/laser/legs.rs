@@ -33,6 +33,9 @@ pub const FEATURE_NAMES: [&str; N_FEATURES] = [
     "range_m",
 ];
 
+/// Index of `range_m` in [`FEATURE_NAMES`].
+pub const RANGE_FEATURE: usize = 11;
+
 /// One cluster of a scan: beams `first..=last`, its returns `pts` (laser frame).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Span {

@@ -14,6 +14,7 @@
 
 pub mod assign;
 pub mod background;
+pub mod farther;
 pub mod feet;
 pub mod forest;
 pub mod imm;
@@ -263,7 +264,7 @@ impl LaserTracker {
             None => self.still = Some((*base_to_odom, start)),
         }
         let since = self.still.map_or(time_nanos, |s| s.1);
-        (time_nanos - since) as f64 / 1e9 >= self.params.still_secs
+        self.params.background && (time_nanos - since) as f64 / 1e9 >= self.params.still_secs
     }
 
     fn sample(&self, time_nanos: i64, base_to_odom: &Affine2) -> Sample {

@@ -20,6 +20,10 @@ pub enum MotionModel {
 #[serde(default, deny_unknown_fields)]
 pub struct LaserParams {
     // --- background (per beam) ---
+    /// Use the background model while the robot stands still (`still_secs`). Turn it off for
+    /// a robot that moves without publishing odometry: engage would take it for standing.
+    /// Default true.
+    pub background: bool,
     /// Fixed part of the foreground margin: a return is foreground when it is closer than the
     /// beam's background by more than `bg_margin_m + bg_margin_ratio * background`.
     /// Default 0.10 m.
@@ -178,6 +182,7 @@ pub struct LaserParams {
 impl Default for LaserParams {
     fn default() -> Self {
         Self {
+            background: true,
             bg_margin_m: 0.10,
             bg_margin_ratio: 0.03,
             bg_learn_rate: 0.05,

@@ -493,3 +493,20 @@ fn a_recording_with_its_odometry_and_mount_only_on_tf_is_tracked_in_the_world() 
     let odom = super::pose::odometry_from_tf(&rec.static_transforms().unwrap());
     assert_eq!(odom.len(), 130);
 }
+
+#[test]
+fn without_odometry_the_robot_stands_unless_the_background_is_turned_off() {
+    // A robot that moves without publishing odometry looks immobile; `background = false`
+    // keeps the background model out of feet detection.
+    for (background, want) in [(true, true), (false, false)] {
+        let params = LaserParams {
+            background,
+            ..LaserParams::default()
+        };
+        let mut t = LaserTracker::new(params, None).unwrap();
+        let still = (0..40)
+            .map(|k| t.immobile(k * 80_000_000, &Affine2::IDENTITY))
+            .last();
+        assert_eq!(still, Some(want), "background = {background}");
+    }
+}

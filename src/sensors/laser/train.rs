@@ -10,11 +10,23 @@
 //! Hold-out: one positive bag (the last by name) and the last [`HOLDOUT_FRACTION`] of every
 //! negative topic's scans are never trained on; precision and recall at probability 0.5 are
 //! measured on them.
+//!
+//! Every cluster is also seen [`FARTHER_COPIES`] times farther away (between its own range
+//! and [`FARTHEST_M`], [`super::farther`]): the labelled legs all lie within 5 m
+//! ([`FAR_FROM_M`]), the people a tracker follows do not. The copies of held-out clusters
+//! beyond 5 m are scored apart, so `train-legs` reports what the detector does at 5–8 m;
+//! training on the copies too is an option (`--train-on-copies`), not the shipped detector's
+//! (on the real benchmark it costs more false tracks than it finds people, see
+//! `corpus-schema/laser.md`).
 
 use std::path::{Path, PathBuf};
 
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+use super::farther::seen_at;
 use super::forest::{Forest, ForestParams};
-use super::legs::{centroid, features, Clusterer, FEATURE_NAMES};
+use super::legs::{centroid, features, Clusterer, FEATURE_NAMES, RANGE_FEATURE};
 use super::params::LaserParams;
 use crate::recording::msgs::LaserScan;
 use crate::recording::{Recording, RecordingError, Topics};
@@ -25,6 +37,15 @@ pub const LABEL_MATCH_M: f64 = 0.05;
 pub const HOLDOUT_FRACTION: f64 = 0.3;
 /// Fewest returns of a training cluster.
 pub const MIN_POINTS: usize = 3;
+/// Copies of every cluster seen from farther away, by default.
+pub const FARTHER_COPIES: usize = 2;
+/// The farthest a copy is moved to: the tracker's default `max_range_m`.
+pub const FARTHEST_M: f64 = 8.0;
+/// Seed of the copies' ranges, beam phases and noise.
+pub const FARTHER_SEED: u64 = 11;
+/// The labelling box of the positive bags ends at 5 m: no labelled leg lies beyond, and the
+/// held-out clusters' copies beyond it are scored apart.
+pub const FAR_FROM_M: f64 = 5.0;
 
 /// Why training could not run.
 #[derive(Debug, thiserror::Error)]
@@ -41,6 +62,8 @@ pub struct Sample {
     pub x: Vec<f64>,
     pub leg: bool,
     pub held_out: bool,
+    /// A copy of a real cluster moved farther away (`None`: the real cluster), at this range.
+    pub moved_to_m: Option<f64>,
 }
 
 /// Held-out and training scores of a trained detector.
@@ -53,6 +76,10 @@ pub struct TrainReport {
     pub heldout_bag: String,
     pub precision: f64,
     pub recall: f64,
+    /// Precision and recall on the held-out clusters' farther copies beyond 5 m (the range
+    /// of no labelled leg).
+    pub far_precision: f64,
+    pub far_recall: f64,
 }
 
 /// Decodes a ROS 1 `geometry_msgs/PoseArray`: the (x, y) of its poses.
@@ -84,37 +111,70 @@ fn scans(rec: &Recording, topic: &str) -> Result<Vec<LaserScan>, TrainError> {
         .collect())
 }
 
-/// The clusters (≥ [`MIN_POINTS`] returns) of a scan: centroid and features.
+/// The clusters (≥ [`MIN_POINTS`] returns) of a scan: centroid and returns.
 pub fn scan_clusters(
     c: &mut Clusterer,
     scan: &LaserScan,
     p: &LaserParams,
-    ref_inc: f64,
-) -> Vec<([f64; 2], Vec<f64>)> {
+) -> Vec<([f64; 2], Vec<[f64; 2]>)> {
     c.cluster(scan, None, p);
     c.spans
         .iter()
         .filter(|s| s.end - s.start >= MIN_POINTS)
         .map(|s| {
             let pts = c.points(s);
-            (
-                centroid(pts),
-                features(pts, scan.angle_increment as f64, ref_inc).to_vec(),
-            )
+            (centroid(pts), pts.to_vec())
         })
         .collect()
+}
+
+/// Pushes the sample of cluster `pts` and its `copies` farther copies.
+fn push_with_copies(
+    out: &mut Vec<Sample>,
+    pts: &[[f64; 2]],
+    inc: f64,
+    ref_inc: f64,
+    (leg, held_out): (bool, bool),
+    copies: usize,
+    rng: &mut ChaCha8Rng,
+) {
+    out.push(Sample {
+        x: features(pts, inc, ref_inc).to_vec(),
+        leg,
+        held_out,
+        moved_to_m: None,
+    });
+    let c = centroid(pts);
+    let r = c[0].hypot(c[1]);
+    if r >= FARTHEST_M {
+        return;
+    }
+    for _ in 0..copies {
+        let to = rng.gen_range(r..FARTHEST_M);
+        let far = seen_at(pts, to, inc, rng);
+        if far.len() >= MIN_POINTS {
+            out.push(Sample {
+                x: features(&far, inc, ref_inc).to_vec(),
+                leg,
+                held_out,
+                moved_to_m: Some(to),
+            });
+        }
+    }
 }
 
 /// Reads the labelled clusters of a training directory; `ref_inc` is the resolution of the
 /// positive scans (the reference of the point count feature). Also returns the held-out bag
 /// and how many labelled positions a cluster matched, of how many.
 pub fn read_samples(dir: &Path) -> Result<(Vec<Sample>, f64, String), TrainError> {
-    read_samples_counted(dir).map(|(s, r, h, _)| (s, r, h))
+    read_samples_counted(dir, FARTHER_COPIES).map(|(s, r, h, _)| (s, r, h))
 }
 
-/// [`read_samples`], with the labelled positions matched by a cluster and their number.
+/// [`read_samples`] with `copies` farther copies of each cluster, and the labelled positions
+/// matched by a cluster and their number.
 pub fn read_samples_counted(
     dir: &Path,
+    copies: usize,
 ) -> Result<(Vec<Sample>, f64, String, (usize, usize)), TrainError> {
     let mut names: Vec<String> = std::fs::read_dir(dir)
         .map_err(|e| TrainError::Data {
@@ -139,6 +199,7 @@ pub fn read_samples_counted(
     let mut out = Vec::new();
     let mut ref_inc = None;
     let mut labelled = (0usize, 0usize);
+    let mut rng = ChaCha8Rng::seed_from_u64(FARTHER_SEED);
     for name in &positives {
         let path = dir.join(name);
         let topics = Topics {
@@ -172,7 +233,7 @@ pub fn read_samples_counted(
         }
         let inc = *ref_inc.get_or_insert(ss[0].angle_increment.abs() as f64);
         for (scan, legs) in ss.iter().zip(&labels) {
-            let cl = scan_clusters(&mut c, scan, &p, inc);
+            let cl = scan_clusters(&mut c, scan, &p);
             labelled.1 += legs.len();
             labelled.0 += legs
                 .iter()
@@ -182,16 +243,14 @@ pub fn read_samples_counted(
                     })
                 })
                 .count();
-            for (cen, x) in cl {
+            for (cen, pts) in cl {
                 let near = legs.iter().any(|l| {
                     ((l[0] - cen[0]).powi(2) + (l[1] - cen[1]).powi(2)).sqrt() < LABEL_MATCH_M
                 });
                 if near {
-                    out.push(Sample {
-                        x,
-                        leg: true,
-                        held_out: **name == held,
-                    });
+                    let scan_inc = scan.angle_increment.abs() as f64;
+                    let label = (true, **name == held);
+                    push_with_copies(&mut out, &pts, scan_inc, inc, label, copies, &mut rng);
                 }
             }
         }
@@ -211,12 +270,10 @@ pub fn read_samples_counted(
             let ss = scans(&rec, &topic)?;
             let cut = ((1.0 - HOLDOUT_FRACTION) * ss.len() as f64).round() as usize;
             for (k, scan) in ss.iter().enumerate() {
-                for (_, x) in scan_clusters(&mut c, scan, &p, ref_inc) {
-                    out.push(Sample {
-                        x,
-                        leg: false,
-                        held_out: k >= cut,
-                    });
+                let inc = scan.angle_increment.abs() as f64;
+                for (_, pts) in scan_clusters(&mut c, scan, &p) {
+                    let label = (false, k >= cut);
+                    push_with_copies(&mut out, &pts, inc, ref_inc, label, copies, &mut rng);
                 }
             }
         }
@@ -224,21 +281,10 @@ pub fn read_samples_counted(
     Ok((out, ref_inc, held, labelled))
 }
 
-/// Trains on the training part of `samples` and scores the held-out part.
-pub fn train(
-    samples: &[Sample],
-    ref_inc: f64,
-    held_bag: &str,
-    fp: &ForestParams,
-) -> (Forest, TrainReport) {
-    let (train, test): (Vec<&Sample>, Vec<&Sample>) = samples.iter().partition(|s| !s.held_out);
-    let x: Vec<Vec<f64>> = train.iter().map(|s| s.x.clone()).collect();
-    let y: Vec<bool> = train.iter().map(|s| s.leg).collect();
-    let mut forest = Forest::train(&x, &y, fp);
-    forest.features = FEATURE_NAMES.iter().map(|s| s.to_string()).collect();
-    forest.reference_increment_rad = ref_inc;
+/// Precision and recall at probability 0.5 of `forest` on `samples`.
+fn score(forest: &Forest, samples: &[&Sample]) -> (f64, f64) {
     let (mut tp, mut fpos, mut fneg) = (0usize, 0usize, 0usize);
-    for s in &test {
+    for s in samples {
         match (forest.predict(&s.x) >= 0.5, s.leg) {
             (true, true) => tp += 1,
             (true, false) => fpos += 1,
@@ -246,20 +292,58 @@ pub fn train(
             _ => {}
         }
     }
+    (
+        tp as f64 / (tp + fpos).max(1) as f64,
+        tp as f64 / (tp + fneg).max(1) as f64,
+    )
+}
+
+/// Trains on the training part of `samples` (the real clusters, and their farther copies
+/// when `with_copies`) and scores the held-out real clusters, and apart the held-out
+/// clusters and copies beyond [`FAR_FROM_M`].
+pub fn train(
+    samples: &[Sample],
+    ref_inc: f64,
+    held_bag: &str,
+    fp: &ForestParams,
+    with_copies: bool,
+) -> (Forest, TrainReport) {
+    let far_of = |s: &&Sample| s.x[RANGE_FEATURE] > FAR_FROM_M;
+    let (train, test): (Vec<&Sample>, Vec<&Sample>) = samples
+        .iter()
+        .filter(|s| with_copies || s.held_out || s.moved_to_m.is_none())
+        .partition(|s| !s.held_out);
+    let x: Vec<Vec<f64>> = train.iter().map(|s| s.x.clone()).collect();
+    let y: Vec<bool> = train.iter().map(|s| s.leg).collect();
+    let mut forest = Forest::train(&x, &y, fp);
+    forest.features = FEATURE_NAMES.iter().map(|s| s.to_string()).collect();
+    forest.reference_increment_rad = ref_inc;
+    let real: Vec<&Sample> = test
+        .iter()
+        .copied()
+        .filter(|s| s.moved_to_m.is_none())
+        .collect();
+    let far: Vec<&Sample> = test.iter().copied().filter(far_of).collect();
+    let (precision, recall) = score(&forest, &real);
+    let (far_precision, far_recall) = score(&forest, &far);
     let count = |v: &[&Sample], leg: bool| v.iter().filter(|s| s.leg == leg).count();
     let report = TrainReport {
         train_positives: count(&train, true),
         train_negatives: count(&train, false),
-        heldout_positives: count(&test, true),
-        heldout_negatives: count(&test, false),
+        heldout_positives: count(&real, true),
+        heldout_negatives: count(&real, false),
         heldout_bag: held_bag.to_string(),
-        precision: tp as f64 / (tp + fpos).max(1) as f64,
-        recall: tp as f64 / (tp + fneg).max(1) as f64,
+        precision,
+        recall,
+        far_precision,
+        far_recall,
     };
+    let copies = train.iter().filter(|s| s.moved_to_m.is_some()).count();
     forest.provenance = format!(
         "engage train-legs: {} trees, depth {}, min leaf {}, {} features per split, {} negatives per positive (0: all), seed {}; \
-         trained on {} leg and {} non-leg clusters; held out {} and the last {:.0} % of each \
-         negative scan topic ({} legs, {} non-legs): precision {:.4}, recall {:.4} at 0.5",
+         trained on {} leg and {} non-leg clusters ({} of them copies seen farther away); held out {} and the last {:.0} % of each \
+         negative scan topic ({} legs, {} non-legs): precision {:.4}, recall {:.4} at 0.5; \
+         held-out clusters and copies beyond {FAR_FROM_M} m ({} legs, {} non-legs): precision {:.4}, recall {:.4}",
         fp.trees,
         fp.max_depth,
         fp.min_leaf,
@@ -268,12 +352,17 @@ pub fn train(
         fp.seed,
         report.train_positives,
         report.train_negatives,
+        copies,
         held_bag,
         HOLDOUT_FRACTION * 100.0,
         report.heldout_positives,
         report.heldout_negatives,
         report.precision,
-        report.recall
+        report.recall,
+        count(&far, true),
+        count(&far, false),
+        report.far_precision,
+        report.far_recall
     );
     (forest, report)
 }
