@@ -132,10 +132,35 @@ impl ReportTable {
     }
 }
 
+/// A structural problem of LaTeX text ([`check_latex`]); lines count from 1.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum LatexError {
+    #[error("unbalanced '}}' at character {at}")]
+    UnbalancedClose { at: usize },
+    #[error("{count} unclosed '{{'")]
+    Unclosed { count: i64 },
+    #[error("line {line}: unterminated \\{command}")]
+    Unterminated { line: usize, command: &'static str },
+    #[error("line {line}: \\end{{{env}}} closes {open:?}")]
+    Mismatched {
+        line: usize,
+        env: String,
+        open: Option<String>,
+    },
+    #[error("line {line}: {cells} cells, the tabular has {columns} columns")]
+    Cells {
+        line: usize,
+        cells: usize,
+        columns: usize,
+    },
+    #[error("\\begin{{{env}}} is never closed")]
+    NeverClosed { env: String },
+}
+
 /// Checks that LaTeX text is structurally sound: balanced braces (ignoring escaped ones),
 /// matching `\begin{..}`/`\end{..}`, and in each `tabular` every row has as many cells as
 /// the column specification. Returns the first problem found.
-pub fn check_latex(text: &str) -> Result<(), String> {
+pub fn check_latex(text: &str) -> Result<(), LatexError> {
     let mut depth: i64 = 0;
     let mut prev = '\0';
     for (i, c) in text.chars().enumerate() {
@@ -145,14 +170,14 @@ pub fn check_latex(text: &str) -> Result<(), String> {
             } else if c == '}' {
                 depth -= 1;
                 if depth < 0 {
-                    return Err(format!("unbalanced '}}' at character {i}"));
+                    return Err(LatexError::UnbalancedClose { at: i });
                 }
             }
         }
         prev = if prev == '\\' && c == '\\' { '\0' } else { c };
     }
     if depth != 0 {
-        return Err(format!("{depth} unclosed '{{'"));
+        return Err(LatexError::Unclosed { count: depth });
     }
     let mut stack: Vec<String> = Vec::new();
     let mut ncols: Option<usize> = None;
@@ -163,7 +188,10 @@ pub fn check_latex(text: &str) -> Result<(), String> {
             let after = &rest[p + 7..];
             let end = after
                 .find('}')
-                .ok_or(format!("line {}: unterminated \\begin", ln + 1))?;
+                .ok_or(LatexError::Unterminated {
+                    line: ln + 1,
+                    command: "begin",
+                })?;
             let env = &after[..end];
             if env == "tabular" {
                 let spec = after[end + 1..].trim_start_matches('{');
@@ -182,16 +210,19 @@ pub fn check_latex(text: &str) -> Result<(), String> {
             let after = &rest[p + 5..];
             let end = after
                 .find('}')
-                .ok_or(format!("line {}: unterminated \\end", ln + 1))?;
+                .ok_or(LatexError::Unterminated {
+                    line: ln + 1,
+                    command: "end",
+                })?;
             let env = &after[..end];
             match stack.pop() {
                 Some(open) if open == env => {}
-                other => {
-                    return Err(format!(
-                        "line {}: \\end{{{env}}} closes {:?}",
-                        ln + 1,
-                        other
-                    ))
+                open => {
+                    return Err(LatexError::Mismatched {
+                        line: ln + 1,
+                        env: env.to_string(),
+                        open,
+                    })
                 }
             }
             if env == "tabular" {
@@ -207,16 +238,17 @@ pub fn check_latex(text: &str) -> Result<(), String> {
                 let body = line.split("\\\\").next().unwrap_or("");
                 let cells = body.replace("\\&", "").matches('&').count() + 1;
                 if cells != n {
-                    return Err(format!(
-                        "line {}: {cells} cells, the tabular has {n} columns",
-                        ln + 1
-                    ));
+                    return Err(LatexError::Cells {
+                        line: ln + 1,
+                        cells,
+                        columns: n,
+                    });
                 }
             }
         }
     }
     if let Some(open) = stack.pop() {
-        return Err(format!("\\begin{{{open}}} is never closed"));
+        return Err(LatexError::NeverClosed { env: open });
     }
     Ok(())
 }
@@ -246,8 +278,26 @@ mod tests {
             "{l}"
         );
         check_latex(&l).unwrap();
-        assert!(check_latex("\\begin{tabular}{c c}\na & b & c \\\\\n\\end{tabular}").is_err());
-        assert!(check_latex("\\begin{table}{").is_err());
+        let e = check_latex("\\begin{tabular}{c c}\na & b & c \\\\\n\\end{tabular}").unwrap_err();
+        assert_eq!(
+            e,
+            LatexError::Cells {
+                line: 2,
+                cells: 3,
+                columns: 2
+            }
+        );
+        assert_eq!(e.to_string(), "line 2: 3 cells, the tabular has 2 columns");
+        assert_eq!(
+            check_latex("\\begin{table}{"),
+            Err(LatexError::Unclosed { count: 1 })
+        );
+        assert_eq!(
+            check_latex("\\begin{table}\n\\end{tabular}")
+                .unwrap_err()
+                .to_string(),
+            "line 2: \\end{tabular} closes Some(\"table\")"
+        );
     }
 
     #[test]
