@@ -294,20 +294,21 @@ impl HeadLayer {
         }
     }
 
-    /// The portrait bilinearly scaled to `side` pixels, centred at (`cx`, `cy`); through an
-    /// oval mask when `oval` = (semi-axes as shares of the side, feathered edge as a share of
-    /// the radius) is given.
+    /// The portrait bilinearly scaled to `size` = (width, height) pixels, centred at `c`; a
+    /// height under the width is a face nodded up or down, foreshortened. Through an oval
+    /// mask when `oval` = (semi-axes as shares of the width and of the height, feathered edge
+    /// as a share of the radius) is given.
     pub fn portrait(
         &mut self,
         s: &RgbImage,
-        cx: f64,
-        cy: f64,
-        side: f64,
+        c: (f64, f64),
+        size: (f64, f64),
         oval: Option<(f64, f64, f64)>,
     ) {
+        let ((cx, cy), (side, tall)) = (c, size);
         let (sw, sh) = (s.width() as f64, s.height() as f64);
-        let (x0, y0) = (cx - side / 2.0, cy - side / 2.0);
-        let (xs, ys) = self.span(x0, x0 + side, y0, y0 + side);
+        let (x0, y0) = (cx - side / 2.0, cy - tall / 2.0);
+        let (xs, ys) = self.span(x0, x0 + side, y0, y0 + tall);
         let (raw, sw_px) = (s.as_raw(), s.width() as usize);
         for j in ys {
             for i in xs.clone() {
@@ -315,7 +316,7 @@ impl HeadLayer {
                 let alpha = match oval {
                     Some((ax, ay, feather)) => {
                         let r = (((x - cx) / (ax * side)).powi(2)
-                            + ((y - cy) / (ay * side)).powi(2))
+                            + ((y - cy) / (ay * tall)).powi(2))
                         .sqrt();
                         ((1.0 - r) / feather + 0.5).clamp(0.0, 1.0)
                     }
@@ -325,7 +326,7 @@ impl HeadLayer {
                     continue;
                 }
                 let u = ((x - x0) / side * sw - 0.5).clamp(0.0, sw - 1.0);
-                let v = ((y - y0) / side * sh - 0.5).clamp(0.0, sh - 1.0);
+                let v = ((y - y0) / tall * sh - 0.5).clamp(0.0, sh - 1.0);
                 let (ui, vi) = (u.floor() as u32, v.floor() as u32);
                 let (u1, v1) = ((ui + 1).min(s.width() - 1), (vi + 1).min(s.height() - 1));
                 let (fu, fv) = (u - ui as f64, v - vi as f64);

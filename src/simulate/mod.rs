@@ -10,6 +10,7 @@ pub mod bystanders;
 pub mod config;
 pub mod drive;
 pub mod face_sprites;
+pub mod gaze;
 pub mod jpeg;
 pub mod kinect;
 pub mod laser;

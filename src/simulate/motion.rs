@@ -1,10 +1,12 @@
 //! Where every body part of a participant is at a given time: the shin-level legs that
-//! swing while walking, the yaw of stance, hips, torso, shoulders and head, sitting or not,
-//! and the 20 Kinect joints of that pose (in the robot frame, noise-free).
+//! swing while walking, the yaw of stance, hips, torso, shoulders and head, the head's pitch
+//! (from what the person looks at, [`super::gaze`]), sitting or not, and the 20 Kinect
+//! joints of that pose (in the robot frame, noise-free; the pitch moves no joint).
 
 use std::f64::consts::PI;
 
 use super::behaviour::{GLANCE_FIELD_RAD, GLANCE_RANGE_M};
+use super::gaze::{head_pitch, PitchCtx};
 use super::plan::{Activity, Attention, PersonPlan, Segment, SEC};
 use super::world::{wrap, World, P2};
 use crate::recording::msgs::{joint, KINECT_JOINTS};
@@ -18,6 +20,8 @@ pub struct BodyState {
     pub legs: [P2; 2],
     /// Facing yaw of stance, hip, torso, shoulders, head.
     pub yaw: [f64; 5],
+    /// Head pitch, radians: 0 level, positive looking up ([`super::gaze`]).
+    pub pitch: f64,
     pub sitting: bool,
     /// Floor point under the hips.
     pub seat: P2,
@@ -187,8 +191,11 @@ fn raw(p: &PersonPlan, world: &World, seg: &Segment, t: i64, ramps: (bool, bool)
                 h - 0.07 * phase.sin(),
                 h + 0.25 * (0.8 * ts + ph0).sin(),
             ];
+            let mut glanced = 0.0;
             if seg.att == Attention::Glance {
-                yaw[HEAD] = glance(pos, h, yaw[HEAD]);
+                let (y, w) = glance(pos, h, yaw[HEAD]);
+                yaw[HEAD] = y;
+                glanced = w;
             }
             if seg.att == Attention::Robot {
                 let d = wrap(to_robot(pos) - h).clamp(-1.0, 1.0);
@@ -196,14 +203,22 @@ fn raw(p: &PersonPlan, world: &World, seg: &Segment, t: i64, ramps: (bool, bool)
                 yaw[SHOULDER] += 0.6 * d;
                 yaw[HEAD] = h + wrap(to_robot(pos) - h).clamp(-1.3, 1.3);
             }
-            BodyState {
+            let b = BodyState {
                 pos,
                 legs,
                 yaw,
+                pitch: 0.0,
                 sitting: false,
                 seat: pos,
                 att: seg.att,
-            }
+            };
+            let c = PitchCtx {
+                ts,
+                ph0,
+                gait: Some(phase),
+                glance: glanced,
+            };
+            with_pitch(b, tr.stature_m, world, &c)
         }
         Activity::Stand { pos, yaw } => {
             let y = *yaw;
@@ -218,14 +233,16 @@ fn raw(p: &PersonPlan, world: &World, seg: &Segment, t: i64, ramps: (bool, bool)
                 add(*pos, l, tr.leg_gap_m / 2.0),
                 add(*pos, l, -tr.leg_gap_m / 2.0),
             ];
-            BodyState {
+            let b = BodyState {
                 pos: *pos,
                 legs,
                 yaw: [y, y + sway, y + sway, y + 1.5 * sway, head],
+                pitch: 0.0,
                 sitting: false,
                 seat: *pos,
                 att: seg.att,
-            }
+            };
+            with_pitch(b, tr.stature_m, world, &still(ts, ph0))
         }
         Activity::Sit { chair } => {
             let c = world.chairs[*chair];
@@ -234,30 +251,49 @@ fn raw(p: &PersonPlan, world: &World, seg: &Segment, t: i64, ramps: (bool, bool)
             let legs = [add(c.feet, l, 0.1), add(c.feet, l, -0.1)];
             let torso = y + 0.1 * (0.2 * ts + ph0).sin();
             let head = y + 0.25 * (0.3 * ts + ph0).sin();
-            BodyState {
+            let b = BodyState {
                 pos: c.feet,
                 legs,
                 yaw: [y, y, torso, torso, head],
+                pitch: 0.0,
                 sitting: true,
                 seat: c.seat,
                 att: seg.att,
-            }
+            };
+            with_pitch(b, tr.stature_m, world, &still(ts, ph0))
         }
     }
+}
+
+/// The pitch context of a body that does not walk.
+fn still(ts: f64, ph0: f64) -> PitchCtx {
+    PitchCtx {
+        ts,
+        ph0,
+        gait: None,
+        glance: 0.0,
+    }
+}
+
+/// `b` with its head pitch set.
+fn with_pitch(mut b: BodyState, stature: f64, world: &World, c: &PitchCtx) -> BodyState {
+    b.pitch = head_pitch(&b, stature, world, c);
+    b
 }
 
 /// Head yaw of a walker at `pos` heading `h` who glances at the robot: turned toward it
 /// (at most 75° from the heading) when it is within [`GLANCE_RANGE_M`] and
 /// [`GLANCE_FIELD_RAD`] of the heading, `idle` otherwise, with a turn spread over the
-/// last 0.6 m and 0.4 rad of that zone (about half a second at walking speed).
-fn glance(pos: P2, h: f64, idle: f64) -> f64 {
+/// last 0.6 m and 0.4 rad of that zone (about half a second at walking speed); and how far
+/// the head has turned (0-1).
+fn glance(pos: P2, h: f64, idle: f64) -> (f64, f64) {
     let to = (-pos[1]).atan2(-pos[0]);
     let rel = wrap(to - h);
     let d = (pos[0] * pos[0] + pos[1] * pos[1]).sqrt();
     let w = ((GLANCE_RANGE_M - d) / 0.6).clamp(0.0, 1.0)
         * ((GLANCE_FIELD_RAD - rel.abs()) / 0.4).clamp(0.0, 1.0);
     let w = w * w * (3.0 - 2.0 * w);
-    lerp_angle(idle, h + rel.clamp(-1.3, 1.3), w)
+    (lerp_angle(idle, h + rel.clamp(-1.3, 1.3), w), w)
 }
 
 fn lerp_angle(a: f64, b: f64, w: f64) -> f64 {
@@ -299,6 +335,7 @@ pub fn state(p: &PersonPlan, world: &World, t: i64) -> Option<BodyState> {
         for k in 0..5 {
             b.yaw[k] = lerp_angle(prev.yaw[k], b.yaw[k], w);
         }
+        b.pitch = prev.pitch + w * (b.pitch - prev.pitch);
     }
     for y in b.yaw.iter_mut() {
         *y = wrap(*y);

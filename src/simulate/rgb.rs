@@ -12,7 +12,7 @@ use std::sync::OnceLock;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 
-use super::face_sprites::{portraits, HeadLayer, Look};
+use super::face_sprites::{portraits, HeadLayer, Look, Portrait};
 use super::motion::{BodyState, HEAD};
 use super::world::wrap;
 use crate::recording::msgs::{joint, KINECT_JOINTS};
@@ -25,6 +25,16 @@ use crate::recording::msgs::{joint, KINECT_JOINTS};
 pub const FOCAL_640_PX: f64 = 525.0;
 /// Largest head-yaw offset from the camera direction at which a face is drawn frontal.
 pub const FRONTAL_DEG: f64 = 25.0;
+/// Largest head-pitch offset from the line to the camera (the face tilted up or down from
+/// it, or seen from below or above) at which a face counts as frontal, degrees. Guess: the
+/// yaw's limit applied to the vertical; a face nodded that far still shows both eyes, nose
+/// and mouth.
+pub const FRONTAL_PITCH_DEG: f64 = 25.0;
+/// Largest pitch offset at which the portrait is still drawn (foreshortened), degrees;
+/// beyond it the crown or the underside of the chin fills the view and the head is drawn
+/// plain. Guess. Between [`FRONTAL_PITCH_DEG`] and this a face is drawn but has no frontal
+/// truth.
+pub const DRAWN_PITCH_DEG: f64 = 60.0;
 /// Width of the face truth box, metres: the adult bizygomatic (cheekbone-to-cheekbone)
 /// breadth, about 0.13 m for women and 0.14 m for men (Farkas, *Anthropometry of the Head
 /// and Face*, 1994). The box is a square of that side in the face's plane.
@@ -105,12 +115,17 @@ impl Camera {
 
 /// The truth of a face: where the head's geometry puts it in the image.
 ///
-/// Convention: the face is a square of side [`FACE_WIDTH_M`] facing along the head's yaw,
-/// centred [`FACE_FORWARD_M`] in front of the Head joint at the joint's height. Its box is
-/// the projection of that centre (pixel u right, v down) with side `f × FACE_WIDTH_M /
-/// depth` (the size it has seen face-on). `yaw_off_rad` is the angle between the head's
-/// facing and the line from the head to the camera; a face is frontal when it is within
-/// [`FRONTAL_DEG`]. `None` when the face centre is behind or too near the camera.
+/// Convention: the face is a square of side [`FACE_WIDTH_M`] facing along the head's yaw and
+/// pitch, centred [`FACE_FORWARD_M`] in front of the Head joint along that facing (the head
+/// nods about the Head joint: a pitch `p` puts the centre `FACE_FORWARD_M × sin p` above the
+/// joint and `FACE_FORWARD_M × cos p` in front of it). Its box is the projection of that
+/// centre (pixel u right, v down) with side `f × FACE_WIDTH_M / depth` (the size it has seen
+/// face-on). `yaw_off_rad` is the angle between the head's facing and the line from the head
+/// to the camera, seen from above; `pitch_off_rad` the head's pitch less the elevation of
+/// that line (0 for an upright face level with the camera; a level face seen from below is
+/// tilted up from the line). A face is frontal when its yaw offset is within
+/// [`FRONTAL_DEG`] and its pitch offset within [`FRONTAL_PITCH_DEG`]. `None` when the face
+/// centre is behind or too near the camera.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FaceGeometry {
     pub u_px: f64,
@@ -118,29 +133,49 @@ pub struct FaceGeometry {
     pub depth_m: f64,
     pub side_px: f64,
     pub yaw_off_rad: f64,
+    pub pitch_off_rad: f64,
 }
 
 impl FaceGeometry {
     pub fn frontal(&self) -> bool {
         self.yaw_off_rad.abs() < FRONTAL_DEG.to_radians()
+            && self.pitch_off_rad.abs() < FRONTAL_PITCH_DEG.to_radians()
+    }
+    /// Whether the portrait is drawn (turned to the camera, not nodded beyond
+    /// [`DRAWN_PITCH_DEG`]).
+    pub fn drawn(&self) -> bool {
+        self.yaw_off_rad.abs() < FRONTAL_DEG.to_radians()
+            && self.pitch_off_rad.abs() < DRAWN_PITCH_DEG.to_radians()
     }
 }
 
-/// The face of a head whose Head joint is at `head` (robot frame) with yaw `head_yaw`.
-pub fn face_truth(cam: &Camera, head: [f64; 3], head_yaw: f64) -> Option<FaceGeometry> {
+/// The face of a head whose Head joint is at `head` (robot frame) with yaw `head_yaw` and
+/// pitch `head_pitch` (radians, positive up). `None` for the pitch is the `clean` camera's
+/// upright face, whose vertical angle to the camera is not judged (`pitch_off_rad` 0); with
+/// a pitch of 0 the face is upright too but its offset is the line's elevation.
+pub fn face_truth(
+    cam: &Camera,
+    head: [f64; 3],
+    head_yaw: f64,
+    head_pitch: Option<f64>,
+) -> Option<FaceGeometry> {
+    let (sp, cp) = head_pitch.unwrap_or(0.0).sin_cos();
     let c = [
-        head[0] + FACE_FORWARD_M * head_yaw.cos(),
-        head[1] + FACE_FORWARD_M * head_yaw.sin(),
-        head[2],
+        head[0] + FACE_FORWARD_M * cp * head_yaw.cos(),
+        head[1] + FACE_FORWARD_M * cp * head_yaw.sin(),
+        head[2] + FACE_FORWARD_M * sp,
     ];
     let (u, v, depth) = cam.project(c)?;
-    let to_cam = (cam.origin[1] - head[1]).atan2(cam.origin[0] - head[0]);
+    let (dx, dy) = (cam.origin[0] - head[0], cam.origin[1] - head[1]);
+    let to_cam = dy.atan2(dx);
+    let elevation = (cam.origin[2] - head[2]).atan2(dx.hypot(dy));
     Some(FaceGeometry {
         u_px: u,
         v_px: v,
         depth_m: depth,
         side_px: cam.f * FACE_WIDTH_M / depth,
         yaw_off_rad: wrap(head_yaw - to_cam),
+        pitch_off_rad: head_pitch.map_or(0.0, |p| p - elevation),
     })
 }
 
@@ -163,9 +198,9 @@ pub struct Figure<'a> {
     pub trousers: [u8; 3],
     /// Face, gain and shading for the session.
     pub look: Look,
-    /// The Head joint and the head's yaw at the start and at the end of the exposure (`None`:
-    /// no exposure time, no blur).
-    pub exposure: Option<[([f64; 3], f64); 2]>,
+    /// The Head joint, the head's yaw and its pitch at the start and at the end of the
+    /// exposure (`None`: no exposure time, no blur).
+    pub exposure: Option<[([f64; 3], f64, f64); 2]>,
 }
 
 /// Draws frames of one session.
@@ -176,6 +211,8 @@ pub struct Renderer {
     /// Draw the oval head (face through an oval mask over hair, a neck) instead of the
     /// square portrait over a hair ellipse (the `clean` world's).
     oval: bool,
+    /// Draw and judge the head's pitch (`realistic`); else every face upright.
+    pitch: bool,
 }
 
 impl Renderer {
@@ -237,12 +274,20 @@ impl Renderer {
             background: bg,
             face_box_m,
             oval: false,
+            pitch: false,
         }
     }
 
     /// The same renderer drawing oval heads with hair and neck (`realistic` world).
     pub fn with_oval_head(mut self, oval: bool) -> Self {
         self.oval = oval;
+        self
+    }
+
+    /// The same renderer drawing each head's pitch (`realistic` world): the face nodded up
+    /// or down, foreshortened, with truth judged on its pitch ([`face_truth`]).
+    pub fn with_head_pitch(mut self, pitch: bool) -> Self {
+        self.pitch = pitch;
         self
     }
 
@@ -284,20 +329,61 @@ impl Renderer {
         }
     }
 
+    /// The head of a face drawn turned to the camera: the hair ellipse around where the
+    /// upright face `up` would be, and the portrait at the face `g`, foreshortened by the
+    /// cosine of its pitch offset (a nodded face moves on the hair and shrinks vertically).
+    fn face_layer(
+        &self,
+        g: FaceGeometry,
+        up: FaceGeometry,
+        portrait: &Portrait,
+        look: &Look,
+        margin: f64,
+    ) -> HeadLayer {
+        let vscale = g.pitch_off_rad.cos();
+        let side = self.cam.f * self.face_box_m / g.depth_m;
+        // hair around the face: wider and taller than the face oval
+        let (ry, rx, lift): (f64, f64, f64) = if self.oval {
+            (0.62, 0.56, 0.08)
+        } else {
+            (0.6, 0.5, 0.1)
+        };
+        let (hx, hy) = (
+            side * rx.max(0.5),
+            side * (ry + lift).max(0.5) + (g.v_px - up.v_px).abs(),
+        );
+        let mut l = HeadLayer::new(up.u_px, up.v_px, hx, hy, margin);
+        l.ellipse(
+            up.u_px,
+            up.v_px - side * lift,
+            side * rx,
+            side * ry,
+            portrait.hair,
+        );
+        l.portrait(
+            &portrait.image,
+            (g.u_px, g.v_px),
+            (side, side * vscale),
+            self.oval.then_some(OVAL),
+        );
+        l.light(look, g.u_px, side * rx);
+        l
+    }
+
     /// Image motion of the head during the exposure, pixels (u right, v down): of the face
     /// centre when the face is drawn, else of the Head joint.
     fn head_motion(&self, fig: &Figure, face: bool) -> (f64, f64) {
-        let Some([(h0, y0), (h1, y1)]) = fig.exposure else {
+        let Some([(h0, y0, p0), (h1, y1, p1)]) = fig.exposure else {
             return (0.0, 0.0);
         };
-        let at = |h: [f64; 3], yaw: f64| {
+        let at = |h: [f64; 3], yaw: f64, pitch: f64| {
             if face {
-                face_truth(&self.cam, h, yaw).map(|g| (g.u_px, g.v_px))
+                face_truth(&self.cam, h, yaw, self.pitch.then_some(pitch)).map(|g| (g.u_px, g.v_px))
             } else {
                 self.cam.project(h).map(|p| (p.0, p.1))
             }
         };
-        match (at(h0, y0), at(h1, y1)) {
+        match (at(h0, y0, p0), at(h1, y1, p1)) {
             (Some(a), Some(b)) => (b.0 - a.0, b.1 - a.1),
             _ => (0.0, 0.0),
         }
@@ -350,7 +436,8 @@ impl Renderer {
                 1.0,
             );
             let side = cam.f * self.face_box_m / head.2;
-            let geo = face_truth(cam, j[joint::HEAD], fig.body.yaw[HEAD]);
+            let pitch = self.pitch.then_some(fig.body.pitch);
+            let geo = face_truth(cam, j[joint::HEAD], fig.body.yaw[HEAD], pitch);
             let turned_to_cam = geo.is_some_and(|g| g.frontal());
             let look = fig.look;
             let portrait = &portraits()[look.face % portraits().len()];
@@ -367,36 +454,19 @@ impl Renderer {
                     0.9 * look.gain,
                 );
             }
-            let frontal_geo = geo.filter(|_| turned_to_cam);
-            let motion = self.head_motion(fig, frontal_geo.is_some());
+            let drawn_geo = geo.filter(|g| g.drawn());
+            let motion = self.head_motion(fig, drawn_geo.is_some());
             let margin = 0.5 * motion.0.hypot(motion.1) + 1.0;
-            let layer = match frontal_geo {
+            let layer = match drawn_geo {
                 Some(g) => {
-                    let side = cam.f * self.face_box_m / g.depth_m;
-                    // hair around the face: wider and taller than the face oval
-                    let (ry, rx, lift): (f64, f64, f64) = if self.oval {
-                        (0.62, 0.56, 0.08)
-                    } else {
-                        (0.6, 0.5, 0.1)
+                    // the hair stays where the upright face's would be
+                    let up = match pitch {
+                        Some(_) => {
+                            face_truth(cam, j[joint::HEAD], fig.body.yaw[HEAD], None).unwrap_or(g)
+                        }
+                        None => g,
                     };
-                    let (hx, hy) = (side * rx.max(0.5), side * (ry + lift).max(0.5));
-                    let mut l = HeadLayer::new(g.u_px, g.v_px, hx, hy, margin);
-                    l.ellipse(
-                        g.u_px,
-                        g.v_px - side * lift,
-                        side * rx,
-                        side * ry,
-                        portrait.hair,
-                    );
-                    l.portrait(
-                        &portrait.image,
-                        g.u_px,
-                        g.v_px,
-                        side,
-                        self.oval.then_some(OVAL),
-                    );
-                    l.light(&look, g.u_px, side * rx);
-                    l
+                    self.face_layer(g, up, portrait, &look, margin)
                 }
                 None => {
                     let mut l = HeadLayer::new(head.0, head.1, side * 0.45, side * 0.55, margin);

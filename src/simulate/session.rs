@@ -22,6 +22,7 @@ use rand_chacha::ChaCha8Rng;
 
 use super::config::{SimConfig, FRAME_NANOS};
 use super::drive::{to_robot, RobotPath};
+use super::gaze::look_pitch;
 use super::motion::{joints, speaking, state, BodyState, HEAD, TORSO};
 use super::plan::{session_seed, Attention, SessionPlan};
 use super::world::{wrap, World};
@@ -95,6 +96,7 @@ pub fn in_robot_frame(b: &BodyState, pose: &super::drive::Pose) -> BodyState {
         pos: to_robot(pose, b.pos),
         legs: [to_robot(pose, b.legs[0]), to_robot(pose, b.legs[1])],
         yaw: b.yaw.map(|y| wrap(y - pose[2])),
+        pitch: b.pitch,
         sitting: b.sitting,
         seat: to_robot(pose, b.seat),
         att: b.att,
@@ -105,14 +107,21 @@ pub fn in_robot_frame(b: &BodyState, pose: &super::drive::Pose) -> BodyState {
 fn scene(plan: &SessionPlan, world: &World, t: i64) -> (Vec<Option<BodyState>>, Vec<bool>) {
     let mut st: Vec<Option<BodyState>> = plan.people.iter().map(|p| state(p, world, t)).collect();
     let sp: Vec<bool> = plan.people.iter().map(|p| speaking(p, t)).collect();
-    // Listeners at the table look at whoever speaks.
+    // Listeners at the table look at whoever speaks (turn the head to them, raise it to
+    // their head).
     if let Some(s) = (0..st.len()).find(|&i| sp[i] && st[i].is_some()) {
-        let at = st[s].as_ref().map(|b| b.seat).expect("checked");
+        let (at, face) = {
+            let speaker = st[s].as_ref().expect("checked");
+            let head = joints(speaker, plan.people[s].traits.stature_m)[joint::HEAD];
+            (speaker.seat, head)
+        };
         for (i, b) in st.iter_mut().enumerate() {
             if let Some(b) = b {
                 if i != s && b.att == Attention::Table {
                     let look = (at[1] - b.seat[1]).atan2(at[0] - b.seat[0]);
                     b.yaw[HEAD] = wrap(b.yaw[TORSO] + wrap(look - b.yaw[TORSO]).clamp(-1.4, 1.4));
+                    let head = joints(b, plan.people[i].traits.stature_m)[joint::HEAD];
+                    b.pitch = look_pitch(head, face);
                 }
             }
         }

@@ -28,6 +28,7 @@ pub(super) fn standing(pos: [f64; 2], yaw: f64) -> BodyState {
             [pos[0] - 0.15 * l[0], pos[1] - 0.15 * l[1]],
         ],
         yaw: [yaw; 5],
+        pitch: 0.0,
         sitting: false,
         seat: pos,
         att: Attention::Ignore,
@@ -379,7 +380,7 @@ fn the_face_truth_of_a_placed_head_is_its_hand_computed_projection() {
     assert_eq!(cam.f, 262.5);
     // A head centre at (2.145, 0.5, 1.30) facing -x: its face centre is 0.095 m in front,
     // (2.05, 0.5, 1.30), i.e. 2.0 m ahead of the camera, 0.5 m left, 0.2 m up.
-    let g = face_truth(&cam, [2.145, 0.5, 1.30], std::f64::consts::PI).unwrap();
+    let g = face_truth(&cam, [2.145, 0.5, 1.30], std::f64::consts::PI, None).unwrap();
     assert!((g.depth_m - 2.0).abs() < 1e-9);
     // u = 160 - 262.5 * 0.5 / 2 = 94.375 (left of centre); v = 120 - 262.5 * 0.2 / 2 = 93.75
     // (above); side = 262.5 * 0.14 / 2 = 18.375 px.
@@ -394,15 +395,15 @@ fn the_face_truth_of_a_placed_head_is_its_hand_computed_projection() {
     );
     assert!(g.frontal());
     // Turned 20 degrees further (33.4 degrees off the camera): beyond the limit.
-    let turned = face_truth(&cam, [2.145, 0.5, 1.30], std::f64::consts::PI - 0.349).unwrap();
+    let turned = face_truth(&cam, [2.145, 0.5, 1.30], std::f64::consts::PI - 0.349, None).unwrap();
     assert!(!turned.frontal(), "{turned:?}");
     // The same head turned to its left (profile) or away has no frontal face.
-    let side = face_truth(&cam, [2.145, 0.5, 1.30], -std::f64::consts::FRAC_PI_2).unwrap();
+    let side = face_truth(&cam, [2.145, 0.5, 1.30], -std::f64::consts::FRAC_PI_2, None).unwrap();
     assert!(!side.frontal());
-    let away = face_truth(&cam, [2.145, 0.5, 1.30], 0.0).unwrap();
+    let away = face_truth(&cam, [2.145, 0.5, 1.30], 0.0, None).unwrap();
     assert!(!away.frontal() && away.depth_m > 2.0);
     // Behind the camera: no face in the image.
-    assert!(face_truth(&cam, [-1.0, 0.0, 1.3], 0.0).is_none());
+    assert!(face_truth(&cam, [-1.0, 0.0, 1.3], 0.0, None).is_none());
 }
 
 #[test]

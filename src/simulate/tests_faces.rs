@@ -3,9 +3,9 @@
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
-use super::face_sprites::{motion_blur, portraits, Lighting, Look, FACES, GAIN, SHADE};
+use super::face_sprites::{motion_blur, portraits, HeadLayer, Lighting, Look, FACES, GAIN, SHADE};
 use super::motion::joints;
-use super::rgb::{Camera, Figure, Renderer};
+use super::rgb::{face_truth, Camera, Figure, Renderer};
 use super::tests::standing;
 use crate::recording::msgs::joint;
 
@@ -182,8 +182,8 @@ fn a_hand_placed_moving_lit_head_keeps_the_hand_computed_truth_box() {
     let yaw = std::f64::consts::PI;
     let moving = Figure {
         exposure: Some([
-            ([2.0, 0.3 - 0.0225, 1.6], yaw),
-            ([2.0, 0.3 + 0.0225, 1.6], yaw),
+            ([2.0, 0.3 - 0.0225, 1.6], yaw, 0.0),
+            ([2.0, 0.3 + 0.0225, 1.6], yaw, 0.0),
         ]),
         ..still
     };
@@ -306,4 +306,111 @@ fn a_rendered_frame_decodes_alike_from_libjpeg_turbo_and_the_previous_encoder() 
         to_src_a >= to_src_b - 0.5,
         "{to_src_a:.2} vs {to_src_b:.2} dB"
     );
+}
+
+#[test]
+fn the_face_truth_of_a_placed_nodding_head_is_its_hand_computed_projection() {
+    // Camera at (0.05, 0, 1.10), 320 x 240, f = 262.5 px. A Head joint at (2.145, 0.5, 1.60)
+    // facing -x (toward the camera's side of the room).
+    let cam = Camera::new(320, 240, [0.05, 0.0, 1.10]);
+    let (head, yaw) = ([2.145, 0.5, 1.60], std::f64::consts::PI);
+    // The line from the head to the camera falls atan2(-0.5, hypot(2.095, 0.5)) =
+    // atan2(-0.5, 2.1538) = -13.07 degrees.
+    let elev = -13.069_f64;
+    // Nodded 30 degrees down: the face centre is 0.095 cos 30 = 0.0823 m in front of the
+    // joint and 0.095 sin 30 = 0.0475 m below it, at (2.0627, 0.5, 1.5525): depth 2.0127 m,
+    // u = 160 - 262.5 * 0.5 / 2.0127 = 94.79, v = 120 - 262.5 * 0.4525 / 2.0127 = 60.98,
+    // side 262.5 * 0.14 / 2.0127 = 18.26 px. Upright it would be at v = 54.37 (6.6 px higher).
+    let down = face_truth(&cam, head, yaw, Some(-30f64.to_radians())).unwrap();
+    assert!((down.depth_m - 2.01273).abs() < 1e-5, "{down:?}");
+    assert!((down.u_px - 94.790).abs() < 1e-3, "{down:?}");
+    assert!((down.v_px - 60.985).abs() < 1e-3, "{down:?}");
+    assert!((down.side_px - 18.259).abs() < 1e-3, "{down:?}");
+    // -30 - (-13.07) = -16.93 degrees from the line to the camera: frontal (limit 25).
+    assert!((down.pitch_off_rad.to_degrees() - (-30.0 - elev)).abs() < 1e-3);
+    assert!(down.frontal() && down.drawn());
+    // Upright and level: the face is 13.07 degrees above the line (seen from below), frontal;
+    // without a pitch (the clean camera) the offset is not judged.
+    let level = face_truth(&cam, head, yaw, Some(0.0)).unwrap();
+    assert!(
+        (level.v_px - 54.375).abs() < 1e-9
+            && (level.pitch_off_rad.to_degrees() + elev).abs() < 1e-3
+    );
+    assert!(level.frontal());
+    let clean = face_truth(&cam, head, yaw, None).unwrap();
+    assert_eq!(
+        (clean.u_px, clean.v_px, clean.pitch_off_rad),
+        (level.u_px, level.v_px, 0.0)
+    );
+    // Nodded 45 degrees down (31.9 degrees off the line) or 15 up (28.1 off): drawn, not
+    // frontal. At 75 degrees down (62 off) not even drawn.
+    let deep = face_truth(&cam, head, yaw, Some(-45f64.to_radians())).unwrap();
+    assert!(
+        (deep.v_px - 63.971).abs() < 1e-3 && !deep.frontal() && deep.drawn(),
+        "{deep:?}"
+    );
+    let up = face_truth(&cam, head, yaw, Some(15f64.to_radians())).unwrap();
+    assert!(
+        (up.v_px - 51.259).abs() < 1e-3 && !up.frontal() && up.drawn(),
+        "{up:?}"
+    );
+    let crown = face_truth(&cam, head, yaw, Some(-75f64.to_radians())).unwrap();
+    assert!(!crown.frontal() && !crown.drawn());
+    // A level face 0.85 m in front of the camera, 0.55 m above it, is seen 32.9 degrees from
+    // below: not frontal until it looks down at the camera (20 degrees down: 12.9 off).
+    let near = [0.90, 0.0, 1.65];
+    assert!(!face_truth(&cam, near, yaw, Some(0.0)).unwrap().frontal());
+    let near_down = face_truth(&cam, near, yaw, Some(-20f64.to_radians())).unwrap();
+    assert!((near_down.pitch_off_rad.to_degrees() + 20.0 - 32.905).abs() < 1e-2);
+    assert!(near_down.frontal());
+}
+
+#[test]
+fn a_nodding_head_is_drawn_where_its_truth_box_is_and_foreshortened() {
+    let cam = Camera::new(640, 480, [0.0, 0.0, 1.1]);
+    let mut rng = ChaCha8Rng::seed_from_u64(4);
+    let r = Renderer::new(cam, 0.22, &mut rng)
+        .with_oval_head(true)
+        .with_head_pitch(true);
+    let mut b = standing([2.05, 0.3], std::f64::consts::PI);
+    b.pitch = -30f64.to_radians();
+    let mut js = joints(&b, 1.75);
+    js[joint::HEAD] = [2.0, 0.3, 1.6];
+    let fig = Figure {
+        person: 0,
+        body: &b,
+        joints: js,
+        shirt: [200, 30, 30],
+        trousers: [20, 20, 90],
+        look: Look::plain(1),
+        exposure: None,
+    };
+    let (_, faces) = r.render(std::slice::from_ref(&fig), &mut rng);
+    // Face centre (2.0 - 0.0823, 0.3, 1.6 - 0.0475) = (1.9177, 0.3, 1.5525): from the image
+    // centre cx = -525 * 0.3 / 1.9177 = -82.13, cy = 525 * 0.4525 / 1.9177 = 123.88 px; the
+    // head to the camera is at atan2(-0.5, 2.022) = -13.89 degrees, so 16.1 off: frontal.
+    assert_eq!(faces.len(), 1);
+    let f = &faces[0];
+    let x = 2.0 - 0.095 * 30f64.to_radians().cos();
+    assert!((f.cx_px - (-525.0 * 0.3 / x)).abs() < 1e-9, "{f:?}");
+    assert!((f.cy_px - 525.0 * 0.4525 / x).abs() < 1e-9, "{f:?}");
+    assert!((f.cx_px + 82.13).abs() < 0.01 && (f.cy_px - 123.88).abs() < 0.01);
+    assert!(f.frontal);
+    // The same head in a camera that does not draw pitch: upright, 0.0475 m higher.
+    let flat = Renderer::new(cam, 0.22, &mut rng).with_oval_head(true);
+    let (_, upright) = flat.render(&[fig], &mut rng);
+    assert!((upright[0].cy_px - 525.0 * 0.5 / 1.905).abs() < 1e-9);
+    // Foreshortening: a 40 px portrait drawn 20 px tall covers 20 rows of 40 columns.
+    let mut l = HeadLayer::new(50.0, 50.0, 30.0, 30.0, 0.0);
+    l.portrait(&portraits()[0].image, (50.0, 50.0), (40.0, 20.0), None);
+    let mut img = vec![0u8; 100 * 100 * 3];
+    let mut own = vec![u16::MAX; 100 * 100];
+    l.composite(&mut img, 100, 100, (&mut own, 7));
+    let rows = (0..100)
+        .filter(|y| own[y * 100..y * 100 + 100].contains(&7))
+        .count();
+    let cols = (0..100)
+        .filter(|x| (0..100).any(|y| own[y * 100 + x] == 7))
+        .count();
+    assert_eq!((cols, rows), (40, 20));
 }

@@ -42,7 +42,8 @@ impl RgbStage {
             sp.face_box_m,
             &mut rng,
         )
-        .with_oval_head(ctx.cfg.profile == Profile::Realistic);
+        .with_oval_head(ctx.cfg.profile == Profile::Realistic)
+        .with_head_pitch(ctx.cfg.profile == Profile::Realistic);
         let lighting = Lighting::draw(
             ctx.plan.people.len(),
             ctx.cfg.profile == Profile::Realistic,
@@ -79,7 +80,7 @@ impl RgbStage {
         let ends = (half > 0).then(|| [ctx.scene((tr - half).max(0)).0, ctx.scene(tr + half).0]);
         let head_at = |b: &BodyState, i: usize| {
             let stature = ctx.plan.people[i].traits.stature_m;
-            (joints(b, stature)[joint::HEAD], b.yaw[HEAD])
+            (joints(b, stature)[joint::HEAD], b.yaw[HEAD], b.pitch)
         };
         let figs: Vec<Figure> = st
             .iter()
