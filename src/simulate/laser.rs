@@ -6,14 +6,15 @@
 //! grows with range, mixed pixels at depth edges (a beam that grazes a shin returns a range
 //! between the shin and what lies behind it), and missing returns on dark, low-reflectance
 //! fabric that grow with range. Which people wear such clothes (and long coats or skirts
-//! that join the two legs into one outline) is decided in `session/scan.rs`.
+//! that join the two legs into one outline) is decided in `session/scan.rs`; trolleys and
+//! suitcases pulled along ([`super::carried`]) are quadrilaterals among the targets.
 
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
 
 use super::config::SensorParams;
-use super::world::{ray_circle, ray_segment, wrap, Circle, World, P2};
+use super::world::{ray_circle, ray_segment, wrap, Circle, Seg, World, P2};
 
 /// The `realistic` laser's effects, each stated with its source in
 /// `corpus-schema/simulation.md`: range noise and its correlation between neighbouring beams
@@ -47,10 +48,55 @@ pub const REALISTIC: Realism = Realism {
     dark_dropout_per_m: 0.08,
 };
 
+/// The outline of a target at laser height.
+#[derive(Debug, Clone, Copy)]
+pub enum Shape {
+    /// A vertical cylinder: a shin, or a hem enclosing both.
+    Circle(Circle),
+    /// A convex quadrilateral, corners in order: a trolley or suitcase pulled along.
+    Quad([P2; 4]),
+}
+
+impl Shape {
+    /// A circle enclosing the shape.
+    fn bound(&self) -> Circle {
+        match self {
+            Shape::Circle(c) => *c,
+            Shape::Quad(q) => {
+                let c = [
+                    q.iter().map(|p| p[0]).sum::<f64>() / 4.0,
+                    q.iter().map(|p| p[1]).sum::<f64>() / 4.0,
+                ];
+                let r = q
+                    .iter()
+                    .map(|p| (p[0] - c[0]).hypot(p[1] - c[1]))
+                    .fold(0.0, f64::max);
+                Circle { c, r }
+            }
+        }
+    }
+
+    /// Distance along the ray `o + t d` to the shape's near side, if hit in front.
+    fn ray(&self, o: P2, d: P2) -> Option<f64> {
+        match self {
+            Shape::Circle(c) => ray_circle(o, d, c),
+            Shape::Quad(q) => (0..4)
+                .filter_map(|k| {
+                    let s = Seg {
+                        a: q[k],
+                        b: q[(k + 1) % 4],
+                    };
+                    ray_segment(o, d, &s)
+                })
+                .reduce(f64::min),
+        }
+    }
+}
+
 /// Something the laser can hit besides the static scene.
 #[derive(Debug, Clone, Copy)]
 pub struct Target {
-    pub circle: Circle,
+    pub shape: Shape,
     /// Dark, low-reflectance surface.
     pub dark: bool,
 }
@@ -139,8 +185,16 @@ impl Laser {
     /// [`Laser::trace`], also naming the shin each beam ends on (`usize::MAX`: the static
     /// scene or nothing).
     pub fn trace_owned(&self, shins: &[Circle], owner: &mut [usize]) -> Vec<f64> {
+        let shapes: Vec<Shape> = shins.iter().map(|&c| Shape::Circle(c)).collect();
+        self.trace_shapes(&shapes, owner)
+    }
+
+    /// Noise-free ranges with the given shapes in the scene, naming the shape each beam ends
+    /// on (`usize::MAX`: the static scene or nothing).
+    pub fn trace_shapes(&self, shapes: &[Shape], owner: &mut [usize]) -> Vec<f64> {
         let mut r = self.background.clone();
-        for (k, c) in shins.iter().enumerate() {
+        for (k, shape) in shapes.iter().enumerate() {
+            let c = &shape.bound();
             let dx = c.c[0] - self.origin[0];
             let dy = c.c[1] - self.origin[1];
             let d = (dx * dx + dy * dy).sqrt();
@@ -160,7 +214,7 @@ impl Laser {
                 .max(0.0) as usize)
                 .min(r.len() - 1);
             for (i, ri) in r.iter_mut().enumerate().take(hi + 1).skip(lo) {
-                if let Some(t) = ray_circle(self.origin, self.dir(i), c) {
+                if let Some(t) = shape.ray(self.origin, self.dir(i)) {
                     if t < *ri {
                         *ri = t;
                         owner[i] = k;
@@ -194,9 +248,9 @@ impl Laser {
         re: &Realism,
         rng: &mut ChaCha8Rng,
     ) -> Vec<f32> {
-        let circles: Vec<Circle> = targets.iter().map(|t| t.circle).collect();
+        let shapes: Vec<Shape> = targets.iter().map(|t| t.shape).collect();
         let mut owner = vec![usize::MAX; self.background.len()];
-        let truth = self.trace_owned(&circles, &mut owner);
+        let truth = self.trace_shapes(&shapes, &mut owner);
         let std = Normal::new(0.0, 1.0).expect("valid normal");
         let n = truth.len();
         let (rho, fresh) = (

@@ -7,6 +7,7 @@
 pub mod audio;
 pub mod behaviour;
 pub mod bystanders;
+pub mod carried;
 pub mod config;
 pub mod drive;
 pub mod face_sprites;
@@ -25,6 +26,8 @@ pub mod world;
 
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod tests_carried;
 #[cfg(test)]
 mod tests_drive;
 #[cfg(test)]

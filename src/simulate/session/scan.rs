@@ -3,7 +3,8 @@
 //!
 //! In the `realistic` profile some people wear dark trousers (low reflectance: the laser
 //! misses more of their shins) and some long coats or skirts that reach below laser height
-//! and join their two legs into one outline ([`Clothing`]).
+//! and join their two legs into one outline ([`Clothing`]); on some crossings people pull a
+//! trolley or a suitcase behind them ([`crate::simulate::carried`]).
 
 use std::path::Path;
 
@@ -13,9 +14,10 @@ use super::skeleton::KinectStage;
 use super::{in_robot_frame, Ctx, Msg, Outbox};
 use crate::recording::msgs::{Header, LaserScan};
 use crate::recording::topics::frame;
+use crate::simulate::carried::{self, Pulled};
 use crate::simulate::config::{Profile, FRAME_NANOS, FRAME_S};
 use crate::simulate::drive::{vec_to_robot, Pose};
-use crate::simulate::laser::{self, Laser, Target};
+use crate::simulate::laser::{self, Laser, Shape, Target};
 use crate::simulate::motion::{BodyState, HEAD, HIP, SHOULDER, STANCE, TORSO};
 use crate::simulate::plan::PersonPlan;
 use crate::simulate::plan::SessionPlan;
@@ -36,6 +38,8 @@ pub struct ScanStage {
     frame_rows: Rows,
     realistic: bool,
     clothing: Vec<Clothing>,
+    /// What each person pulls along on their crossings (`realistic` only).
+    pulled: Vec<Vec<Pulled>>,
     /// Frames in which at least one skeleton was tracked.
     pub frames_with_skeleton: u64,
 }
@@ -86,6 +90,15 @@ impl ScanStage {
                 .iter()
                 .map(|p| Clothing::of(&p.id))
                 .collect(),
+            pulled: ctx
+                .plan
+                .people
+                .iter()
+                .map(|p| match ctx.cfg.profile {
+                    Profile::Realistic => carried::pulled(p, ctx.world),
+                    Profile::Clean => Vec::new(),
+                })
+                .collect(),
             frames_with_skeleton: 0,
         }
     }
@@ -103,7 +116,8 @@ impl ScanStage {
             }
         }
         let ranges = if self.realistic {
-            let targets = targets(&st, &ctx.plan.people, &self.clothing);
+            let mut targets = targets(&st, &ctx.plan.people, &self.clothing);
+            targets.extend(carried::targets(&st, &self.pulled, t));
             self.laser
                 .scan_realistic(&targets, &laser::REALISTIC, &mut self.rng)
         } else {
@@ -262,16 +276,16 @@ fn targets(st: &[Option<BodyState>], people: &[PersonPlan], clothing: &[Clothing
             let mid = [(l[0] + q[0]) / 2.0, (l[1] + q[1]) / 2.0];
             let half = (l[0] - q[0]).hypot(l[1] - q[1]) / 2.0;
             v.push(Target {
-                circle: Circle {
+                shape: Shape::Circle(Circle {
                     c: mid,
                     r: half + r,
-                },
+                }),
                 dark: c.dark,
             });
         } else {
             for l in b.legs {
                 v.push(Target {
-                    circle: Circle { c: l, r },
+                    shape: Shape::Circle(Circle { c: l, r }),
                     dark: c.dark,
                 });
             }
