@@ -186,12 +186,10 @@ pub fn check_latex(text: &str) -> Result<(), LatexError> {
         let mut rest = line;
         while let Some(p) = rest.find("\\begin{") {
             let after = &rest[p + 7..];
-            let end = after
-                .find('}')
-                .ok_or(LatexError::Unterminated {
-                    line: ln + 1,
-                    command: "begin",
-                })?;
+            let end = after.find('}').ok_or(LatexError::Unterminated {
+                line: ln + 1,
+                command: "begin",
+            })?;
             let env = &after[..end];
             if env == "tabular" {
                 let spec = after[end + 1..].trim_start_matches('{');
@@ -208,12 +206,10 @@ pub fn check_latex(text: &str) -> Result<(), LatexError> {
         let mut rest = line;
         while let Some(p) = rest.find("\\end{") {
             let after = &rest[p + 5..];
-            let end = after
-                .find('}')
-                .ok_or(LatexError::Unterminated {
-                    line: ln + 1,
-                    command: "end",
-                })?;
+            let end = after.find('}').ok_or(LatexError::Unterminated {
+                line: ln + 1,
+                command: "end",
+            })?;
             let env = &after[..end];
             match stack.pop() {
                 Some(open) if open == env => {}

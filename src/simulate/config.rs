@@ -203,7 +203,32 @@ impl SimConfig {
 
     /// Names the first bad value.
     pub fn check(&self) -> Result<(), ParamError> {
-        let p = &self.plan;
+        self.plan.check()?;
+        self.acoustics.check()?;
+        self.drive.check()?;
+        self.bystanders.check()?;
+        if self.drive.enabled && self.sensors.rgb {
+            return Err(ParamError::new(
+                "sensors.rgb",
+                true,
+                "is not simulated for a driving robot (drive.enabled): the camera's background is the room seen from home",
+            ));
+        }
+        if self.drive.enabled && self.sensors.audio && self.acoustics.reverberant(self.profile) {
+            return Err(ParamError::new(
+                "acoustics.room",
+                "reverberant",
+                "is not simulated for a driving robot (drive.enabled): set acoustics.room = \"anechoic\" or sensors.audio = false",
+            ));
+        }
+        self.sensors.check()
+    }
+}
+
+impl PlanParams {
+    /// Names the first bad value of `[plan]`.
+    pub fn check(&self) -> Result<(), ParamError> {
+        let p = self;
         if p.participants == 0 {
             return Err(ParamError::new(
                 "plan.participants",
@@ -268,24 +293,14 @@ impl SimConfig {
                 "is too short (at least 100)",
             ));
         }
-        self.acoustics.check()?;
-        self.drive.check()?;
-        self.bystanders.check()?;
-        if self.drive.enabled && self.sensors.rgb {
-            return Err(ParamError::new(
-                "sensors.rgb",
-                true,
-                "is not simulated for a driving robot (drive.enabled): the camera's background is the room seen from home",
-            ));
-        }
-        if self.drive.enabled && self.sensors.audio && self.acoustics.reverberant(self.profile) {
-            return Err(ParamError::new(
-                "acoustics.room",
-                "reverberant",
-                "is not simulated for a driving robot (drive.enabled): set acoustics.room = \"anechoic\" or sensors.audio = false",
-            ));
-        }
-        let s = &self.sensors;
+        Ok(())
+    }
+}
+
+impl SensorParams {
+    /// Names the first bad value of `[sensors]`.
+    pub fn check(&self) -> Result<(), ParamError> {
+        let s = self;
         if !(0.05..=2.0).contains(&s.laser_resolution_deg) {
             return Err(ParamError::new(
                 "sensors.laser_resolution_deg",

@@ -426,27 +426,12 @@ pub fn build_scenario2(
         *el += d;
         d
     };
-    let mut t = stretch(rng.gen_range(5.0..15.0), &mut elastic);
+    let t = stretch(rng.gen_range(5.0..15.0), &mut elastic);
     let mut order: Vec<usize> = (0..people.len()).collect();
     order.shuffle(&mut rng);
-    let mut seated_at = 0i64;
-    for &i in &order {
-        let door = if rng.gen_bool(0.6) {
-            Door::B
-        } else {
-            random_door(&mut rng, None)
-        };
-        t += secs(rng.gen_range(3.0..15.0));
-        let tl = &mut tls[i];
-        tl.t = t;
-        let chair = world.chairs[chairs[i % chairs.len()]];
-        let t_in = tl.enter(door, Attention::Ignore);
-        notes.push(note(t_in, &people[i].0, NoteEvent::Enter(door)));
-        tl.walk_to_node(chair.node, Attention::Ignore);
-        tl.walk(&[chair.feet], Attention::Table);
-        tl.sit_open(chairs[i % chairs.len()]);
-        seated_at = seated_at.max(tl.t);
-    }
+    let seated_at = enter_and_sit(
+        world, people, &mut tls, &order, &chairs, t, &mut rng, &mut notes,
+    );
     let mut tasks: Vec<(String, Task)> = interactions
         .iter()
         .map(|p| (p.clone(), Task::Interact))
@@ -522,21 +507,7 @@ pub fn build_scenario2(
         t = tl.t + stretch(gap, &mut elastic);
     }
     order.shuffle(&mut rng);
-    let mut end = t;
-    for &i in &order {
-        let door = random_door(&mut rng, None);
-        t += secs(rng.gen_range(2.0..10.0));
-        let tl = &mut tls[i];
-        let (_, chair_idx) = tl.sit_since.expect("seated at the end");
-        tl.sit_close(t);
-        let chair = world.chairs[chair_idx];
-        tl.walk(&[world.nodes[chair.node]], Attention::Ignore);
-        tl.node = chair.node;
-        let t_out = tl.exit(door, Attention::Ignore);
-        notes.push(note(t_out, &people[i].0, NoteEvent::Leave(door)));
-        end = end.max(tl.t);
-    }
-    let end = end + secs(4.0);
+    let end = leave_all(world, people, &mut tls, &order, t, &mut rng, &mut notes) + secs(4.0);
     let mut plans: Vec<PersonPlan> = people
         .iter()
         .zip(tls)
@@ -559,6 +530,68 @@ pub fn build_scenario2(
     finish(
         cfg, index, 2, end, plans, episodes, notes, elastic, play_total,
     )
+}
+
+/// Scenario 2's arrivals: each member of the group in `order` enters (most by door B), walks
+/// to a chair and sits, from `t` on; returns when the last one is seated.
+#[allow(clippy::too_many_arguments)]
+fn enter_and_sit(
+    world: &World,
+    people: &[(String, Traits)],
+    tls: &mut [Tl],
+    order: &[usize],
+    chairs: &[usize],
+    mut t: i64,
+    rng: &mut ChaCha8Rng,
+    notes: &mut Vec<Note>,
+) -> i64 {
+    let mut seated_at = 0i64;
+    for &i in order {
+        let door = if rng.gen_bool(0.6) {
+            Door::B
+        } else {
+            random_door(rng, None)
+        };
+        t += secs(rng.gen_range(3.0..15.0));
+        let tl = &mut tls[i];
+        tl.t = t;
+        let chair = world.chairs[chairs[i % chairs.len()]];
+        let t_in = tl.enter(door, Attention::Ignore);
+        notes.push(note(t_in, &people[i].0, NoteEvent::Enter(door)));
+        tl.walk_to_node(chair.node, Attention::Ignore);
+        tl.walk(&[chair.feet], Attention::Table);
+        tl.sit_open(chairs[i % chairs.len()]);
+        seated_at = seated_at.max(tl.t);
+    }
+    seated_at
+}
+
+/// Scenario 2's end: each member in `order` gets up and leaves by a door, from `t` on;
+/// returns when the last one is out.
+fn leave_all(
+    world: &World,
+    people: &[(String, Traits)],
+    tls: &mut [Tl],
+    order: &[usize],
+    mut t: i64,
+    rng: &mut ChaCha8Rng,
+    notes: &mut Vec<Note>,
+) -> i64 {
+    let mut end = t;
+    for &i in order {
+        let door = random_door(rng, None);
+        t += secs(rng.gen_range(2.0..10.0));
+        let tl = &mut tls[i];
+        let (_, chair_idx) = tl.sit_since.expect("seated at the end");
+        tl.sit_close(t);
+        let chair = world.chairs[chair_idx];
+        tl.walk(&[world.nodes[chair.node]], Attention::Ignore);
+        tl.node = chair.node;
+        let t_out = tl.exit(door, Attention::Ignore);
+        notes.push(note(t_out, &people[i].0, NoteEvent::Leave(door)));
+        end = end.max(tl.t);
+    }
+    end
 }
 
 fn seated_through(p: &PersonPlan, t0: i64, t1: i64) -> bool {
