@@ -167,17 +167,7 @@ fn a_hand_placed_moving_lit_head_keeps_the_hand_computed_truth_box() {
     let mut rng = ChaCha8Rng::seed_from_u64(9);
     let r = Renderer::new(cam, 0.22, &mut rng).with_oval_head(true);
     let b = standing([2.05, 0.3], std::f64::consts::PI);
-    let mut js = joints(&b, 1.75);
-    js[joint::HEAD] = [2.0, 0.3, 1.6];
-    let still = Figure {
-        person: 0,
-        body: &b,
-        joints: js,
-        shirt: [200, 30, 30],
-        trousers: [20, 20, 90],
-        look: Look::plain(2),
-        exposure: None,
-    };
+    let still = head_at_2_m(&b, 2);
     // 1.5 m/s sideways over a 30 ms exposure; or still and shaded on one side.
     let yaw = std::f64::consts::PI;
     let moving = Figure {
@@ -374,17 +364,7 @@ fn a_nodding_head_is_drawn_where_its_truth_box_is_and_foreshortened() {
         .with_head_pitch(true);
     let mut b = standing([2.05, 0.3], std::f64::consts::PI);
     b.pitch = -30f64.to_radians();
-    let mut js = joints(&b, 1.75);
-    js[joint::HEAD] = [2.0, 0.3, 1.6];
-    let fig = Figure {
-        person: 0,
-        body: &b,
-        joints: js,
-        shirt: [200, 30, 30],
-        trousers: [20, 20, 90],
-        look: Look::plain(1),
-        exposure: None,
-    };
+    let fig = head_at_2_m(&b, 1);
     let (_, faces) = r.render(std::slice::from_ref(&fig), &mut rng);
     // Face centre (2.0 - 0.0823, 0.3, 1.6 - 0.0475) = (1.9177, 0.3, 1.5525): from the image
     // centre cx = -525 * 0.3 / 1.9177 = -82.13, cy = 525 * 0.4525 / 1.9177 = 123.88 px; the
@@ -413,4 +393,20 @@ fn a_nodding_head_is_drawn_where_its_truth_box_is_and_foreshortened() {
         .filter(|x| (0..100).any(|y| own[y * 100 + x] == 7))
         .count();
     assert_eq!((cols, rows), (40, 20));
+}
+
+/// A plain figure of `body` with face `face`, its head joint placed by hand at
+/// (2.0, 0.3, 1.6), 2 m in front of the test camera.
+fn head_at_2_m(body: &crate::simulate::motion::BodyState, face: usize) -> Figure<'_> {
+    let mut js = joints(body, 1.75);
+    js[joint::HEAD] = [2.0, 0.3, 1.6];
+    Figure {
+        person: 0,
+        body,
+        joints: js,
+        shirt: [200, 30, 30],
+        trousers: [20, 20, 90],
+        look: Look::plain(face),
+        exposure: None,
+    }
 }
