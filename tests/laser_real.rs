@@ -26,7 +26,10 @@ fn the_shipped_leg_detector_scores_the_held_out_clusters() {
     let (samples, _, held) = read_samples(&d.join("leg_tracker/training")).unwrap();
     let f = leg_forest();
     let (mut tp, mut fp, mut fn_) = (0, 0, 0);
-    for s in samples.iter().filter(|s| s.held_out) {
+    for s in samples
+        .iter()
+        .filter(|s| s.held_out && s.moved_to_m.is_none())
+    {
         match (f.predict(&s.x) >= 0.5, s.leg) {
             (true, true) => tp += 1,
             (true, false) => fp += 1,
