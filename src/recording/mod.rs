@@ -7,6 +7,7 @@ pub mod bag_write;
 pub mod carmen;
 pub mod cdr;
 pub mod decoder;
+mod mcap_data;
 pub mod mcap_read;
 pub mod msgs;
 pub mod notes;
