@@ -81,6 +81,51 @@ fn streaming_frames_equal_the_whole_stream_frames() {
     }
     let faces = whole.numbers("nb_faces").unwrap();
     assert!(faces.iter().any(|&f| f > 0.0), "faces are found");
+
+    // An online replay (each camera image searched as soon as it can be, one after the
+    // other, the recording fed at a pace) gives the same frames, bit for bit.
+    let online = ExtractConfig {
+        online: true,
+        ..ExtractConfig::default()
+    };
+    // Frames become final as the images are searched, a camera period at a time (at this
+    // world's 5 Hz about 2.5 frames an image, so 60 % of the frames with the one before),
+    // not in the bursts of the parallel windows (a second or more of frames at once): the
+    // share of frames final at the same instant as the frame before.
+    let shared = |cfg: &ExtractConfig, frames: &mut Vec<(i64, Vec<f64>)>| {
+        let (mut last, mut same, mut n) = (None, 0usize, 0usize);
+        engage::extract::replay_timed(
+            &rec_path,
+            cfg,
+            Some(engage::extract::Pacing::new(500.0)),
+            &mut |f, ready| {
+                same += usize::from(last == Some(ready));
+                n += 1;
+                last = Some(ready);
+                frames.push((f.time_nanos, f.values.clone()));
+                Ok(())
+            },
+        )
+        .unwrap();
+        same as f64 / n as f64
+    };
+    let mut replayed: Vec<(i64, Vec<f64>)> = Vec::new();
+    let in_order = shared(&online, &mut replayed);
+    let windowed = shared(&ExtractConfig::default(), &mut Vec::new());
+    assert!(
+        in_order < 0.75 && windowed > 0.85,
+        "frames final with the one before: {in_order:.3} in order, {windowed:.3} in windows"
+    );
+    let times = streamed.ints("time_nanos").unwrap();
+    assert_eq!(replayed.len(), times.len());
+    let columns = engage::extract::frame_columns();
+    for (k, name) in columns.iter().enumerate() {
+        let col = streamed.numbers(name).unwrap();
+        for (i, (t, v)) in replayed.iter().enumerate() {
+            assert_eq!(*t, times[i]);
+            assert_eq!(v[k].to_bits(), col[i].to_bits(), "{name} at frame {i}");
+        }
+    }
     for s in &streams {
         assert_eq!(
             streamed.metadata[&format!("skipped.{}", s.name)],

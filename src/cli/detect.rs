@@ -43,9 +43,21 @@ pub struct DetectArgs {
     /// Extraction settings (TOML), as for `engage extract`.
     #[arg(long)]
     pub config: Option<PathBuf>,
+    /// Replay at this many times the recording's speed (1: as the robot received it), each
+    /// camera image searched as soon as it can be, and report how far the decisions trail
+    /// the frames' times; default: as fast as the machine allows.
+    #[arg(long, value_parser = positive_pace)]
+    pub pace: Option<f64>,
     /// Print the reports as JSON.
     #[arg(long)]
     pub json: bool,
+}
+
+fn positive_pace(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if v.is_finite() && v > 0.0 => Ok(v),
+        _ => Err(format!("expected a positive speed factor, got {s:?}")),
+    }
 }
 
 pub fn run(ctx: &Context, args: DetectArgs) -> anyhow::Result<Outcome> {
@@ -62,6 +74,7 @@ pub fn run(ctx: &Context, args: DetectArgs) -> anyhow::Result<Outcome> {
         out: args.out.clone(),
         predictions: args.predictions.clone(),
         max_lead_s: args.max_lead_s,
+        pace: args.pace,
     };
     let pb = ctx.progress(args.recording.len() as u64, "detect");
     let mut reports = Vec::new();
@@ -92,6 +105,12 @@ fn print_report(r: &DetectReport) {
         r.session, r.frames, r.duration_s, r.wall_seconds, r.realtime_factor, r.decide_seconds,
         r.latency.median_ms, r.latency.p99_ms, r.compute.median_ms
     );
+    if let Some(b) = &r.behind {
+        println!(
+            "  paced: decisions trail the frame's time by median {:.1} ms, p99 {:.1} ms",
+            b.median_ms, b.p99_ms
+        );
+    }
     let onsets: Vec<String> = r
         .onsets_nanos
         .iter()

@@ -18,7 +18,7 @@ use std::time::Instant;
 use serde::Serialize;
 
 use crate::catalogue::{catalogue, Label};
-use crate::extract::ExtractConfig;
+use crate::extract::{ExtractConfig, Pacing};
 use crate::labels::{label_session, touch_episodes, LabelParams};
 use crate::learn::anticipation::{anticipation, AnticipationParams, AnticipationReport, Roles};
 use crate::learn::model::{ModelError, TrainedModel};
@@ -74,6 +74,11 @@ pub struct DetectOptions {
     pub predictions: Option<PathBuf>,
     /// An onset counts as announcing a touch when it is at most this many seconds before it.
     pub max_lead_s: f64,
+    /// Replay at this many times the recording's speed (1: as the robot received it), with
+    /// each camera image searched as soon as it can be; `None`: as fast as it can be read,
+    /// with the camera's images gathered into windows searched in parallel. The features
+    /// are the same.
+    pub pace: Option<f64>,
 }
 
 /// Per-frame latency, ms.
@@ -124,6 +129,11 @@ pub struct DetectReport {
     pub latency: Latency,
     /// Of which the decision itself (feature selection, scaling, model, smoothing).
     pub compute: Latency,
+    /// Paced replays only: from the instant the frame's time came on the paced clock to its
+    /// decision, so including the wait for every sensor to report past it (the
+    /// synchroniser's settling, the camera's next image): how far a robot's decisions
+    /// trail the world.
+    pub behind: Option<Latency>,
     pub smoothing: Smoothing,
     /// Times of the detections' onsets (robot clock).
     pub onsets_nanos: Vec<i64>,
@@ -148,6 +158,7 @@ struct Kept {
     track: Vec<Vec<f64>>,
     latency: Vec<f64>,
     compute: Vec<f64>,
+    behind: Vec<f64>,
 }
 
 /// Runs `model` over the recording at `path`.
@@ -231,7 +242,13 @@ pub fn detect(
     };
     let mut onsets = Vec::new();
     let mut x = vec![0.0; feat_idx.len()];
-    let replayed = replay::replay(path, &opts.extract, &mut |f, ready| {
+    // paced as a robot would be, each camera image is searched as soon as it can be
+    let pacing = opts.pace.map(Pacing::new);
+    let cfg = ExtractConfig {
+        online: pacing.is_some(),
+        ..opts.extract.clone()
+    };
+    let replayed = replay::replay(path, &cfg, pacing.clone(), &mut |f, ready| {
         let t0 = Instant::now();
         for (v, &j) in x.iter_mut().zip(&feat_idx) {
             *v = f.values[j];
@@ -244,6 +261,9 @@ pub fn detect(
         // the decision itself; writing the annotation is not what a robot waits for
         kept.compute.push(t0.elapsed().as_secs_f64() * 1e3);
         kept.latency.push(ready.elapsed().as_secs_f64() * 1e3);
+        if let Some(due) = pacing.as_ref().and_then(|p| p.due(f.time_nanos)) {
+            kept.behind.push(due.elapsed().as_secs_f64() * 1e3);
+        }
         if let Some(a) = annotator.as_mut() {
             let target = target_col.map(|j| f.values[j]).filter(|v| *v >= 0.0);
             a.frame(
@@ -306,6 +326,7 @@ pub fn detect(
         realtime_factor: if wall > 0.0 { duration_s / wall } else { 0.0 },
         latency: latency(&kept.latency),
         compute: latency(&kept.compute),
+        behind: pacing.map(|_| latency(&kept.behind)),
         smoothing: opts.smoothing,
         onsets_nanos: onsets,
         first_frame_nanos: kept.times.first().copied().unwrap_or(0),

@@ -8,7 +8,7 @@
 use std::path::Path;
 use std::time::{Duration, Instant};
 
-use crate::extract::{ExtractConfig, ExtractError};
+use crate::extract::{ExtractConfig, ExtractError, Pacing};
 
 pub use crate::extract::Frame;
 
@@ -30,16 +30,18 @@ pub struct Replayed {
 }
 
 /// Replays `path` frame by frame through `on_frame` (the frame and the instant it became
-/// final), in time order. An error from `on_frame` stops the replay and is returned.
+/// final), in time order; at `pace` times the recording's speed when given (1: as a robot
+/// receives it), else as fast as it can be read. An error from `on_frame` stops the replay and is returned.
 pub fn replay(
     path: &Path,
     cfg: &ExtractConfig,
+    pace: Option<Pacing>,
     on_frame: &mut dyn FnMut(&Frame, Instant) -> Result<(), DetectError>,
 ) -> Result<Replayed, DetectError> {
     let t0 = Instant::now();
     let mut inside = Duration::ZERO;
     let mut failed: Option<DetectError> = None;
-    let run = crate::extract::replay_timed(path, cfg, &mut |f, ready| {
+    let run = crate::extract::replay_timed(path, cfg, pace, &mut |f, ready| {
         let t = Instant::now();
         let r = on_frame(f, ready);
         inside += t.elapsed();

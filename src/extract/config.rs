@@ -28,6 +28,12 @@ pub struct ExtractConfig {
     pub face: FaceParams,
     /// Speech activity and sound source (defaults: `corpus-schema/audio.md`).
     pub audio: AudioParams,
+    /// Not a configuration key: set by `engage detect`, which replays a recording as a robot
+    /// would see it. The face extractor then searches each camera image as soon as the
+    /// range sensors have reported past it, instead of gathering windows of images to search
+    /// in parallel; the features are the same, each frame is final sooner.
+    #[serde(skip)]
+    pub online: bool,
 }
 
 impl ExtractConfig {
@@ -48,7 +54,11 @@ pub(super) fn build_extractors(cfg: &ExtractConfig) -> Result<Vec<Box<dyn Extrac
             params: cfg.laser.clone(),
         }),
         Box::new(BodyExtractor::new(cfg.body.clone()).map_err(|e| e.to_string())?),
-        Box::new(FaceExtractor::new(cfg.face.clone()).map_err(|e| e.to_string())?),
+        Box::new(
+            FaceExtractor::new(cfg.face.clone())
+                .map_err(|e| e.to_string())?
+                .searching_in_order(cfg.online),
+        ),
         Box::new(AudioExtractor::new(cfg.audio.clone()).map_err(|e| e.to_string())?),
     ])
 }

@@ -22,6 +22,7 @@ use rayon::prelude::*;
 
 pub use crate::frames::{Frame, Person};
 pub use config::ExtractConfig;
+pub use pipeline::Pacing;
 
 use crate::frames::{Sample, SensorStream};
 use crate::recording::Recording;
@@ -148,18 +149,20 @@ pub fn replay(
     cfg: &ExtractConfig,
     on_frame: &mut dyn FnMut(&Frame) -> Result<(), ExtractError>,
 ) -> Result<RunReport, ExtractError> {
-    run_recording(path, cfg, &mut |f, _| on_frame(f), None)
+    run_recording(path, cfg, &mut |f, _| on_frame(f), None, None)
 }
 
 /// [`replay`], handing each frame over with the instant it became final (when the last
 /// extractor it waited for had done with the input that completed it): what an online
-/// decision's latency is measured from.
+/// decision's latency is measured from. `pace`: feed the recording at that many times its
+/// own speed (1: as the robot received it) rather than as fast as it can be read.
 pub fn replay_timed(
     path: &Path,
     cfg: &ExtractConfig,
+    pace: Option<Pacing>,
     on_frame: &mut dyn FnMut(&Frame, Instant) -> Result<(), ExtractError>,
 ) -> Result<RunReport, ExtractError> {
-    run_recording(path, cfg, on_frame, None)
+    run_recording(path, cfg, on_frame, None, pace)
 }
 
 fn run_recording(
@@ -167,6 +170,7 @@ fn run_recording(
     cfg: &ExtractConfig,
     on_frame: &mut dyn FnMut(&Frame, Instant) -> Result<(), ExtractError>,
     on_sample: Option<&mut dyn FnMut(usize, &Sample) -> Result<(), ExtractError>>,
+    pace: Option<Pacing>,
 ) -> Result<RunReport, ExtractError> {
     cfg.check()?;
     let rec = Recording::open(path, &cfg.topics)?;
@@ -177,6 +181,7 @@ fn run_recording(
         &on,
         &cfg.sync,
         session_start(&rec),
+        pace,
         on_frame,
         on_sample,
     )?;
@@ -212,6 +217,7 @@ pub fn extract_recording(
         &on,
         &cfg.sync,
         session_start(&rec),
+        None,
         &mut |f, _| {
             times.push(f.time_nanos);
             rows.push(f.values.clone());

@@ -15,7 +15,8 @@ use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 use std::sync::mpsc::{sync_channel, Receiver, SyncSender};
 use std::sync::Arc;
-use std::time::Instant;
+use std::sync::OnceLock;
+use std::time::{Duration, Instant};
 
 use super::ExtractError;
 use crate::frames::{Frame, FrameClock, Sample, SensorStream};
@@ -74,12 +75,15 @@ pub struct RunSummary {
 /// clock (`None`: the first laser scan). Each frame goes to `on_frame` as soon as it is
 /// final, with the instant it became final (when the last extractor it waited for had
 /// done with the input that completed it); each sample to `on_sample` (stream index in
-/// [`RunSummary::streams`]) when given.
+/// [`RunSummary::streams`]) when given. `pace`: hand the messages over at that many times
+/// their recording speed (1: as they arrived on the robot) instead of as fast as possible.
+#[allow(clippy::too_many_arguments)]
 pub fn run(
     rec: &Recording,
     extractors: &[&dyn Extractor],
     sync: &crate::frames::SyncParams,
     start: Option<i64>,
+    pace: Option<Pacing>,
     on_frame: &mut dyn FnMut(&Frame, Instant) -> Result<(), ExtractError>,
     mut on_sample: Option<&mut dyn FnMut(usize, &Sample) -> Result<(), ExtractError>>,
 ) -> Result<RunSummary, ExtractError> {
@@ -134,7 +138,7 @@ pub fn run(
     let mut failure: Option<ExtractError> = None;
     std::thread::scope(|scope| {
         let names = &topic_names;
-        let reader = scope.spawn(move || read(rec, names, &latched, &wants, inputs));
+        let reader = scope.spawn(move || read(rec, names, &latched, &wants, inputs, pace));
         for (ex, (run, rx)) in runs.into_iter().zip(outputs).enumerate() {
             let tx = ev_tx.clone();
             let names = &topic_names;
@@ -239,12 +243,14 @@ fn read(
     latched: &[bool],
     wants: &[Vec<usize>],
     inputs: Vec<SyncSender<ToExtractor>>,
+    pace: Option<Pacing>,
 ) -> Result<(), ExtractError> {
     let mut d = Dispatch {
         wants,
         inputs,
         last_tick: vec![i64::MIN; wants.len()],
         stopped: false,
+        pace,
     };
     let mut heap: BinaryHeap<Reverse<Queued>> = BinaryHeap::new();
     let mut seq = 0u64;
@@ -331,6 +337,44 @@ struct Dispatch<'a> {
     inputs: Vec<SyncSender<ToExtractor>>,
     last_tick: Vec<i64>,
     stopped: bool,
+    pace: Option<Pacing>,
+}
+
+/// A replay's pace: each message handed over when its log time, at `factor` times the
+/// recording's speed, has come on the wall clock since the first message. Clones share that
+/// origin, so a caller can tell when a recording time was due.
+#[derive(Debug, Clone)]
+pub struct Pacing {
+    factor: f64,
+    origin: Arc<OnceLock<(Instant, i64)>>,
+}
+
+impl Pacing {
+    /// A pace of `factor` (> 0) times the recording's speed.
+    pub fn new(factor: f64) -> Self {
+        Self {
+            factor,
+            origin: Arc::default(),
+        }
+    }
+
+    /// The wall instant at which recording time `t` is due; `None` before the first message.
+    pub fn due(&self, t: i64) -> Option<Instant> {
+        let (wall0, t0) = *self.origin.get()?;
+        // latched messages released first may be stamped later than what follows them
+        let ahead = (t - t0).max(0) as f64 / self.factor;
+        Some(wall0 + Duration::from_nanos(ahead as u64))
+    }
+
+    fn wait_for(&self, t: i64) {
+        self.origin.get_or_init(|| (Instant::now(), t));
+        if let Some(wait) = self
+            .due(t)
+            .and_then(|due| due.checked_duration_since(Instant::now()))
+        {
+            std::thread::sleep(wait);
+        }
+    }
 }
 
 impl Dispatch<'_> {
@@ -339,6 +383,9 @@ impl Dispatch<'_> {
             return;
         }
         let t = m.log_time;
+        if let Some(p) = &self.pace {
+            p.wait_for(t);
+        }
         let m = Arc::new(m);
         for (i, w) in self.wants.iter().enumerate() {
             let msg = if w.contains(&m.topic) {
@@ -400,4 +447,27 @@ fn extract(
         Err(e) => Event::Failed(e),
     };
     let _ = tx.send(event);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pacing_holds_each_message_to_its_scaled_log_time() {
+        let p = Pacing::new(4.0);
+        assert!(p.due(0).is_none(), "no origin before the first message");
+        let start = Instant::now();
+        p.wait_for(1_000_000_000);
+        // 0.2 s of recording at 4 times its speed: 50 ms of wall time
+        p.wait_for(1_200_000_000);
+        assert!(start.elapsed() >= Duration::from_millis(50));
+        let shared = p.clone();
+        assert_eq!(
+            shared.due(1_400_000_000).unwrap() - p.due(1_000_000_000).unwrap(),
+            Duration::from_millis(100)
+        );
+        // a message stamped before the first one is not held at all
+        assert_eq!(p.due(0), p.due(1_000_000_000));
+    }
 }

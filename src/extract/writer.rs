@@ -69,6 +69,7 @@ pub(super) fn write_session(
         &on,
         &cfg.sync,
         super::session_start(&rec),
+        None,
         &mut on_frame,
         sample_cb,
     )?;

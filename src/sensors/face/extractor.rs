@@ -12,7 +12,7 @@ use std::collections::HashMap;
 
 use super::cascade::Cascade;
 use super::detect::{detect_multi_scale, Detection};
-use super::guided::{search_images, SearchMode};
+use super::guided::{search_images, search_images_in_order, FrameFaces, SearchMode, SearchState};
 use super::pyramid::{ChannelOrder, GrayImage};
 use super::range::{camera_pose, plausible, CameraModel, FrameEvidence, RangeIndex};
 use super::{FaceError, FaceParams};
@@ -32,6 +32,9 @@ pub struct FaceExtractor {
     cascade: &'static Cascade,
     /// The frame clock's period: the newest image at each tick is searched.
     frame_period_nanos: i64,
+    /// Streamed, each image is searched as soon as its evidence is in, on one thread, rather
+    /// than in windows of images searched in parallel: the same faces, with less delay.
+    in_order: bool,
 }
 
 impl FaceExtractor {
@@ -48,7 +51,20 @@ impl FaceExtractor {
             params,
             cascade,
             frame_period_nanos: crate::frames::DEFAULT_FRAME_PERIOD_NANOS,
+            in_order: false,
         })
+    }
+
+    /// The same extractor searching, when streamed, each image as soon as its evidence is
+    /// in (`true`: what an online replay wants) or windows of images in parallel (`false`,
+    /// the default: what a corpus extraction wants). The faces are the same.
+    pub fn searching_in_order(self, in_order: bool) -> Self {
+        Self { in_order, ..self }
+    }
+
+    /// Whether streamed images are searched one by one as they come.
+    pub fn in_order(&self) -> bool {
+        self.in_order
     }
 
     /// The same extractor on frames of `period_nanos` (> 0).
@@ -120,15 +136,47 @@ impl FaceExtractor {
         ranges: &RangeIndex,
         origin_nanos: i64,
     ) -> SensorStream {
-        let found = search_images(
-            self,
-            frames,
-            to_gray,
+        self.found_stream(
+            search_images(
+                self,
+                frames,
+                to_gray,
+                camera_pose,
+                ranges,
+                origin_nanos,
+                self.frame_period_nanos,
+            ),
             camera_pose,
-            ranges,
-            origin_nanos,
-            self.frame_period_nanos,
-        );
+        )
+    }
+
+    /// [`FaceExtractor::stream`] image after image on this thread, going on from the
+    /// search `state` a previous call left (`guided::search_images_in_order`).
+    pub fn stream_in_order<F>(
+        &self,
+        frames: &[Stamped<F>],
+        to_gray: impl Fn(&F) -> Result<GrayImage, FaceError>,
+        camera_pose: Transform,
+        ranges: &RangeIndex,
+        origin_nanos: i64,
+        state: &mut SearchState,
+    ) -> SensorStream {
+        self.found_stream(
+            search_images_in_order(
+                self,
+                frames,
+                to_gray,
+                camera_pose,
+                ranges,
+                origin_nanos,
+                self.frame_period_nanos,
+                state,
+            ),
+            camera_pose,
+        )
+    }
+
+    fn found_stream(&self, found: Vec<FrameFaces>, camera_pose: Transform) -> SensorStream {
         let mut out = SensorStream::new("face", &SCENE_COLUMNS, &PERSON_COLUMNS);
         let (mut dropped_all, mut full) = (0, 0);
         for f in found {
@@ -347,7 +395,8 @@ impl Extractor for FaceExtractor {
     fn start(&self, recording: &Recording) -> Result<Box<dyn StreamingExtractor>, SensorError> {
         let ex = FaceExtractor::with_cascade(self.params.clone(), self.cascade)
             .and_then(|e| e.with_frame_period(self.frame_period_nanos))
-            .map_err(|e| SensorError::Config(e.to_string()))?;
+            .map_err(|e| SensorError::Config(e.to_string()))?
+            .searching_in_order(self.in_order);
         Ok(Box::new(super::streaming::FaceStream::new(ex, recording)?))
     }
 }

@@ -122,6 +122,14 @@ pub struct Searched {
     pub regions: usize,
 }
 
+/// What a search carries from one image to the next: the interval of its last full scan and
+/// the faces of the previous image. With it a camera's images can be searched in pieces.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct SearchState {
+    last_full: Option<i64>,
+    previous: Vec<Rect>,
+}
+
 /// The search over one camera's images in time order.
 pub struct FaceSearch<'c> {
     cascade: &'c Cascade,
@@ -151,6 +159,29 @@ impl<'c> FaceSearch<'c> {
             interval: full_interval_nanos(params),
             last_full: None,
             previous: Vec::new(),
+        }
+    }
+
+    /// [`FaceSearch::new`] going on from where a search left `state`.
+    pub fn resume(
+        cascade: &'c Cascade,
+        params: &FaceParams,
+        camera_pose: Transform,
+        origin_nanos: i64,
+        state: SearchState,
+    ) -> Self {
+        Self {
+            last_full: state.last_full,
+            previous: state.previous,
+            ..Self::new(cascade, params, camera_pose, origin_nanos)
+        }
+    }
+
+    /// Where the search stands, for [`FaceSearch::resume`].
+    pub fn into_state(self) -> SearchState {
+        SearchState {
+            last_full: self.last_full,
+            previous: self.previous,
         }
     }
 
@@ -365,30 +396,72 @@ pub fn search_images<F: Sync>(
         .flat_map_iter(|run| {
             let mut search = FaceSearch::new(ex.cascade(), &ex.params, camera_pose, origin_nanos);
             run.iter()
-                .map(|&i| {
-                    let t = times[i];
-                    let result = to_gray(&frames[i].msg)
-                        .map(|img| {
-                            let s = search.search(&img, t, ranges.latest(t));
-                            let (faces, dropped) =
-                                ex.range_checked(&img, s.detections, camera_pose, ranges.at(t));
-                            FoundFaces {
-                                width: img.width,
-                                height: img.height,
-                                faces,
-                                dropped,
-                                full: s.full,
-                            }
-                        })
-                        .map_err(|e| e.to_string());
-                    FrameFaces {
-                        time_nanos: t,
-                        result,
-                    }
-                })
+                .map(|&i| search_one(ex, &mut search, &frames[i], &to_gray, camera_pose, ranges))
                 .collect::<Vec<_>>()
         })
         .collect()
+}
+
+/// [`search_images`] on one thread, image after image, going on from `state` and leaving it
+/// where the last image left it: the same faces whatever pieces the images come in, as long
+/// as each piece ends at a frame tick (with `frame_stride` 1; a larger stride counts within
+/// each piece).
+#[allow(clippy::too_many_arguments)]
+pub fn search_images_in_order<F>(
+    ex: &super::FaceExtractor,
+    frames: &[crate::recording::Stamped<F>],
+    to_gray: impl Fn(&F) -> Result<GrayImage, super::FaceError>,
+    camera_pose: Transform,
+    ranges: &super::range::RangeIndex,
+    origin_nanos: i64,
+    period_nanos: i64,
+    state: &mut SearchState,
+) -> Vec<FrameFaces> {
+    let times: Vec<i64> = frames.iter().map(|f| f.time_nanos).collect();
+    let stride = ex.params.frame_stride.max(1) as usize;
+    let mut search = FaceSearch::resume(
+        ex.cascade(),
+        &ex.params,
+        camera_pose,
+        origin_nanos,
+        std::mem::take(state),
+    );
+    let found = tick_images(&times, origin_nanos, period_nanos)
+        .into_iter()
+        .step_by(stride)
+        .map(|i| search_one(ex, &mut search, &frames[i], &to_gray, camera_pose, ranges))
+        .collect();
+    *state = search.into_state();
+    found
+}
+
+/// One image searched and range-checked.
+fn search_one<F>(
+    ex: &super::FaceExtractor,
+    search: &mut FaceSearch<'_>,
+    frame: &crate::recording::Stamped<F>,
+    to_gray: &impl Fn(&F) -> Result<GrayImage, super::FaceError>,
+    camera_pose: Transform,
+    ranges: &super::range::RangeIndex,
+) -> FrameFaces {
+    let t = frame.time_nanos;
+    let result = to_gray(&frame.msg)
+        .map(|img| {
+            let s = search.search(&img, t, ranges.latest(t));
+            let (faces, dropped) = ex.range_checked(&img, s.detections, camera_pose, ranges.at(t));
+            FoundFaces {
+                width: img.width,
+                height: img.height,
+                faces,
+                dropped,
+                full: s.full,
+            }
+        })
+        .map_err(|e| e.to_string());
+    FrameFaces {
+        time_nanos: t,
+        result,
+    }
 }
 
 #[cfg(test)]

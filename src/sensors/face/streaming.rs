@@ -8,7 +8,7 @@ use std::collections::VecDeque;
 
 use super::extractor::{decode_compressed, decode_image, FaceExtractor};
 use super::extractor::{PERSON_COLUMNS, SCENE_COLUMNS};
-use super::guided::{full_interval_nanos, FrameTicks, SearchMode};
+use super::guided::{full_interval_nanos, FrameTicks, SearchMode, SearchState};
 use super::range::{camera_pose, RangeIndex, MAX_TIME_GAP_NANOS};
 use crate::frames::SensorStream;
 use crate::recording::msgs::{
@@ -46,6 +46,8 @@ pub struct FaceStream {
     pending: VecDeque<Stamped<Picture>>,
     newest: i64,
     origin: i64,
+    /// Where the search stands between images searched in order.
+    search: SearchState,
 }
 
 impl FaceStream {
@@ -84,6 +86,7 @@ impl FaceStream {
             pending: VecDeque::new(),
             newest: i64::MIN,
             origin: recording.session.start_nanos,
+            search: SearchState::default(),
         })
     }
 
@@ -139,9 +142,14 @@ impl FaceStream {
             0 => 0,
             n => self.pending[n - 1].time_nanos - self.pending[0].time_nanos,
         };
-        let window = (full_interval_nanos(&self.ex.params)
-            .saturating_mul(rayon::current_num_threads() as i64))
-        .max(WINDOW_NANOS);
+        let in_order = self.ex.in_order() && self.ex.params.frame_stride <= 1;
+        let window = match in_order {
+            // an image waits only for the next one, which shows that it is its tick's newest
+            true => 0,
+            false => (full_interval_nanos(&self.ex.params)
+                .saturating_mul(rayon::current_num_threads() as i64))
+            .max(WINDOW_NANOS),
+        };
         if ready == 0 || (!all && span < window) {
             return;
         }
@@ -152,10 +160,15 @@ impl FaceStream {
         let interval = full_interval_nanos(&self.ex.params);
         let apart = |a: i64, b: i64| {
             ticks.tick_index(a) != ticks.tick_index(b)
-                && (a - self.origin).div_euclid(interval) != (b - self.origin).div_euclid(interval)
+                && (in_order
+                    || (a - self.origin).div_euclid(interval)
+                        != (b - self.origin).div_euclid(interval))
         };
         let mut take = ready;
-        if !all && ready < self.pending.len() {
+        if in_order && !all && take == self.pending.len() {
+            take -= 1;
+        }
+        if !all && take < self.pending.len() {
             while take > 0
                 && !apart(
                     self.pending[take - 1].time_nanos,
@@ -191,9 +204,19 @@ impl FaceStream {
             Picture::Raw(m) => decode_image(m),
             Picture::Compressed(m) => decode_compressed(m),
         };
-        let s = self
-            .ex
-            .stream(&batch, to_gray, camera, &ranges, self.origin);
+        let s = match in_order {
+            true => self.ex.stream_in_order(
+                &batch,
+                to_gray,
+                camera,
+                &ranges,
+                self.origin,
+                &mut self.search,
+            ),
+            false => self
+                .ex
+                .stream(&batch, to_gray, camera, &ranges, self.origin),
+        };
         out.samples.extend(s.samples.into_iter().map(|x| (0, x)));
         out.skips.extend(s.skipped.into_iter().map(|x| (0, x)));
         self.prune();
