@@ -2,7 +2,10 @@
 //! reported past it (the range check and the guided search take the scan and skeletons
 //! nearest in time, up to [`MAX_TIME_GAP_NANOS`] on either side); frames are then searched a
 //! window of [`WINDOW_NANOS`] at a time by [`FaceExtractor::stream`] (the newest image at each
-//! frame tick). Only the window in flight and the scans and skeletons around it are held.
+//! frame tick), or, when the extractor searches in order (paced `engage detect`), one image
+//! at a time by [`FaceExtractor::stream_in_order`] as soon as the next image shows it is its
+//! tick's newest, the search's state carried between them. Only the window in flight and
+//! the scans and skeletons around it are held.
 
 use std::collections::VecDeque;
 
