@@ -54,6 +54,8 @@ fn a_driving_robot_records_odometry_and_tf_that_agree_with_its_laser_and_truth()
     let mut travelled = 0.0;
     let (mut seen, mut near_rows) = (0usize, 0usize);
     let (mut standing_first, mut bystanders_met) = (0usize, 0usize);
+    let (mut behind_rows, mut behind_with_returns) = (0usize, 0usize);
+    let (mut reached_rows, mut reached_near) = (0usize, 0usize);
     for s in ["S01", "S02"] {
         let rec = Recording::open(
             &corpus.join("recordings").join(format!("{s}.mcap")),
@@ -104,6 +106,7 @@ fn a_driving_robot_records_odometry_and_tf_that_agree_with_its_laser_and_truth()
             truth.numbers("y_m").unwrap(),
         );
         let person = truth.texts("person").unwrap();
+        let returns = truth.numbers("laser_returns").unwrap();
         let mut first_seen: std::collections::HashMap<String, bool> = Default::default();
         let vx = truth.numbers("vx_mps").unwrap();
         let vy = truth.numbers("vy_mps").unwrap();
@@ -116,6 +119,22 @@ fn a_driving_robot_records_odometry_and_tf_that_agree_with_its_laser_and_truth()
             while j < tt.len() && tt[j] as i64 == sc.time_nanos {
                 let (x, y) = (tx[j], ty[j]);
                 let d = x.hypot(y);
+                // The truth's returns are the scan's: none well behind the laser's 270° (a
+                // person within 1 m beside it may have a leg in view), and where the truth
+                // has some, the scan has a return near the person.
+                let behind = (y.atan2(x - 0.10)).abs() > 150f64.to_radians() && d > 1.0;
+                if behind {
+                    behind_rows += 1;
+                    behind_with_returns += (returns[j] > 0.0) as usize;
+                } else if returns[j] >= 2.0 && d < 4.0 {
+                    reached_rows += 1;
+                    let m = &sc.msg;
+                    reached_near += m.ranges.iter().enumerate().any(|(i, &r)| {
+                        let a = m.angle_min as f64 + i as f64 * m.angle_increment as f64;
+                        let (px, py) = (0.10 + r as f64 * a.cos(), r as f64 * a.sin());
+                        r.is_finite() && (px - x).hypot(py - y) < 0.35
+                    }) as usize;
+                }
                 if d < 3.0 && y.atan2(x).abs() < 2.3 {
                     near_rows += 1;
                     let m = &sc.msg;
@@ -147,6 +166,14 @@ fn a_driving_robot_records_odometry_and_tf_that_agree_with_its_laser_and_truth()
         "the robot drove {travelled:.1} m in 6 minutes"
     );
     eprintln!("{standing_first} of {bystanders_met} bystanders standing when first in view");
+    assert!(
+        behind_rows > 200 && behind_with_returns == 0,
+        "{behind_with_returns} of {behind_rows} positions behind the laser have returns"
+    );
+    assert!(
+        reached_rows > 2000 && reached_near as f64 >= 0.99 * reached_rows as f64,
+        "{reached_near} of {reached_rows} positions with returns have one within 0.35 m"
+    );
     let share = seen as f64 / near_rows.max(1) as f64;
     assert!(
         near_rows > 500 && share > 0.85,
@@ -160,11 +187,14 @@ fn a_driving_robot_records_odometry_and_tf_that_agree_with_its_laser_and_truth()
 }
 
 /// Today's tracker on the driving robot with standing people (`driving.toml`: seed 11, two
-/// sessions, six minutes, `realistic`, within 4 m, gate 0.5 m): measured MOTA 0.359, recall
-/// 0.551 (11133 objects, 4995 misses, 2107 false positives, 39 identity switches; 0.207
-/// before the simulated laser had the real scanners' noise). The target of issue 15 is 0.90.
+/// sessions, six minutes, `realistic`, within 4 m and reached by at least 2 returns, gate
+/// 0.5 m): measured MOTA 0.416, recall 0.646 (9313 objects, 3297 misses, 2107 false positives,
+/// 39 identity switches; 1820 positions within 4 m that no return reached, mostly people
+/// behind the driving robot, are not counted). Counting those too, as before the truth had
+/// `laser_returns`: 0.359 (0.207 before the simulated laser had the real scanners' noise).
+/// The target of issue 15 is 0.90.
 #[test]
-#[ignore = "target; measured MOTA 0.359 with today's tracker"]
+#[ignore = "target; measured MOTA 0.416 with today's tracker"]
 fn the_laser_tracker_follows_standing_people_from_a_driving_robot() {
     let dir = tempfile::tempdir().unwrap();
     simulate(dir.path());
@@ -175,7 +205,7 @@ fn the_laser_tracker_follows_standing_people_from_a_driving_robot() {
     );
 }
 
-/// A floor a little under today's figure (MOTA 0.359, see above), so that a regression shows.
+/// A floor a little under today's figure (MOTA 0.416, see above), so that a regression shows.
 #[test]
 fn the_laser_tracker_on_a_driving_robot_keeps_its_floor() {
     let dir = tempfile::tempdir().unwrap();
@@ -183,7 +213,7 @@ fn the_laser_tracker_on_a_driving_robot_keeps_its_floor() {
     let (mota, misses, fp, idsw, objects) = evaluate(dir.path());
     assert!(objects > 8000, "{objects} objects");
     assert!(
-        mota >= 0.30,
+        mota >= 0.38,
         "MOTA {mota:.3}: {misses} misses, {fp} false positives, {idsw} switches of {objects}"
     );
 }

@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 
 use clap::{Args, Subcommand};
-use engage::evaluate::laser::{evaluate_laser, LaserScores};
+use engage::evaluate::laser::{evaluate_laser, Counted, LaserScores};
 use engage::evaluate::laser_real::{evaluate_recording, TruthFrame};
 use engage::recording::Topics;
 use engage::sensors::laser::LaserParams;
@@ -103,6 +103,11 @@ pub struct LaserEvalArgs {
     /// Only true people this close to the robot count (metres; --corpus only).
     #[arg(long, default_value_t = 4.0)]
     pub radius: f64,
+    /// Only true people with at least this many returns of the scan on them count
+    /// (--corpus only; the truth's laser_returns): people behind the robot, outside the field
+    /// of view or hidden are left out, as annotators leave them out. 0 counts everyone.
+    #[arg(long, default_value_t = 2)]
+    pub min_returns: u32,
     /// Largest distance between a track and a true person that corresponds (metres; default
     /// 0.5 with --corpus, the benchmark's 0.75 with --recording).
     #[arg(long)]
@@ -326,28 +331,28 @@ fn run_laser(_ctx: &Context, args: LaserEvalArgs) -> anyhow::Result<Outcome> {
     let Some(corpus) = args.corpus.as_deref() else {
         return run_laser_recording(&args, &params, gate);
     };
-    let ev = evaluate_laser(
-        corpus,
-        &params,
-        args.radius,
-        gate,
-        args.tracks_out.as_deref(),
-    )?;
+    let counted = Counted {
+        radius_m: args.radius,
+        min_returns: args.min_returns,
+    };
+    let ev = evaluate_laser(corpus, &params, counted, gate, args.tracks_out.as_deref())?;
     if args.json {
         return print_json(&ev);
     }
     println!(
-        "laser tracking on {} ({} sessions), within {} m, gate {} m",
+        "laser tracking on {} ({} sessions), within {} m and reached by at least {} returns, gate {} m",
         ev.dir.display(),
         ev.sessions.len(),
         ev.radius_m,
+        ev.min_returns,
         ev.gate_m
     );
     println!(
-        "\n{:<16} {:>8} {:>8} {:>7} {:>7} {:>6} {:>7} {:>9} {:>6} {:>8} {:>9} {:>9}",
+        "\n{:<16} {:>8} {:>8} {:>7} {:>7} {:>7} {:>6} {:>7} {:>9} {:>6} {:>8} {:>9} {:>9}",
         "",
         "scans",
         "objects",
+        "unseen",
         "misses",
         "fp",
         "idsw",
@@ -360,10 +365,11 @@ fn run_laser(_ctx: &Context, args: LaserEvalArgs) -> anyhow::Result<Outcome> {
     );
     let row = |name: &str, s: &LaserScores| {
         println!(
-            "{:<16} {:>8} {:>8} {:>7} {:>7} {:>6} {:>7} {:>9.3} {:>6} {:>8.3} {:>8.3}m {:>6.3}m/s",
+            "{:<16} {:>8} {:>8} {:>7} {:>7} {:>7} {:>6} {:>7} {:>9.3} {:>6} {:>8.3} {:>8.3}m {:>6.3}m/s",
             name,
             s.scans,
             s.objects,
+            s.unseen,
             s.misses,
             s.false_positives,
             s.id_switches,
@@ -480,6 +486,7 @@ mod tests {
                         json: true,
                         params: None,
                         radius: 3.0,
+                        min_returns: 2,
                         gate: None,
                         tracks_out: None,
                     })

@@ -4,8 +4,12 @@
 //! CLEAR MOT per scan: a true person and a track correspond when their positions are within
 //! the gate (0.5 m); a correspondence of the previous scan is kept while it stays within the
 //! gate, the others are made by the Hungarian algorithm on distance. Only true people within
-//! `radius_m` of the robot count as objects (misses, identity switches, errors), and only
-//! unmatched tracks within that radius count as false positives. MOTA = 1 − (misses + false
+//! `radius_m` of the robot that the scan reached (at least `min_returns` of its returns end on
+//! them, the truth's `laser_returns`) count as objects (misses, identity switches, errors),
+//! and only unmatched tracks within that radius count as false positives. A person the scan
+//! did not reach (behind the robot, outside the field of view, hidden behind someone) is
+//! neither a miss nor, when a track coasts on them, a false positive: `unseen` counts them,
+//! as hand annotations of a real recording leave out people with no returns. MOTA = 1 − (misses + false
 //! positives + identity switches) / objects. Identity switches are also given per true
 //! trajectory: one stay of a person in the room. A person who leaves the room (no truth row
 //! for more than [`REENTRY_GAP_NANOS`]) and comes back later starts a new trajectory, since
@@ -61,14 +65,20 @@ pub struct TruePerson {
     pub person: String,
     pub pos: [f64; 2],
     pub vel: [f64; 2],
+    /// Returns of the scan that end on this person (`laser_returns`); `None` in a truth
+    /// table without that column (written before it existed): then every person counts.
+    pub returns: Option<u32>,
 }
 
 /// Scores of a set of scans.
 #[derive(Debug, Clone, PartialEq, Serialize, Default)]
 pub struct LaserScores {
     pub scans: u64,
-    /// True people within the radius, summed over scans.
+    /// True people within the radius that the scan reached, summed over scans.
     pub objects: u64,
+    /// True people within the radius with fewer than `min_returns` returns on them, summed
+    /// over scans: not objects.
+    pub unseen: u64,
     pub matched: u64,
     pub misses: u64,
     pub false_positives: u64,
@@ -100,6 +110,7 @@ impl Tally {
         let (a, b) = (&mut self.s, &o.s);
         a.scans += b.scans;
         a.objects += b.objects;
+        a.unseen += b.unseen;
         a.matched += b.matched;
         a.misses += b.misses;
         a.false_positives += b.false_positives;
@@ -139,6 +150,7 @@ pub struct SessionLaser {
 pub struct LaserEvaluation {
     pub dir: PathBuf,
     pub radius_m: f64,
+    pub min_returns: u32,
     pub gate_m: f64,
     pub params: LaserParams,
     pub sessions: Vec<SessionLaser>,
@@ -158,6 +170,11 @@ pub fn read_truth(path: &Path) -> Result<Vec<TruePerson>, LaserEvalError> {
         t.numbers("vx_mps")?,
         t.numbers("vy_mps")?,
     );
+    let returns = t
+        .column("laser_returns")
+        .is_ok()
+        .then(|| t.numbers("laser_returns"))
+        .transpose()?;
     let mut out: Vec<TruePerson> = (0..t.n_rows())
         .filter(|&i| x[i].is_finite() && y[i].is_finite())
         .map(|i| TruePerson {
@@ -165,6 +182,7 @@ pub fn read_truth(path: &Path) -> Result<Vec<TruePerson>, LaserEvalError> {
             person: person[i].clone(),
             pos: [x[i], y[i]],
             vel: [vx[i], vy[i]],
+            returns: returns.as_ref().map(|r| r[i].max(0.0) as u32),
         })
         .collect();
     out.sort_by(|a, b| {
@@ -175,17 +193,31 @@ pub fn read_truth(path: &Path) -> Result<Vec<TruePerson>, LaserEvalError> {
     Ok(out)
 }
 
+/// Where and when a true person counts: within `radius_m` of the robot, and reached by at
+/// least `min_returns` returns of the scan.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Counted {
+    pub radius_m: f64,
+    pub min_returns: u32,
+}
+
 /// Scores one session's laser stream against its truth.
 pub fn score_stream(
     stream: &SensorStream,
     truth: &[TruePerson],
-    radius_m: f64,
+    counted: Counted,
     gate_m: f64,
 ) -> LaserScores {
-    tally_stream(stream, truth, radius_m, gate_m).finish()
+    tally_stream(stream, truth, counted, gate_m).finish()
 }
 
-fn tally_stream(stream: &SensorStream, truth: &[TruePerson], radius_m: f64, gate_m: f64) -> Tally {
+fn tally_stream(
+    stream: &SensorStream,
+    truth: &[TruePerson],
+    counted: Counted,
+    gate_m: f64,
+) -> Tally {
+    let radius_m = counted.radius_m;
     let cols = &stream.person_columns;
     let col = |n: &str| cols.iter().position(|c| c == n);
     let (ix, iy, idx, idy) = (
@@ -257,6 +289,10 @@ fn tally_stream(stream: &SensorStream, truth: &[TruePerson], radius_m: f64, gate
                 prev.insert(g.person.clone(), tracks[k].0);
             }
             if (g.pos[0].powi(2) + g.pos[1].powi(2)).sqrt() > radius_m {
+                continue;
+            }
+            if g.returns.is_some_and(|n| n < counted.min_returns) {
+                t.s.unseen += 1;
                 continue;
             }
             let key = (g.person.clone(), stay[&g.person].0);
@@ -332,7 +368,7 @@ pub(crate) fn match_rest(
 pub fn evaluate_laser(
     dir: &Path,
     params: &LaserParams,
-    radius_m: f64,
+    counted: Counted,
     gate_m: f64,
     tracks_out: Option<&Path>,
 ) -> Result<LaserEvaluation, LaserEvalError> {
@@ -367,7 +403,7 @@ pub fn evaluate_laser(
                     .to_table()
                     .write_parquet(&out.join(format!("{id}_laser.parquet")))?;
             }
-            let tally = tally_stream(&stream, &truth, radius_m, gate_m);
+            let tally = tally_stream(&stream, &truth, counted, gate_m);
             Ok((
                 SessionLaser {
                     session: id.clone(),
@@ -389,7 +425,8 @@ pub fn evaluate_laser(
     }
     Ok(LaserEvaluation {
         dir: dir.to_path_buf(),
-        radius_m,
+        radius_m: counted.radius_m,
+        min_returns: counted.min_returns,
         gate_m,
         params: params.clone(),
         sessions,
@@ -441,7 +478,62 @@ mod tests {
             person: p.into(),
             pos: [x, y],
             vel: [1.0, 0.0],
+            returns: None,
         }
+    }
+
+    const C4: Counted = Counted {
+        radius_m: 4.0,
+        min_returns: 2,
+    };
+
+    #[test]
+    fn people_the_scan_did_not_reach_are_neither_missed_nor_false_positives() {
+        // A is tracked by 1, then has one return for two scans (a track coasts on them in the
+        // first, none in the second), then is seen again by track 2: a switch. B never has a
+        // return and no track is near them; C, unseen, sits under an unmatched track 9 m off.
+        let seen = |t, p, x, n| TruePerson {
+            returns: Some(n),
+            ..tp(t, p, x, 0.0)
+        };
+        let truth = vec![
+            seen(0, "A", 1.0, 12),
+            seen(1, "A", 1.0, 1),
+            seen(2, "A", 1.0, 1),
+            seen(3, "A", 1.0, 8),
+            seen(0, "B", 3.0, 0),
+            seen(1, "B", 3.0, 0),
+        ];
+        let st = stream(vec![
+            (0, vec![(1, 1.05, 0.0)]),
+            (1, vec![(1, 1.1, 0.0)]),
+            (2, vec![]),
+            (3, vec![(2, 1.0, 0.0)]),
+        ]);
+        let s = score_stream(&st, &truth, C4, 0.5);
+        assert_eq!(
+            (
+                s.objects,
+                s.unseen,
+                s.matched,
+                s.misses,
+                s.false_positives,
+                s.id_switches
+            ),
+            (2, 4, 2, 0, 0, 1)
+        );
+        assert!((s.mota - 0.5).abs() < 1e-12);
+        // Counting everyone (0 returns needed), the same scans have 6 objects and 3 misses.
+        let all = score_stream(
+            &st,
+            &truth,
+            Counted {
+                min_returns: 0,
+                ..C4
+            },
+            0.5,
+        );
+        assert_eq!((all.objects, all.unseen, all.misses), (6, 0, 3));
     }
 
     #[test]
@@ -460,7 +552,7 @@ mod tests {
             (1, vec![(1, 2.0, 0.0), (2, 1.1, 0.0)]),
             (2, vec![(3, 6.0, 0.0), (4, 5.0, 0.1)]),
         ]);
-        let s = score_stream(&st, &truth, 4.0, 0.5);
+        let s = score_stream(&st, &truth, C4, 0.5);
         assert_eq!(
             (
                 s.objects,
@@ -497,7 +589,7 @@ mod tests {
             (s(71), vec![(2, 1.0, 0.0)]),
             (s(78), vec![(3, 1.0, 0.0)]),
         ]);
-        let r = score_stream(&st, &truth, 4.0, 0.5);
+        let r = score_stream(&st, &truth, C4, 0.5);
         assert_eq!((r.true_tracks, r.id_switches, r.reentry_new_ids), (2, 1, 1));
         assert!((r.mota - (1.0 - 1.0 / 5.0)).abs() < 1e-12);
         assert_eq!(r.id_switches_per_true_track, 0.5);
@@ -511,7 +603,7 @@ mod tests {
             (0, vec![(1, 1.0, 0.0)]),
             (1, vec![(1, 1.4, 0.0), (2, 1.0, 0.05)]),
         ]);
-        let s = score_stream(&st, &truth, 4.0, 0.5);
+        let s = score_stream(&st, &truth, C4, 0.5);
         assert_eq!((s.id_switches, s.false_positives, s.matched), (0, 1, 2));
     }
 }

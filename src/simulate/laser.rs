@@ -227,8 +227,20 @@ impl Laser {
 
     /// One measured scan: noise, missing returns (+inf), nothing beyond the range limit.
     pub fn scan(&self, shins: &[Circle], rng: &mut ChaCha8Rng) -> Vec<f32> {
+        let mut owner = vec![usize::MAX; self.background.len()];
+        self.scan_owned(shins, rng, &mut owner)
+    }
+
+    /// [`Laser::scan`], also naming the shin each beam ends on (`usize::MAX`: the static
+    /// scene or nothing).
+    pub fn scan_owned(
+        &self,
+        shins: &[Circle],
+        rng: &mut ChaCha8Rng,
+        owner: &mut [usize],
+    ) -> Vec<f32> {
         let normal = Normal::new(0.0, self.noise.max(1e-9)).expect("valid normal");
-        self.trace(shins)
+        self.trace_owned(shins, owner)
             .into_iter()
             .map(|t| {
                 if !t.is_finite() || t > self.range_max || rng.gen_bool(self.dropout) {
@@ -248,9 +260,21 @@ impl Laser {
         re: &Realism,
         rng: &mut ChaCha8Rng,
     ) -> Vec<f32> {
-        let shapes: Vec<Shape> = targets.iter().map(|t| t.shape).collect();
         let mut owner = vec![usize::MAX; self.background.len()];
-        let truth = self.trace_shapes(&shapes, &mut owner);
+        self.scan_realistic_owned(targets, re, rng, &mut owner)
+    }
+
+    /// [`Laser::scan_realistic`], also naming the target each beam ends on (`usize::MAX`: the
+    /// static scene or nothing).
+    pub fn scan_realistic_owned(
+        &self,
+        targets: &[Target],
+        re: &Realism,
+        rng: &mut ChaCha8Rng,
+        owner: &mut [usize],
+    ) -> Vec<f32> {
+        let shapes: Vec<Shape> = targets.iter().map(|t| t.shape).collect();
+        let truth = self.trace_shapes(&shapes, owner);
         let std = Normal::new(0.0, 1.0).expect("valid normal");
         let n = truth.len();
         let (rho, fresh) = (

@@ -226,7 +226,8 @@ fn bystanders_stand_from_the_start_and_never_share_a_spot() {
 /// SHA-256 of `tiny.toml`'s recordings and people tables (clean and realistic): with the
 /// driving robot and the bystanders off, the simulator writes the bytes it wrote before they
 /// existed (commit 566e319; the recordings' hashes re-taken when the laser's range noise
-/// became the measured one, the truth tables unchanged). A different platform maths library may change them; the
+/// became the measured one, the truth tables unchanged; the truth tables' re-taken when
+/// they gained the `laser_returns` column, the recordings unchanged). A different platform maths library may change them; the
 /// same-seed test in `tests.rs` then still holds.
 #[cfg(all(target_arch = "x86_64", target_os = "linux"))]
 #[test]
@@ -245,12 +246,12 @@ fn an_immobile_robot_writes_the_bytes_it_wrote_before_driving_existed() {
         (
             Profile::Clean,
             "truth/S01_people.parquet",
-            "544a8fa33ae5f9b91a554c5b45909fc728881d6ba15a2eb64c66503579fbdb55",
+            "bae0144b1decd7fb791cda3155023f87475b06aa2f98e743f6361bdc4dfb722f",
         ),
         (
             Profile::Clean,
             "truth/S02_people.parquet",
-            "042a23f997954a4c365afad0c5a28317f956bc5f696b4ec421348ed2d233f501",
+            "4a67274b586e01b8cee4252b4749cce63825a1bf18d77f3cd0f189f3b3e79084",
         ),
         (
             Profile::Realistic,
@@ -265,12 +266,12 @@ fn an_immobile_robot_writes_the_bytes_it_wrote_before_driving_existed() {
         (
             Profile::Realistic,
             "truth/S01_people.parquet",
-            "c051ba7c8633f6f75dd67c85a034a835db84ade90b16021b473ca4be092b3ad6",
+            "d0e3aacf03549ed73e5693c3315cfe02dc48e4d12cdafbae1aa421afaa5e03e5",
         ),
         (
             Profile::Realistic,
             "truth/S02_people.parquet",
-            "4fceabb6991abbc3340835f58e99bd3b90d587acacd2041d596a973e48e6d90e",
+            "1de70776b1269326e9631e769f82511a0d696d5264d6465c3d35431dd987f322",
         ),
     ];
     for profile in [Profile::Clean, Profile::Realistic] {

@@ -137,6 +137,7 @@ pub const PEOPLE: &[(&str, char)] = &[
     ("in_kinect_view", 'n'),
     ("skeleton_tracked", 'n'),
     ("facing_robot", 'n'),
+    ("laser_returns", 'n'),
 ];
 pub const FRAMES: &[(&str, char)] = &[
     ("time_nanos", 'i'),

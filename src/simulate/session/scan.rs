@@ -115,14 +115,26 @@ impl ScanStage {
                 self.pose = Some(p);
             }
         }
+        // which person each target (shin, hem) belongs to; carried objects come after
+        let mut whose = Vec::new();
+        let mut owner = vec![usize::MAX; self.laser.beams()];
         let ranges = if self.realistic {
-            let mut targets = targets(&st, &ctx.plan.people, &self.clothing);
+            let mut targets = targets(&st, &ctx.plan.people, &self.clothing, &mut whose);
             targets.extend(carried::targets(&st, &self.pulled, t));
             self.laser
-                .scan_realistic(&targets, &laser::REALISTIC, &mut self.rng)
+                .scan_realistic_owned(&targets, &laser::REALISTIC, &mut self.rng, &mut owner)
         } else {
-            self.laser.scan(&shins(&st, ctx.plan), &mut self.rng)
+            let shins = shins(&st, ctx.plan, &mut whose);
+            self.laser.scan_owned(&shins, &mut self.rng, &mut owner)
         };
+        let mut returns = vec![0u32; st.len()];
+        for (r, &k) in ranges.iter().zip(&owner) {
+            if r.is_finite() {
+                if let Some(&i) = whose.get(k) {
+                    returns[i] += 1;
+                }
+            }
+        }
         if (0..st.len()).any(|i| kinect.seen(i).1) {
             self.frames_with_skeleton += 1;
         }
@@ -130,7 +142,7 @@ impl ScanStage {
             ctx.start + t + 2_000_000,
             Msg::Scan(self.message(ctx, t, ranges)),
         );
-        self.truth(ctx, t, &st, &spk, kinect, pose);
+        self.truth(ctx, t, &st, &spk, kinect, pose, &returns);
     }
 
     fn message(&self, ctx: &Ctx, t: i64, ranges: Vec<f32>) -> LaserScan {
@@ -151,7 +163,9 @@ impl ScanStage {
     }
 
     /// The truth rows of scan `t`; `st` is the scene in room coordinates, `pose` the base's
-    /// true pose when it drives (the rows are in its robot frame, velocities in its axes).
+    /// true pose when it drives (the rows are in its robot frame, velocities in its axes),
+    /// `returns` the scan's returns off each person.
+    #[allow(clippy::too_many_arguments)]
     fn truth(
         &mut self,
         ctx: &Ctx,
@@ -160,6 +174,7 @@ impl ScanStage {
         spk: &[bool],
         kinect: &KinectStage,
         pose: Option<Pose>,
+        returns: &[u32],
     ) {
         let plan = ctx.plan;
         let (st_a, _) = ctx.scene_room((t - HALF_FRAME_NANOS).max(0));
@@ -187,7 +202,8 @@ impl ScanStage {
             if nearest.is_none_or(|(nd, _)| d < nd) {
                 nearest = Some((d, i));
             }
-            let row = person_row(ctx, t, i, &b, v, spk[i], kinect.seen(i));
+            let mut row = person_row(ctx, t, i, &b, v, spk[i], kinect.seen(i));
+            row.push(Cell::I(returns[i] as i64));
             self.people_rows.push(row);
         }
         let label = label_at(plan, present, t);
@@ -248,12 +264,14 @@ fn person_row(
     ]
 }
 
-/// The shins the laser sees: two circles per person in the scene.
-fn shins(st: &[Option<BodyState>], plan: &SessionPlan) -> Vec<Circle> {
+/// The shins the laser sees: two circles per person in the scene; `whose` gets the person
+/// of each.
+fn shins(st: &[Option<BodyState>], plan: &SessionPlan, whose: &mut Vec<usize>) -> Vec<Circle> {
     let mut v = Vec::new();
-    for (b, p) in st.iter().zip(&plan.people) {
+    for (i, (b, p)) in st.iter().zip(&plan.people).enumerate() {
         if let Some(b) = b {
             for l in b.legs {
+                whose.push(i);
                 v.push(Circle {
                     c: l,
                     r: p.traits.shin_radius_m,
@@ -265,16 +283,22 @@ fn shins(st: &[Option<BodyState>], plan: &SessionPlan) -> Vec<Circle> {
 }
 
 /// What the `realistic` laser sees of each person: two shins, or one hem enclosing both,
-/// dark or not.
-fn targets(st: &[Option<BodyState>], people: &[PersonPlan], clothing: &[Clothing]) -> Vec<Target> {
+/// dark or not; `whose` gets the person of each.
+fn targets(
+    st: &[Option<BodyState>],
+    people: &[PersonPlan],
+    clothing: &[Clothing],
+    whose: &mut Vec<usize>,
+) -> Vec<Target> {
     let mut v = Vec::new();
-    for ((b, p), c) in st.iter().zip(people).zip(clothing) {
+    for (i, ((b, p), c)) in st.iter().zip(people).zip(clothing).enumerate() {
         let Some(b) = b else { continue };
         let r = p.traits.shin_radius_m;
         if c.long_hem && !b.sitting {
             let [l, q] = b.legs;
             let mid = [(l[0] + q[0]) / 2.0, (l[1] + q[1]) / 2.0];
             let half = (l[0] - q[0]).hypot(l[1] - q[1]) / 2.0;
+            whose.push(i);
             v.push(Target {
                 shape: Shape::Circle(Circle {
                     c: mid,
@@ -284,6 +308,7 @@ fn targets(st: &[Option<BodyState>], people: &[PersonPlan], clothing: &[Clothing
             });
         } else {
             for l in b.legs {
+                whose.push(i);
                 v.push(Target {
                     shape: Shape::Circle(Circle { c: l, r }),
                     dark: c.dark,
