@@ -11,6 +11,7 @@ use anyhow::Context as _;
 use clap::Args;
 use engage::frames::SensorStream;
 use engage::recording::carmen::{looks_like_carmen, read_carmen};
+use engage::recording::msgs::RosMessage;
 use engage::recording::{Recording, Topics};
 use engage::sensors::laser::{track_scans, LaserExtractor, LaserParams, PERSON_COLUMNS};
 use engage::sensors::Extractor as _;
@@ -73,7 +74,12 @@ fn track(
         // an absent default topic may have been found by its message type
         let topics = rec.topics().clone();
         if !rec.has_topic(&topics.laser) {
-            anyhow::bail!("{}: no channel {}", path.display(), topics.laser);
+            return Err(rec
+                .missing(
+                    &topics.laser,
+                    <engage::recording::msgs::LaserScan as RosMessage>::SCHEMA_NAME,
+                )
+                .into());
         }
         let extractor = LaserExtractor {
             params: params.clone(),

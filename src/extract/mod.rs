@@ -106,11 +106,9 @@ fn enabled<'a>(
         .map(|e| e.as_ref())
         .collect();
     if !on.iter().any(|e| e.name() == "laser") {
-        return Err(crate::recording::RecordingError::MissingChannel {
-            path: rec.path().to_path_buf(),
-            topic: t.laser.clone(),
-        }
-        .into());
+        return Err(rec
+            .missing(&t.laser, <crate::recording::msgs::LaserScan as crate::recording::msgs::RosMessage>::SCHEMA_NAME)
+            .into());
     }
     Ok(on)
 }

@@ -57,8 +57,13 @@ pub enum RecordingError {
     },
     #[error("{path}: nothing could be read: {detail}")]
     Unreadable { path: PathBuf, detail: String },
-    #[error("{path}: required channel {topic} is missing")]
-    MissingChannel { path: PathBuf, topic: String },
+    #[error("{path}: required channel {topic} is missing{}", others_of_type(.others))]
+    MissingChannel {
+        path: PathBuf,
+        topic: String,
+        /// The recording's channels of the type the missing one would carry.
+        others: Vec<String>,
+    },
     #[error("{path}: channel {topic} carries {found}, expected {expected}")]
     UnknownSchema {
         path: PathBuf,
@@ -103,3 +108,15 @@ impl RecordingError {
 mod damage_tests;
 #[cfg(test)]
 mod tests;
+
+/// The tail of a missing-channel message: where that type is in the recording instead.
+fn others_of_type(others: &[String]) -> String {
+    match others {
+        [] => String::new(),
+        [one] => format!(" (the recording has that type on {one}: name it as the topic)"),
+        many => format!(
+            " (the recording has that type on {}: name one as the topic)",
+            many.join(", ")
+        ),
+    }
+}

@@ -230,6 +230,31 @@ impl Recording {
         &self.found_topics
     }
 
+    /// The error for a channel on `topic`, of ROS 2 type `schema`, that the recording lacks:
+    /// it names the channels that carry that type instead (a bag with `/left_scan` and
+    /// `/rear_scan` but no `/scan`).
+    pub fn missing(&self, topic: &str, schema: &str) -> RecordingError {
+        let others = self
+            .channels
+            .iter()
+            .filter(|(_, (name, _, enc))| {
+                if enc == "ros1" {
+                    ros1_type_matches(name, schema)
+                } else {
+                    name == schema
+                }
+            })
+            .map(|(t, _)| t.clone())
+            .collect::<std::collections::BTreeSet<_>>()
+            .into_iter()
+            .collect();
+        RecordingError::MissingChannel {
+            path: self.path.clone(),
+            topic: topic.into(),
+            others,
+        }
+    }
+
     /// Whether the recording has a channel on `topic`.
     pub fn has_topic(&self, topic: &str) -> bool {
         self.channels.contains_key(topic)
@@ -385,10 +410,7 @@ impl Recording {
         // a type without a ROS 1 form answers None even to an empty payload
         let ros1_ok = T::decode_ros1(&[]).is_some();
         match self.channels.get(topic) {
-            None => Err(RecordingError::MissingChannel {
-                path: self.path.clone(),
-                topic: topic.into(),
-            }),
+            None => Err(self.missing(topic, T::SCHEMA_NAME)),
             Some((name, _, enc)) if name == T::SCHEMA_NAME && enc == "cdr" => Ok(false),
             Some((name, _, enc))
                 if ros1_ok && enc == "ros1" && ros1_type_matches(name, T::SCHEMA_NAME) =>
@@ -421,10 +443,7 @@ impl Recording {
     pub fn laser_scans(&self) -> Result<Vec<Stamped<LaserScan>>, RecordingError> {
         let topic = self.topics.laser.clone();
         if !self.has_topic(&topic) {
-            return Err(RecordingError::MissingChannel {
-                path: self.path.clone(),
-                topic,
-            });
+            return Err(self.missing(&topic, LaserScan::SCHEMA_NAME));
         }
         let mut raw = self.read_raw(&[&topic])?;
         self.decode_laser(&raw.remove(&topic).unwrap_or_default())

@@ -302,6 +302,47 @@ fn a_bag_on_other_topics_is_read_by_message_type() {
 }
 
 #[test]
+fn a_missing_scan_topic_names_the_scans_the_bag_has() {
+    // Three scanners and no /scan: no one channel of the type to take, so the error says
+    // where the scans are.
+    let mut w = bag::BagWriter::new("none", 4);
+    let chans: Vec<_> = ["/rear_scan", "/left_scan", "/right_scan"]
+        .into_iter()
+        .map(|t| w.connection(t, "sensor_msgs/LaserScan", ros1::LASER_SCAN_DEF))
+        .collect();
+    for (i, c) in chans.into_iter().enumerate() {
+        let t = 1_000_000_000 + i as i64 * 1_000;
+        w.message(c, t, ros1::encode_laser_scan(&scan(t, 271)));
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("three.bag");
+    std::fs::write(&path, w.finish()).unwrap();
+    let rec = Recording::open(&path, &Topics::default()).unwrap();
+    let e = rec.laser_scans().unwrap_err().to_string();
+    assert!(
+        e.contains("three.bag")
+            && e.contains("/scan is missing")
+            && e.contains("on /left_scan, /rear_scan, /right_scan"),
+        "{e}"
+    );
+    let e = crate::extract::extract_recording(&path, &crate::extract::ExtractConfig::default())
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("/left_scan, /rear_scan, /right_scan"), "{e}");
+    // one scanner of another name is simply taken
+    let mut w = bag::BagWriter::new("none", 4);
+    let c = w.connection("/left_scan", "sensor_msgs/LaserScan", ros1::LASER_SCAN_DEF);
+    w.message(
+        c,
+        1_000_000_000,
+        ros1::encode_laser_scan(&scan(1_000_000_000, 271)),
+    );
+    std::fs::write(&path, w.finish()).unwrap();
+    let rec = Recording::open(&path, &Topics::default()).unwrap();
+    assert_eq!(rec.laser_scans().unwrap().len(), 1);
+}
+
+#[test]
 fn a_bag_cut_mid_chunk_yields_its_complete_chunks() {
     let dir = tempfile::tempdir().unwrap();
     for compression in ["none", "bz2", "lz4"] {
