@@ -490,8 +490,8 @@ mod tests {
     #[test]
     fn people_the_scan_did_not_reach_are_neither_missed_nor_false_positives() {
         // A is tracked by 1, then has one return for two scans (a track coasts on them in the
-        // first, none in the second), then is seen again by track 2: a switch. B never has a
-        // return and no track is near them; C, unseen, sits under an unmatched track 9 m off.
+        // first, none in the second), then is seen again by track 2: a switch, against the id
+        // of the last scan that counted. B never has a return and no track is near them.
         let seen = |t, p, x, n| TruePerson {
             returns: Some(n),
             ..tp(t, p, x, 0.0)
