@@ -217,3 +217,117 @@ fn the_laser_tracker_on_a_driving_robot_keeps_its_floor() {
         "MOTA {mota:.3}: {misses} misses, {fp} false positives, {idsw} switches of {objects}"
     );
 }
+
+/// The truth of `session` within 4 m that the scan reached, as the CSV `engage evaluate laser
+/// --recording` reads (`scan_stamp_s,person_id,x,y`), in the robot frame or, shifted by the
+/// laser's mount (0.10 m ahead of the base centre, facing forward), in the laser frame.
+fn truth_csv(corpus: &Path, session: &str, laser_frame: bool) -> std::path::PathBuf {
+    let t = Table::read(
+        &corpus
+            .join("truth")
+            .join(format!("{session}_people.parquet")),
+    )
+    .unwrap();
+    let (tt, x, y, n) = (
+        t.numbers("time_nanos").unwrap(),
+        t.numbers("x_m").unwrap(),
+        t.numbers("y_m").unwrap(),
+        t.numbers("laser_returns").unwrap(),
+    );
+    let person = t.texts("person").unwrap();
+    let mut ids: Vec<&String> = person.iter().collect();
+    ids.sort();
+    ids.dedup();
+    let mut csv = String::from("scan_stamp_s,person_id,x,y\n");
+    for i in 0..tt.len() {
+        if x[i].hypot(y[i]) <= 4.0 && n[i] >= 2.0 {
+            let id = ids.binary_search(&&person[i]).unwrap();
+            let dx = if laser_frame { 0.10 } else { 0.0 };
+            csv.push_str(&format!(
+                "{:.9},{id},{:.6},{:.6}\n",
+                tt[i] / 1e9,
+                x[i] - dx,
+                y[i]
+            ));
+        }
+    }
+    let path = corpus.join(format!(
+        "{session}_truth_{}.csv",
+        if laser_frame { "laser" } else { "robot" }
+    ));
+    std::fs::write(&path, csv).unwrap();
+    path
+}
+
+/// (misses, recall, median error) of `engage evaluate laser --recording` at a 0.5 m gate.
+fn evaluate_recording(rec: &Path, truth: &Path, frame: &str) -> (u64, f64, f64) {
+    let ev = engage(&[
+        "-q",
+        "evaluate",
+        "laser",
+        "--json",
+        "--recording",
+        rec.to_str().unwrap(),
+        "--truth",
+        truth.to_str().unwrap(),
+        "--truth-frame",
+        frame,
+        "--gate",
+        "0.5",
+    ]);
+    assert!(ev.status.success(), "{ev:?}");
+    let v: serde_json::Value = serde_json::from_slice(&ev.stdout).unwrap();
+    let s = &v["scores"];
+    (
+        s["misses"].as_u64().unwrap(),
+        s["recall"].as_f64().unwrap(),
+        s["median_error_m"].as_f64().unwrap(),
+    )
+}
+
+/// The real-recording scoring on a driving robot (odometry on `/odom`, the laser's mount in
+/// `/tf_static`): annotations in the laser frame score exactly as the same annotations in the
+/// robot frame, annotations in the wrong frame show the mount's 10 cm in the median error,
+/// and the misses agree with the corpus scoring of the same people (measured on S01: 2,271
+/// against 2,310 of 7,139; recall 0.682, median error 0.021 m).
+#[test]
+fn a_driving_recording_scores_the_same_in_the_laser_and_the_robot_frame() {
+    let dir = tempfile::tempdir().unwrap();
+    let corpus = dir.path();
+    simulate(corpus);
+    let rec = corpus.join("recordings").join("S01.mcap");
+    let robot = evaluate_recording(&rec, &truth_csv(corpus, "S01", false), "robot");
+    let laser = evaluate_recording(&rec, &truth_csv(corpus, "S01", true), "laser");
+    assert_eq!(robot, laser);
+    let (misses, recall, median) = robot;
+    assert!(recall > 0.62 && median < 0.05, "{robot:?}");
+    let wrong = evaluate_recording(&rec, &truth_csv(corpus, "S01", false), "laser");
+    assert!(
+        (wrong.2 - median - 0.10).abs() < 0.03,
+        "a 10 cm frame error shows in the median: {wrong:?} against {robot:?}"
+    );
+    let ev = engage(&[
+        "-q",
+        "evaluate",
+        "laser",
+        "--json",
+        "--corpus",
+        corpus.to_str().unwrap(),
+    ]);
+    assert!(ev.status.success(), "{ev:?}");
+    let v: serde_json::Value = serde_json::from_slice(&ev.stdout).unwrap();
+    let s1 = v["sessions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|s| s["session"] == "S01")
+        .unwrap();
+    let (corpus_misses, objects) = (
+        s1["scores"]["misses"].as_u64().unwrap(),
+        s1["scores"]["objects"].as_u64().unwrap(),
+    );
+    assert!(
+        misses.abs_diff(corpus_misses) as f64 <= 0.03 * objects as f64,
+        "recording scoring {misses} misses, corpus scoring {corpus_misses} of {objects}"
+    );
+}
