@@ -23,8 +23,8 @@ fn simulate(out: &Path) {
     assert!(sim.status.success(), "{sim:?}");
 }
 
-/// (MOTA, misses, false positives, identity switches, objects) over the whole corpus.
-fn evaluate(corpus: &Path) -> (f64, u64, u64, u64, u64) {
+/// `engage evaluate laser --corpus --json` on `corpus`, with today's defaults.
+fn evaluate_json(corpus: &Path) -> serde_json::Value {
     let ev = engage(&[
         "-q",
         "evaluate",
@@ -34,7 +34,12 @@ fn evaluate(corpus: &Path) -> (f64, u64, u64, u64, u64) {
         corpus.to_str().unwrap(),
     ]);
     assert!(ev.status.success(), "{ev:?}");
-    let v: serde_json::Value = serde_json::from_slice(&ev.stdout).unwrap();
+    serde_json::from_slice(&ev.stdout).unwrap()
+}
+
+/// (MOTA, misses, false positives, identity switches, objects) over the whole corpus.
+fn evaluate(corpus: &Path) -> (f64, u64, u64, u64, u64) {
+    let v = evaluate_json(corpus);
     let o = &v["overall"];
     let u = |k: &str| o[k].as_u64().unwrap();
     (
@@ -306,16 +311,7 @@ fn a_driving_recording_scores_the_same_in_the_laser_and_the_robot_frame() {
         (wrong.2 - median - 0.10).abs() < 0.03,
         "a 10 cm frame error shows in the median: {wrong:?} against {robot:?}"
     );
-    let ev = engage(&[
-        "-q",
-        "evaluate",
-        "laser",
-        "--json",
-        "--corpus",
-        corpus.to_str().unwrap(),
-    ]);
-    assert!(ev.status.success(), "{ev:?}");
-    let v: serde_json::Value = serde_json::from_slice(&ev.stdout).unwrap();
+    let v = evaluate_json(corpus);
     let s1 = v["sessions"]
         .as_array()
         .unwrap()
