@@ -7,6 +7,8 @@ pub mod faces;
 pub mod labels;
 pub mod laser;
 pub mod laser_real;
+#[cfg(test)]
+mod laser_tests;
 
 use std::path::Path;
 

@@ -234,7 +234,7 @@ impl Recording {
     /// it names the channels that carry that type instead (a bag with `/left_scan` and
     /// `/rear_scan` but no `/scan`).
     pub fn missing(&self, topic: &str, schema: &str) -> RecordingError {
-        let others = self
+        let mut others: Vec<String> = self
             .channels
             .iter()
             .filter(|(_, (name, _, enc))| {
@@ -245,9 +245,8 @@ impl Recording {
                 }
             })
             .map(|(t, _)| t.clone())
-            .collect::<std::collections::BTreeSet<_>>()
-            .into_iter()
             .collect();
+        others.sort();
         RecordingError::MissingChannel {
             path: self.path.clone(),
             topic: topic.into(),
