@@ -80,6 +80,9 @@ pub struct FoldResult {
     /// SVM: SMO iterations summed over the one-vs-one problems.
     #[serde(default)]
     pub smo_iterations: Option<u64>,
+    /// SVM: started from the previous curve point's solution on the same fold.
+    #[serde(default)]
+    pub warm_start: bool,
     /// MLP: epochs run.
     pub epochs_run: Option<usize>,
     pub metrics: Metrics,
@@ -197,6 +200,7 @@ fn run(
             model: model.clone(),
             folds: spec.clone(),
             seed,
+            warm_from: None,
         };
         let mut out = super::schedule::cross_validate_many(&[job], &|done| on_fold(done.fold))?;
         return Ok(out.remove(0));
@@ -292,6 +296,18 @@ pub(super) fn run_fold(
     folds: &Folds,
     f: usize,
 ) -> Result<(FoldResult, Vec<usize>), LearnError> {
+    run_fold_from(data, model, folds, f, None).map(|(r, pred, _)| (r, pred))
+}
+
+/// [`run_fold`], an SVM starting from `start` (another fit's solution on this fold's rows);
+/// also returns the SVM's solution, to start the next fit from.
+pub(super) fn run_fold_from(
+    data: &Dataset,
+    model: &ModelSpec,
+    folds: &Folds,
+    f: usize,
+    start: Option<&svm::WarmStart>,
+) -> Result<(FoldResult, Vec<usize>, Option<svm::WarmStart>), LearnError> {
     let fold: &Fold = &folds.folds[f];
     let test_groups = folds.test_groups.get(f).cloned().unwrap_or_default();
     let d = data.n_cols;
@@ -305,14 +321,16 @@ pub(super) fn run_fold(
     let t0 = Instant::now();
     let mut gamma = None;
     let mut smo_iterations = None;
+    let mut solution = None;
     let (pred, n_support, epochs_run, t1) = match model {
         ModelSpec::Svm(p) => {
-            let m = svm::train(&xtr, d, &ytr, data.n_classes(), &data.classes, p)?;
+            let (m, w) = svm::train_from(&xtr, d, &ytr, data.n_classes(), &data.classes, p, start)?;
             let t1 = Instant::now();
             if let svm::kernel::KernelFn::Rbf { gamma: g } = m.kernel {
                 gamma = Some(f64::from(g));
             }
             smo_iterations = Some(m.pairs.iter().map(|q| q.iterations).sum());
+            solution = Some(w);
             (m.predict(&xte, yte.len()), Some(m.n_support()), None, t1)
         }
         ModelSpec::Mlp(p) => {
@@ -332,10 +350,11 @@ pub(super) fn run_fold(
         n_support,
         gamma,
         smo_iterations,
+        warm_start: start.is_some(),
         epochs_run,
         metrics,
     };
-    Ok((r, pred))
+    Ok((r, pred, solution))
 }
 
 fn assemble(

@@ -103,6 +103,8 @@ pub(super) struct Cv<'d> {
     pub set: String,
     pub map_three: bool,
     pub spec: FoldSpec,
+    /// An earlier cross-validation of the batch whose SVM solutions start this one's.
+    pub warm_from: Option<usize>,
 }
 
 /// Runs cross-validations as one batch (every fold of every one in one queue, longest
@@ -121,6 +123,7 @@ pub(super) fn cross_validate_batch(
                 model: model(run, c.model)?,
                 folds: c.spec.clone(),
                 seed: run.cfg.seed,
+                warm_from: c.warm_from,
             })
         })
         .collect::<Result<Vec<_>, ReproduceError>>()?;
@@ -183,6 +186,7 @@ fn cross_validate(
         set: set.into(),
         map_three: map == Map::Three,
         spec,
+        warm_from: None,
     };
     Ok(cross_validate_batch(run, &[cv], true)?.remove(0))
 }
@@ -266,6 +270,7 @@ fn four_cvs(
                 set: set.into(),
                 map_three: false,
                 spec: fold_spec(run, model_name, kind, k),
+                warm_from: None,
             });
         }
     }

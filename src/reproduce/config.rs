@@ -122,6 +122,10 @@ pub struct MrmrSection {
     pub curve_folds: usize,
     /// Training frames per fold for each curve point, 0 = all. Default 0.
     pub curve_max_train: usize,
+    /// Start each curve point's fit of a fold from the previous point's solution on that
+    /// fold (k - 1 features): the same optimum to the solver's tolerance, in fewer steps.
+    /// `false` fits every point from zero. Default true.
+    pub curve_warm_start: bool,
     /// Features shown of the 99-feature ranking. Default 20.
     pub top_full: usize,
 }
@@ -134,6 +138,7 @@ impl Default for MrmrSection {
             curve_max_k: 32,
             curve_folds: 10,
             curve_max_train: 0,
+            curve_warm_start: true,
             top_full: 20,
         }
     }

@@ -79,10 +79,12 @@ fn mrmr(
 type Point = (f64, f64, f64, f64);
 
 /// SVM cross-validations on each feature list as one batch of fits (longest first); each
-/// point's scores and, per fit, its support vectors, gamma and seconds.
+/// point's scores and, per fit, its support vectors, gamma and seconds. The first `chained`
+/// lists, when they are nested, may each start from the one before it (warm starts).
 fn svm_points(
     run: &mut Run,
     sets: &[(String, Vec<String>)],
+    chained: usize,
 ) -> Result<Vec<(Point, serde_json::Value)>, ReproduceError> {
     let spec = FoldSpec {
         kind: FoldKind::Paper,
@@ -93,16 +95,19 @@ fn svm_points(
         .iter()
         .map(|(_, f)| Dataset::from_table(&run.corpus, "label", Some(f), Some("session")))
         .collect::<Result<Vec<_>, _>>()?;
+    let warm = run.cfg.mrmr.curve_warm_start;
     let cvs: Vec<Cv> = sets
         .iter()
         .zip(&data)
-        .map(|((label, _), d)| Cv {
+        .enumerate()
+        .map(|(i, ((label, _), d))| Cv {
             name: label.clone(),
             data: d,
             model: "svm",
             set: label.clone(),
             map_three: false,
             spec: spec.clone(),
+            warm_from: (warm && i > 0 && i < chained).then(|| i - 1),
         })
         .collect();
     let done = cross_validate_batch(run, &cvs, false)?;
@@ -129,6 +134,7 @@ fn svm_points(
                     "n_support": f.n_support,
                     "gamma": f.gamma,
                     "smo_iterations": f.smo_iterations,
+                    "warm_start": f.warm_start,
                     "train_seconds": f.train_seconds,
                     "predict_seconds": f.predict_seconds,
                     "accuracy": f.metrics.accuracy,
@@ -186,19 +192,20 @@ pub fn mrmr32(run: &mut Run) -> Result<(), ReproduceError> {
     ));
     run.top7 = Some(top7);
 
-    // the curve: SVM on the top-k features for k = kmax .. 1, and the telemeter reference,
-    // all folds of all points in one batch
+    // the curve: SVM on the top-k features for k = 1 .. kmax (each fold's fit starting from
+    // the k - 1 fit's solution) and the telemeter reference, all folds of all points in one
+    // batch; reported from kmax down
     let mut sets: Vec<(String, Vec<String>)> = (1..=kmax)
-        .rev()
         .map(|k| (format!("top {k}"), top[..k].to_vec()))
         .collect();
     sets.push(("telemeter".into(), names("telemeter")));
-    let mut scored = svm_points(run, &sets)?;
+    let mut scored = svm_points(run, &sets, kmax)?;
     let (tel, tel_fits) = scored.pop().expect("telemeter point");
     let (points, point_fits): (Vec<(usize, Point)>, Vec<serde_json::Value>) = scored
         .into_iter()
-        .zip((1..=kmax).rev())
+        .zip(1..kmax + 1)
         .map(|((p, fits), k)| ((k, p), fits))
+        .rev()
         .unzip();
     let mut curve = ReportTable::new("mrmr_curve", "SVM precision and recall on the top-k MRMR features (weighted over all classes, and for will_interact), with the telemeter condition", &["Features", "Precision (all)", "Recall (all)", "Precision (will_interact)", "Recall (will_interact)"]);
     for (k, (p, r, wp, wr)) in &points {
@@ -263,6 +270,9 @@ pub fn mrmr32(run: &mut Run) -> Result<(), ReproduceError> {
     body.push_str(&run.out.figure("mrmr_precision", "Precision evolution with the decreasing number of multimodal features, against the telemeter condition", chart("precision", series(&|p| p.0, tel.0, "precision")).to_svg()?));
     body.push_str(&run.out.figure("mrmr_recall", "Recall evolution with the decreasing number of multimodal features, against the telemeter condition", chart("recall", series(&|p| p.1, tel.1, "recall")).to_svg()?));
     body.push_str(&format!("\nThe paper: {}. Each curve point here is an SVM under {}-fold stratified cross-validation{}.\n", paper::MRMR_CURVE_CLAIM, run.cfg.mrmr.curve_folds, if run.cfg.mrmr.curve_max_train > 0 { format!(" with at most {} training frames per fold", run.cfg.mrmr.curve_max_train) } else { String::new() }));
+    if run.cfg.mrmr.curve_warm_start {
+        body.push_str("Each fold's fit of a point starts from the previous point's solution on that fold (`curve_warm_start`): the same optimum to the solver's tolerance in fewer SMO iterations, so a fold's predictions may differ from a fit from zero in a frame or two near the boundary.\n");
+    }
     run.out.result("mrmr32", &serde_json::json!({ "ranking": ranked, "curve": points.iter().zip(&point_fits).map(|((k, p), fits)| serde_json::json!({"k": k, "precision": p.0, "recall": p.1, "will_interact_precision": p.2, "will_interact_recall": p.3, "fits": fits})).collect::<Vec<_>>(), "telemeter": {"precision": tel.0, "recall": tel.1, "will_interact_precision": tel.2, "will_interact_recall": tel.3, "fits": tel_fits} }));
     run.out.section("MRMR on the 32 multimodal features", body);
     Ok(())

@@ -218,12 +218,15 @@ pub fn appendix(cfg: &ReproduceConfig, timings: &[(String, f64)], fits: &[FitRec
         .iter()
         .filter(|f| f.model == "svm")
         .map(|f| f.seconds)
-        .sum();
+        .sum::<f64>()
+        + 0.0;
+    // `+ 0.0`: an empty sum is -0.0, printed "-0".
     let mlp_s: f64 = fits
         .iter()
         .filter(|f| f.model != "svm")
         .map(|f| f.seconds)
-        .sum();
+        .sum::<f64>()
+        + 0.0;
     let (svc, weka) = estimate_other_tools(fits);
     s.push_str(&format!(
         "\n**The same fits with other tools.** This run made {} SVM fits ({:.0} s in engage) and {} MLP fits ({:.0} s). From per-fit times measured on a 2-core machine like this one (scikit-learn's SVC: 132 s to fit 80,000 × 32 frames, 40 s to predict 20,000; Weka's MultilayerPerceptron: 50 s for 16,000 frames), scaled to each fit's size (SVM fit as n², prediction as n_test × n_train, MLP linearly), the same fits would take about {} with scikit-learn and {} with Weka.\n",

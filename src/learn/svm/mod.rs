@@ -196,6 +196,13 @@ pub struct SvmModel {
     pub pairs: Vec<PairModel>,
 }
 
+/// Each pair's alphas over its rows, from a fit: the starting point of a fit on the same rows
+/// and classes with other features (the MRMR curve's nested feature sets).
+#[derive(Debug, Clone, PartialEq)]
+pub struct WarmStart {
+    pairs: Vec<Vec<f64>>,
+}
+
 /// Trains on row-major `x` (already scaled) with class indices `y` in `0..n_classes`.
 pub fn train(
     x: &[f64],
@@ -205,6 +212,21 @@ pub fn train(
     classes: &[String],
     p: &SvmParams,
 ) -> Result<SvmModel, LearnError> {
+    Ok(train_from(x, d, y, n_classes, classes, p, None)?.0)
+}
+
+/// [`train`] from another fit's solution on the same rows, labels and parameters (any
+/// features): the optimum is the same as from zero, to the solver's tolerance. Returns the
+/// model and its own solution, to start the next fit from.
+pub fn train_from(
+    x: &[f64],
+    d: usize,
+    y: &[usize],
+    n_classes: usize,
+    classes: &[String],
+    p: &SvmParams,
+    start: Option<&WarmStart>,
+) -> Result<(SvmModel, WarmStart), LearnError> {
     p.check()?;
     let k = p.kernel_fn(x, d);
     let n = y.len();
@@ -238,11 +260,26 @@ pub fn train(
         .enumerate()
         .flat_map(|(a, &i)| present[a + 1..].iter().map(move |&j| (i, j)))
         .collect();
+    if let Some(w) = start {
+        let fits = w.pairs.len() == pairs.len()
+            && pairs
+                .iter()
+                .zip(&w.pairs)
+                .all(|(&(a, b), al)| al.len() == by_class[a].len() + by_class[b].len());
+        if !fits {
+            return Err(bad(
+                "svm warm start",
+                "another problem",
+                "a warm start needs the same rows and classes",
+            ));
+        }
+    }
     let cache_bytes = (p.cache_mb * 1024.0 * 1024.0) as usize;
     type Solved = (usize, usize, Vec<usize>, smo::BinarySolution, Vec<i8>);
     let solved: Vec<Solved> = pairs
         .par_iter()
-        .map(|&(a, b)| {
+        .enumerate()
+        .map(|(t, &(a, b))| {
             let idx: Vec<usize> = by_class[a].iter().chain(&by_class[b]).copied().collect();
             let mut rows = Vec::with_capacity(idx.len() * d);
             for &i in &idx {
@@ -265,6 +302,7 @@ pub fn train(
                 p.shrinking,
                 cache_bytes,
                 p.max_iter,
+                start.map(|w| w.pairs[t].as_slice()),
             );
             (a, b, idx, sol, yy)
         })
@@ -283,6 +321,9 @@ pub fn train(
         *slot = s;
         svx.extend(x[*row * d..(*row + 1) * d].iter().map(|&v| v as f32));
     }
+    let warm = WarmStart {
+        pairs: solved.iter().map(|s| s.3.alpha.clone()).collect(),
+    };
     let pairs = solved
         .into_iter()
         .map(|(a, b, idx, sol, yy)| PairModel {
@@ -298,12 +339,15 @@ pub fn train(
             iterations: sol.iterations,
         })
         .collect();
-    Ok(SvmModel {
-        n_classes,
-        kernel: k,
-        sv: Rows::new(svx, d),
-        pairs,
-    })
+    Ok((
+        SvmModel {
+            n_classes,
+            kernel: k,
+            sv: Rows::new(svx, d),
+            pairs,
+        },
+        warm,
+    ))
 }
 
 impl SvmModel {

@@ -51,6 +51,7 @@ pub fn solve(
     shrinking: bool,
     cache_bytes: usize,
     max_iter: Option<u64>,
+    start: Option<&[f64]>,
 ) -> BinarySolution {
     let l = y.len();
     let qd = (0..l).map(|i| rows.eval(k, i, i) as f64).collect();
@@ -71,6 +72,9 @@ pub fn solve(
         eps,
         unshrink: false,
     };
+    if let Some(a) = start {
+        s.warm_start(a);
+    }
     let max_iter = max_iter.unwrap_or_else(|| (100 * l as u64).max(10_000_000));
     let mut iter = 0u64;
     let mut counter = l.min(1000) + 1;
@@ -118,6 +122,37 @@ pub fn solve(
 }
 
 impl Solver {
+    /// Starts from a feasible `alpha` (caller's order, the same rows and bounds as a solved
+    /// problem): the dual is convex, so the solver reaches the same optimum from any feasible
+    /// point, and from a near one in fewer steps. The gradient is rebuilt from the nonzero
+    /// alphas' kernel columns.
+    fn warm_start(&mut self, start: &[f64]) {
+        assert_eq!(start.len(), self.l, "warm start of another problem");
+        for i in 0..self.l {
+            self.alpha[i] = start[i].clamp(0.0, self.c[i]);
+            self.set_status(i);
+        }
+        let l = self.l;
+        for j in 0..l {
+            let aj = self.alpha[j];
+            if aj <= 0.0 {
+                continue;
+            }
+            self.fill(j, l);
+            let upper = self.status[j] == UPPER;
+            let cj = self.c[j];
+            let q = self.cache.col(j);
+            for (g, &v) in self.g.iter_mut().zip(q) {
+                *g += aj * v as f64;
+            }
+            if upper {
+                for (gb, &v) in self.g_bar.iter_mut().zip(q) {
+                    *gb += cj * v as f64;
+                }
+            }
+        }
+    }
+
     /// Kernel column `i` (times the labels) over the first `len` indices, into the cache.
     fn fill(&mut self, i: usize, len: usize) {
         let start = self.cache.request(i, len);

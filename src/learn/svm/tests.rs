@@ -186,3 +186,77 @@ fn class_weights_and_bad_params() {
     assert!("0.25".parse::<Gamma>().unwrap() == Gamma::Value(0.25));
     assert!("wide".parse::<Gamma>().is_err());
 }
+
+/// Overlapping 3-class blobs in `d` of four columns (the first `d`), as the curve's nested
+/// feature sets.
+fn nested_blobs(n: usize, d: usize) -> (Vec<f64>, Vec<usize>) {
+    let mut x = Vec::new();
+    let mut y = Vec::new();
+    for i in 0..n {
+        let c = i % 3;
+        let t = i as f64 * 0.618;
+        let row = [
+            c as f64 + 1.3 * (t * 7.1).sin(),
+            (t * 3.3).cos() + 0.6 * c as f64,
+            (t * 1.7).sin() - 0.3 * c as f64,
+            (t * 5.9).cos(),
+        ];
+        x.extend(&row[..d]);
+        y.push(c);
+    }
+    (x, y)
+}
+
+#[test]
+fn warm_start_from_fewer_features_reaches_the_same_solution() {
+    let p = SvmParams {
+        c: 2.0,
+        ..Default::default()
+    };
+    let n = 600;
+    let (x2, y) = nested_blobs(n, 2);
+    let (x3, _) = nested_blobs(n, 3);
+    let (_, w2) = train_from(&x2, 2, &y, 3, &names(3), &p, None).unwrap();
+    let cold = train(&x3, 3, &y, 3, &names(3), &p).unwrap();
+    let (warm, w3) = train_from(&x3, 3, &y, 3, &names(3), &p, Some(&w2)).unwrap();
+    let iters = |m: &SvmModel| m.pairs.iter().map(|q| q.iterations).sum::<u64>();
+    assert!(
+        iters(&warm) < iters(&cold),
+        "{} {}",
+        iters(&warm),
+        iters(&cold)
+    );
+    // The same optimum to the solver's tolerance: decision values within 0.01 over a grid,
+    // the same support vectors but a handful, the same classes but a handful.
+    let mut grid = Vec::new();
+    for a in -10..=10 {
+        for b in -10..=10 {
+            grid.extend([a as f64 * 0.3, b as f64 * 0.3, (a - b) as f64 * 0.1]);
+        }
+    }
+    for row in grid.chunks(3) {
+        for (u, v) in cold
+            .decision_values(row)
+            .iter()
+            .zip(warm.decision_values(row))
+        {
+            assert!((u - v).abs() < 1e-2, "{row:?}: {u} {v}");
+        }
+    }
+    assert!(cold.n_support().abs_diff(warm.n_support()) <= 3);
+    let (pc, pw) = (cold.predict(&grid, 441), warm.predict(&grid, 441));
+    assert!(pc.iter().zip(&pw).filter(|(a, b)| a != b).count() <= 2);
+    // From its own optimum the solver has next to nothing left to do.
+    let (again, _) = train_from(&x3, 3, &y, 3, &names(3), &p, Some(&w3)).unwrap();
+    assert!(
+        iters(&again) * 20 < iters(&cold),
+        "{} {}",
+        iters(&again),
+        iters(&cold)
+    );
+    assert_eq!(again.predict(&grid, 441), pw);
+    // Another problem's solution is refused.
+    let (x_small, y_small) = nested_blobs(300, 2);
+    let e = train_from(&x_small, 2, &y_small, 3, &names(3), &p, Some(&w2)).unwrap_err();
+    assert!(e.to_string().contains("same rows"), "{e}");
+}
