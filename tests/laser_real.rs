@@ -111,7 +111,7 @@ fn legs_seen_beyond_the_labelled_5_m_are_found_only_by_a_detector_trained_on_cop
 
 #[test]
 fn the_person_following_benchmark_is_tracked() {
-    // Measured: recall 0.986, median error 0.066 m, MOTA 0.828.
+    // Measured: recall 0.986, median error 0.066 m, MOTA 0.813.
     let Some(s) = benchmark_scores() else { return };
     let f = |k: &str| s[k].as_f64().unwrap();
     assert_eq!(s["objects"].as_u64(), Some(6179));
@@ -121,7 +121,7 @@ fn the_person_following_benchmark_is_tracked() {
 }
 
 #[test]
-#[ignore = "target not met yet: MOTA 0.828 (needs 0.85); recall 0.986 is met"]
+#[ignore = "target not met yet: MOTA 0.813 (needs 0.85); recall 0.986 is met"]
 fn the_person_following_benchmark_reaches_mota_0_85() {
     let Some(s) = benchmark_scores() else { return };
     assert!(s["mota"].as_f64().unwrap() >= 0.85, "{s}");
@@ -197,15 +197,11 @@ fn labelled_people(
     (scans, people)
 }
 
-#[test]
-fn a_person_standing_in_view_from_the_start_is_tracked_on_the_held_out_bag() {
-    // positive_7 is the bag the shipped leg detector was not trained on. Its person stands
-    // 0.6 m from the scanner for the first 9 s, then walks off and back. Before a leg-shaped
-    // cluster the background knows could start a track, 0.60 of its labelled positions had a
-    // track within 0.5 m (the first 9 s none); now 0.80.
+/// Labelled people of `bag` with a track within 0.5 m, of all labelled people, and of those
+/// in its first 8 s.
+fn people_tracked(bag: &std::path::Path) -> (usize, usize, usize) {
     use engage::sensors::laser::{track_scans, LaserParams};
-    let Some(d) = data() else { return };
-    let (scans, people) = labelled_people(&d.join("leg_tracker/training/positive_7_extracted.bag"));
+    let (scans, people) = labelled_people(bag);
     let stream = track_scans(&scans, None, &[], &LaserParams::default()).unwrap();
     assert_eq!(stream.samples.len(), scans.len());
     let (mut found, mut total, mut early) = (0usize, 0usize, 0usize);
@@ -222,6 +218,38 @@ fn a_person_standing_in_view_from_the_start_is_tracked_on_the_held_out_bag() {
             early += (near && scan.time_nanos - t0 < 8_000_000_000) as usize;
         }
     }
+    (found, total, early)
+}
+
+#[test]
+fn people_on_the_labelled_bags_are_tracked() {
+    // Every positive bag: the share of labelled people with a track within 0.5 m. Measured
+    // 2026-12-23 (a lone foot that is new in the scene may stand for a person side-on to the
+    // laser while the robot stands too): positive_1 0.870, _2 0.807, _3 0.822, _4 0.939,
+    // _6 0.930, _7 0.798; before (the lone-leg path only while the robot moved): _3 0.723,
+    // the others the same.
+    let Some(d) = data() else { return };
+    let mut shares = Vec::new();
+    for b in [1, 2, 3, 4, 6, 7] {
+        let bag = d.join(format!("leg_tracker/training/positive_{b}_extracted.bag"));
+        let (found, total, _) = people_tracked(&bag);
+        let share = found as f64 / total as f64;
+        eprintln!("positive_{b}: {found} of {total} labelled people tracked ({share:.3})");
+        shares.push(share);
+    }
+    assert!(shares.iter().all(|&s| s >= 0.75), "{shares:?}");
+    assert!(shares[2] >= 0.80, "positive_3: {}", shares[2]);
+}
+
+#[test]
+fn a_person_standing_in_view_from_the_start_is_tracked_on_the_held_out_bag() {
+    // positive_7 is the bag the shipped leg detector was not trained on. Its person stands
+    // 0.6 m from the scanner for the first 9 s, then walks off and back. Before a leg-shaped
+    // cluster the background knows could start a track, 0.60 of its labelled positions had a
+    // track within 0.5 m (the first 9 s none); now 0.80.
+    let Some(d) = data() else { return };
+    let (found, total, early) =
+        people_tracked(&d.join("leg_tracker/training/positive_7_extracted.bag"));
     let recall = found as f64 / total as f64;
     eprintln!("positive_7: {found} of {total} labelled people tracked ({recall:.3}), {early} in the first 8 s");
     assert!(total > 250, "{total}");

@@ -31,6 +31,9 @@ pub struct FootDetection {
     pub leg_prob: f64,
     /// May start a new foot track.
     pub fresh: bool,
+    /// New in the scene: mostly foreground returns while the background model says what is
+    /// new; always true without one (the robot moves), when nothing is known to be old.
+    pub new_in_scene: bool,
 }
 
 /// The leg detector engage ships (`leg_forest.json`, made by `engage train-legs`).
@@ -93,7 +96,7 @@ impl FeetDetector {
                 0.0
             };
             let leg = leg_prob >= p.leg_min_prob;
-            let (keep, fresh) = match fg {
+            let (keep, fresh, new_in_scene) = match fg {
                 Some(fg) => {
                     let n_fg = (s.first..=s.last).filter(|&i| fg[i]).count();
                     let is_fg = 2 * n_fg >= n;
@@ -104,11 +107,11 @@ impl FeetDetector {
                     // since the recording began is part of the first background.
                     let fresh =
                         (is_fg && leg_prob >= p.leg_fresh_prob) || leg_prob >= p.leg_confirm_prob;
-                    (is_fg || leg, fresh)
+                    (is_fg || leg, fresh, is_fg)
                 }
                 None => {
                     let fresh = leg_prob >= p.leg_fresh_prob;
-                    (leg || fresh, fresh)
+                    (leg || fresh, fresh, true)
                 }
             };
             if !keep {
@@ -123,6 +126,7 @@ impl FeetDetector {
                 width_m: width,
                 leg_prob,
                 fresh,
+                new_in_scene,
             });
         }
     }

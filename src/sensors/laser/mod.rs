@@ -36,7 +36,7 @@ use background::{reading, Background, BeamGeometry, Reading};
 use feet::{FeetDetector, FootDetection};
 use pedestrians::PedestrianTracker;
 use pose::{Affine2, OdomTrack};
-use tracker::FootTracker;
+use tracker::{DetectionInfo, FootTracker};
 
 pub use params::{LaserParams, MotionModel};
 
@@ -101,7 +101,7 @@ pub struct LaserTracker {
     fg: Vec<bool>,
     dets: Vec<FootDetection>,
     world: Vec<[f64; 2]>,
-    info: Vec<(f64, bool)>,
+    info: Vec<DetectionInfo>,
     owned: Vec<bool>,
     /// The base pose where the robot last stopped, and since when it stands there.
     still: Option<(Affine2, i64)>,
@@ -227,12 +227,14 @@ impl LaserTracker {
         self.world
             .extend(self.dets.iter().map(|d| laser_to_odom.apply(d.pos)));
         self.info.clear();
-        self.info
-            .extend(self.dets.iter().map(|d| (d.leg_prob, d.fresh)));
+        self.info.extend(self.dets.iter().map(|d| DetectionInfo {
+            leg_prob: d.leg_prob,
+            fresh: d.fresh,
+            new_in_scene: d.new_in_scene,
+        }));
         self.foot_tracks
             .step(time_nanos, dt, &self.world, &self.info, p);
-        self.peds
-            .step(time_nanos, dt, &mut self.foot_tracks, p, !immobile);
+        self.peds.step(time_nanos, dt, &mut self.foot_tracks, p);
         // Beams of feet that belong to pedestrians are never absorbed into the background.
         self.owned.clear();
         self.owned.resize(g.count, false);

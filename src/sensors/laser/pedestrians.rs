@@ -10,10 +10,13 @@
 //!    both its feet were seen over the whole window, their distance stayed below
 //!    `stand_max_m`, and the leg detector scores both as legs (leg score at least
 //!    `leg_confirm_prob`): people who stand are found by the shape of their legs;
-//! 4. while the robot moves (no background model), a free foot that stands alone (no other free foot within `stand_max_m`), seen in every
-//!    scan for `lone_confirm_secs` with a leg score of at least `lone_confirm_prob`, becomes a
-//!    pedestrian on that leg: someone side-on to the laser, whose far leg is hidden behind
-//!    the near one.
+//! 4. a free foot that stands alone (no other free foot within `stand_max_m`), seen in every
+//!    scan for `lone_confirm_secs` as new in the scene with a leg score of at least
+//!    `lone_confirm_prob`, becomes a pedestrian on that leg: someone side-on to the laser,
+//!    whose far leg is hidden behind the near one, or at the edge of the field of view.
+//!    While the robot moves every detection is new; while it stands, only what the
+//!    background model does not know is: one leg-shaped outline that stood there from the
+//!    start is more likely furniture.
 //!
 //! A pedestrian that loses a foot keeps going on the other and pairs a free foot back when
 //! one appears near it; with both feet lost it coasts `ped_grace_secs`, then it is deleted.
@@ -111,19 +114,8 @@ impl PedestrianTracker {
     }
 
     /// Pairs, confirms, updates and deletes pedestrians after the feet of the scan at
-    /// `time_nanos` were associated (`dt` seconds after the previous scan). `lone_legs`:
-    /// whether a lone standing leg may become a pedestrian (step 4 of the module doc) — only
-    /// while no background model says what is new, since with one a person side-on to the
-    /// laser was tracked as they walked in, and what stood there from the start on one
-    /// leg-shaped outline is more likely furniture.
-    pub fn step(
-        &mut self,
-        time_nanos: i64,
-        dt: f64,
-        feet: &mut FootTracker,
-        p: &LaserParams,
-        lone_legs: bool,
-    ) {
+    /// `time_nanos` were associated (`dt` seconds after the previous scan).
+    pub fn step(&mut self, time_nanos: i64, dt: f64, feet: &mut FootTracker, p: &LaserParams) {
         let grace = (p.ped_grace_secs * 1e9) as i64;
         for ped in &mut self.peds {
             ped.kf.predict(dt);
@@ -132,9 +124,7 @@ impl PedestrianTracker {
         self.reattach(time_nanos, feet, p);
         self.pair(time_nanos, feet, p);
         self.confirm(time_nanos, feet, p);
-        if lone_legs {
-            self.confirm_lone(time_nanos, feet, p);
-        }
+        self.confirm_lone(time_nanos, feet, p);
         for ped in &mut self.peds {
             let seen: Vec<[f64; 2]> = ped
                 .feet
@@ -456,7 +446,8 @@ impl PedestrianTracker {
     }
 
     /// Turns a free foot that stands alone, leg-shaped, seen in every scan for
-    /// `lone_confirm_secs`, into a pedestrian on one leg (a person side-on to the laser).
+    /// `lone_confirm_secs` as new in the scene, into a pedestrian on one leg (a person side-on
+    /// to the laser).
     fn confirm_lone(&mut self, time_nanos: i64, feet: &FootTracker, p: &LaserParams) {
         let free = self.free_feet(feet);
         let window = (p.lone_confirm_secs * 1e9) as i64;
@@ -464,8 +455,8 @@ impl PedestrianTracker {
         for f in &free {
             let v = f.kf.vel();
             let standing = (v[0] * v[0] + v[1] * v[1]).sqrt() < p.init_min_speed_mps;
-            let steady = f.seen_since_nanos != i64::MAX
-                && time_nanos - f.seen_since_nanos >= window - 1_000_000;
+            let steady = f.new_since_nanos != i64::MAX
+                && time_nanos - f.new_since_nanos >= window - 1_000_000;
             let alone = free
                 .iter()
                 .all(|o| o.id == f.id || dist(o.kf.pos(), f.kf.pos()) >= p.stand_max_m);

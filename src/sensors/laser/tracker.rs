@@ -30,8 +30,31 @@ pub struct FootTrack {
     pub leg_score: f64,
     /// When it was first seen.
     pub born_nanos: i64,
-    /// Since when it has been seen in every scan (the scan after its last miss).
-    pub seen_since_nanos: i64,
+    /// Since when it has been seen in every scan as new in the scene
+    /// ([`DetectionInfo::new_in_scene`]); `i64::MAX` after a miss or an old detection.
+    pub new_since_nanos: i64,
+}
+
+/// What the feet detector says of one detection besides its position.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DetectionInfo {
+    /// Probability that the cluster is a leg.
+    pub leg_prob: f64,
+    /// May start a new foot track.
+    pub fresh: bool,
+    /// New in the scene (foreground of the background model, or no model).
+    pub new_in_scene: bool,
+}
+
+impl Default for DetectionInfo {
+    /// A detection nothing is known of: a leg, new.
+    fn default() -> Self {
+        Self {
+            leg_prob: 1.0,
+            fresh: true,
+            new_in_scene: true,
+        }
+    }
 }
 
 impl FootTrack {
@@ -67,16 +90,17 @@ impl FootTracker {
 
     /// Advances every track by `dt` seconds and associates the detections `dets`
     /// (tracking-frame positions) seen at `time_nanos`; `info` gives each detection's leg
-    /// probability and whether it may start a track (empty: 1 and yes).
+    /// probability, whether it may start a track and whether it is new in the scene (empty:
+    /// [`DetectionInfo::default`]).
     pub fn step(
         &mut self,
         time_nanos: i64,
         dt: f64,
         dets: &[[f64; 2]],
-        info: &[(f64, bool)],
+        info: &[DetectionInfo],
         p: &LaserParams,
     ) {
-        let info_of = |j: usize| info.get(j).copied().unwrap_or((1.0, true));
+        let info_of = |j: usize| info.get(j).copied().unwrap_or_default();
         let blend = 1.0 - (-dt / p.leg_score_secs).exp();
         let sigma = p.foot_meas_sigma_m;
         for t in &mut self.tracks {
@@ -115,7 +139,12 @@ impl FootTracker {
                     let j = cols[c];
                     let t = &mut self.tracks[k];
                     t.kf.update(dets[j], sigma);
-                    t.leg_score += blend * (info_of(j).0 - t.leg_score);
+                    t.leg_score += blend * (info_of(j).leg_prob - t.leg_score);
+                    if !info_of(j).new_in_scene {
+                        t.new_since_nanos = i64::MAX;
+                    } else if t.new_since_nanos == i64::MAX {
+                        t.new_since_nanos = time_nanos;
+                    }
                     t.detection = Some(j);
                     t.last_seen_nanos = time_nanos;
                     t.hits += 1;
@@ -126,13 +155,11 @@ impl FootTracker {
         for t in &mut self.tracks {
             t.missed = if t.seen() { 0 } else { t.missed + 1 };
             if !t.seen() {
-                t.seen_since_nanos = i64::MAX;
-            } else if t.seen_since_nanos == i64::MAX {
-                t.seen_since_nanos = time_nanos;
+                t.new_since_nanos = i64::MAX;
             }
         }
         for (j, d) in dets.iter().enumerate() {
-            if !used[j] && info_of(j).1 {
+            if !used[j] && info_of(j).fresh {
                 self.next_id += 1;
                 let acc_sigma = if p.foot_model == MotionModel::ConstantAcceleration {
                     5.0
@@ -156,9 +183,13 @@ impl FootTracker {
                     detection: Some(j),
                     owner: None,
                     walk_dir: None,
-                    leg_score: info_of(j).0,
+                    leg_score: info_of(j).leg_prob,
                     born_nanos: time_nanos,
-                    seen_since_nanos: time_nanos,
+                    new_since_nanos: if info_of(j).new_in_scene {
+                        time_nanos
+                    } else {
+                        i64::MAX
+                    },
                 });
             }
         }
