@@ -93,8 +93,13 @@ pub struct LaserParams {
     pub foot_init_speed_sigma_mps: f64,
     /// Squared Mahalanobis gate of foot association (2 degrees of freedom). Default 11.8 (99.7 %).
     pub foot_gate_chi2: f64,
-    /// Hard Euclidean cap of the foot gate. Default 0.45 m.
+    /// Hard Euclidean cap of the foot gate: the larger of `foot_gate_max_m` and the distance
+    /// a foot covers at `foot_max_speed_mps` in the time since the previous scan. A swinging
+    /// foot moves at about twice the walking speed, so between two scans of a slow scanner
+    /// (7.5 Hz: 0.13 s) the foot of someone walking at 2 m/s moves some 0.5 m. Defaults
+    /// 0.45 m and 4.0 m/s (at 10 Hz and faster the 0.45 m rules).
     pub foot_gate_max_m: f64,
+    pub foot_max_speed_mps: f64,
     /// A foot of a walking pedestrian moves along the walk: a detection farther than this
     /// across the pedestrian's direction from the foot's prediction is not that foot (this
     /// keeps the feet of people walking side by side apart). Default 0.20 m.
@@ -206,6 +211,7 @@ impl Default for LaserParams {
             foot_init_speed_sigma_mps: 1.0,
             foot_gate_chi2: 11.8,
             foot_gate_max_m: 0.45,
+            foot_max_speed_mps: 4.0,
             foot_lateral_gate_m: 0.20,
             foot_coast_secs: 0.4,
             leg_score_secs: 0.5,
@@ -252,6 +258,7 @@ impl LaserParams {
             ("foot_init_speed_sigma_mps", self.foot_init_speed_sigma_mps),
             ("foot_gate_chi2", self.foot_gate_chi2),
             ("foot_gate_max_m", self.foot_gate_max_m),
+            ("foot_max_speed_mps", self.foot_max_speed_mps),
             ("foot_lateral_gate_m", self.foot_lateral_gate_m),
             ("foot_coast_secs", self.foot_coast_secs),
             ("pair_max_m", self.pair_max_m),

@@ -107,6 +107,7 @@ impl FootTracker {
             t.kf.predict(dt);
             t.detection = None;
         }
+        let cap = p.foot_gate_max_m.max(p.foot_max_speed_mps * dt);
         let mut used = vec![false; dets.len()];
         for round in 0..2 {
             let rows: Vec<usize> = (0..self.tracks.len())
@@ -123,8 +124,7 @@ impl FootTracker {
                     let lateral = t.walk_dir.map_or(0.0, |u| {
                         ((d[0] - pos[0]) * u[1] - (d[1] - pos[1]) * u[0]).abs()
                     });
-                    let inside = e2 <= p.foot_gate_max_m * p.foot_gate_max_m
-                        && lateral <= p.foot_lateral_gate_m;
+                    let inside = e2 <= cap * cap && lateral <= p.foot_lateral_gate_m;
                     let c = if inside {
                         t.kf.mahalanobis2(d, sigma)
                     } else {
@@ -231,6 +231,39 @@ mod tests {
         assert!(ids.iter().all(|v| v == &ids[0]), "{ids:?}");
         let v = ft.get(ids[0][0]).unwrap().direction();
         assert!((v[1] - 0.5).abs() < 0.1, "{v:?}");
+    }
+
+    /// Ids of the tracks a foot walking stop-go (stands one scan, swings `step_m` in the
+    /// next) had over 12 scans `dt` seconds apart.
+    fn stop_go_ids(p: &LaserParams, dt: f64, step_m: f64) -> Vec<u64> {
+        let mut ft = FootTracker::default();
+        let mut ids = Vec::new();
+        for k in 0..12 {
+            let x = 1.0 + step_m * (k / 2) as f64;
+            let t = (k as f64 * dt * 1e9) as i64;
+            ft.step(t, if k == 0 { 0.0 } else { dt }, &[[x, 0.0]], &[], p);
+            ids.extend(ft.tracks.iter().filter(|f| f.seen()).map(|f| f.id));
+        }
+        ids.dedup();
+        ids
+    }
+
+    #[test]
+    fn the_foot_gate_reaches_as_far_as_a_swinging_foot_moves_between_scans() {
+        // 0.4 m in one scan: a walker's swing at 7.5 Hz. One track with the gate that grows
+        // with the time between scans; with the fixed 0.45 m cap alone the foot's
+        // prediction (it swung the scan before) overshoots and it gets a new track each step.
+        let p = LaserParams::default();
+        let fixed = LaserParams {
+            foot_max_speed_mps: 0.0,
+            ..Default::default()
+        };
+        assert_eq!(stop_go_ids(&p, 1.0 / 7.5, 0.4).len(), 1);
+        assert_eq!(stop_go_ids(&fixed, 1.0 / 7.5, 0.4).len(), 6);
+        // At 12.5 Hz 4 m/s is 0.32 m: the 0.45 m cap rules, as before.
+        for step in [0.3, 0.4, 0.5] {
+            assert_eq!(stop_go_ids(&p, 0.08, step), stop_go_ids(&fixed, 0.08, step));
+        }
     }
 
     #[test]
