@@ -226,9 +226,10 @@ fn people_on_the_labelled_bags_are_tracked() {
     // Every positive bag: the share of labelled people with a track within 0.5 m. Measured
     // 2026-12-23 (a lone foot that is new in the scene may stand for a person side-on to the
     // laser while the robot stands too; the foot gate as far as a foot swings between two
-    // scans): positive_1 0.875, _2 0.807, _3 0.822, _4 0.939, _6 0.930, _7 0.828; before
-    // (the lone-leg path only while the robot moved, a fixed 0.45 m gate): _1 0.870, _3
-    // 0.723, _7 0.798, the others the same.
+    // scans; two legs in one cluster continue a pedestrian): positive_1 0.875, _2 0.807, _3
+    // 0.826, _4 0.939, _6 0.930, _7 0.850; before (the lone-leg path only while the robot
+    // moved, a fixed 0.45 m gate, no merged legs): _1 0.870, _3 0.723, _7 0.798, the others
+    // the same.
     let Some(d) = data() else { return };
     let mut shares = Vec::new();
     for b in [1, 2, 3, 4, 6, 7] {
@@ -240,6 +241,7 @@ fn people_on_the_labelled_bags_are_tracked() {
     }
     assert!(shares.iter().all(|&s| s >= 0.75), "{shares:?}");
     assert!(shares[2] >= 0.80, "positive_3: {}", shares[2]);
+    assert!(shares[5] >= 0.84, "positive_7: {}", shares[5]);
 }
 
 #[test]
@@ -247,7 +249,7 @@ fn a_person_standing_in_view_from_the_start_is_tracked_on_the_held_out_bag() {
     // positive_7 is the bag the shipped leg detector was not trained on. Its person stands
     // 0.6 m from the scanner for the first 9 s, then walks off and back. Before a leg-shaped
     // cluster the background knows could start a track, 0.60 of its labelled positions had a
-    // track within 0.5 m (the first 9 s none); now 0.83.
+    // track within 0.5 m (the first 9 s none); now 0.85.
     let Some(d) = data() else { return };
     let (found, total, early) =
         people_tracked(&d.join("leg_tracker/training/positive_7_extracted.bag"));

@@ -34,6 +34,9 @@ pub struct FootDetection {
     /// New in the scene: mostly foreground returns while the background model says what is
     /// new; always true without one (the robot moves), when nothing is known to be old.
     pub new_in_scene: bool,
+    /// Two legs in one cluster (wider than `foot_max_width_m`): it may only continue a foot
+    /// of a tracked pedestrian.
+    pub merged: bool,
 }
 
 /// The leg detector engage ships (`leg_forest.json`, made by `engage train-legs`).
@@ -78,7 +81,8 @@ impl FeetDetector {
                 continue;
             }
             let width = dist(pts[0], pts[n - 1]) + mean_r * inc;
-            if width < p.foot_min_width_m || width > p.foot_max_width_m {
+            let merged = width > p.foot_max_width_m;
+            if width < p.foot_min_width_m || (merged && width > p.merged_max_width_m) {
                 continue;
             }
             let c = centroid(pts);
@@ -97,6 +101,8 @@ impl FeetDetector {
             };
             let leg = leg_prob >= p.leg_min_prob;
             let (keep, fresh, new_in_scene) = match fg {
+                // Two legs in one cluster: only ever the continuation of a tracked foot.
+                _ if merged => (leg && n >= 3, false, false),
                 Some(fg) => {
                     let n_fg = (s.first..=s.last).filter(|&i| fg[i]).count();
                     let is_fg = 2 * n_fg >= n;
@@ -127,6 +133,7 @@ impl FeetDetector {
                 leg_prob,
                 fresh,
                 new_in_scene,
+                merged,
             });
         }
     }

@@ -231,6 +231,7 @@ impl LaserTracker {
             leg_prob: d.leg_prob,
             fresh: d.fresh,
             new_in_scene: d.new_in_scene,
+            merged: d.merged,
         }));
         self.foot_tracks
             .step(time_nanos, dt, &self.world, &self.info, p);

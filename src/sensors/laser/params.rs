@@ -63,6 +63,11 @@ pub struct LaserParams {
     /// Width bounds of a foot cluster (chord plus one beam footprint). Defaults 0.05 m and 0.35 m.
     pub foot_min_width_m: f64,
     pub foot_max_width_m: f64,
+    /// Two legs side by side in one cluster (someone walking towards or away from the laser,
+    /// the legs passing each other): a cluster wider than `foot_max_width_m` and up to this
+    /// wide that the leg detector calls a leg (`leg_min_prob`) continues a foot of a tracked
+    /// pedestrian, and never starts a foot track. Default 0.50 m.
+    pub merged_max_width_m: f64,
     /// Shin radius: a cluster centroid lies `π/4 · r` in front of the shin axis (mean depth of
     /// the visible half of a circle), so it is pushed back along the beam by that much.
     /// Default 0.05 m.
@@ -97,7 +102,7 @@ pub struct LaserParams {
     /// a foot covers at `foot_max_speed_mps` in the time since the previous scan. A swinging
     /// foot moves at about twice the walking speed, so between two scans of a slow scanner
     /// (7.5 Hz: 0.13 s) the foot of someone walking at 2 m/s moves some 0.5 m. Defaults
-    /// 0.45 m and 4.0 m/s (at 10 Hz and faster the 0.45 m rules).
+    /// 0.45 m and 4.0 m/s (at 10 Hz and faster the 0.45 m rules; 0 m/s: the fixed cap).
     pub foot_gate_max_m: f64,
     pub foot_max_speed_mps: f64,
     /// A foot of a walking pedestrian moves along the walk: a detection farther than this
@@ -200,6 +205,7 @@ impl Default for LaserParams {
             foot_min_points: 2,
             foot_min_width_m: 0.05,
             foot_max_width_m: 0.35,
+            merged_max_width_m: 0.50,
             shin_radius_m: 0.05,
             max_range_m: 8.0,
             leg_min_prob: 0.5,
@@ -258,7 +264,6 @@ impl LaserParams {
             ("foot_init_speed_sigma_mps", self.foot_init_speed_sigma_mps),
             ("foot_gate_chi2", self.foot_gate_chi2),
             ("foot_gate_max_m", self.foot_gate_max_m),
-            ("foot_max_speed_mps", self.foot_max_speed_mps),
             ("foot_lateral_gate_m", self.foot_lateral_gate_m),
             ("foot_coast_secs", self.foot_coast_secs),
             ("pair_max_m", self.pair_max_m),
@@ -289,6 +294,8 @@ impl LaserParams {
             ("bg_margin_ratio", self.bg_margin_ratio),
             ("cluster_jump_beams", self.cluster_jump_beams),
             ("foot_min_width_m", self.foot_min_width_m),
+            ("merged_max_width_m", self.merged_max_width_m),
+            ("foot_max_speed_mps", self.foot_max_speed_mps),
             ("shin_radius_m", self.shin_radius_m),
             ("leg_space_nominal_m", self.leg_space_nominal_m),
             ("leg_space_min_m", self.leg_space_min_m),

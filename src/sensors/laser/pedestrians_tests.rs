@@ -23,6 +23,7 @@ fn first_pedestrian(
                 leg_prob: prob,
                 fresh: true,
                 new_in_scene: new_after.is_some_and(|s| t as f64 / 1e9 >= s - 1e-9),
+                merged: false,
             };
             feet_at.len()
         ];

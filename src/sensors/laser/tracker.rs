@@ -44,6 +44,8 @@ pub struct DetectionInfo {
     pub fresh: bool,
     /// New in the scene (foreground of the background model, or no model).
     pub new_in_scene: bool,
+    /// Two legs in one cluster: matches only a foot that belongs to a pedestrian.
+    pub merged: bool,
 }
 
 impl Default for DetectionInfo {
@@ -53,6 +55,7 @@ impl Default for DetectionInfo {
             leg_prob: 1.0,
             fresh: true,
             new_in_scene: true,
+            merged: false,
         }
     }
 }
@@ -124,7 +127,9 @@ impl FootTracker {
                     let lateral = t.walk_dir.map_or(0.0, |u| {
                         ((d[0] - pos[0]) * u[1] - (d[1] - pos[1]) * u[0]).abs()
                     });
-                    let inside = e2 <= cap * cap && lateral <= p.foot_lateral_gate_m;
+                    let inside = e2 <= cap * cap
+                        && lateral <= p.foot_lateral_gate_m
+                        && (t.owner.is_some() || !info_of(j).merged);
                     let c = if inside {
                         t.kf.mahalanobis2(d, sigma)
                     } else {
@@ -264,6 +269,33 @@ mod tests {
         for step in [0.3, 0.4, 0.5] {
             assert_eq!(stop_go_ids(&p, 0.08, step), stop_go_ids(&fixed, 0.08, step));
         }
+    }
+
+    #[test]
+    fn two_legs_in_one_cluster_continue_a_pedestrian_foot_and_start_nothing() {
+        let p = LaserParams::default();
+        let merged = DetectionInfo {
+            leg_prob: 0.8,
+            fresh: false,
+            new_in_scene: false,
+            merged: true,
+        };
+        let mut ft = FootTracker::default();
+        ft.step(0, 0.0, &[[1.0, 0.0], [3.0, 0.0]], &[], &p);
+        ft.tracks[0].owner = Some(7);
+        let dt = 0.1;
+        ft.step(
+            100_000_000,
+            dt,
+            &[[1.05, 0.0], [3.05, 0.0]],
+            &[merged; 2],
+            &p,
+        );
+        // The pedestrian's foot takes its cluster; the free foot does not, and no track is
+        // made of it.
+        assert_eq!(ft.tracks.len(), 2);
+        assert_eq!(ft.tracks[0].detection, Some(0));
+        assert_eq!(ft.tracks[1].detection, None);
     }
 
     #[test]
