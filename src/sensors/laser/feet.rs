@@ -9,6 +9,10 @@
 //! (`leg_confirm_prob`), so that a person who stood in view from the start is found while
 //! the chair and table legs there, less leg-shaped, make no new tracks. Otherwise (the robot
 //! moves, or no background yet) a foot is a cluster the detector calls a leg.
+//!
+//! A leg-shaped cluster wider than a shin and up to `merged_max_width_m` is two legs side by
+//! side (someone walking towards or away from the laser): it is kept as `merged`, to continue
+//! a foot of a tracked pedestrian only.
 
 use std::sync::OnceLock;
 
