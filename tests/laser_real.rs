@@ -111,17 +111,18 @@ fn legs_seen_beyond_the_labelled_5_m_are_found_only_by_a_detector_trained_on_cop
 
 #[test]
 fn the_person_following_benchmark_is_tracked() {
-    // Measured: recall 0.986, median error 0.066 m, MOTA 0.813.
+    // Measured: recall 0.996, median error 0.066 m, MOTA 0.808 (online, `backfill_secs = 0`:
+    // 0.986, 0.066 m, 0.813).
     let Some(s) = benchmark_scores() else { return };
     let f = |k: &str| s[k].as_f64().unwrap();
     assert_eq!(s["objects"].as_u64(), Some(6179));
-    assert!(f("recall") >= 0.95, "{s}");
+    assert!(f("recall") >= 0.99, "{s}");
     assert!(f("median_error_m") <= 0.15, "{s}");
     assert!(f("mota") >= 0.80, "{s}");
 }
 
 #[test]
-#[ignore = "target not met yet: MOTA 0.813 (needs 0.85); recall 0.986 is met"]
+#[ignore = "target not met yet: MOTA 0.808 (needs 0.85); recall 0.996 is met"]
 fn the_person_following_benchmark_reaches_mota_0_85() {
     let Some(s) = benchmark_scores() else { return };
     assert!(s["mota"].as_f64().unwrap() >= 0.85, "{s}");
@@ -224,12 +225,12 @@ fn people_tracked(bag: &std::path::Path) -> (usize, usize, usize) {
 #[test]
 fn people_on_the_labelled_bags_are_tracked() {
     // Every positive bag: the share of labelled people with a track within 0.5 m. Measured
-    // 2026-12-23 (a lone foot that is new in the scene may stand for a person side-on to the
-    // laser while the robot stands too; the foot gate as far as a foot swings between two
-    // scans; two legs in one cluster continue a pedestrian): positive_1 0.875, _2 0.807, _3
-    // 0.826, _4 0.939, _6 0.930, _7 0.850; before (the lone-leg path only while the robot
-    // moved, a fixed 0.45 m gate, no merged legs): _1 0.870, _3 0.723, _7 0.798, the others
-    // the same.
+    // 2026-12-23 with each pedestrian reported from the first scan of its feet
+    // (`backfill_secs`, 1.5 s): positive_1 0.981, _2 0.976, _3 0.971, _4 0.959, _6 0.995, _7
+    // 0.940; online (`backfill_secs = 0`): 0.875, 0.807, 0.826, 0.939, 0.930, 0.850; before a
+    // lone foot new in the scene could stand for a person while the robot stands, the foot
+    // gate reached as far as a foot swings between two scans and two legs in one cluster
+    // could continue a pedestrian: _1 0.870, _3 0.723, _7 0.798, the others the same.
     let Some(d) = data() else { return };
     let mut shares = Vec::new();
     for b in [1, 2, 3, 4, 6, 7] {
@@ -239,9 +240,7 @@ fn people_on_the_labelled_bags_are_tracked() {
         eprintln!("positive_{b}: {found} of {total} labelled people tracked ({share:.3})");
         shares.push(share);
     }
-    assert!(shares.iter().all(|&s| s >= 0.75), "{shares:?}");
-    assert!(shares[2] >= 0.80, "positive_3: {}", shares[2]);
-    assert!(shares[5] >= 0.84, "positive_7: {}", shares[5]);
+    assert!(shares.iter().all(|&s| s >= 0.93), "{shares:?}");
 }
 
 #[test]

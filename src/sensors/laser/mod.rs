@@ -13,6 +13,7 @@
 //! the background model, which it initialises; tracks carry on.
 
 pub mod assign;
+pub mod backfill;
 pub mod background;
 pub mod farther;
 pub mod feet;
@@ -32,6 +33,7 @@ mod tests;
 #[cfg(test)]
 mod testscene;
 
+use backfill::{person, Backfill};
 use background::{reading, Background, BeamGeometry, Reading};
 use feet::{FeetDetector, FootDetection};
 use pedestrians::PedestrianTracker;
@@ -105,6 +107,7 @@ pub struct LaserTracker {
     owned: Vec<bool>,
     /// The base pose where the robot last stopped, and since when it stands there.
     still: Option<(Affine2, i64)>,
+    backfill: Backfill,
 }
 
 impl LaserTracker {
@@ -119,6 +122,7 @@ impl LaserTracker {
             ));
         }
         Ok(Self {
+            backfill: Backfill::new(params.backfill_secs),
             params,
             mount,
             background: None,
@@ -152,13 +156,16 @@ impl LaserTracker {
     }
 
     /// Processes one scan taken at `time_nanos` while the robot base was at `base_to_odom`
-    /// (identity without odometry). Returns the sample, or the documented skip.
+    /// (identity without odometry), or returns the documented skip. The scan's sample is
+    /// appended to `ready` `backfill_secs` later (by the scan that ends its wait, or by
+    /// [`Self::finish`]), with the pedestrians confirmed meanwhile.
     pub fn process(
         &mut self,
         time_nanos: i64,
         scan: &LaserScan,
         base_to_odom: &Affine2,
-    ) -> Result<Sample, Skip> {
+        ready: &mut Vec<Sample>,
+    ) -> Result<(), Skip> {
         let skip = |reason: String| Skip { time_nanos, reason };
         if let Some(last) = self.last_time {
             if time_nanos <= last {
@@ -199,6 +206,7 @@ impl LaserTracker {
         if dt > p.max_gap_secs {
             self.foot_tracks.clear();
             self.peds.clear();
+            self.backfill.cut();
         }
         match &mut self.background {
             Some(bg) if bg.geometry().same_as(&g) => bg.align(&laser_to_odom, scan.range_max),
@@ -216,7 +224,8 @@ impl LaserTracker {
                 let mut fresh = Background::new(g, laser_to_odom);
                 fresh.update(scan, time_nanos, &[], p);
                 self.background = Some(fresh);
-                return Ok(self.sample(time_nanos, base_to_odom));
+                self.emit(time_nanos, base_to_odom, ready);
+                return Ok(());
             }
         }
         let bg = self.background.as_mut().expect("set above");
@@ -247,7 +256,8 @@ impl LaserTracker {
             }
         }
         bg.update(scan, time_nanos, &self.owned, p);
-        Ok(self.sample(time_nanos, base_to_odom))
+        self.emit(time_nanos, base_to_odom, ready);
+        Ok(())
     }
 
     /// Whether the robot has stood still (within 5 cm and 3°) for `still_secs`: only then
@@ -270,7 +280,9 @@ impl LaserTracker {
         self.params.background && (time_nanos - since) as f64 / 1e9 >= self.params.still_secs
     }
 
-    fn sample(&self, time_nanos: i64, base_to_odom: &Affine2) -> Sample {
+    /// The sample of the scan just tracked, handed to the delay line; appends the samples
+    /// whose wait is over to `ready`.
+    fn emit(&mut self, time_nanos: i64, base_to_odom: &Affine2, ready: &mut Vec<Sample>) {
         let to_robot = base_to_odom.inverse().unwrap_or(Affine2::IDENTITY);
         let mut people: Vec<Person> = self
             .peds
@@ -280,31 +292,22 @@ impl LaserTracker {
                 let pos = to_robot.apply(ped.pos);
                 let vel = to_robot.apply_vec(ped.kf.vel());
                 let acc = to_robot.apply_vec(ped.kf.acc());
-                let dist = (pos[0] * pos[0] + pos[1] * pos[1]).sqrt();
-                Person {
-                    id: ped.id as i64,
-                    bearing_rad: Some(pos[1].atan2(pos[0])),
-                    distance_m: Some(dist),
-                    values: vec![
-                        ped.id as f64,
-                        pos[0],
-                        pos[1],
-                        vel[0],
-                        vel[1],
-                        acc[0],
-                        acc[1],
-                        dist,
-                        ped.feet_seen as f64,
-                    ],
-                }
+                person(ped.id, pos, vel, acc, ped.feet_seen)
             })
             .collect();
         people.sort_by_key(|q| q.id);
-        Sample {
+        let sample = Sample {
             time_nanos,
             scene: vec![people.len() as f64],
             people,
-        }
+        };
+        self.backfill
+            .push(sample, to_robot, &self.foot_tracks, &self.peds, ready);
+    }
+
+    /// The samples still held back (the recording has ended), in scan order.
+    pub fn finish(&mut self, ready: &mut Vec<Sample>) {
+        self.backfill.finish(ready);
     }
 }
 
@@ -321,11 +324,12 @@ pub fn track_scans(
     let mut stream = SensorStream::new("laser", &SCENE_COLUMNS, &PERSON_COLUMNS);
     stream.samples.reserve(scans.len());
     for s in scans {
-        match tracker.process(s.time_nanos, &s.msg, &odom.at(s.time_nanos)) {
-            Ok(sample) => stream.samples.push(sample),
-            Err(skip) => stream.skipped.push(skip),
+        let pose = odom.at(s.time_nanos);
+        if let Err(skip) = tracker.process(s.time_nanos, &s.msg, &pose, &mut stream.samples) {
+            stream.skipped.push(skip);
         }
     }
+    tracker.finish(&mut stream.samples);
     Ok(stream)
 }
 

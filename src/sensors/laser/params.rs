@@ -187,6 +187,13 @@ pub struct LaserParams {
     pub ped_merge_m: f64,
     /// A gap between scans longer than this clears all tracks. Default 1.0 s.
     pub max_gap_secs: f64,
+    /// Each scan's pedestrians are reported this long after the scan, so that a pedestrian
+    /// confirmed meanwhile is reported from the scans its feet were already tracked in
+    /// (`src/sensors/laser/backfill.rs`): the longest confirmation window
+    /// (`lone_confirm_secs`, 1.0 s) plus the time a foot track coasts unseen
+    /// (`foot_coast_secs`, 0.4 s), rounded up. 0 reports each scan as it is tracked, as a
+    /// robot would online. Default 1.5 s.
+    pub backfill_secs: f64,
 }
 
 impl Default for LaserParams {
@@ -245,6 +252,7 @@ impl Default for LaserParams {
             ped_meas_sigma_one_m: 0.30,
             ped_merge_m: 0.25,
             max_gap_secs: 1.0,
+            backfill_secs: 1.5,
         }
     }
 }
@@ -304,6 +312,7 @@ impl LaserParams {
             ("ped_grace_secs", self.ped_grace_secs),
             ("ped_merge_m", self.ped_merge_m),
             ("still_secs", self.still_secs),
+            ("backfill_secs", self.backfill_secs),
         ];
         for (name, v) in non_negative {
             if !(v.is_finite() && v >= 0.0) {

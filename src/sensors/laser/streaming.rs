@@ -11,7 +11,7 @@ use std::collections::VecDeque;
 
 use super::pose::{odometry_of, OdomTrack};
 use super::{laser_mount, LaserParams, LaserTracker, PERSON_COLUMNS, SCENE_COLUMNS};
-use crate::frames::SensorStream;
+use crate::frames::{Sample, SensorStream, Skip};
 use crate::recording::msgs::{LaserScan, Odometry, TfMessage, TransformStamped};
 use crate::recording::{Recording, Stamped, TopicDecoder};
 use crate::sensors::{Emitted, SensorError, StreamingExtractor};
@@ -29,6 +29,10 @@ pub struct LaserStream {
     odom: VecDeque<Stamped<Odometry>>,
     pending: VecDeque<Stamped<LaserScan>>,
     tracker: Option<LaserTracker>,
+    /// Samples whose wait (`backfill_secs`) is over, for the caller.
+    ready: Vec<Sample>,
+    /// Skipped scans not yet handed on.
+    skips: VecDeque<Skip>,
 }
 
 impl LaserStream {
@@ -44,6 +48,8 @@ impl LaserStream {
             odom: VecDeque::new(),
             pending: VecDeque::new(),
             tracker: None,
+            ready: Vec::new(),
+            skips: VecDeque::new(),
         })
     }
 
@@ -78,11 +84,26 @@ impl LaserStream {
             }
             let pose = OdomTrack::new(self.odom.make_contiguous()).at(t);
             let tracker = self.tracker.as_mut().expect("set above");
-            match tracker.process(t, &s.msg, &pose) {
-                Ok(sample) => out.samples.push((0, sample)),
-                Err(skip) => out.skips.push((0, skip)),
+            if let Err(skip) = tracker.process(t, &s.msg, &pose, &mut self.ready) {
+                self.skips.push_back(skip);
             }
         }
+        if all {
+            if let Some(tracker) = self.tracker.as_mut() {
+                tracker.finish(&mut self.ready);
+            }
+        }
+        // A skipped scan moves the frame clock on as a sample does: it leaves only after the
+        // samples of the scans before it, which wait `backfill_secs`.
+        let released = self.ready.last().map(|s| s.time_nanos);
+        while let Some(k) = self.skips.front() {
+            if !all && released.is_none_or(|r| k.time_nanos > r) {
+                break;
+            }
+            out.skips
+                .push((0, self.skips.pop_front().expect("front exists")));
+        }
+        out.samples.extend(self.ready.drain(..).map(|s| (0, s)));
         Ok(())
     }
 }

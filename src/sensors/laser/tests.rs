@@ -174,6 +174,67 @@ fn a_single_walker_is_tracked_accurately_with_one_id() {
 }
 
 #[test]
+fn a_walker_is_reported_from_before_the_confirmation_with_backfill() {
+    let scene = Scene::room(vec![straight_walker()]);
+    let frames = scene.render(130, 11);
+    let run = |backfill_secs| {
+        let p = LaserParams {
+            backfill_secs,
+            ..LaserParams::default()
+        };
+        track_scans(&scans(&scene, &frames), None, &[], &p).unwrap()
+    };
+    let (online, lagged) = (run(0.0), run(1.5));
+    assert_eq!(lagged.samples.len(), frames.len());
+    assert!(lagged
+        .samples
+        .windows(2)
+        .all(|w| w[0].time_nanos < w[1].time_nanos));
+    let first = |s: &SensorStream| {
+        s.samples
+            .iter()
+            .find(|x| !x.people.is_empty())
+            .map(|x| x.time_nanos)
+            .expect("the walker is tracked")
+    };
+    let confirmed = first(&online);
+    let earlier_s = (confirmed - first(&lagged)) as f64 / 1e9;
+    assert!(
+        earlier_s >= 0.2,
+        "reported {earlier_s} s before confirmation"
+    );
+    // From the confirmation on, nothing changes.
+    for (a, b) in online.samples.iter().zip(&lagged.samples) {
+        assert_eq!(a.time_nanos, b.time_nanos);
+        if a.time_nanos >= confirmed {
+            assert_eq!(a, b);
+        }
+    }
+    let (so, sl) = (
+        score(&online, &frames, 1, 10.0, 0.0),
+        score(&lagged, &frames, 1, 10.0, 0.0),
+    );
+    let scans_earlier = (earlier_s / scene.period_s).round() as usize;
+    assert!(
+        sl.misses + scans_earlier <= so.misses + 1,
+        "misses {} online, {} lagged, {scans_earlier} scans earlier",
+        so.misses,
+        sl.misses
+    );
+    // The scans reported before the confirmation: 0.14 m from the truth (one new foot
+    // track stands for the walker) and at the walker's speed.
+    let extra = (sl.matched - so.matched) as f64;
+    let extra_pos = ((sl.pos_sq - so.pos_sq) / extra).sqrt();
+    let extra_vel = ((sl.vel_sq - so.vel_sq) / extra).sqrt();
+    assert!(extra_pos < 0.2, "position RMSE {extra_pos} ({sl:?})");
+    assert!(extra_vel < 0.3, "speed RMSE {extra_vel} ({sl:?})");
+    // Beyond 4 m, where the room ends, the online tracker is off by more than the gate
+    // on 6 scans; nothing is added to those.
+    assert_eq!(sl.false_positives, so.false_positives, "{sl:?}");
+    assert_eq!(sl.ids[0].len(), 1, "{sl:?}");
+}
+
+#[test]
 fn a_foot_hidden_for_five_scans_keeps_the_id() {
     let mut w = straight_walker();
     w.hidden.push((0, 4.0, 4.0 + 5.0 * 0.08));
