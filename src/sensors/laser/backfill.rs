@@ -42,6 +42,8 @@ pub struct Backfill {
     held: VecDeque<Held>,
     /// Largest pedestrian id seen so far: ids only grow, so a larger one is new.
     newest_id: u64,
+    /// Foot lists of released scans, reused.
+    spare: Vec<Vec<FootState>>,
 }
 
 /// The row of one pedestrian, robot frame.
@@ -102,26 +104,31 @@ impl Backfill {
             .map(|q| q.id)
             .fold(self.newest_id, u64::max);
         let time = sample.time_nanos;
-        self.held.push_back(Held {
-            sample,
-            to_robot,
-            free_feet: feet
-                .tracks
+        let mut free_feet = self.spare.pop().unwrap_or_default();
+        free_feet.clear();
+        free_feet.extend(
+            feet.tracks
                 .iter()
                 .filter(|f| f.owner.is_none())
                 .map(|f| FootState {
                     id: f.id,
                     pos: f.kf.pos(),
                     seen: f.detection.is_some(),
-                })
-                .collect(),
+                }),
+        );
+        self.held.push_back(Held {
+            sample,
+            to_robot,
+            free_feet,
         });
         while self
             .held
             .front()
             .is_some_and(|h| time - h.sample.time_nanos >= self.lag_nanos)
         {
-            ready.push(self.held.pop_front().expect("front exists").sample);
+            let h = self.held.pop_front().expect("front exists");
+            self.spare.push(h.free_feet);
+            ready.push(h.sample);
         }
     }
 
