@@ -4,6 +4,7 @@ use super::testscene::{Frame, Scene, Walker};
 use super::*;
 use crate::recording::msgs::Header;
 use crate::recording::msgs::TfMessage;
+use crate::sensors::Emitted;
 use std::collections::HashMap;
 
 fn scans(scene: &Scene, frames: &[Frame]) -> Vec<Stamped<LaserScan>> {
@@ -466,6 +467,65 @@ fn the_extractor_reads_a_recording() {
             .map(|x| x.people.len().max(1))
             .sum::<usize>()
     );
+}
+
+#[test]
+fn a_skipped_scan_is_handed_on_after_the_held_samples_before_it() {
+    use crate::recording::{RecordingWriter, WriterOptions};
+    let scene = Scene::room(vec![straight_walker()]);
+    let frames = scene.render(100, 18);
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("s.mcap");
+    let topics = Topics::default();
+    let mut w = RecordingWriter::create(&path, &WriterOptions::default()).unwrap();
+    let mut bad = None;
+    for (k, mut s) in scans(&scene, &frames).into_iter().enumerate() {
+        if k == 50 {
+            s.msg.ranges.iter_mut().for_each(|r| *r = f32::NAN);
+            bad = Some(s.time_nanos);
+        }
+        w.write(&topics.laser, s.time_nanos, &s.msg).unwrap();
+    }
+    w.finish().unwrap();
+    let rec = Recording::open(&path, &topics).unwrap();
+    let mut stream = LaserExtractor::default().start(&rec).unwrap();
+    let raw = rec.read_raw(&[&topics.laser]).unwrap();
+    // (time of the batch's newest scan pushed, times of the samples and skips it handed on)
+    let mut batches = Vec::new();
+    for m in &raw[&topics.laser] {
+        let mut out = Emitted::default();
+        stream
+            .push(&topics.laser, m.log_time_nanos, &m.data, &mut out)
+            .unwrap();
+        batches.push((m.log_time_nanos, out));
+    }
+    let mut out = Emitted::default();
+    stream.finish(&mut out).unwrap();
+    batches.push((i64::MAX, out));
+    let bad = bad.unwrap();
+    let samples_before_skip: usize = batches
+        .iter()
+        .take_while(|(_, b)| b.skips.is_empty())
+        .map(|(_, b)| b.samples.len())
+        .sum();
+    let (pushed, with_skip) = batches
+        .iter()
+        .find(|(_, b)| !b.skips.is_empty())
+        .expect("the NaN scan is a skip");
+    assert_eq!(with_skip.skips.len(), 1);
+    assert_eq!(with_skip.skips[0].1.time_nanos, bad);
+    // It leaves with the sample of the scan after it, when that one's wait is over: after
+    // the samples of all the scans before it.
+    assert_eq!(samples_before_skip, 50);
+    let next = with_skip.samples[0].1.time_nanos;
+    assert!(next > bad);
+    let wait_s = (pushed - next) as f64 / 1e9;
+    assert!(
+        (1.5..1.6).contains(&wait_s),
+        "handed on {wait_s} s after the scan"
+    );
+    let total: usize = batches.iter().map(|(_, b)| b.samples.len()).sum();
+    assert_eq!(total, 99);
 }
 
 #[test]
