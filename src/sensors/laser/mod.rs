@@ -29,6 +29,8 @@ pub mod tracker;
 pub mod train;
 
 #[cfg(test)]
+mod recording_tests;
+#[cfg(test)]
 mod tests;
 #[cfg(test)]
 mod testscene;

@@ -3,11 +3,9 @@
 use super::testscene::{Frame, Scene, Walker};
 use super::*;
 use crate::recording::msgs::Header;
-use crate::recording::msgs::TfMessage;
-use crate::sensors::Emitted;
 use std::collections::HashMap;
 
-fn scans(scene: &Scene, frames: &[Frame]) -> Vec<Stamped<LaserScan>> {
+pub(super) fn scans(scene: &Scene, frames: &[Frame]) -> Vec<Stamped<LaserScan>> {
     frames
         .iter()
         .map(|f| Stamped {
@@ -29,7 +27,7 @@ fn scans(scene: &Scene, frames: &[Frame]) -> Vec<Stamped<LaserScan>> {
         .collect()
 }
 
-fn odom(frames: &[Frame]) -> Vec<Stamped<Odometry>> {
+pub(super) fn odom(frames: &[Frame]) -> Vec<Stamped<Odometry>> {
     frames
         .iter()
         .map(|f| Stamped {
@@ -46,23 +44,23 @@ fn odom(frames: &[Frame]) -> Vec<Stamped<Odometry>> {
 
 /// CLEAR-MOT-style score within `radius_m` of the robot, 0.5 m gate.
 #[derive(Debug, Default)]
-struct Score {
+pub(super) struct Score {
     objects: usize,
     misses: usize,
-    false_positives: usize,
+    pub(super) false_positives: usize,
     switches: usize,
     pos_sq: f64,
     vel_sq: f64,
     matched: usize,
     /// Distinct track ids matched to each walker.
-    ids: Vec<Vec<i64>>,
+    pub(super) ids: Vec<Vec<i64>>,
 }
 
 impl Score {
-    fn pos_rmse(&self) -> f64 {
+    pub(super) fn pos_rmse(&self) -> f64 {
         (self.pos_sq / self.matched.max(1) as f64).sqrt()
     }
-    fn vel_rmse(&self) -> f64 {
+    pub(super) fn vel_rmse(&self) -> f64 {
         (self.vel_sq / self.matched.max(1) as f64).sqrt()
     }
     fn mota(&self) -> f64 {
@@ -71,7 +69,7 @@ impl Score {
     }
 }
 
-fn score(
+pub(super) fn score(
     stream: &SensorStream,
     frames: &[Frame],
     walkers: usize,
@@ -137,7 +135,7 @@ fn score(
     s
 }
 
-fn straight_walker() -> Walker {
+pub(super) fn straight_walker() -> Walker {
     // Passes in front of the robot from right to left at 1.2 m/s, 2 m ahead.
     Walker::new(vec![(0.5, 2.0, -5.5), (9.67, 2.0, 5.5)])
 }
@@ -426,193 +424,6 @@ fn parameters_are_checked() {
     assert_eq!(t.pair_max_m, 0.8);
     assert_eq!(t.ped_model, MotionModel::ConstantVelocity);
     assert!(toml::from_str::<LaserParams>("pair_max = 0.8").is_err());
-}
-
-#[test]
-fn the_extractor_reads_a_recording() {
-    use crate::recording::{RecordingWriter, WriterOptions};
-    let mut scene = Scene::room(vec![straight_walker()]);
-    scene.mount = (0.2, 0.0, 0.0);
-    let frames = scene.render(100, 18);
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("s.mcap");
-    let topics = Topics::default();
-    let mut w = RecordingWriter::create(&path, &WriterOptions::default()).unwrap();
-    let tf = TfMessage {
-        transforms: vec![TransformStamped {
-            header: Header::new(0, frame::ROBOT),
-            child_frame_id: frame::LASER.into(),
-            transform: Transform::from_xyz_yaw([0.2, 0.0, 0.2], 0.0),
-        }],
-    };
-    w.write(&topics.tf_static, 0, &tf).unwrap();
-    for s in scans(&scene, &frames) {
-        w.write(&topics.laser, s.time_nanos, &s.msg).unwrap();
-    }
-    w.finish().unwrap();
-    let rec = Recording::open(&path, &topics).unwrap();
-    let ex = LaserExtractor::default();
-    let out = ex.extract(&rec).unwrap();
-    assert_eq!(out.len(), 1);
-    assert_eq!(out[0].samples.len(), 100);
-    assert_eq!(out[0].person_columns, PERSON_COLUMNS);
-    let s = score(&out[0], &frames, 1, 4.0, 1.5);
-    assert!(s.pos_rmse() < 0.05 && s.ids[0].len() == 1, "{s:?}");
-    let table = out[0].to_table();
-    assert_eq!(
-        table.n_rows(),
-        out[0]
-            .samples
-            .iter()
-            .map(|x| x.people.len().max(1))
-            .sum::<usize>()
-    );
-}
-
-#[test]
-fn a_skipped_scan_is_handed_on_after_the_held_samples_before_it() {
-    use crate::recording::{RecordingWriter, WriterOptions};
-    let scene = Scene::room(vec![straight_walker()]);
-    let frames = scene.render(100, 18);
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("s.mcap");
-    let topics = Topics::default();
-    let mut w = RecordingWriter::create(&path, &WriterOptions::default()).unwrap();
-    let mut bad = None;
-    for (k, mut s) in scans(&scene, &frames).into_iter().enumerate() {
-        if k == 50 {
-            s.msg.ranges.iter_mut().for_each(|r| *r = f32::NAN);
-            bad = Some(s.time_nanos);
-        }
-        w.write(&topics.laser, s.time_nanos, &s.msg).unwrap();
-    }
-    w.finish().unwrap();
-    let rec = Recording::open(&path, &topics).unwrap();
-    let mut stream = LaserExtractor::default().start(&rec).unwrap();
-    let raw = rec.read_raw(&[&topics.laser]).unwrap();
-    // (time of the batch's newest scan pushed, times of the samples and skips it handed on)
-    let mut batches = Vec::new();
-    for m in &raw[&topics.laser] {
-        let mut out = Emitted::default();
-        stream
-            .push(&topics.laser, m.log_time_nanos, &m.data, &mut out)
-            .unwrap();
-        batches.push((m.log_time_nanos, out));
-    }
-    let mut out = Emitted::default();
-    stream.finish(&mut out).unwrap();
-    batches.push((i64::MAX, out));
-    let bad = bad.unwrap();
-    let samples_before_skip: usize = batches
-        .iter()
-        .take_while(|(_, b)| b.skips.is_empty())
-        .map(|(_, b)| b.samples.len())
-        .sum();
-    let (pushed, with_skip) = batches
-        .iter()
-        .find(|(_, b)| !b.skips.is_empty())
-        .expect("the NaN scan is a skip");
-    assert_eq!(with_skip.skips.len(), 1);
-    assert_eq!(with_skip.skips[0].1.time_nanos, bad);
-    // It leaves with the sample of the scan after it, when that one's wait is over: after
-    // the samples of all the scans before it.
-    assert_eq!(samples_before_skip, 50);
-    let next = with_skip.samples[0].1.time_nanos;
-    assert!(next > bad);
-    let wait_s = (pushed - next) as f64 / 1e9;
-    assert!(
-        (1.5..1.6).contains(&wait_s),
-        "handed on {wait_s} s after the scan"
-    );
-    let total: usize = batches.iter().map(|(_, b)| b.samples.len()).sum();
-    assert_eq!(total, 99);
-}
-
-#[test]
-fn the_mount_composes_a_chain_of_static_transforms() {
-    let tf = |parent: &str, child: &str, t: Transform| TransformStamped {
-        header: Header::new(0, parent),
-        child_frame_id: child.into(),
-        transform: t,
-    };
-    // base_link -> laser_mount (0.3 m ahead, turned 90°) -> /hokuyo (0.1 m further along it)
-    let chain = vec![
-        tf(
-            "/laser_mount",
-            "/hokuyo",
-            Transform::from_xyz_yaw([0.1, 0.0, 0.0], 0.0),
-        ),
-        tf(
-            "base_link",
-            "laser_mount",
-            Transform::from_xyz_yaw([0.3, 0.0, 0.2], std::f64::consts::FRAC_PI_2),
-        ),
-    ];
-    let m = laser_mount(&chain, "hokuyo").unwrap();
-    assert!((m.translation[0] - 0.3).abs() < 1e-12 && (m.translation[1] - 0.1).abs() < 1e-12);
-    assert!((m.yaw() - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
-    // a frame not in the tree: the conventional `laser` frame, else none
-    assert!(laser_mount(&chain, "front_scan").is_none());
-    let direct = vec![tf(
-        "base_link",
-        "laser",
-        Transform::from_xyz_yaw([0.1, 0.0, 0.2], 0.0),
-    )];
-    let m = laser_mount(&direct, "front_scan").unwrap();
-    assert!((m.translation[0] - 0.1).abs() < 1e-12);
-    // a chain that ends at base_footprint stops there
-    let footprint = vec![tf(
-        "base_footprint",
-        "laser",
-        Transform::from_xyz_yaw([0.2, 0.0, 0.2], 0.0),
-    )];
-    assert!((laser_mount(&footprint, "laser").unwrap().translation[0] - 0.2).abs() < 1e-12);
-}
-
-#[test]
-fn a_recording_with_its_odometry_and_mount_only_on_tf_is_tracked_in_the_world() {
-    // A ROS 1-era recording: no /odom and no /tf_static; /tf carries odom → base_link and the
-    // laser's mount, each published just after the scan it belongs to.
-    use crate::recording::{RecordingWriter, WriterOptions};
-    let mut scene = Scene::room(vec![straight_walker()]);
-    scene.robot_motion = Some(([0.15, 0.05], 0.12));
-    scene.mount = (0.25, 0.05, 0.3);
-    let frames = scene.render(130, 19);
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("tf1.mcap");
-    let topics = Topics::default();
-    let mut w = RecordingWriter::create(&path, &WriterOptions::default()).unwrap();
-    for (s, f) in scans(&scene, &frames).iter().zip(&frames) {
-        w.write(&topics.laser, s.time_nanos, &s.msg).unwrap();
-        let tf = TfMessage {
-            transforms: vec![
-                TransformStamped {
-                    header: Header::new(f.time_nanos, frame::ODOM),
-                    child_frame_id: frame::ROBOT.into(),
-                    transform: Transform::from_xyz_yaw([f.robot.0, f.robot.1, 0.0], f.robot.2),
-                },
-                TransformStamped {
-                    header: Header::new(f.time_nanos, frame::ROBOT),
-                    child_frame_id: frame::LASER.into(),
-                    transform: Transform::from_xyz_yaw([0.25, 0.05, 0.2], 0.3),
-                },
-            ],
-        };
-        w.write("/tf", s.time_nanos + 1_000_000, &tf).unwrap();
-    }
-    w.finish().unwrap();
-    let rec = Recording::open(&path, &topics).unwrap();
-    assert_eq!(rec.topics().tf_static, "/tf");
-    let out = LaserExtractor::default().extract(&rec).unwrap();
-    assert_eq!(out[0].samples.len(), 130);
-    let s = score(&out[0], &frames, 1, 4.0, 1.5);
-    assert!(s.pos_rmse() < 0.06, "{s:?}");
-    assert!(s.vel_rmse() < 0.2, "{s:?}");
-    assert_eq!(s.false_positives, 0, "{s:?}");
-    assert_eq!(s.ids[0].len(), 1, "{s:?}");
-    // the same through the whole-recording path of `engage evaluate laser`
-    let odom = super::pose::odometry_from_tf(&rec.static_transforms().unwrap());
-    assert_eq!(odom.len(), 130);
 }
 
 #[test]
