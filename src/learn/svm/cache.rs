@@ -65,6 +65,10 @@ impl Cache {
         }
         if len > have {
             let more = len - have;
+            // An evicted column's buffer is reused for a new column: a fresh allocation of a
+            // column's size is a new mapping whose pages the kernel zeroes, once per kernel
+            // column computed when the cache is full.
+            let mut spare = Vec::new();
             while self.free < more {
                 let victim = self.next[self.head];
                 if victim == self.head {
@@ -72,7 +76,18 @@ impl Cache {
                 }
                 self.unlink(victim);
                 self.free += self.cols[victim].len();
-                self.cols[victim] = Vec::new();
+                let buf = std::mem::take(&mut self.cols[victim]);
+                if have == 0 && buf.capacity() > spare.capacity() {
+                    spare = buf;
+                }
+            }
+            if have == 0 && spare.capacity() > 0 {
+                // Stale values are fine: the caller overwrites every entry from 0.
+                spare.truncate(len);
+                if spare.capacity() > 2 * len {
+                    spare.shrink_to(len);
+                }
+                self.cols[i] = spare;
             }
             self.cols[i].resize(len, 0.0);
             self.free = self.free.saturating_sub(more);

@@ -9,6 +9,10 @@ pub enum KernelFn {
     Linear,
 }
 
+/// Rows narrower than this also keep a feature-major copy for kernel columns: a row-major
+/// dot product of so few features has no full vector to work on.
+pub const NARROW: usize = 8;
+
 /// Rows (row-major, `d` wide) with their squared norms; rows can be swapped in place so a
 /// solver's active rows stay contiguous.
 #[derive(Debug, Clone)]
@@ -16,15 +20,32 @@ pub struct Rows {
     pub x: Vec<f32>,
     pub d: usize,
     pub norms: Vec<f32>,
+    /// Feature `f` of row `t` at `f * len + t`, for rows narrower than [`NARROW`].
+    by_feature: Option<Vec<f32>>,
 }
 
 impl Rows {
     pub fn new(x: Vec<f32>, d: usize) -> Self {
-        let norms = x
+        let norms: Vec<f32> = x
             .chunks_exact(d)
             .map(|r| r.iter().map(|v| v * v).sum())
             .collect();
-        Self { x, d, norms }
+        let by_feature = (d < NARROW).then(|| {
+            let n = norms.len();
+            let mut t = vec![0f32; n * d];
+            for (i, r) in x.chunks_exact(d).enumerate() {
+                for (f, &v) in r.iter().enumerate() {
+                    t[f * n + i] = v;
+                }
+            }
+            t
+        });
+        Self {
+            x,
+            d,
+            norms,
+            by_feature,
+        }
     }
 
     pub fn len(&self) -> usize {
@@ -48,11 +69,31 @@ impl Rows {
         let (lo, hi) = self.x.split_at_mut(b * d);
         lo[a * d..(a + 1) * d].swap_with_slice(&mut hi[..d]);
         self.norms.swap(i, j);
+        let n = self.norms.len();
+        if let Some(t) = &mut self.by_feature {
+            for f in 0..d {
+                t.swap(f * n + i, f * n + j);
+            }
+        }
     }
 
     /// `out[t] = K(row i, row start + t)`.
     pub fn column(&self, k: KernelFn, i: usize, start: usize, out: &mut [f32]) {
         let end = start + out.len();
+        if let Some(t) = &self.by_feature {
+            let n = self.norms.len();
+            narrow_column(
+                k,
+                self.row(i),
+                self.norms[i],
+                t,
+                n,
+                start,
+                &self.norms[start..end],
+                out,
+            );
+            return;
+        }
         kernel_row(
             k,
             self.row(i),
@@ -99,6 +140,49 @@ pub fn kernel_row(
     }
     generic_dots(q, rows, d, out);
     finish(k, qn, norms, out);
+}
+
+/// [`kernel_row`] over feature-major rows `start..start + out.len()` of `n`, for narrow
+/// rows: the same sums in the same order (from 0, feature by feature, multiply then add),
+/// so the same bits, vectorised across rows instead of features.
+#[allow(clippy::too_many_arguments)]
+fn narrow_column(
+    k: KernelFn,
+    q: &[f32],
+    qn: f32,
+    by_feature: &[f32],
+    n: usize,
+    start: usize,
+    norms: &[f32],
+    out: &mut [f32],
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
+            // SAFETY: the CPU supports the features the function is compiled for.
+            unsafe { avx2::narrow_column(k, q, qn, by_feature, n, start, norms, out) };
+            return;
+        }
+    }
+    narrow_dots(q, by_feature, n, start, out);
+    finish(k, qn, norms, out);
+}
+
+/// A tile of rows small enough that its sums stay in L1 while every feature is added in.
+const TILE: usize = 512;
+
+#[inline(always)]
+fn narrow_dots(q: &[f32], by_feature: &[f32], n: usize, start: usize, out: &mut [f32]) {
+    for (c, tile) in out.chunks_mut(TILE).enumerate() {
+        let s = start + c * TILE;
+        tile.iter_mut().for_each(|v| *v = 0.0);
+        for (f, &qf) in q.iter().enumerate() {
+            let col = &by_feature[f * n + s..f * n + s + tile.len()];
+            for (a, &b) in tile.iter_mut().zip(col) {
+                *a += qf * b;
+            }
+        }
+    }
 }
 
 fn generic_dots(q: &[f32], rows: &[f32], d: usize, out: &mut [f32]) {
@@ -160,6 +244,22 @@ mod avx2 {
         let s4 = _mm_add_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
         let s2 = _mm_add_ps(s4, _mm_movehl_ps(s4, s4));
         _mm_cvtss_f32(_mm_add_ss(s2, _mm_shuffle_ps(s2, s2, 1)))
+    }
+
+    #[target_feature(enable = "avx2,fma")]
+    #[allow(clippy::too_many_arguments)]
+    pub unsafe fn narrow_column(
+        k: KernelFn,
+        q: &[f32],
+        qn: f32,
+        by_feature: &[f32],
+        n: usize,
+        start: usize,
+        norms: &[f32],
+        out: &mut [f32],
+    ) {
+        super::narrow_dots(q, by_feature, n, start, out);
+        super::finish(k, qn, norms, out);
     }
 
     #[target_feature(enable = "avx2,fma")]
@@ -245,6 +345,45 @@ mod tests {
         }
         assert!(worst < 3e-7, "{worst}");
         assert!(exp_neg(-1000.0) < 1e-37);
+    }
+
+    #[test]
+    fn narrow_columns_have_the_bits_of_row_major_ones() {
+        // Feature-major columns of rows narrower than 8 against kernel_row on the row-major
+        // copy: bit for bit, from any start, over more than one tile, after swaps.
+        for d in 1..NARROW {
+            let n = 1300;
+            let x: Vec<f32> = (0..n * d)
+                .map(|i| ((i * 7919 % 1013) as f32 - 506.0) / 97.0)
+                .collect();
+            let mut rows = Rows::new(x, d);
+            assert!(rows.by_feature.is_some());
+            rows.swap(3, 1200);
+            rows.swap(700, 5);
+            for k in [KernelFn::Rbf { gamma: 0.7 }, KernelFn::Linear] {
+                for (i, start) in [(0, 0), (1200, 3), (5, 517)] {
+                    let mut narrow = vec![0f32; n - start];
+                    rows.column(k, i, start, &mut narrow);
+                    let mut wide = vec![0f32; n - start];
+                    kernel_row(
+                        k,
+                        rows.row(i),
+                        rows.norms[i],
+                        &rows.x[start * d..],
+                        &rows.norms[start..],
+                        d,
+                        &mut wide,
+                    );
+                    let same = narrow
+                        .iter()
+                        .zip(&wide)
+                        .all(|(a, b)| a.to_bits() == b.to_bits());
+                    assert!(same, "d {d}, row {i}, start {start}");
+                    assert!(narrow.iter().any(|&v| v != 0.0));
+                }
+            }
+        }
+        assert!(Rows::new(vec![0.0; 16], NARROW).by_feature.is_none());
     }
 
     #[test]

@@ -1,7 +1,7 @@
 //! The two scans of second-order working-set selection over the active set, written
 //! branch-free in four lanes (compare and select, no jumps on the data), compiled for AVX2
-//! when the CPU has it (detected at run time). The compiler keeps them scalar for now (no
-//! packed instructions in the profile); what they save is the mispredicted branches.
+//! when the CPU has it (detected at run time): four f64 lanes in one register there, with
+//! no branch on the data.
 //! They pick the same pair as the plain loops, ties included: the last index of the maximal
 //! violation for `i`, the last index of the minimal objective for `j`.
 
@@ -157,9 +157,71 @@ fn select_j_lanes(
 
 #[cfg(target_arch = "x86_64")]
 mod avx2 {
+    //! The lane scans in AVX2 registers: four f64 lanes, the same operations in the same
+    //! order as the lane code (no fused multiply-add), so the same pair, bit for bit.
+    use super::{LOWER, UPPER, W};
+    use std::arch::x86_64::*;
+
+    /// Four labels (+1/-1) and four status codes from `t` on, as 64-bit integer lanes.
+    #[inline(always)]
+    unsafe fn four_bytes(p: *const u8) -> __m128i {
+        _mm_cvtsi32_si128(i32::from_le_bytes([*p, *p.add(1), *p.add(2), *p.add(3)]))
+    }
+
     #[target_feature(enable = "avx2")]
     pub unsafe fn select_i(y: &[i8], g: &[f64], status: &[u8]) -> Option<(usize, f64)> {
-        super::select_i_lanes(y, g, status)
+        let n = g.len();
+        let (y, status) = (&y[..n], &status[..n]);
+        let body = n / W * W;
+        let mut best = _mm256_set1_pd(f64::NEG_INFINITY);
+        let mut at = _mm256_set1_epi64x(-1);
+        let mut t4 = _mm256_setr_epi64x(0, 1, 2, 3);
+        let step = _mm256_set1_epi64x(W as i64);
+        let one = _mm256_set1_epi64x(1);
+        let (upper, lower) = (
+            _mm256_set1_epi64x(UPPER as i64),
+            _mm256_set1_epi64x(LOWER as i64),
+        );
+        let sign = _mm256_set1_pd(-0.0);
+        for c in (0..body).step_by(W) {
+            let yb = four_bytes(y.as_ptr().add(c) as *const u8);
+            let yl = _mm256_cvtepi8_epi64(yb);
+            let sl = _mm256_cvtepu8_epi64(four_bytes(status.as_ptr().add(c)));
+            let yf = _mm256_cvtepi32_pd(_mm_cvtepi8_epi32(yb));
+            // v = -(y_t) * g_t
+            let v = _mm256_mul_pd(_mm256_xor_pd(yf, sign), _mm256_loadu_pd(g.as_ptr().add(c)));
+            let pos = _mm256_cmpeq_epi64(yl, one);
+            // may go up: y = +1 and not at the upper bound, or y = -1 and not at the lower.
+            let blocked = _mm256_or_si256(
+                _mm256_and_si256(pos, _mm256_cmpeq_epi64(sl, upper)),
+                _mm256_andnot_si256(pos, _mm256_cmpeq_epi64(sl, lower)),
+            );
+            let ge = _mm256_castpd_si256(_mm256_cmp_pd::<_CMP_GE_OQ>(v, best));
+            let take = _mm256_andnot_si256(blocked, ge);
+            best = _mm256_blendv_pd(best, v, _mm256_castsi256_pd(take));
+            at = _mm256_blendv_epi8(at, t4, take);
+            t4 = _mm256_add_epi64(t4, step);
+        }
+        let mut b = [0f64; W];
+        let mut a = [0i64; W];
+        _mm256_storeu_pd(b.as_mut_ptr(), best);
+        _mm256_storeu_si256(a.as_mut_ptr() as *mut __m256i, at);
+        let (mut gmax, mut imax) = (f64::NEG_INFINITY, usize::MAX);
+        for l in 0..W {
+            let al = a[l] as usize;
+            if a[l] >= 0 && (b[l] > gmax || (b[l] == gmax && al > imax)) {
+                gmax = b[l];
+                imax = al;
+            }
+        }
+        for t in body..n {
+            let v = -(y[t] as f64) * g[t];
+            if super::may_go_up(y[t], status[t]) && v >= gmax {
+                gmax = v;
+                imax = t;
+            }
+        }
+        (imax != usize::MAX).then_some((imax, gmax))
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -175,7 +237,90 @@ mod avx2 {
         gmax: f64,
         tau: f64,
     ) -> (Option<usize>, f64) {
-        super::select_j_lanes(y, g, status, qd, qi, qd_i, yi, gmax, tau)
+        let n = g.len();
+        let (y, status, qd, qi) = (&y[..n], &status[..n], &qd[..n], &qi[..n]);
+        let two_yi = 2.0 * yi;
+        let body = n / W * W;
+        let mut g2 = _mm256_set1_pd(f64::NEG_INFINITY);
+        let mut best = _mm256_set1_pd(f64::INFINITY);
+        let mut at = _mm256_set1_epi64x(-1);
+        let mut t4 = _mm256_setr_epi64x(0, 1, 2, 3);
+        let step = _mm256_set1_epi64x(W as i64);
+        let one = _mm256_set1_epi64x(1);
+        let (upper, lower) = (
+            _mm256_set1_epi64x(UPPER as i64),
+            _mm256_set1_epi64x(LOWER as i64),
+        );
+        let sign = _mm256_set1_pd(-0.0);
+        let zero = _mm256_setzero_pd();
+        let (gmax4, qd_i4, two_yi4, tau4) = (
+            _mm256_set1_pd(gmax),
+            _mm256_set1_pd(qd_i),
+            _mm256_set1_pd(two_yi),
+            _mm256_set1_pd(tau),
+        );
+        for c in (0..body).step_by(W) {
+            let yb = four_bytes(y.as_ptr().add(c) as *const u8);
+            let yl = _mm256_cvtepi8_epi64(yb);
+            let sl = _mm256_cvtepu8_epi64(four_bytes(status.as_ptr().add(c)));
+            let yt = _mm256_cvtepi32_pd(_mm_cvtepi8_epi32(yb));
+            let w = _mm256_mul_pd(yt, _mm256_loadu_pd(g.as_ptr().add(c)));
+            let diff = _mm256_add_pd(gmax4, w);
+            let q = _mm256_cvtps_pd(_mm_loadu_ps(qi.as_ptr().add(c)));
+            // quad = qd_i + qd_t - y_t (2 y_i q_i[t])
+            let quad = _mm256_sub_pd(
+                _mm256_add_pd(qd_i4, _mm256_loadu_pd(qd.as_ptr().add(c))),
+                _mm256_mul_pd(yt, _mm256_mul_pd(two_yi4, q)),
+            );
+            let quad_pos = _mm256_cmp_pd::<_CMP_GT_OQ>(quad, zero);
+            let den = _mm256_blendv_pd(tau4, quad, quad_pos);
+            let obj = _mm256_div_pd(_mm256_xor_pd(_mm256_mul_pd(diff, diff), sign), den);
+            let pos = _mm256_cmpeq_epi64(yl, one);
+            // may go down: y = +1 and not at the lower bound, or y = -1 and not at the upper.
+            let blocked = _mm256_or_si256(
+                _mm256_and_si256(pos, _mm256_cmpeq_epi64(sl, lower)),
+                _mm256_andnot_si256(pos, _mm256_cmpeq_epi64(sl, upper)),
+            );
+            let ok = _mm256_castsi256_pd(_mm256_xor_si256(blocked, _mm256_set1_epi64x(-1)));
+            let raise = _mm256_and_pd(ok, _mm256_cmp_pd::<_CMP_GT_OQ>(w, g2));
+            g2 = _mm256_blendv_pd(g2, w, raise);
+            let take = _mm256_and_pd(
+                _mm256_and_pd(ok, _mm256_cmp_pd::<_CMP_GT_OQ>(diff, zero)),
+                _mm256_cmp_pd::<_CMP_LE_OQ>(obj, best),
+            );
+            best = _mm256_blendv_pd(best, obj, take);
+            at = _mm256_blendv_epi8(at, t4, _mm256_castpd_si256(take));
+            t4 = _mm256_add_epi64(t4, step);
+        }
+        let (mut g2a, mut b, mut a) = ([0f64; W], [0f64; W], [0i64; W]);
+        _mm256_storeu_pd(g2a.as_mut_ptr(), g2);
+        _mm256_storeu_pd(b.as_mut_ptr(), best);
+        _mm256_storeu_si256(a.as_mut_ptr() as *mut __m256i, at);
+        let mut gmax2 = f64::NEG_INFINITY;
+        let (mut obj_min, mut jmin) = (f64::INFINITY, usize::MAX);
+        for l in 0..W {
+            gmax2 = gmax2.max(g2a[l]);
+            let al = a[l] as usize;
+            if a[l] >= 0 && (b[l] < obj_min || (b[l] == obj_min && al > jmin)) {
+                obj_min = b[l];
+                jmin = al;
+            }
+        }
+        for t in body..n {
+            let yt = y[t] as f64;
+            let w = yt * g[t];
+            if super::may_go_down(y[t], status[t]) {
+                gmax2 = gmax2.max(w);
+                let diff = gmax + w;
+                let quad = qd_i + qd[t] - yt * (two_yi * qi[t] as f64);
+                let obj = -(diff * diff) / if quad > 0.0 { quad } else { tau };
+                if diff > 0.0 && obj <= obj_min {
+                    obj_min = obj;
+                    jmin = t;
+                }
+            }
+        }
+        ((jmin != usize::MAX).then_some(jmin), gmax2)
     }
 }
 

@@ -121,6 +121,33 @@ pub fn solve(
     }
 }
 
+/// `g[t] += qi[t] dai + qj[t] daj`, the gradient update of a step; in AVX2 registers when
+/// the CPU has them, the same operations either way.
+fn add_two_columns(g: &mut [f64], qi: &[f32], qj: &[f32], dai: f64, daj: f64) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports the features the function is compiled for.
+            unsafe { add_two_columns_avx2(g, qi, qj, dai, daj) };
+            return;
+        }
+    }
+    add_two_columns_plain(g, qi, qj, dai, daj);
+}
+
+#[inline(always)]
+fn add_two_columns_plain(g: &mut [f64], qi: &[f32], qj: &[f32], dai: f64, daj: f64) {
+    for ((g, &a), &b) in g.iter_mut().zip(qi).zip(qj) {
+        *g += a as f64 * dai + b as f64 * daj;
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn add_two_columns_avx2(g: &mut [f64], qi: &[f32], qj: &[f32], dai: f64, daj: f64) {
+    add_two_columns_plain(g, qi, qj, dai, daj);
+}
+
 impl Solver {
     /// Starts from a feasible `alpha` (caller's order, the same rows and bounds as a solved
     /// problem): the dual is convex, so the solver reaches the same optimum from any feasible
@@ -159,11 +186,10 @@ impl Solver {
         if start < len {
             let col = &mut self.cache.col_mut(i)[start..len];
             self.rows.column(self.k, i, start, col);
-            let yi = self.y[i];
+            // Times +-1 is exact; in this form the loop vectorises.
+            let yi = self.y[i] as f32;
             for (v, &yt) in col.iter_mut().zip(&self.y[start..len]) {
-                if yt != yi {
-                    *v = -*v;
-                }
+                *v *= yi * yt as f32;
             }
         }
     }
@@ -259,12 +285,13 @@ impl Solver {
         self.alpha[i] = ai;
         self.alpha[j] = aj;
         let (dai, daj) = (ai - oi, aj - oj);
-        {
-            let (qi, qj) = (self.cache.col(i), self.cache.col(j));
-            for ((g, &a), &b) in self.g[..len].iter_mut().zip(&qi[..len]).zip(&qj[..len]) {
-                *g += a as f64 * dai + b as f64 * daj;
-            }
-        }
+        add_two_columns(
+            &mut self.g[..len],
+            &self.cache.col(i)[..len],
+            &self.cache.col(j)[..len],
+            dai,
+            daj,
+        );
         for (t, ct) in [(i, ci), (j, cj)] {
             let was_upper = self.status[t] == UPPER;
             self.set_status(t);
