@@ -142,6 +142,7 @@ pub fn cross_validate_many(
         }
     });
     let wall = start.elapsed().as_secs_f64();
+    super::svm::cache::release_spare();
     let results = results.into_inner().expect("results lock");
     jobs.iter()
         .zip(&splits)

@@ -87,7 +87,7 @@ pub struct CvSection {
     /// Consecutive will_interact frames that make a detection (anticipation). Default 5 (0.4 s).
     pub detect_frames: usize,
     /// SVM kernel cache per binary problem in MB; 0 = sized to the machine (an eighth of the
-    /// available memory shared by the worker threads, between 200 MB and 2 GB). Default 0.
+    /// available memory shared by the worker threads, between 200 and 512 MB). Default 0.
     /// The cache changes the time of a fit, never its result.
     pub svm_cache_mb: f64,
 }

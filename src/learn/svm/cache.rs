@@ -1,10 +1,14 @@
 //! A bounded kernel-column cache, least recently used out first (libsvm's `Cache`): columns
 //! grow on demand to the solver's active length, and index swaps from shrinking are
-//! mirrored in every cached column.
+//! mirrored in every cached column. Buffers are reused, from evicted columns and from the
+//! caches of finished problems.
+
+use std::sync::Mutex;
 
 /// A kernel cache per binary problem sized to the machine: an eighth of the available
 /// memory (`MemAvailable` of /proc/meminfo) shared by `workers` concurrent problems, kept
-/// between 200 MB (scikit-learn's default) and 2 GB. 200 MB where the memory is unknown.
+/// between 200 MB (scikit-learn's default) and [`CACHE_MAX_MB`]. 200 MB where the memory is
+/// unknown.
 pub fn machine_cache_mb(workers: usize) -> f64 {
     let avail_kb = std::fs::read_to_string("/proc/meminfo").ok().and_then(|m| {
         m.lines()
@@ -13,9 +17,41 @@ pub fn machine_cache_mb(workers: usize) -> f64 {
             .and_then(|v| v.parse::<f64>().ok())
     });
     match avail_kb {
-        Some(kb) => (kb / 1024.0 / 8.0 / workers.max(1) as f64).clamp(200.0, 2048.0),
+        Some(kb) => (kb / 1024.0 / 8.0 / workers.max(1) as f64).clamp(200.0, CACHE_MAX_MB),
         None => 200.0,
     }
+}
+
+/// The largest machine-sized cache, MB. A larger one made fits slower, not faster: on
+/// 142,362 training rows (5 classes, 2 cores) a 1,500 MB cache took 13.4 s (5 features) and
+/// 29.3 s (32 features) against 9.5 s and 26.3 s at 200 MB, the same iterations and solution.
+/// Each shrinking pass mirrors its swaps in every cached column, and the columns of a large
+/// cache come from memory rather than the processor's cache.
+pub const CACHE_MAX_MB: f64 = 512.0;
+
+/// Column buffers of finished problems, handed to the next problems' new columns: a fresh
+/// buffer of a column's size is a new mapping whose pages the kernel must zero. With the
+/// entries they hold; a cache gives back no more than twice its budget.
+static SPARE: Mutex<(Vec<Vec<f32>>, usize)> = Mutex::new((Vec::new(), 0));
+
+/// Frees the buffers finished problems left for the next ones (at the end of a batch of
+/// fits).
+pub fn release_spare() {
+    if let Ok(mut s) = SPARE.lock() {
+        *s = (Vec::new(), 0);
+    }
+}
+
+fn take_spare() -> Vec<f32> {
+    SPARE
+        .lock()
+        .ok()
+        .and_then(|mut s| {
+            let b = s.0.pop()?;
+            s.1 -= b.capacity();
+            Some(b)
+        })
+        .unwrap_or_default()
 }
 
 /// Column storage for `l` indices under a budget of f32 entries.
@@ -27,6 +63,20 @@ pub struct Cache {
     free: usize,
     /// Sentinel of the LRU ring (index `l`).
     head: usize,
+    /// The budget, in f32 entries.
+    budget: usize,
+}
+
+impl Drop for Cache {
+    fn drop(&mut self) {
+        let Ok(mut s) = SPARE.lock() else { return };
+        for c in self.cols.drain(..) {
+            if c.capacity() > 0 && s.1 + c.capacity() <= 2 * self.budget {
+                s.1 += c.capacity();
+                s.0.push(c);
+            }
+        }
+    }
 }
 
 impl Cache {
@@ -39,6 +89,7 @@ impl Cache {
             next: vec![l; l + 1],
             free,
             head: l,
+            budget: free,
         }
     }
 
@@ -80,6 +131,9 @@ impl Cache {
                 if have == 0 && buf.capacity() > spare.capacity() {
                     spare = buf;
                 }
+            }
+            if have == 0 && spare.capacity() == 0 {
+                spare = take_spare();
             }
             if have == 0 && spare.capacity() > 0 {
                 // Stale values are fine: the caller overwrites every entry from 0.
