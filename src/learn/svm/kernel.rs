@@ -246,6 +246,39 @@ mod avx2 {
         _mm_cvtss_f32(_mm_add_ss(s2, _mm_shuffle_ps(s2, s2, 1)))
     }
 
+    /// [`hsum`] of eight vectors at once, lane `k` of the result that of `a[k]`: the same
+    /// additions in the same order, `((v0+v4)+(v2+v6)) + ((v1+v5)+(v3+v7))`.
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn hsum8(a: &[__m256; 8]) -> __m256 {
+        // Per vector, its low half plus its high half, two vectors per register.
+        let half = |x: __m256, y: __m256| {
+            _mm256_add_ps(
+                _mm256_permute2f128_ps(x, y, 0x20),
+                _mm256_permute2f128_ps(x, y, 0x31),
+            )
+        };
+        let (p01, p23, p45, p67) = (
+            half(a[0], a[1]),
+            half(a[2], a[3]),
+            half(a[4], a[5]),
+            half(a[6], a[7]),
+        );
+        // Then element 0 + 2 and 1 + 3 of each half.
+        let pairs = |x: __m256, y: __m256| {
+            _mm256_add_ps(
+                _mm256_shuffle_ps(x, y, 0b01_00_01_00),
+                _mm256_shuffle_ps(x, y, 0b11_10_11_10),
+            )
+        };
+        let (r, s) = (pairs(p01, p23), pairs(p45, p67));
+        // Then the two; lanes come out in the order 0 2 4 6 | 1 3 5 7.
+        let t = _mm256_add_ps(
+            _mm256_shuffle_ps(r, s, 0b10_00_10_00),
+            _mm256_shuffle_ps(r, s, 0b11_01_11_01),
+        );
+        _mm256_permutevar8x32_ps(t, _mm256_setr_epi32(0, 4, 1, 5, 2, 6, 3, 7))
+    }
+
     #[target_feature(enable = "avx2,fma")]
     #[allow(clippy::too_many_arguments)]
     pub unsafe fn narrow_column(
@@ -278,6 +311,27 @@ mod avx2 {
         let qp = q.as_ptr();
         let rp = rows.as_ptr();
         let mut j = 0;
+        // Eight rows at a time: eight FMA chains, their horizontal sums in one transpose.
+        while j + 8 <= n {
+            let r: [*const f32; 8] = std::array::from_fn(|k| rp.add((j + k) * d));
+            let mut a = [_mm256_setzero_ps(); 8];
+            for c in 0..chunks {
+                let qv = _mm256_loadu_ps(qp.add(c * 8));
+                for k in 0..8 {
+                    a[k] = _mm256_fmadd_ps(qv, _mm256_loadu_ps(r[k].add(c * 8)), a[k]);
+                }
+            }
+            let mut s = [0f32; 8];
+            _mm256_storeu_ps(s.as_mut_ptr(), hsum8(&a));
+            for t in tail..d {
+                let qt = *qp.add(t);
+                for k in 0..8 {
+                    s[k] += qt * *r[k].add(t);
+                }
+            }
+            out[j..j + 8].copy_from_slice(&s);
+            j += 8;
+        }
         // Four rows at a time: four independent FMA chains.
         while j + 4 <= n {
             let (r0, r1, r2, r3) = (
@@ -345,6 +399,47 @@ mod tests {
         }
         assert!(worst < 3e-7, "{worst}");
         assert!(exp_neg(-1000.0) < 1e-37);
+    }
+
+    /// A row's dot product in the order of the AVX2 code: eight lanes of fused
+    /// multiply-adds over whole chunks, their sum `((v0+v4)+(v2+v6)) + ((v1+v5)+(v3+v7))`,
+    /// then the remaining features one by one.
+    fn dot_in_lane_order(q: &[f32], r: &[f32]) -> f32 {
+        let chunks = q.len() / 8;
+        let mut v = [0f32; 8];
+        for c in 0..chunks {
+            for l in 0..8 {
+                v[l] = q[c * 8 + l].mul_add(r[c * 8 + l], v[l]);
+            }
+        }
+        let mut s = ((v[0] + v[4]) + (v[2] + v[6])) + ((v[1] + v[5]) + (v[3] + v[7]));
+        for t in chunks * 8..q.len() {
+            s += q[t] * r[t];
+        }
+        s
+    }
+
+    #[test]
+    fn wide_columns_sum_in_the_lane_order() {
+        // Every block size of the AVX2 code (8, 4 and 1 rows) against the order it promises,
+        // bit for bit: what makes a fit reproducible from one version to the next.
+        #[cfg(target_arch = "x86_64")]
+        if !(std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma")) {
+            return;
+        }
+        for d in [8, 13, 32, 37] {
+            let n = 29;
+            let x: Vec<f32> = (0..n * d)
+                .map(|i| ((i * 7919 % 1013) as f32 - 506.0) / 97.0)
+                .collect();
+            let rows = Rows::new(x, d);
+            let mut out = vec![0f32; n];
+            rows.column(KernelFn::Linear, 3, 0, &mut out);
+            for t in 0..n {
+                let want = dot_in_lane_order(rows.row(3), rows.row(t));
+                assert_eq!(out[t].to_bits(), want.to_bits(), "d {d}, row {t}");
+            }
+        }
     }
 
     #[test]
