@@ -7,6 +7,8 @@ use super::cache::Cache;
 use super::kernel::{KernelFn, Rows};
 
 const TAU: f64 = 1e-12;
+/// Rows per tile of the gradient rebuild: this many bytes of them, within a core's L2.
+const REBUILD_TILE_BYTES: usize = 64 * 1024;
 use super::select::{self, LOWER, UPPER};
 const FREE: u8 = 2;
 
@@ -159,22 +161,37 @@ impl Solver {
             self.alpha[i] = start[i].clamp(0.0, self.c[i]);
             self.set_status(i);
         }
+        self.rebuild_gradient();
+    }
+
+    /// Adds `Q alpha` to a gradient still at `-e`, and `C_j Q_j` of each alpha at its upper
+    /// bound to a `g_bar` still at 0. One tile of rows at a time against every nonzero alpha's row: the tile stays in
+    /// the core's cache while those rows stream past, where a whole column per alpha would
+    /// stream every row once per alpha. Each row's terms add up in alpha order either way,
+    /// so the bits are those of a column-by-column rebuild.
+    fn rebuild_gradient(&mut self) {
         let l = self.l;
-        for j in 0..l {
-            let aj = self.alpha[j];
-            if aj <= 0.0 {
-                continue;
-            }
-            self.fill(j, l);
-            let upper = self.status[j] == UPPER;
-            let cj = self.c[j];
-            let q = self.cache.col(j);
-            for (g, &v) in self.g.iter_mut().zip(q) {
-                *g += aj * v as f64;
-            }
-            if upper {
-                for (gb, &v) in self.g_bar.iter_mut().zip(q) {
-                    *gb += cj * v as f64;
+        let moved: Vec<usize> = (0..l).filter(|&j| self.alpha[j] > 0.0).collect();
+        let tile = (REBUILD_TILE_BYTES / (4 * self.rows.d.max(1))).max(64);
+        let mut buf = vec![0f32; tile.min(l)];
+        for t0 in (0..l).step_by(tile) {
+            let t1 = (t0 + tile).min(l);
+            let q = &mut buf[..t1 - t0];
+            for &j in &moved {
+                self.rows.column(self.k, j, t0, q);
+                let yj = self.y[j] as f32;
+                for (v, &yt) in q.iter_mut().zip(&self.y[t0..t1]) {
+                    *v *= yj * yt as f32;
+                }
+                let aj = self.alpha[j];
+                for (g, &v) in self.g[t0..t1].iter_mut().zip(q.iter()) {
+                    *g += aj * v as f64;
+                }
+                if self.status[j] == UPPER {
+                    let cj = self.c[j];
+                    for (gb, &v) in self.g_bar[t0..t1].iter_mut().zip(q.iter()) {
+                        *gb += cj * v as f64;
+                    }
                 }
             }
         }
@@ -440,6 +457,81 @@ impl Solver {
             sum_free / nr_free as f64
         } else {
             (ub + lb) / 2.0
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_tiled_rebuild_has_the_bits_of_a_column_by_column_one() {
+        // 700 rows (several tiles at d = 37, one at d = 3), alphas free, at a bound and 0.
+        for d in [3, 37] {
+            let l = 700;
+            let x: Vec<f32> = (0..l * d)
+                .map(|i| ((i * 7919 % 1013) as f32 - 506.0) / 300.0)
+                .collect();
+            let y: Vec<i8> = (0..l).map(|i| if i % 3 == 0 { 1 } else { -1 }).collect();
+            let c = vec![1.0; l];
+            let alpha: Vec<f64> = (0..l)
+                .map(|i| match i % 5 {
+                    0 | 1 => 0.0,
+                    2 => 1.0,
+                    _ => (i % 17) as f64 / 17.0,
+                })
+                .collect();
+            let k = KernelFn::Rbf { gamma: 0.05 };
+            let solve_from = |start: &[f64]| {
+                let rows = Rows::new(x.clone(), d);
+                let qd = (0..l).map(|i| rows.eval(k, i, i) as f64).collect();
+                let mut s = Solver {
+                    l,
+                    active: l,
+                    y: y.clone(),
+                    g: vec![-1.0; l],
+                    g_bar: vec![0.0; l],
+                    alpha: vec![0.0; l],
+                    status: vec![LOWER; l],
+                    c: c.clone(),
+                    order: (0..l).collect(),
+                    qd,
+                    rows,
+                    k,
+                    cache: Cache::new(l, 1 << 20),
+                    eps: 1e-3,
+                    unshrink: false,
+                };
+                s.warm_start(start);
+                s
+            };
+            let s = solve_from(&alpha);
+            // The reference: one whole column per nonzero alpha, through the cache.
+            let mut r = solve_from(&vec![0.0; l]);
+            r.alpha.clone_from(&s.alpha);
+            r.status.clone_from(&s.status);
+            for j in 0..l {
+                let aj = r.alpha[j];
+                if aj <= 0.0 {
+                    continue;
+                }
+                r.fill(j, l);
+                let q = r.cache.col(j).to_vec();
+                for (g, &v) in r.g.iter_mut().zip(&q) {
+                    *g += aj * v as f64;
+                }
+                if r.status[j] == UPPER {
+                    for (gb, &v) in r.g_bar.iter_mut().zip(&q) {
+                        *gb += r.c[j] * v as f64;
+                    }
+                }
+            }
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&s.g), bits(&r.g), "d {d}");
+            assert_eq!(bits(&s.g_bar), bits(&r.g_bar), "d {d}");
+            assert!(s.g_bar.iter().any(|&v| v != 0.0));
+            assert!(s.g.iter().any(|&v| v > 0.0) && s.g.iter().any(|&v| v < -1.0));
         }
     }
 }
