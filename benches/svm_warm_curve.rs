@@ -3,7 +3,9 @@
 //! KMAX, 5 classes, the paper's folds), each k fitted from zero and from the k - 1 fit's
 //! solution; prints time, SMO iterations, test accuracy and the test frames whose class
 //! differs. `RANKING` is a comma list of features, best first (`engage mrmr --json`).
-//! `MAX_TRAIN=0` fits the whole training fold.
+//! `MAX_TRAIN=0` fits the whole training fold; `COLD=0` fits warm only (the curve as
+//! `engage reproduce` runs it), with no comparison. `CACHE_MB` (default 1000) per binary
+//! problem.
 
 use std::path::Path;
 use std::time::Instant;
@@ -40,8 +42,9 @@ fn main() {
         Dataset::from_table(&table, "label", Some(&top[..1]), Some("session")).expect("dataset");
     let folds = split(&first, &spec, 0).expect("folds");
     let fold = &folds.folds[fold];
+    let cold_too = env("COLD", 1) != 0;
     let p = SvmParams {
-        cache_mb: 1000.0,
+        cache_mb: env("CACHE_MB", 1000) as f64,
         ..SvmParams::default()
     };
     let iterations = |m: &svm::SvmModel| m.pairs.iter().map(|q| q.iterations).sum::<u64>();
@@ -59,20 +62,36 @@ fn main() {
         let accuracy = |pred: &[usize]| {
             pred.iter().zip(&yte).filter(|(a, b)| a == b).count() as f64 / yte.len() as f64
         };
-        let t = Instant::now();
-        let cold = svm::train(&xtr, k, &ytr, d.n_classes(), &d.classes, &p).expect("fit");
-        let cold_s = t.elapsed().as_secs_f64();
+        let cold = cold_too.then(|| {
+            let t = Instant::now();
+            let m = svm::train(&xtr, k, &ytr, d.n_classes(), &d.classes, &p).expect("fit");
+            (m, t.elapsed().as_secs_f64())
+        });
         let t = Instant::now();
         let (warm, solution) =
             svm::train_from(&xtr, k, &ytr, d.n_classes(), &d.classes, &p, start.as_ref())
                 .expect("fit");
         let warm_s = t.elapsed().as_secs_f64();
-        let (pc, pw) = (cold.predict(&xte, yte.len()), warm.predict(&xte, yte.len()));
-        let differ = pc.iter().zip(&pw).filter(|(a, b)| a != b).count();
+        let pw = warm.predict(&xte, yte.len());
+        let (cold_s, cold_cols) = match &cold {
+            Some((m, s)) => {
+                let pc = m.predict(&xte, yte.len());
+                let differ = pc.iter().zip(&pw).filter(|(a, b)| a != b).count();
+                (
+                    *s,
+                    [
+                        format!("{s:.2}"),
+                        iterations(m).to_string(),
+                        format!("{:.5}", accuracy(&pc)),
+                        differ.to_string(),
+                    ],
+                )
+            }
+            None => (0.0, ["-".into(), "-".into(), "-".into(), "-".into()]),
+        };
+        let [cs, ci, ca, differ] = cold_cols;
         println!(
-            "{k}\t{cold_s:.2}\t{}\t{:.5}\t{warm_s:.2}\t{}\t{:.5}\t{differ}\t{}",
-            iterations(&cold),
-            accuracy(&pc),
+            "{k}\t{cs}\t{ci}\t{ca}\t{warm_s:.2}\t{}\t{:.5}\t{differ}\t{}",
             iterations(&warm),
             accuracy(&pw),
             yte.len()

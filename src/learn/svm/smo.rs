@@ -150,6 +150,67 @@ unsafe fn add_two_columns_avx2(g: &mut [f64], qi: &[f32], qj: &[f32], dai: f64, 
     add_two_columns_plain(g, qi, qj, dai, daj);
 }
 
+/// One alpha's terms of the gradient rebuild over a tile: `q` (kernel values) times the
+/// labels, `alpha q` into `g`, and `C q` into `g_bar` when the alpha is at its upper bound
+/// `C`. In AVX2 registers when the CPU has them, the same operations either way.
+fn add_tile(
+    q: &mut [f32],
+    yj: i8,
+    y: &[i8],
+    alpha: f64,
+    upper: Option<f64>,
+    g: &mut [f64],
+    g_bar: &mut [f64],
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports the features the function is compiled for.
+            unsafe { add_tile_avx2(q, yj, y, alpha, upper, g, g_bar) };
+            return;
+        }
+    }
+    add_tile_plain(q, yj, y, alpha, upper, g, g_bar);
+}
+
+#[inline(always)]
+fn add_tile_plain(
+    q: &mut [f32],
+    yj: i8,
+    y: &[i8],
+    alpha: f64,
+    upper: Option<f64>,
+    g: &mut [f64],
+    g_bar: &mut [f64],
+) {
+    let yj = yj as f32;
+    for (v, &yt) in q.iter_mut().zip(y) {
+        *v *= yj * yt as f32;
+    }
+    for (g, &v) in g.iter_mut().zip(q.iter()) {
+        *g += alpha * v as f64;
+    }
+    if let Some(c) = upper {
+        for (gb, &v) in g_bar.iter_mut().zip(q.iter()) {
+            *gb += c * v as f64;
+        }
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn add_tile_avx2(
+    q: &mut [f32],
+    yj: i8,
+    y: &[i8],
+    alpha: f64,
+    upper: Option<f64>,
+    g: &mut [f64],
+    g_bar: &mut [f64],
+) {
+    add_tile_plain(q, yj, y, alpha, upper, g, g_bar);
+}
+
 impl Solver {
     /// Starts from a feasible `alpha` (caller's order, the same rows and bounds as a solved
     /// problem): the dual is convex, so the solver reaches the same optimum from any feasible
@@ -179,20 +240,16 @@ impl Solver {
             let q = &mut buf[..t1 - t0];
             for &j in &moved {
                 self.rows.column(self.k, j, t0, q);
-                let yj = self.y[j] as f32;
-                for (v, &yt) in q.iter_mut().zip(&self.y[t0..t1]) {
-                    *v *= yj * yt as f32;
-                }
-                let aj = self.alpha[j];
-                for (g, &v) in self.g[t0..t1].iter_mut().zip(q.iter()) {
-                    *g += aj * v as f64;
-                }
-                if self.status[j] == UPPER {
-                    let cj = self.c[j];
-                    for (gb, &v) in self.g_bar[t0..t1].iter_mut().zip(q.iter()) {
-                        *gb += cj * v as f64;
-                    }
-                }
+                let upper = (self.status[j] == UPPER).then_some(self.c[j]);
+                add_tile(
+                    q,
+                    self.y[j],
+                    &self.y[t0..t1],
+                    self.alpha[j],
+                    upper,
+                    &mut self.g[t0..t1],
+                    &mut self.g_bar[t0..t1],
+                );
             }
         }
     }
