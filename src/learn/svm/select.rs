@@ -1,7 +1,6 @@
 //! The two scans of second-order working-set selection over the active set, written
 //! branch-free in four lanes (compare and select, no jumps on the data), compiled for AVX2
-//! when the CPU has it (detected at run time): four f64 lanes in one register there, with
-//! no branch on the data.
+//! when the CPU has it (detected at run time), where the four lanes are one register.
 //! They pick the same pair as the plain loops, ties included: the last index of the maximal
 //! violation for `i`, the last index of the minimal objective for `j`.
 
@@ -168,6 +167,20 @@ mod avx2 {
         _mm_cvtsi32_si128(i32::from_le_bytes([*p, *p.add(1), *p.add(2), *p.add(3)]))
     }
 
+    /// Lanes `c .. c + 4`: which labels are +1, which statuses are at the upper and at the
+    /// lower bound (all-ones lanes), and the labels as f64.
+    #[inline(always)]
+    unsafe fn lanes_at(y: &[i8], status: &[u8], c: usize) -> (__m256i, __m256i, __m256i, __m256d) {
+        let yb = four_bytes(y.as_ptr().add(c) as *const u8);
+        let sl = _mm256_cvtepu8_epi64(four_bytes(status.as_ptr().add(c)));
+        (
+            _mm256_cmpeq_epi64(_mm256_cvtepi8_epi64(yb), _mm256_set1_epi64x(1)),
+            _mm256_cmpeq_epi64(sl, _mm256_set1_epi64x(UPPER as i64)),
+            _mm256_cmpeq_epi64(sl, _mm256_set1_epi64x(LOWER as i64)),
+            _mm256_cvtepi32_pd(_mm_cvtepi8_epi32(yb)),
+        )
+    }
+
     #[target_feature(enable = "avx2")]
     pub unsafe fn select_i(y: &[i8], g: &[f64], status: &[u8]) -> Option<(usize, f64)> {
         let n = g.len();
@@ -177,24 +190,15 @@ mod avx2 {
         let mut at = _mm256_set1_epi64x(-1);
         let mut t4 = _mm256_setr_epi64x(0, 1, 2, 3);
         let step = _mm256_set1_epi64x(W as i64);
-        let one = _mm256_set1_epi64x(1);
-        let (upper, lower) = (
-            _mm256_set1_epi64x(UPPER as i64),
-            _mm256_set1_epi64x(LOWER as i64),
-        );
         let sign = _mm256_set1_pd(-0.0);
         for c in (0..body).step_by(W) {
-            let yb = four_bytes(y.as_ptr().add(c) as *const u8);
-            let yl = _mm256_cvtepi8_epi64(yb);
-            let sl = _mm256_cvtepu8_epi64(four_bytes(status.as_ptr().add(c)));
-            let yf = _mm256_cvtepi32_pd(_mm_cvtepi8_epi32(yb));
+            let (pos, upper, lower, yf) = lanes_at(y, status, c);
             // v = -(y_t) * g_t
             let v = _mm256_mul_pd(_mm256_xor_pd(yf, sign), _mm256_loadu_pd(g.as_ptr().add(c)));
-            let pos = _mm256_cmpeq_epi64(yl, one);
             // may go up: y = +1 and not at the upper bound, or y = -1 and not at the lower.
             let blocked = _mm256_or_si256(
-                _mm256_and_si256(pos, _mm256_cmpeq_epi64(sl, upper)),
-                _mm256_andnot_si256(pos, _mm256_cmpeq_epi64(sl, lower)),
+                _mm256_and_si256(pos, upper),
+                _mm256_andnot_si256(pos, lower),
             );
             let ge = _mm256_castpd_si256(_mm256_cmp_pd::<_CMP_GE_OQ>(v, best));
             let take = _mm256_andnot_si256(blocked, ge);
@@ -246,11 +250,6 @@ mod avx2 {
         let mut at = _mm256_set1_epi64x(-1);
         let mut t4 = _mm256_setr_epi64x(0, 1, 2, 3);
         let step = _mm256_set1_epi64x(W as i64);
-        let one = _mm256_set1_epi64x(1);
-        let (upper, lower) = (
-            _mm256_set1_epi64x(UPPER as i64),
-            _mm256_set1_epi64x(LOWER as i64),
-        );
         let sign = _mm256_set1_pd(-0.0);
         let zero = _mm256_setzero_pd();
         let (gmax4, qd_i4, two_yi4, tau4) = (
@@ -260,10 +259,7 @@ mod avx2 {
             _mm256_set1_pd(tau),
         );
         for c in (0..body).step_by(W) {
-            let yb = four_bytes(y.as_ptr().add(c) as *const u8);
-            let yl = _mm256_cvtepi8_epi64(yb);
-            let sl = _mm256_cvtepu8_epi64(four_bytes(status.as_ptr().add(c)));
-            let yt = _mm256_cvtepi32_pd(_mm_cvtepi8_epi32(yb));
+            let (pos, upper, lower, yt) = lanes_at(y, status, c);
             let w = _mm256_mul_pd(yt, _mm256_loadu_pd(g.as_ptr().add(c)));
             let diff = _mm256_add_pd(gmax4, w);
             let q = _mm256_cvtps_pd(_mm_loadu_ps(qi.as_ptr().add(c)));
@@ -275,11 +271,10 @@ mod avx2 {
             let quad_pos = _mm256_cmp_pd::<_CMP_GT_OQ>(quad, zero);
             let den = _mm256_blendv_pd(tau4, quad, quad_pos);
             let obj = _mm256_div_pd(_mm256_xor_pd(_mm256_mul_pd(diff, diff), sign), den);
-            let pos = _mm256_cmpeq_epi64(yl, one);
             // may go down: y = +1 and not at the lower bound, or y = -1 and not at the upper.
             let blocked = _mm256_or_si256(
-                _mm256_and_si256(pos, _mm256_cmpeq_epi64(sl, lower)),
-                _mm256_andnot_si256(pos, _mm256_cmpeq_epi64(sl, upper)),
+                _mm256_and_si256(pos, lower),
+                _mm256_andnot_si256(pos, upper),
             );
             let ok = _mm256_castsi256_pd(_mm256_xor_si256(blocked, _mm256_set1_epi64x(-1)));
             let raise = _mm256_and_pd(ok, _mm256_cmp_pd::<_CMP_GT_OQ>(w, g2));

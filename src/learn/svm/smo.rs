@@ -56,24 +56,7 @@ pub fn solve(
     start: Option<&[f64]>,
 ) -> BinarySolution {
     let l = y.len();
-    let qd = (0..l).map(|i| rows.eval(k, i, i) as f64).collect();
-    let mut s = Solver {
-        l,
-        active: l,
-        y: y.to_vec(),
-        g: vec![-1.0; l],
-        g_bar: vec![0.0; l],
-        alpha: vec![0.0; l],
-        status: vec![LOWER; l],
-        c: c.to_vec(),
-        order: (0..l).collect(),
-        qd,
-        rows,
-        k,
-        cache: Cache::new(l, cache_bytes),
-        eps,
-        unshrink: false,
-    };
+    let mut s = Solver::new(rows, y, c, k, eps, cache_bytes);
     if let Some(a) = start {
         s.warm_start(a);
     }
@@ -212,6 +195,29 @@ unsafe fn add_tile_avx2(
 }
 
 impl Solver {
+    /// The solver at `alpha = 0` (gradient `-e`).
+    fn new(rows: Rows, y: &[i8], c: &[f64], k: KernelFn, eps: f64, cache_bytes: usize) -> Self {
+        let l = y.len();
+        let qd = (0..l).map(|i| rows.eval(k, i, i) as f64).collect();
+        Self {
+            l,
+            active: l,
+            y: y.to_vec(),
+            g: vec![-1.0; l],
+            g_bar: vec![0.0; l],
+            alpha: vec![0.0; l],
+            status: vec![LOWER; l],
+            c: c.to_vec(),
+            order: (0..l).collect(),
+            qd,
+            rows,
+            k,
+            cache: Cache::new(l, cache_bytes),
+            eps,
+            unshrink: false,
+        }
+    }
+
     /// Starts from a feasible `alpha` (caller's order, the same rows and bounds as a solved
     /// problem): the dual is convex, so the solver reaches the same optimum from any feasible
     /// point, and from a near one in fewer steps. The gradient is rebuilt from the nonzero
@@ -541,25 +547,7 @@ mod tests {
                 .collect();
             let k = KernelFn::Rbf { gamma: 0.05 };
             let solve_from = |start: &[f64]| {
-                let rows = Rows::new(x.clone(), d);
-                let qd = (0..l).map(|i| rows.eval(k, i, i) as f64).collect();
-                let mut s = Solver {
-                    l,
-                    active: l,
-                    y: y.clone(),
-                    g: vec![-1.0; l],
-                    g_bar: vec![0.0; l],
-                    alpha: vec![0.0; l],
-                    status: vec![LOWER; l],
-                    c: c.clone(),
-                    order: (0..l).collect(),
-                    qd,
-                    rows,
-                    k,
-                    cache: Cache::new(l, 1 << 20),
-                    eps: 1e-3,
-                    unshrink: false,
-                };
+                let mut s = Solver::new(Rows::new(x.clone(), d), &y, &c, k, 1e-3, 1 << 20);
                 s.warm_start(start);
                 s
             };
