@@ -9,15 +9,15 @@ use std::process::Command;
 use engage::report::table::check_latex;
 
 fn reproduce(corpus: &Path, out: &Path) {
+    reproduce_with(Path::new("experiments/ci.toml"), corpus, out)
+}
+
+fn reproduce_with(config: &Path, corpus: &Path, out: &Path) {
     let status = Command::new(env!("CARGO_BIN_EXE_engage"))
         .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .args([
-            "-q",
-            "reproduce",
-            "--config",
-            "experiments/ci.toml",
-            "--corpus",
-        ])
+        .args(["-q", "reproduce", "--config"])
+        .arg(config)
+        .arg("--corpus")
         .arg(corpus)
         .arg("--out")
         .arg(out)
@@ -230,6 +230,8 @@ fn ci_reproduction_writes_every_table_and_figure() {
         "{all}"
     );
 
+    curve_points_are_taken_from_the_first_experiment(dir.path(), &corpus);
+
     // deterministic: the same config gives byte-identical tables
     let again = dir.path().join("again");
     reproduce(&corpus, &again);
@@ -242,4 +244,94 @@ fn ci_reproduction_writes_every_table_and_figure() {
             t.display()
         );
     }
+}
+
+fn json(path: &Path) -> serde_json::Value {
+    serde_json::from_slice(&std::fs::read(path).unwrap()).unwrap()
+}
+
+/// With the curve's folds those of the first experiment, the curve's telemeter point and its
+/// k = 32 point (the 32 multimodal features) are the first experiment's SVM
+/// cross-validations, not fitted again; run without the first experiment, the telemeter
+/// point is fitted and comes out the same to the bit.
+fn curve_points_are_taken_from_the_first_experiment(dir: &Path, corpus: &Path) {
+    let config = |run: &str| {
+        let path = dir.join(format!("same_folds_{}.toml", run.len()));
+        std::fs::write(
+            &path,
+            format!(
+                "seed = 0\nrun = [{run}]\n[cv]\nfolds = 3\nfold_kind = \"paper\"\nsvm_max_train = 1500\nmlp_max_train = 1500\nmlp_epochs = 5\n[mrmr]\ncurve_max_k = 32\ncurve_folds = 3\ncurve_max_train = 1500\n"
+            ),
+        )
+        .unwrap();
+        path
+    };
+    let (both, alone) = (dir.join("both"), dir.join("alone"));
+    reproduce_with(&config("\"first\", \"mrmr\""), corpus, &both);
+    reproduce_with(&config("\"mrmr\""), corpus, &alone);
+    let curve = json(&both.join("results/mrmr32.json"));
+    let fitted = json(&alone.join("results/mrmr32.json"));
+    let weighted = |name: &str| {
+        let v = json(&both.join(format!("results/{name}.json")));
+        let w = &v["report"]["pooled"]["weighted_avg"];
+        (
+            w["precision"].as_f64().unwrap(),
+            w["recall"].as_f64().unwrap(),
+        )
+    };
+    let pr = |p: &serde_json::Value| {
+        (
+            p["precision"].as_f64().unwrap(),
+            p["recall"].as_f64().unwrap(),
+        )
+    };
+
+    let tel = &curve["telemeter"];
+    assert_eq!(tel["same_as"], "svm_5class_telemeter");
+    assert_eq!(pr(tel), weighted("svm_5class_telemeter"));
+    assert!(fitted["telemeter"]["same_as"].is_null());
+    assert_eq!(
+        pr(&fitted["telemeter"]),
+        pr(tel),
+        "the fitted telemeter point is the same"
+    );
+    assert_eq!(tel["fits"].as_array().unwrap().len(), 3);
+
+    let points = curve["curve"].as_array().unwrap();
+    assert_eq!(points.len(), 32);
+    let top = points.iter().find(|p| p["k"] == 32).unwrap();
+    assert_eq!(top["same_as"], "svm_5class_multimodal");
+    assert_eq!(pr(top), weighted("svm_5class_multimodal"));
+    // the other points are fitted, each warm from the one before
+    for p in points.iter().filter(|p| p["k"] != 32) {
+        assert!(p["same_as"].is_null(), "{p}");
+        let warm = p["k"] != 1;
+        assert!(
+            p["fits"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .all(|f| f["warm_start"] == warm),
+            "{p}"
+        );
+    }
+    // fitted in the curve's feature order, warm from k = 31, the last point differs at most
+    // by rounding and the solver's tolerance
+    let top_fitted = fitted["curve"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|p| p["k"] == 32)
+        .unwrap();
+    assert!(top_fitted["same_as"].is_null());
+    let ((p0, r0), (p1, r1)) = (pr(top), pr(top_fitted));
+    assert!(
+        (p0 - p1).abs() < 0.01 && (r0 - r1).abs() < 0.01,
+        "{p0} {r0} / {p1} {r1}"
+    );
+    let report = std::fs::read_to_string(both.join("REPORT.md")).unwrap();
+    assert!(
+        report.contains("not fitted again"),
+        "the report says which points were taken"
+    );
 }

@@ -5,7 +5,7 @@
 use serde::Serialize;
 
 use super::output::f2;
-use super::{paper, FitRecord, OofSet, ReproduceError, Run};
+use super::{paper, DoneSvmCv, FitRecord, OofSet, ReproduceError, Run};
 use crate::catalogue::{catalogue, Label};
 use crate::learn::anticipation::Roles;
 use crate::learn::{
@@ -304,6 +304,14 @@ pub fn first(run: &mut Run) -> Result<(), ReproduceError> {
         let (r_tel, p_tel) = done.next().expect("four results");
         let (r_mm, p_mm) = done.next().expect("four results");
         if model_name == "svm" {
+            for (set, feats, r) in [("telemeter", &tel, &r_tel), ("multimodal", &mm, &r_mm)] {
+                run.svm_cvs.push(DoneSvmCv {
+                    name: format!("svm_5class_{set}"),
+                    features: feats.clone(),
+                    spec: fold_spec(run, "svm", kind, k),
+                    report: r.clone(),
+                });
+            }
             for (set, d, pred) in [("telemeter", &d_tel, p_tel), ("multimodal", &d_mm, p_mm)] {
                 run.svm_oof.push(OofSet {
                     set: set.into(),
@@ -550,9 +558,19 @@ pub(super) fn planned_cost(run: &Run) -> Result<f64, ReproduceError> {
             E::Second => fits("svm", n3, cv.folds, mm, c3, cv.svm_max_train)?,
             E::Mrmr => {
                 let m = &run.cfg.mrmr;
-                let mut sum = fits("svm", n5, m.curve_folds, tel, c5, m.curve_max_train)?;
+                // The points the first experiment's SVM cross-validations give (same folds):
+                // the telemeter one, and the last when it has all the multimodal features.
+                let from_first = run.cfg.run.contains(&E::First)
+                    && super::features::curve_spec(run)
+                        == fold_spec(run, "svm", paper_kind(run), cv.folds);
+                let mut sum = 0.0;
+                if !from_first {
+                    sum += fits("svm", n5, m.curve_folds, tel, c5, m.curve_max_train)?;
+                }
                 for k in 1..=m.curve_max_k {
-                    sum += fits("svm", n5, m.curve_folds, k, c5, m.curve_max_train)?;
+                    if !(from_first && k == mm) {
+                        sum += fits("svm", n5, m.curve_folds, k, c5, m.curve_max_train)?;
+                    }
                 }
                 sum
             }

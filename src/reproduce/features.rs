@@ -8,9 +8,9 @@ use rand_chacha::ChaCha8Rng;
 
 use super::classify::{cross_validate_batch, Cv};
 use super::output::f2;
-use super::{paper, ReproduceError, Run};
+use super::{paper, DoneSvmCv, ReproduceError, Run};
 use crate::catalogue::catalogue;
-use crate::learn::{Dataset, FoldKind, FoldSpec};
+use crate::learn::{CvReport, Dataset, FoldKind, FoldSpec};
 use crate::report::{LineChart, ReportTable, Series};
 use crate::select::mrmr::{rank, Method, MrmrParams, Ranked};
 use crate::select::separation::{separation_sweep, SeparationParams};
@@ -78,71 +78,118 @@ fn mrmr(
 /// One curve point: pooled weighted precision and recall, and those of will_interact.
 type Point = (f64, f64, f64, f64);
 
-/// SVM cross-validations on each feature list as one batch of fits (longest first); each
-/// point's scores and, per fit, its support vectors, gamma and seconds. The first `chained`
-/// lists, when they are nested, may each start from the one before it (warm starts).
+/// One curve point's SVM cross-validation: its scores, per fit its support vectors, gamma
+/// and seconds, and the name of the earlier results it was taken from, if it was.
+struct Scored {
+    point: Point,
+    fits: serde_json::Value,
+    same_as: Option<String>,
+}
+
+/// The folds of every curve point.
+pub(super) fn curve_spec(run: &Run) -> FoldSpec {
+    FoldSpec {
+        kind: FoldKind::Paper,
+        k: run.cfg.mrmr.curve_folds,
+        max_train: run.cfg.mrmr.curve_max_train,
+    }
+}
+
+/// The first experiment's SVM cross-validation with the features of `feats` (in any order:
+/// the model is the same) under the folds of `spec`, if the run made one.
+fn done_cv<'r>(run: &'r Run, feats: &[String], spec: &FoldSpec) -> Option<&'r DoneSvmCv> {
+    run.svm_cvs.iter().find(|c| {
+        c.spec == *spec
+            && c.features.len() == feats.len()
+            && feats.iter().all(|f| c.features.contains(f))
+    })
+}
+
+/// SVM cross-validations on each feature list as one batch of fits (longest first). The
+/// first `chained` lists, when they are nested, may each start from the one before it (warm
+/// starts); a list the first experiment already cross-validated on the same folds is taken
+/// from it, unless the next list warms from it.
 fn svm_points(
     run: &mut Run,
     sets: &[(String, Vec<String>)],
     chained: usize,
-) -> Result<Vec<(Point, serde_json::Value)>, ReproduceError> {
-    let spec = FoldSpec {
-        kind: FoldKind::Paper,
-        k: run.cfg.mrmr.curve_folds,
-        max_train: run.cfg.mrmr.curve_max_train,
-    };
-    let data = sets
-        .iter()
-        .map(|(_, f)| Dataset::from_table(&run.corpus, "label", Some(f), Some("session")))
-        .collect::<Result<Vec<_>, _>>()?;
+) -> Result<Vec<Scored>, ReproduceError> {
+    let spec = curve_spec(run);
     let warm = run.cfg.mrmr.curve_warm_start;
-    let cvs: Vec<Cv> = sets
+    let taken: Vec<Option<(String, CvReport)>> = sets
+        .iter()
+        .enumerate()
+        .map(|(i, (_, f))| {
+            let warms_next = warm && i + 1 < chained;
+            (!warms_next)
+                .then(|| done_cv(run, f, &spec))
+                .flatten()
+                .map(|c| (c.name.clone(), c.report.clone()))
+        })
+        .collect();
+    let fitted: Vec<usize> = (0..sets.len()).filter(|&i| taken[i].is_none()).collect();
+    let data = fitted
+        .iter()
+        .map(|&i| Dataset::from_table(&run.corpus, "label", Some(&sets[i].1), Some("session")))
+        .collect::<Result<Vec<_>, _>>()?;
+    // Every list that warms another is fitted, so the chain's lists keep their positions.
+    let cvs: Vec<Cv> = fitted
         .iter()
         .zip(&data)
         .enumerate()
-        .map(|(i, ((label, _), d))| Cv {
-            name: label.clone(),
+        .map(|(j, (&i, d))| Cv {
+            name: sets[i].0.clone(),
             data: d,
             model: "svm",
-            set: label.clone(),
+            set: sets[i].0.clone(),
             map_three: false,
             spec: spec.clone(),
-            warm_from: (warm && i > 0 && i < chained).then(|| i - 1),
+            warm_from: (warm && i > 0 && i < chained).then(|| {
+                debug_assert_eq!(fitted[j - 1], i - 1);
+                j - 1
+            }),
         })
         .collect();
-    let done = cross_validate_batch(run, &cvs, false)?;
-    Ok(done
-        .into_iter()
-        .map(|(r, _)| {
-            let w = r
-                .pooled
-                .per_class
-                .iter()
-                .find(|c| c.class == "will_interact");
-            let point = (
-                r.pooled.weighted_avg.precision,
-                r.pooled.weighted_avg.recall,
-                w.map_or(f64::NAN, |c| c.precision),
-                w.map_or(f64::NAN, |c| c.recall),
-            );
-            let fits = serde_json::json!(r
-                .folds
-                .iter()
-                .map(|f| serde_json::json!({
-                    "fold": f.fold,
-                    "train_size": f.train_size,
-                    "n_support": f.n_support,
-                    "gamma": f.gamma,
-                    "smo_iterations": f.smo_iterations,
-                    "warm_start": f.warm_start,
-                    "train_seconds": f.train_seconds,
-                    "predict_seconds": f.predict_seconds,
-                    "accuracy": f.metrics.accuracy,
-                }))
-                .collect::<Vec<_>>());
-            (point, fits)
-        })
-        .collect())
+    let mut done = cross_validate_batch(run, &cvs, false)?.into_iter();
+    let mut out = Vec::with_capacity(sets.len());
+    for t in taken {
+        let (report, same_as) = match t {
+            Some((name, report)) => (report, Some(name)),
+            None => (done.next().expect("one report per fitted list").0, None),
+        };
+        let w = report
+            .pooled
+            .per_class
+            .iter()
+            .find(|c| c.class == "will_interact");
+        let point = (
+            report.pooled.weighted_avg.precision,
+            report.pooled.weighted_avg.recall,
+            w.map_or(f64::NAN, |c| c.precision),
+            w.map_or(f64::NAN, |c| c.recall),
+        );
+        let fits = serde_json::json!(report
+            .folds
+            .iter()
+            .map(|f| serde_json::json!({
+                "fold": f.fold,
+                "train_size": f.train_size,
+                "n_support": f.n_support,
+                "gamma": f.gamma,
+                "smo_iterations": f.smo_iterations,
+                "warm_start": f.warm_start,
+                "train_seconds": f.train_seconds,
+                "predict_seconds": f.predict_seconds,
+                "accuracy": f.metrics.accuracy,
+            }))
+            .collect::<Vec<_>>());
+        out.push(Scored {
+            point,
+            fits,
+            same_as,
+        });
+    }
+    Ok(out)
 }
 
 pub fn mrmr32(run: &mut Run) -> Result<(), ReproduceError> {
@@ -200,13 +247,40 @@ pub fn mrmr32(run: &mut Run) -> Result<(), ReproduceError> {
         .collect();
     sets.push(("telemeter".into(), names("telemeter")));
     let mut scored = svm_points(run, &sets, kmax)?;
-    let (tel, tel_fits) = scored.pop().expect("telemeter point");
-    let (points, point_fits): (Vec<(usize, Point)>, Vec<serde_json::Value>) = scored
-        .into_iter()
+    let tel_scored = scored.pop().expect("telemeter point");
+    let tel = tel_scored.point;
+    let taken: Vec<String> = scored
+        .iter()
+        .zip(1..)
+        .filter_map(|(s, k)| s.same_as.as_ref().map(|n| format!("k = {k} (`{n}`)")))
+        .chain(
+            tel_scored
+                .same_as
+                .as_ref()
+                .map(|n| format!("the telemeter point (`{n}`)")),
+        )
+        .collect();
+    let json_point = |s: &Scored, k: Option<usize>| {
+        let p = s.point;
+        let mut v = serde_json::json!({"precision": p.0, "recall": p.1, "will_interact_precision": p.2, "will_interact_recall": p.3, "fits": s.fits, "same_as": s.same_as});
+        if let Some(k) = k {
+            v["k"] = k.into();
+        }
+        v
+    };
+    let curve_json: Vec<serde_json::Value> = scored
+        .iter()
         .zip(1..kmax + 1)
-        .map(|((p, fits), k)| ((k, p), fits))
         .rev()
-        .unzip();
+        .map(|(s, k)| json_point(s, Some(k)))
+        .collect();
+    let tel_json = json_point(&tel_scored, None);
+    let points: Vec<(usize, Point)> = scored
+        .iter()
+        .zip(1..kmax + 1)
+        .map(|(s, k)| (k, s.point))
+        .rev()
+        .collect();
     let mut curve = ReportTable::new("mrmr_curve", "SVM precision and recall on the top-k MRMR features (weighted over all classes, and for will_interact), with the telemeter condition", &["Features", "Precision (all)", "Recall (all)", "Precision (will_interact)", "Recall (will_interact)"]);
     for (k, (p, r, wp, wr)) in &points {
         curve.push_row(vec![k.to_string(), f2(*p), f2(*r), f2(*wp), f2(*wr)]);
@@ -273,7 +347,13 @@ pub fn mrmr32(run: &mut Run) -> Result<(), ReproduceError> {
     if run.cfg.mrmr.curve_warm_start {
         body.push_str("Each fold's fit of a point starts from the previous point's solution on that fold (`curve_warm_start`): the same optimum to the solver's tolerance in fewer SMO iterations, so a fold's predictions may differ from a fit from zero in a frame or two near the boundary.\n");
     }
-    run.out.result("mrmr32", &serde_json::json!({ "ranking": ranked, "curve": points.iter().zip(&point_fits).map(|((k, p), fits)| serde_json::json!({"k": k, "precision": p.0, "recall": p.1, "will_interact_precision": p.2, "will_interact_recall": p.3, "fits": fits})).collect::<Vec<_>>(), "telemeter": {"precision": tel.0, "recall": tel.1, "will_interact_precision": tel.2, "will_interact_recall": tel.3, "fits": tel_fits} }));
+    if !taken.is_empty() {
+        body.push_str(&format!("The first experiment cross-validated the same features on the same folds for {}: those points are its results, not fitted again (`same_as` in the JSON).\n", taken.join(" and ")));
+    }
+    run.out.result(
+        "mrmr32",
+        &serde_json::json!({ "ranking": ranked, "curve": curve_json, "telemeter": tel_json }),
+    );
     run.out.section("MRMR on the 32 multimodal features", body);
     Ok(())
 }

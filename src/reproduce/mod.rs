@@ -93,6 +93,18 @@ pub(crate) struct Run<'a> {
     /// Out-of-fold SVM predictions of the first experiment, per feature set, reused by the
     /// anticipation figures: (set, classes, truth, predictions).
     pub svm_oof: Vec<OofSet>,
+    /// The first experiment's five-class SVM cross-validations, which the MRMR curve takes
+    /// for its points with the same features and folds instead of fitting them again.
+    pub svm_cvs: Vec<DoneSvmCv>,
+}
+
+/// A five-class SVM cross-validation already run: its results name, features (in the
+/// dataset's column order), folds and report.
+pub(crate) struct DoneSvmCv {
+    pub name: String,
+    pub features: Vec<String>,
+    pub spec: crate::learn::FoldSpec,
+    pub report: crate::learn::CvReport,
 }
 
 /// Out-of-fold predictions of one cross-validation.
@@ -214,6 +226,7 @@ pub fn run(
         top7: None,
         fits: Vec::new(),
         svm_oof: Vec::new(),
+        svm_cvs: Vec::new(),
     };
     let mut order = cfg.run.clone();
     order.sort();
