@@ -10,14 +10,20 @@
 //! the chair and table legs there, less leg-shaped, make no new tracks. Otherwise (the robot
 //! moves, or no background yet) a foot is a cluster the detector calls a leg.
 //!
+//! A cluster that something nearer cuts off at either end (a return beside it closer by more
+//! than `cluster_jump_m`, on a cluster that is not itself leg-shaped) shows only part of its
+//! outline: it starts a foot track only when as leg-shaped as a confirmed leg
+//! (`leg_confirm_prob`). A leg hidden in part by the other leg of its person is not cut off.
+//!
 //! A leg-shaped cluster wider than a shin and up to `merged_max_width_m` is two legs side by
 //! side (someone walking towards or away from the laser): it is kept as `merged`, to continue
 //! a foot of a tracked pedestrian only.
 
 use std::sync::OnceLock;
 
+use super::background::{reading, Reading};
 use super::forest::Forest;
-use super::legs::{centroid, features, Clusterer, FEATURE_NAMES};
+use super::legs::{centroid, features, Clusterer, Span, FEATURE_NAMES};
 use super::params::LaserParams;
 use crate::recording::msgs::LaserScan;
 
@@ -104,6 +110,7 @@ impl FeetDetector {
                 0.0
             };
             let leg = leg_prob >= p.leg_min_prob;
+            let hidden = hidden_by_non_leg(&self.clusters, scan, s, p, inc);
             let (keep, fresh, new_in_scene) = match fg {
                 // Two legs in one cluster: only ever the continuation of a tracked foot.
                 _ if merged => (leg && n >= 3, false, false),
@@ -127,6 +134,10 @@ impl FeetDetector {
             if !keep {
                 continue;
             }
+            // Part of the outline is cut off by something nearer: only the shape evidence of a
+            // confirmed leg may start a track on it (a wall or furniture seen between chair or
+            // table legs makes leg-wide pieces that move as the robot does).
+            let fresh = fresh && (!hidden || leg_prob >= p.leg_confirm_prob);
             let push = std::f64::consts::FRAC_PI_4 * p.shin_radius_m;
             let k = (range + push) / range;
             out.push(FootDetection {
@@ -141,6 +152,40 @@ impl FeetDetector {
             });
         }
     }
+}
+
+/// Whether something nearer that is not leg-shaped hides either end of cluster `s`: the
+/// first return beside an end is closer than the end by more than `cluster_jump_m`, and the
+/// cluster it belongs to is no leg (a leg hidden by the other leg of its person is not
+/// counted).
+fn hidden_by_non_leg(c: &Clusterer, scan: &LaserScan, s: &Span, p: &LaserParams, inc: f64) -> bool {
+    let r = |i: usize| match reading(scan.ranges[i], scan.range_min, scan.range_max) {
+        Reading::Hit(r) => Some(r as f64),
+        _ => None,
+    };
+    let leg_at = |beam: usize| {
+        let k = c.spans.partition_point(|o| o.last < beam);
+        c.spans.get(k).filter(|o| o.first <= beam).is_some_and(|o| {
+            let pts = c.points(o);
+            let n = pts.len();
+            let mean_r = pts.iter().map(|q| q[0].hypot(q[1])).sum::<f64>() / n as f64;
+            let width = dist(pts[0], pts[n - 1]) + mean_r * inc;
+            n >= 3
+                && width >= p.foot_min_width_m
+                && width <= p.merged_max_width_m
+                && leg_forest().predict(&features(pts, inc, leg_forest().reference_increment_rad))
+                    >= p.leg_min_prob
+        })
+    };
+    let hidden = |end: usize, beside: Option<usize>| match (r(end), beside) {
+        (Some(e), Some(b)) => r(b).is_some_and(|rb| rb < e - p.cluster_jump_m) && !leg_at(b),
+        _ => false,
+    };
+    hidden(s.first, s.first.checked_sub(1))
+        || hidden(
+            s.last,
+            (s.last + 1 < scan.ranges.len()).then_some(s.last + 1),
+        )
 }
 
 /// Returns a foot cluster needs at `range`: `foot_min_points`, but no more than the beams a
@@ -262,5 +307,126 @@ mod tests {
         };
         FeetDetector::default().detect(&s, Some(&fg1), &strict, &mut out);
         assert!(out.iter().all(|d| !d.fresh), "{out:?}");
+    }
+
+    /// Ray-casts circles (centre, radius) and flat boards (end points) into `n` beams over
+    /// ±90°, wall at 6 m.
+    fn scan_with(
+        circles: &[([f64; 2], f64)],
+        boards: &[([f64; 2], [f64; 2])],
+        n: usize,
+    ) -> LaserScan {
+        let mut s = scan_of(&[], 0.05, n);
+        let cross = |a: [f64; 2], b: [f64; 2]| a[0] * b[1] - a[1] * b[0];
+        for (i, r) in s.ranges.iter_mut().enumerate() {
+            let a = s.angle_min as f64 + i as f64 * s.angle_increment as f64;
+            let d = [a.cos(), a.sin()];
+            let mut best = *r as f64;
+            for &(c, radius) in circles {
+                let b = d[0] * c[0] + d[1] * c[1];
+                let disc = b * b - (c[0] * c[0] + c[1] * c[1] - radius * radius);
+                if disc >= 0.0 && b - disc.sqrt() > 0.0 {
+                    best = best.min(b - disc.sqrt());
+                }
+            }
+            for &(p0, p1) in boards {
+                let e = [p1[0] - p0[0], p1[1] - p0[1]];
+                let den = cross(d, e);
+                let (t, u) = (cross(p0, e) / den, cross(p0, d) / den);
+                if den.abs() > 1e-12 && t > 0.0 && (0.0..=1.0).contains(&u) {
+                    best = best.min(t);
+                }
+            }
+            *r = best as f32;
+        }
+        s
+    }
+
+    /// Whether each cluster of `scan` is cut off by something nearer that is not a leg,
+    /// with the cluster's centroid.
+    fn hidden_clusters(scan: &LaserScan, p: &LaserParams) -> Vec<([f64; 2], bool)> {
+        let mut det = FeetDetector::default();
+        det.clusters.cluster(scan, None, p);
+        let inc = (scan.angle_increment as f64).abs();
+        let c = &det.clusters;
+        c.spans
+            .iter()
+            .map(|s| (centroid(c.points(s)), hidden_by_non_leg(c, scan, s, p, inc)))
+            .collect()
+    }
+
+    fn near(v: &[([f64; 2], bool)], at: [f64; 2]) -> bool {
+        v.iter()
+            .filter(|(c, _)| dist(*c, at) < 0.12)
+            .map(|(_, h)| *h)
+            .next()
+            .expect("a cluster there")
+    }
+
+    #[test]
+    fn what_a_nearer_post_cuts_off_starts_a_track_only_on_the_shape_of_a_confirmed_leg() {
+        let p = LaserParams::default();
+        // A board 2 m ahead, 30 cm wide; a post 3 cm thick half a metre in front of it splits
+        // it into two leg-wide pieces.
+        let board = ([2.0, -0.08], [2.0, 0.22]);
+        let post = ([1.5, 0.0], 0.015);
+        let whole = hidden_clusters(&scan_with(&[], &[board], 721), &p);
+        assert!(!near(&whole, [2.0, 0.07]), "{whole:?}");
+        let cut = hidden_clusters(&scan_with(&[post], &[board], 721), &p);
+        assert!(
+            near(&cut, [2.0, -0.05]) && near(&cut, [2.0, 0.12]),
+            "{cut:?}"
+        );
+
+        // A shin half hidden by the post: on a moving robot (no background), a foot, but a
+        // track starts on it only if it still looks like a confirmed leg.
+        let shin = ([2.0, 0.05], 0.05);
+        let mut out = Vec::new();
+        for (scan, hidden) in [
+            (scan_with(&[shin], &[], 721), false),
+            (scan_with(&[shin, ([1.5, 0.075], 0.015)], &[], 721), true),
+        ] {
+            assert_eq!(near(&hidden_clusters(&scan, &p), [2.0, 0.05]), hidden);
+            FeetDetector::default().detect(&scan, None, &p, &mut out);
+            let foot = out
+                .iter()
+                .find(|d| dist(d.pos, shin.0) < 0.1)
+                .unwrap_or_else(|| panic!("hidden {hidden}: the shin is a foot: {out:?}"));
+            let needed = if hidden {
+                p.leg_confirm_prob
+            } else {
+                p.leg_fresh_prob
+            };
+            assert_eq!(
+                foot.fresh,
+                foot.leg_prob >= needed,
+                "hidden {hidden}: {foot:?}"
+            );
+            // With no shape good enough for a confirmed leg, only the whole shin starts one.
+            let strict = LaserParams {
+                leg_confirm_prob: 1.01,
+                ..p.clone()
+            };
+            FeetDetector::default().detect(&scan, None, &strict, &mut out);
+            let foot = out
+                .iter()
+                .find(|d| dist(d.pos, shin.0) < 0.1)
+                .expect("still a foot");
+            assert_eq!(foot.fresh, !hidden, "{foot:?}");
+        }
+        assert!(
+            out.iter().all(|d| dist(d.pos, [1.5, 0.075]) > 0.05),
+            "the post is no foot: {out:?}"
+        );
+
+        // A far leg half hidden by the near leg of the same person is not cut off.
+        let legs = scan_with(&[([1.75, 0.0], 0.05), ([2.0, 0.12], 0.05)], &[], 721);
+        FeetDetector::default().detect(&legs, None, &p, &mut out);
+        let near_leg = out
+            .iter()
+            .find(|d| dist(d.pos, [1.75, 0.0]) < 0.1)
+            .expect("near leg");
+        assert!(near_leg.leg_prob >= p.leg_min_prob, "{near_leg:?}");
+        assert!(!near(&hidden_clusters(&legs, &p), [2.0, 0.14]));
     }
 }
