@@ -110,7 +110,6 @@ impl FeetDetector {
                 0.0
             };
             let leg = leg_prob >= p.leg_min_prob;
-            let hidden = hidden_by_non_leg(&self.clusters, scan, s, p, inc);
             let (keep, fresh, new_in_scene) = match fg {
                 // Two legs in one cluster: only ever the continuation of a tracked foot.
                 _ if merged => (leg && n >= 3, false, false),
@@ -137,7 +136,9 @@ impl FeetDetector {
             // Part of the outline is cut off by something nearer: only the shape evidence of a
             // confirmed leg may start a track on it (a wall or furniture seen between chair or
             // table legs makes leg-wide pieces that move as the robot does).
-            let fresh = fresh && (!hidden || leg_prob >= p.leg_confirm_prob);
+            let fresh = fresh
+                && (leg_prob >= p.leg_confirm_prob
+                    || !hidden_by_non_leg(&self.clusters, scan, s, p, inc));
             let push = std::f64::consts::FRAC_PI_4 * p.shin_radius_m;
             let k = (range + push) / range;
             out.push(FootDetection {
