@@ -106,58 +106,37 @@ pub fn solve(
     }
 }
 
-/// `g[t] += qi[t] dai + qj[t] daj`, the gradient update of a step; in AVX2 registers when
-/// the CPU has them, the same operations either way.
-fn add_two_columns(g: &mut [f64], qi: &[f32], qj: &[f32], dai: f64, daj: f64) {
+/// Runs `f` in a function compiled for AVX2 when the CPU has it, so that the loops inlined
+/// into `f` use AVX2 registers; the same operations either way.
+#[inline(always)]
+fn in_avx2<R>(f: impl FnOnce() -> R) -> R {
     #[cfg(target_arch = "x86_64")]
     {
+        #[target_feature(enable = "avx2")]
+        unsafe fn run<R>(f: impl FnOnce() -> R) -> R {
+            f()
+        }
         if std::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU supports the features the function is compiled for.
-            unsafe { add_two_columns_avx2(g, qi, qj, dai, daj) };
-            return;
+            // SAFETY: the CPU supports the features `run` is compiled for.
+            return unsafe { run(f) };
         }
     }
-    add_two_columns_plain(g, qi, qj, dai, daj);
+    f()
 }
 
+/// `g[t] += qi[t] dai + qj[t] daj`, the gradient update of a step.
 #[inline(always)]
-fn add_two_columns_plain(g: &mut [f64], qi: &[f32], qj: &[f32], dai: f64, daj: f64) {
+fn add_two_columns(g: &mut [f64], qi: &[f32], qj: &[f32], dai: f64, daj: f64) {
     for ((g, &a), &b) in g.iter_mut().zip(qi).zip(qj) {
         *g += a as f64 * dai + b as f64 * daj;
     }
 }
 
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn add_two_columns_avx2(g: &mut [f64], qi: &[f32], qj: &[f32], dai: f64, daj: f64) {
-    add_two_columns_plain(g, qi, qj, dai, daj);
-}
-
 /// One alpha's terms of the gradient rebuild over a tile: `q` (kernel values) times the
 /// labels, `alpha q` into `g`, and `C q` into `g_bar` when the alpha is at its upper bound
-/// `C`. In AVX2 registers when the CPU has them, the same operations either way.
-fn add_tile(
-    q: &mut [f32],
-    yj: i8,
-    y: &[i8],
-    alpha: f64,
-    upper: Option<f64>,
-    g: &mut [f64],
-    g_bar: &mut [f64],
-) {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU supports the features the function is compiled for.
-            unsafe { add_tile_avx2(q, yj, y, alpha, upper, g, g_bar) };
-            return;
-        }
-    }
-    add_tile_plain(q, yj, y, alpha, upper, g, g_bar);
-}
-
+/// `C`.
 #[inline(always)]
-fn add_tile_plain(
+fn add_tile(
     q: &mut [f32],
     yj: i8,
     y: &[i8],
@@ -178,20 +157,6 @@ fn add_tile_plain(
             *gb += c * v as f64;
         }
     }
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn add_tile_avx2(
-    q: &mut [f32],
-    yj: i8,
-    y: &[i8],
-    alpha: f64,
-    upper: Option<f64>,
-    g: &mut [f64],
-    g_bar: &mut [f64],
-) {
-    add_tile_plain(q, yj, y, alpha, upper, g, g_bar);
 }
 
 impl Solver {
@@ -247,15 +212,9 @@ impl Solver {
             for &j in &moved {
                 self.rows.column(self.k, j, t0, q);
                 let upper = (self.status[j] == UPPER).then_some(self.c[j]);
-                add_tile(
-                    q,
-                    self.y[j],
-                    &self.y[t0..t1],
-                    self.alpha[j],
-                    upper,
-                    &mut self.g[t0..t1],
-                    &mut self.g_bar[t0..t1],
-                );
+                let (g, g_bar) = (&mut self.g[t0..t1], &mut self.g_bar[t0..t1]);
+                let (yj, alpha, y) = (self.y[j], self.alpha[j], &self.y[t0..t1]);
+                in_avx2(|| add_tile(q, yj, y, alpha, upper, g, g_bar));
             }
         }
     }
@@ -365,13 +324,8 @@ impl Solver {
         self.alpha[i] = ai;
         self.alpha[j] = aj;
         let (dai, daj) = (ai - oi, aj - oj);
-        add_two_columns(
-            &mut self.g[..len],
-            &self.cache.col(i)[..len],
-            &self.cache.col(j)[..len],
-            dai,
-            daj,
-        );
+        let (g, qi, qj) = (&mut self.g[..len], self.cache.col(i), self.cache.col(j));
+        in_avx2(|| add_two_columns(g, &qi[..len], &qj[..len], dai, daj));
         for (t, ct) in [(i, ci), (j, cj)] {
             let was_upper = self.status[t] == UPPER;
             self.set_status(t);
