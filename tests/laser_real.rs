@@ -119,10 +119,16 @@ fn the_person_following_benchmark_is_tracked() {
     assert!(f("recall") >= 0.99, "{s}");
     assert!(f("median_error_m") <= 0.15, "{s}");
     assert!(f("mota") >= 0.80, "{s}");
+    // 991 scans have nobody annotated; measured: 1,001 false positives there, MOTA 0.970
+    // without them.
+    assert_eq!(s["unannotated_scans"].as_u64(), Some(991));
+    let elsewhere = f("false_positives") - f("unannotated_false_positives");
+    assert!((0.0..=300.0).contains(&elsewhere), "{s}");
+    assert!(f("mota_annotated_scans") >= 0.95, "{s}");
 }
 
 #[test]
-#[ignore = "target not met yet: MOTA 0.808 (needs 0.85); recall 0.996 is met"]
+#[ignore = "target not met yet: MOTA 0.808 (needs 0.85; 1,001 false positives on the 991 scans with nobody annotated cap it at 0.833); recall 0.996 is met"]
 fn the_person_following_benchmark_reaches_mota_0_85() {
     let Some(s) = benchmark_scores() else { return };
     assert!(s["mota"].as_f64().unwrap() >= 0.85, "{s}");

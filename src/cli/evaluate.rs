@@ -438,6 +438,12 @@ fn run_laser_recording(
         "recall within {} m: {:.3}, median error {:.3} m",
         ev.recall_m, s.recall, s.median_error_m
     );
+    if s.unannotated_scans > 0 {
+        println!(
+            "scans with nobody annotated {}: {} of the false positives; MOTA with those left out {:.3} (not the benchmark's figure)",
+            s.unannotated_scans, s.unannotated_false_positives, s.mota_annotated_scans
+        );
+    }
     if s.truth_without_scan > 0 {
         println!(
             "{} truth position(s) had no reported scan (counted as misses)",

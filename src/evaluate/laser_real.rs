@@ -67,6 +67,15 @@ pub struct RealScores {
     pub median_error_m: f64,
     /// Mean number of tracks per scan.
     pub tracks_per_scan: f64,
+    /// Reported scans with no truth row: every track there is a false positive. A truth
+    /// file that annotates only some people, or leaves stretches unannotated, puts the
+    /// tracks of real people there.
+    pub unannotated_scans: u64,
+    /// The false positives of those scans (part of `false_positives`).
+    pub unannotated_false_positives: u64,
+    /// MOTA with the false positives of the unannotated scans left out: a second reading
+    /// for a partial annotation, not the benchmark's figure (`mota`).
+    pub mota_annotated_scans: f64,
     /// Truth rows whose scan the tracker skipped or that fall between scans (counted as misses).
     pub truth_without_scan: u64,
     pub skipped_scans: u64,
@@ -211,7 +220,12 @@ pub fn score_frames(frames: &[Frame], unplaced: u64, gate: f64, recall_m: f64) -
                 }
             }
         }
-        s.false_positives += taken.iter().filter(|t| !**t).count() as u64;
+        let fp = taken.iter().filter(|t| !**t).count() as u64;
+        s.false_positives += fp;
+        if truth.is_empty() {
+            s.unannotated_scans += 1;
+            s.unannotated_false_positives += fp;
+        }
         let mut m2 = vec![None; truth.len()];
         let mut taken2 = vec![false; tracks.len()];
         match_frame(tracks, truth, recall_m, &mut m2, &mut taken2);
@@ -226,6 +240,11 @@ pub fn score_frames(frames: &[Frame], unplaced: u64, gate: f64, recall_m: f64) -
     s.mota = 1.0
         - div(
             (s.misses + s.false_positives + s.id_switches) as f64,
+            s.objects,
+        );
+    s.mota_annotated_scans = 1.0
+        - div(
+            (s.misses + s.false_positives - s.unannotated_false_positives + s.id_switches) as f64,
             s.objects,
         );
     s.motp_m = div(motp, s.matched);
@@ -326,6 +345,25 @@ pub fn evaluate_recording(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn false_positives_of_scans_with_nobody_annotated_are_counted_apart() {
+        // Frame 1 has no truth row: both its tracks are false positives, counted in the
+        // benchmark's MOTA and apart. Frame 2 has one false positive beside its match.
+        let frames: Vec<Frame> = vec![
+            (vec![(1, [1.0, 0.1])], vec![(2, [1.0, 0.0])]),
+            (vec![(1, [1.0, 0.1]), (3, [3.0, 1.0])], vec![]),
+            (
+                vec![(1, [1.1, 0.0]), (3, [3.0, 1.2])],
+                vec![(2, [1.0, 0.0])],
+            ),
+        ];
+        let s = score_frames(&frames, 0, 0.75, 0.5);
+        assert_eq!((s.objects, s.matched, s.false_positives), (2, 2, 3));
+        assert_eq!((s.unannotated_scans, s.unannotated_false_positives), (1, 2));
+        assert!((s.mota - (1.0 - 3.0 / 2.0)).abs() < 1e-12);
+        assert!((s.mota_annotated_scans - (1.0 - 1.0 / 2.0)).abs() < 1e-12);
+    }
 
     #[test]
     fn clear_mot_and_recall_by_hand() {
