@@ -374,15 +374,7 @@ impl SvmModel {
 
     fn kvalues(&self, q: &[f32], kv: &mut [f32]) {
         let qn = q.iter().map(|v| v * v).sum();
-        kernel::kernel_row(
-            self.kernel,
-            q,
-            qn,
-            &self.sv.x,
-            &self.sv.norms,
-            self.sv.d,
-            kv,
-        );
+        self.sv.against(self.kernel, q, qn, 0, kv);
     }
 
     /// libsvm's vote: a positive decision value votes for the pair's first class.
