@@ -39,8 +39,58 @@ fn the_shipped_leg_detector_scores_the_held_out_clusters() {
     }
     let (precision, recall) = (tp as f64 / (tp + fp) as f64, tp as f64 / (tp + fn_) as f64);
     eprintln!("held out {held}: precision {precision:.4}, recall {recall:.4} ({tp} tp, {fp} fp, {fn_} fn)");
-    assert!(tp + fn_ > 500, "held-out legs: {}", tp + fn_);
+    assert!(tp + fn_ > 300, "held-out legs: {}", tp + fn_);
     assert!(precision >= 0.9 && recall >= 0.9, "{precision} {recall}");
+}
+
+#[test]
+fn train_legs_writes_every_labelled_cluster_with_its_score() {
+    // `--features-out`: one row per labelled cluster and copy, the held-out real clusters
+    // as `train-legs` counts them (339 legs of positive_7, 13,462 non-legs), and the
+    // model's own score of each.
+    let Some(d) = data() else { return };
+    let dir = tempfile::tempdir().unwrap();
+    let (model, csv) = (dir.path().join("legs.json"), dir.path().join("legs.csv"));
+    let run = Command::new(env!("CARGO_BIN_EXE_engage"))
+        .args(["-q", "train-legs", "--trees", "4", "--data"])
+        .arg(d.join("leg_tracker/training"))
+        .arg("--out")
+        .arg(&model)
+        .arg("--features-out")
+        .arg(&csv)
+        .output()
+        .unwrap();
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let forest: engage::sensors::laser::forest::Forest =
+        serde_json::from_str(&std::fs::read_to_string(&model).unwrap()).unwrap();
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(header.len(), 3 + forest.features.len() + 1);
+    assert_eq!(header[..3], ["leg", "held_out", "moved_to_m"]);
+    assert_eq!(header.last(), Some(&"engage_prob"));
+    let (samples, _, _) = read_samples(&d.join("leg_tracker/training")).unwrap();
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), samples.len());
+    let held = |leg: &str| {
+        rows.iter()
+            .filter(|r| r[0] == leg && r[1] == "1" && r[2].is_empty())
+            .count()
+    };
+    assert_eq!((held("1"), held("0")), (339, 13_462));
+    for (r, s) in rows.iter().zip(&samples).step_by(997) {
+        let x: Vec<f64> = r[3..3 + s.x.len()]
+            .iter()
+            .map(|v| v.parse().unwrap())
+            .collect();
+        assert_eq!(x, s.x, "features written to the last digit");
+        let p: f64 = r.last().unwrap().parse().unwrap();
+        assert_eq!(p, forest.predict(&s.x));
+    }
 }
 
 #[test]

@@ -265,6 +265,11 @@ pub struct TrainLegsArgs {
     /// Train on the copies too (a detector for legs beyond 5 m, with more false alarms there).
     #[arg(long)]
     pub train_on_copies: bool,
+    /// Also write every labelled cluster (its label, hold-out flag, features and the new
+    /// model's score) to this CSV, to score other classifiers on the same split
+    /// (`benches/legs_sklearn.py`).
+    #[arg(long)]
+    pub features_out: Option<PathBuf>,
 }
 
 /// `engage train-legs`: trains the leg detector, prints the held-out precision and recall,
@@ -294,6 +299,11 @@ pub fn run_train_legs(ctx: &Context, args: TrainLegsArgs) -> anyhow::Result<Outc
     pb.finish_and_clear();
     engage::fsio::write_bytes_atomic(&args.out, serde_json::to_string(&forest)?.as_bytes())
         .with_context(|| format!("writing {}", args.out.display()))?;
+    if let Some(path) = &args.features_out {
+        let csv = engage::sensors::laser::train::features_csv(&samples, &forest);
+        engage::fsio::write_bytes_atomic(path, csv.as_bytes())
+            .with_context(|| format!("writing {}", path.display()))?;
+    }
     println!(
         "leg detector: trained on {} legs, {} non-legs; held out {} ({} legs) and {} non-legs: precision {:.4}, recall {:.4}; held-out clusters and their copies beyond 5 m: precision {:.4}, recall {:.4}",
         report.train_positives,

@@ -281,6 +281,29 @@ pub fn read_samples_counted(
     Ok((out, ref_inc, held, labelled))
 }
 
+/// The labelled clusters as CSV, for scoring other classifiers on the same split: a header,
+/// then one row per sample: `leg` (1 or 0), `held_out` (1 or 0), `moved_to_m` (the range of a
+/// farther copy, empty for a real cluster), the [`FEATURE_NAMES`], and `engage_prob`,
+/// `forest`'s score of the cluster.
+pub fn features_csv(samples: &[Sample], forest: &Forest) -> String {
+    let mut out = format!(
+        "leg,held_out,moved_to_m,{},engage_prob\n",
+        FEATURE_NAMES.join(",")
+    );
+    for s in samples {
+        let moved = s.moved_to_m.map(|m| format!("{m:.4}")).unwrap_or_default();
+        let x: Vec<String> = s.x.iter().map(|v| format!("{v}")).collect();
+        out += &format!(
+            "{},{},{moved},{},{}\n",
+            u8::from(s.leg),
+            u8::from(s.held_out),
+            x.join(","),
+            forest.predict(&s.x)
+        );
+    }
+    out
+}
+
 /// Precision and recall at probability 0.5 of `forest` on `samples`.
 fn score(forest: &Forest, samples: &[&Sample]) -> (f64, f64) {
     let (mut tp, mut fpos, mut fneg) = (0usize, 0usize, 0usize);
