@@ -5,8 +5,8 @@
 use serde::Serialize;
 
 use super::output::f2;
-use super::{paper, DoneSvmCv, FitRecord, OofSet, ReproduceError, Run};
-use crate::catalogue::{catalogue, Label};
+use super::{paper, set_names, DoneSvmCv, FitRecord, OofSet, ReproduceError, Run};
+use crate::catalogue::Label;
 use crate::learn::anticipation::Roles;
 use crate::learn::{
     self, AnticipationParams, CvReport, Dataset, FoldKind, FoldSpec, MlpParams, ModelSpec,
@@ -31,15 +31,6 @@ pub struct CvResult {
 enum Map {
     Five,
     Three,
-}
-
-fn features(set: &str) -> Vec<String> {
-    catalogue()
-        .set(set)
-        .expect("known set")
-        .iter()
-        .map(|f| f.name.clone())
-        .collect()
 }
 
 fn dataset(run: &Run, feats: &[String], map: Map) -> Result<Dataset, ReproduceError> {
@@ -281,8 +272,8 @@ pub fn first(run: &mut Run) -> Result<(), ReproduceError> {
     let k = run.cfg.cv.folds;
     run.stage("first experiment", 4 * k);
     let kind = paper_kind(run);
-    let tel = features("telemeter");
-    let mm = features("multimodal");
+    let tel = set_names("telemeter");
+    let mm = set_names("multimodal");
     let d_tel = dataset(run, &tel, Map::Five)?;
     let d_mm = dataset(run, &mm, Map::Five)?;
     let mut body = String::from("Five classes; stratified 10-fold cross-validation; precision and recall pooled over the folds (per-fold means ± sd are in the JSON). Telemeter condition: cible_x, cible_y, cible_dx, cible_dy, cible_dist. Multimodal condition: the 32 features of the paper's appendix.\n\n");
@@ -349,7 +340,7 @@ pub fn first(run: &mut Run) -> Result<(), ReproduceError> {
 pub fn second(run: &mut Run) -> Result<(), ReproduceError> {
     let k = run.cfg.cv.folds;
     run.stage("second experiment", k);
-    let mm = features("multimodal");
+    let mm = set_names("multimodal");
     let d = dataset(run, &mm, Map::Three)?;
     let spec = fold_spec(run, "svm", paper_kind(run), k);
     let (r, _) = cross_validate(
@@ -392,8 +383,8 @@ pub fn grouped(run: &mut Run) -> Result<(), ReproduceError> {
     let mut body = format!(
         "The paper's folds are drawn frame by frame, so a test frame's neighbours, 80 ms away, are in the training set. Here the same classifications use {k} folds grouped by session (group k-fold): no session is in both the training and the test part. The difference between these tables and the first experiment's is the part of the frame-level scores that comes from neighbouring frames.\n\n"
     );
-    let tel = features("telemeter");
-    let mm = features("multimodal");
+    let tel = set_names("telemeter");
+    let mm = set_names("multimodal");
     let d_tel = dataset(run, &tel, Map::Five)?;
     let d_mm = dataset(run, &mm, Map::Five)?;
     let mut done = four_cvs(run, &d_tel, &d_mm, FoldKind::GroupKfold, k, "_grouped")?.into_iter();
@@ -453,7 +444,7 @@ pub fn anticipation(run: &mut Run) -> Result<(), ReproduceError> {
         let oof = match run.svm_oof.iter().position(|o| o.set == set) {
             Some(i) => run.svm_oof.swap_remove(i),
             None => {
-                let d = dataset(run, &features(set), Map::Five)?;
+                let d = dataset(run, &set_names(set), Map::Five)?;
                 let spec = fold_spec(run, "svm", paper_kind(run), k);
                 let (_, pred) = cross_validate(
                     run,
@@ -541,7 +532,7 @@ pub(super) fn planned_cost(run: &Run) -> Result<f64, ReproduceError> {
         }
         Ok(k as f64 * learn::fit_cost(&model(run, name)?, train, d, c))
     };
-    let (tel, mm) = (features("telemeter").len(), features("multimodal").len());
+    let (tel, mm) = (set_names("telemeter").len(), set_names("multimodal").len());
     let four = |k: usize| -> Result<f64, ReproduceError> {
         let mut sum = 0.0;
         for d in [tel, mm] {

@@ -8,22 +8,13 @@ use rand_chacha::ChaCha8Rng;
 
 use super::classify::{cross_validate_batch, Cv};
 use super::output::f2;
-use super::{paper, DoneSvmCv, ReproduceError, Run};
+use super::{paper, set_names, DoneSvmCv, ReproduceError, Run};
 use crate::catalogue::catalogue;
 use crate::learn::{CvReport, Dataset, FoldKind, FoldSpec};
 use crate::report::{LineChart, ReportTable, Series};
 use crate::select::mrmr::{rank, Method, MrmrParams, Ranked};
 use crate::select::separation::{separation_sweep, SeparationParams};
 use crate::select::FeatureMatrix;
-
-fn names(set: &str) -> Vec<String> {
-    catalogue()
-        .set(set)
-        .expect("known set")
-        .iter()
-        .map(|f| f.name.clone())
-        .collect()
-}
 
 fn mrmr(
     run: &Run,
@@ -195,7 +186,7 @@ fn svm_points(
 pub fn mrmr32(run: &mut Run) -> Result<(), ReproduceError> {
     let kmax = run.cfg.mrmr.curve_max_k;
     run.stage("mrmr", 1);
-    let mm = names("multimodal");
+    let mm = set_names("multimodal");
     let ranked = mrmr(run, &mm, false, 32)?;
     run.tick("ranking");
     let cat = catalogue();
@@ -245,7 +236,7 @@ pub fn mrmr32(run: &mut Run) -> Result<(), ReproduceError> {
     let mut sets: Vec<(String, Vec<String>)> = (1..=kmax)
         .map(|k| (format!("top {k}"), top[..k].to_vec()))
         .collect();
-    sets.push(("telemeter".into(), names("telemeter")));
+    sets.push(("telemeter".into(), set_names("telemeter")));
     let mut scored = svm_points(run, &sets, kmax)?;
     let tel_scored = scored.pop().expect("telemeter point");
     let tel = tel_scored.point;
@@ -360,7 +351,7 @@ pub fn mrmr32(run: &mut Run) -> Result<(), ReproduceError> {
 
 pub fn mrmr99(run: &mut Run) -> Result<(), ReproduceError> {
     run.stage("mrmr 99", 1);
-    let full = names("full");
+    let full = set_names("full");
     let n = run.cfg.mrmr.top_full;
     let ranked = mrmr(run, &full, true, n)?;
     run.tick("ranking");
@@ -408,7 +399,7 @@ pub fn mrmr99(run: &mut Run) -> Result<(), ReproduceError> {
 pub fn kmeans(run: &mut Run) -> Result<(), ReproduceError> {
     let cfg = &run.cfg.kmeans;
     let feats: Vec<String> = match cfg.features.as_str() {
-        "multimodal" => names("multimodal"),
+        "multimodal" => set_names("multimodal"),
         _ => run
             .top7
             .clone()

@@ -134,6 +134,16 @@ impl Run<'_> {
     }
 }
 
+/// The names of a catalogue feature set (`telemeter`, `multimodal`, `full`), in catalogue order.
+fn set_names(set: &str) -> Vec<String> {
+    crate::catalogue::catalogue()
+        .set(set)
+        .expect("known set")
+        .iter()
+        .map(|f| f.name.clone())
+        .collect()
+}
+
 fn has_recordings(dir: &Path) -> bool {
     extract::corpus_recordings(dir).is_ok()
 }
