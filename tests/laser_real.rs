@@ -3,7 +3,8 @@
 //! clusters it was not trained on, `engage train-legs` itself, and `engage evaluate laser`
 //! on the annotated person-following benchmark.
 
-use std::path::PathBuf;
+use std::ffi::OsStr;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use engage::sensors::laser::feet::leg_forest;
@@ -43,6 +44,25 @@ fn the_shipped_leg_detector_scores_the_held_out_clusters() {
     assert!(precision >= 0.9 && recall >= 0.9, "{precision} {recall}");
 }
 
+/// Runs `engage train-legs` with `trees` trees on the labelled bags into `out`, with `extra`
+/// arguments; returns what it printed.
+fn train_legs(data: &Path, trees: usize, out: &Path, extra: &[&OsStr]) -> String {
+    let run = Command::new(env!("CARGO_BIN_EXE_engage"))
+        .args(["-q", "train-legs", "--trees", &trees.to_string(), "--data"])
+        .arg(data.join("leg_tracker/training"))
+        .arg("--out")
+        .arg(out)
+        .args(extra)
+        .output()
+        .unwrap();
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    String::from_utf8_lossy(&run.stdout).to_string()
+}
+
 #[test]
 fn train_legs_writes_every_labelled_cluster_with_its_score() {
     // `--features-out`: one row per labelled cluster and copy, the held-out real clusters
@@ -51,20 +71,8 @@ fn train_legs_writes_every_labelled_cluster_with_its_score() {
     let Some(d) = data() else { return };
     let dir = tempfile::tempdir().unwrap();
     let (model, csv) = (dir.path().join("legs.json"), dir.path().join("legs.csv"));
-    let run = Command::new(env!("CARGO_BIN_EXE_engage"))
-        .args(["-q", "train-legs", "--trees", "4", "--data"])
-        .arg(d.join("leg_tracker/training"))
-        .arg("--out")
-        .arg(&model)
-        .arg("--features-out")
-        .arg(&csv)
-        .output()
-        .unwrap();
-    assert!(
-        run.status.success(),
-        "{}",
-        String::from_utf8_lossy(&run.stderr)
-    );
+    let features_out = [OsStr::new("--features-out"), csv.as_os_str()];
+    train_legs(&d, 4, &model, &features_out);
     let forest: engage::sensors::laser::forest::Forest =
         serde_json::from_str(&std::fs::read_to_string(&model).unwrap()).unwrap();
     let text = std::fs::read_to_string(&csv).unwrap();
@@ -99,19 +107,7 @@ fn train_legs_writes_a_model_that_generalises() {
     let Some(d) = data() else { return };
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("legs.json");
-    let run = Command::new(env!("CARGO_BIN_EXE_engage"))
-        .args(["-q", "train-legs", "--trees", "8", "--data"])
-        .arg(d.join("leg_tracker/training"))
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert!(
-        run.status.success(),
-        "{}",
-        String::from_utf8_lossy(&run.stderr)
-    );
-    let text = String::from_utf8_lossy(&run.stdout).to_string();
+    let text = train_legs(&d, 8, &out, &[]);
     let num = |key: &str| -> f64 {
         let at = text.find(key).unwrap_or_else(|| panic!("{key} in {text}")) + key.len();
         text[at..]
