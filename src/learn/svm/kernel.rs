@@ -29,12 +29,21 @@ pub struct Rows {
     tail_by_feature: Option<Vec<f32>>,
 }
 
-/// Rows' tail features, feature-major: the buffer, its row count and the first row wanted.
+/// Feature-major columns of rows (the narrow copy, or the tail copy of wider rows): the
+/// buffer, its row count and the first row wanted.
 #[derive(Clone, Copy)]
-struct Tail<'a> {
+struct FeatureMajor<'a> {
     cols: &'a [f32],
     n: usize,
     start: usize,
+}
+
+/// A query row, its squared norm and the kernel to evaluate it with.
+#[derive(Clone, Copy)]
+struct Query<'a> {
+    k: KernelFn,
+    q: &'a [f32],
+    qn: f32,
 }
 
 impl Rows {
@@ -119,16 +128,17 @@ impl Rows {
         let end = start + out.len();
         let n = self.norms.len();
         let norms = &self.norms[start..end];
-        if let Some(t) = &self.by_feature {
-            narrow_column(k, q, qn, t, n, start, norms, out);
+        if let Some(cols) = self.by_feature.as_deref() {
+            let rows = FeatureMajor { cols, n, start };
+            narrow_column(Query { k, q, qn }, rows, norms, out);
             return;
         }
         let tail = self
             .tail_by_feature
             .as_deref()
-            .map(|cols| Tail { cols, n, start });
+            .map(|cols| FeatureMajor { cols, n, start });
         let rows = &self.x[start * self.d..end * self.d];
-        kernel_row_with(k, q, qn, rows, norms, self.d, tail, out);
+        kernel_row_with(Query { k, q, qn }, rows, norms, self.d, tail, out);
     }
 
     pub fn eval(&self, k: KernelFn, i: usize, j: usize) -> f32 {
@@ -156,30 +166,28 @@ pub fn kernel_row(
     d: usize,
     out: &mut [f32],
 ) {
-    kernel_row_with(k, q, qn, rows, norms, d, None, out);
+    kernel_row_with(Query { k, q, qn }, rows, norms, d, None, out);
 }
 
 /// [`kernel_row`], with the rows' tail features also feature-major when `tail` is given.
-#[allow(clippy::too_many_arguments)]
 fn kernel_row_with(
-    k: KernelFn,
-    q: &[f32],
-    qn: f32,
+    query: Query,
     rows: &[f32],
     norms: &[f32],
     d: usize,
-    tail: Option<Tail>,
+    tail: Option<FeatureMajor>,
     out: &mut [f32],
 ) {
     #[cfg(target_arch = "x86_64")]
     {
         if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
             // SAFETY: the CPU supports the features the function is compiled for.
-            unsafe { avx2::kernel_row(k, q, qn, rows, norms, d, tail, out) };
+            unsafe { avx2::kernel_row(query, rows, norms, d, tail, out) };
             return;
         }
     }
     let _ = tail;
+    let Query { k, q, qn } = query;
     generic_dots(q, rows, d, out);
     finish(k, qn, norms, out);
 }
@@ -187,26 +195,16 @@ fn kernel_row_with(
 /// [`kernel_row`] over feature-major rows `start..start + out.len()` of `n`, for narrow
 /// rows: the same sums in the same order (from 0, feature by feature, multiply then add),
 /// so the same bits, vectorised across rows instead of features.
-#[allow(clippy::too_many_arguments)]
-fn narrow_column(
-    k: KernelFn,
-    q: &[f32],
-    qn: f32,
-    by_feature: &[f32],
-    n: usize,
-    start: usize,
-    norms: &[f32],
-    out: &mut [f32],
-) {
+fn narrow_column(query: Query, rows: FeatureMajor, norms: &[f32], out: &mut [f32]) {
     #[cfg(target_arch = "x86_64")]
     {
         if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
             // SAFETY: the CPU supports the features the function is compiled for.
-            unsafe { avx2::narrow_column(k, q, qn, by_feature, n, start, norms, out) };
+            unsafe { avx2::narrow_column(query, rows, norms, out) };
             return;
         }
     }
-    narrow_tiles(k, q, qn, by_feature, n, start, norms, out);
+    narrow_tiles(query, rows, norms, out);
 }
 
 /// A tile of rows small enough that its sums stay in L1 while every feature is added in.
@@ -215,24 +213,15 @@ const TILE: usize = 512;
 /// The dot products of [`narrow_column`], each tile turned into kernel values while it is
 /// still in L1.
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn narrow_tiles(
-    k: KernelFn,
-    q: &[f32],
-    qn: f32,
-    by_feature: &[f32],
-    n: usize,
-    start: usize,
-    norms: &[f32],
-    out: &mut [f32],
-) {
+fn narrow_tiles(query: Query, rows: FeatureMajor, norms: &[f32], out: &mut [f32]) {
+    let (Query { k, q, qn }, FeatureMajor { cols, n, start }) = (query, rows);
     for (c, tile) in out.chunks_mut(TILE).enumerate() {
         let s = start + c * TILE;
         if q.is_empty() {
             tile.fill(0.0);
         }
         for (f, &qf) in q.iter().enumerate() {
-            let col = &by_feature[f * n + s..f * n + s + tile.len()];
+            let col = &cols[f * n + s..f * n + s + tile.len()];
             if f == 0 {
                 // `0.0 +`: the sum starts from +0.0, as before, so a product of -0.0 gives +0.0.
                 for (a, &b) in tile.iter_mut().zip(col) {

@@ -1,6 +1,6 @@
 //! The AVX2/FMA versions of the kernel loops, used when the CPU has them.
 
-use super::{KernelFn, Tail};
+use super::{FeatureMajor, Query};
 use std::arch::x86_64::*;
 
 #[target_feature(enable = "avx2,fma")]
@@ -44,32 +44,20 @@ unsafe fn hsum8(a: &[__m256; 8]) -> __m256 {
 }
 
 #[target_feature(enable = "avx2,fma")]
-#[allow(clippy::too_many_arguments)]
-pub unsafe fn narrow_column(
-    k: KernelFn,
-    q: &[f32],
-    qn: f32,
-    by_feature: &[f32],
-    n: usize,
-    start: usize,
-    norms: &[f32],
-    out: &mut [f32],
-) {
-    super::narrow_tiles(k, q, qn, by_feature, n, start, norms, out);
+pub unsafe fn narrow_column(query: Query, rows: FeatureMajor, norms: &[f32], out: &mut [f32]) {
+    super::narrow_tiles(query, rows, norms, out);
 }
 
 #[target_feature(enable = "avx2,fma")]
-#[allow(clippy::too_many_arguments)]
 pub unsafe fn kernel_row(
-    k: KernelFn,
-    q: &[f32],
-    qn: f32,
+    query: Query,
     rows: &[f32],
     norms: &[f32],
     d: usize,
-    tail_cols: Option<Tail>,
+    tail_cols: Option<FeatureMajor>,
     out: &mut [f32],
 ) {
+    let Query { k, q, qn } = query;
     let n = out.len();
     let chunks = d / 8;
     let tail = chunks * 8;
