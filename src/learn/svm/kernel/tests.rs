@@ -53,6 +53,30 @@ fn wide_columns_sum_in_the_lane_order() {
     }
 }
 
+/// Column `i` of `rows` from `start`, as [`Rows::column`] gives it (through whichever copy
+/// the rows keep), against [`kernel_row`] on the row-major rows: bit for bit, and not all 0.
+fn assert_column_is_row_major(rows: &Rows, k: KernelFn, i: usize, start: usize) {
+    let (n, d) = (rows.len(), rows.d);
+    let mut column = vec![0f32; n - start];
+    rows.column(k, i, start, &mut column);
+    let mut row_major = vec![0f32; n - start];
+    kernel_row(
+        k,
+        rows.row(i),
+        rows.norms[i],
+        &rows.x[start * d..],
+        &rows.norms[start..],
+        d,
+        &mut row_major,
+    );
+    let same = column
+        .iter()
+        .zip(&row_major)
+        .all(|(a, b)| a.to_bits() == b.to_bits());
+    assert!(same, "d {d}, row {i}, start {start}");
+    assert!(column.iter().any(|&v| v != 0.0));
+}
+
 #[test]
 fn tails_read_feature_major_have_the_bits_of_row_major_ones() {
     // Widths that leave 1 to 7 features past the last group of eight: columns through
@@ -72,24 +96,7 @@ fn tails_read_feature_major_have_the_bits_of_row_major_ones() {
         rows.swap(100, 5);
         for k in [KernelFn::Rbf { gamma: 0.05 }, KernelFn::Linear] {
             for (i, start) in [(0, 0), (190, 3), (5, 117), (7, 200)] {
-                let mut with_tail = vec![0f32; n - start];
-                rows.column(k, i, start, &mut with_tail);
-                let mut row_major = vec![0f32; n - start];
-                kernel_row(
-                    k,
-                    rows.row(i),
-                    rows.norms[i],
-                    &rows.x[start * d..],
-                    &rows.norms[start..],
-                    d,
-                    &mut row_major,
-                );
-                let same = with_tail
-                    .iter()
-                    .zip(&row_major)
-                    .all(|(a, b)| a.to_bits() == b.to_bits());
-                assert!(same, "d {d}, row {i}, start {start}");
-                assert!(with_tail.iter().any(|&v| v != 0.0));
+                assert_column_is_row_major(&rows, k, i, start);
             }
         }
     }
@@ -112,24 +119,7 @@ fn narrow_columns_have_the_bits_of_row_major_ones() {
         rows.swap(700, 5);
         for k in [KernelFn::Rbf { gamma: 0.7 }, KernelFn::Linear] {
             for (i, start) in [(0, 0), (1200, 3), (5, 517)] {
-                let mut narrow = vec![0f32; n - start];
-                rows.column(k, i, start, &mut narrow);
-                let mut wide = vec![0f32; n - start];
-                kernel_row(
-                    k,
-                    rows.row(i),
-                    rows.norms[i],
-                    &rows.x[start * d..],
-                    &rows.norms[start..],
-                    d,
-                    &mut wide,
-                );
-                let same = narrow
-                    .iter()
-                    .zip(&wide)
-                    .all(|(a, b)| a.to_bits() == b.to_bits());
-                assert!(same, "d {d}, row {i}, start {start}");
-                assert!(narrow.iter().any(|&v| v != 0.0));
+                assert_column_is_row_major(&rows, k, i, start);
             }
         }
     }
