@@ -286,6 +286,8 @@ pub fn exp_neg(x: f32) -> f32 {
     e * f32::from_bits(bits)
 }
 
+pub mod block;
+
 #[cfg(target_arch = "x86_64")]
 mod avx2;
 

@@ -4,7 +4,7 @@
 //! with `Q_ij = y_i y_j K(x_i, x_j)`.
 
 use super::cache::Cache;
-use super::kernel::{KernelFn, Rows};
+use super::kernel::{block, KernelFn, Rows};
 
 const TAU: f64 = 1e-12;
 /// Rows per tile of the gradient rebuild: this many bytes of them, within a core's L2.
@@ -132,30 +132,11 @@ fn add_two_columns(g: &mut [f64], qi: &[f32], qj: &[f32], dai: f64, daj: f64) {
     }
 }
 
-/// One alpha's terms of the gradient rebuild over a tile: `q` (kernel values) times the
-/// labels, `alpha q` into `g`, and `C q` into `g_bar` when the alpha is at its upper bound
-/// `C`.
+/// `acc[t] += c k[t]`, one alpha's terms of the gradient rebuild over a tile.
 #[inline(always)]
-fn add_tile(
-    q: &mut [f32],
-    yj: i8,
-    y: &[i8],
-    alpha: f64,
-    upper: Option<f64>,
-    g: &mut [f64],
-    g_bar: &mut [f64],
-) {
-    let yj = yj as f32;
-    for (v, &yt) in q.iter_mut().zip(y) {
-        *v *= yj * yt as f32;
-    }
-    for (g, &v) in g.iter_mut().zip(q.iter()) {
-        *g += alpha * v as f64;
-    }
-    if let Some(c) = upper {
-        for (gb, &v) in g_bar.iter_mut().zip(q.iter()) {
-            *gb += c * v as f64;
-        }
+fn add_scaled(acc: &mut [f64], k: &[f32], c: f64) {
+    for (a, &v) in acc.iter_mut().zip(k) {
+        *a += c * v as f64;
     }
 }
 
@@ -197,24 +178,64 @@ impl Solver {
     }
 
     /// Adds `Q alpha` to a gradient still at `-e`, and `C_j Q_j` of each alpha at its upper
-    /// bound to a `g_bar` still at 0. One tile of rows at a time against every nonzero alpha's row: the tile stays in
-    /// the core's cache while those rows stream past, where a whole column per alpha would
-    /// stream every row once per alpha. Each row's terms add up in alpha order either way,
-    /// so the bits are those of a column-by-column rebuild.
+    /// bound to a `g_bar` still at 0. One tile of rows at a time against every nonzero
+    /// alpha's row, [`block::GROUP`] of those rows at once ([`block::group_values`]): the
+    /// tile stays in the core's cache while the rows stream past, and each of its loads
+    /// serves a group. Each row's terms add up in alpha order, `y_t` factored out (a sign,
+    /// so exact): for rows narrower than [`super::kernel::NARROW`] the bits are those of a
+    /// column-by-column rebuild; wider rows' kernel values round differently from their
+    /// columns' in the last bits.
     fn rebuild_gradient(&mut self) {
-        let l = self.l;
+        let (l, d) = (self.l, self.rows.d);
         let moved: Vec<usize> = (0..l).filter(|&j| self.alpha[j] > 0.0).collect();
-        let tile = (REBUILD_TILE_BYTES / (4 * self.rows.d.max(1))).max(64);
-        let mut buf = vec![0f32; tile.min(l)];
-        for t0 in (0..l).step_by(tile) {
-            let t1 = (t0 + tile).min(l);
-            let q = &mut buf[..t1 - t0];
-            for &j in &moved {
-                self.rows.column(self.k, j, t0, q);
-                let upper = (self.status[j] == UPPER).then_some(self.c[j]);
-                let (g, g_bar) = (&mut self.g[t0..t1], &mut self.g_bar[t0..t1]);
-                let (yj, alpha, y) = (self.y[j], self.alpha[j], &self.y[t0..t1]);
-                in_avx2(|| add_tile(q, yj, y, alpha, upper, g, g_bar));
+        if moved.is_empty() {
+            return;
+        }
+        // alpha_j y_j, and C_j y_j for an alpha at its upper bound (else 0)
+        let coef: Vec<(f64, f64)> = moved
+            .iter()
+            .map(|&j| {
+                let y = self.y[j] as f64;
+                let upper = if self.status[j] == UPPER {
+                    self.c[j]
+                } else {
+                    0.0
+                };
+                (self.alpha[j] * y, upper * y)
+            })
+            .collect();
+        let mut tile = block::Tile::new((REBUILD_TILE_BYTES / (4 * d.max(1))).min(l), d);
+        let m = tile.capacity();
+        let mut group = block::Group::new(d);
+        let mut values = vec![0f32; block::GROUP * m];
+        let (mut acc_g, mut acc_bar) = (vec![0f64; m], vec![0f64; m]);
+        for t0 in (0..l).step_by(m) {
+            let len = m.min(l - t0);
+            tile.load(&self.rows, t0, len);
+            // g_t = -1 + y_t sum_j (alpha_j y_j) K_tj, summed as y_t (-y_t + ...)
+            for (a, &y) in acc_g.iter_mut().zip(&self.y[t0..t0 + len]) {
+                *a = -(y as f64);
+            }
+            acc_bar[..len].fill(0.0);
+            for (ids, cs) in moved.chunks(block::GROUP).zip(coef.chunks(block::GROUP)) {
+                group.set(&self.rows, ids);
+                block::group_values(self.k, &tile, &group, &mut values);
+                let (acc_g, acc_bar) = (&mut acc_g[..len], &mut acc_bar[..len]);
+                in_avx2(|| {
+                    for (s, &(a, b)) in cs.iter().enumerate() {
+                        let kv = &values[s * m..s * m + len];
+                        add_scaled(acc_g, kv, a);
+                        if b != 0.0 {
+                            add_scaled(acc_bar, kv, b);
+                        }
+                    }
+                });
+            }
+            for t in 0..len {
+                let y = self.y[t0 + t] as f64;
+                // `+ 0.0`: a zero comes out +0.0, as from sums started at -1 and 0
+                self.g[t0 + t] = y * acc_g[t] + 0.0;
+                self.g_bar[t0 + t] = y * acc_bar[t] + 0.0;
             }
         }
     }
@@ -483,9 +504,10 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_tiled_rebuild_has_the_bits_of_a_column_by_column_one() {
-        // 700 rows (several tiles at d = 37, one at d = 3), alphas free, at a bound and 0.
-        for d in [3, 37] {
+    fn the_tiled_rebuild_is_a_column_by_column_one() {
+        // 700 rows (several tiles at d = 37, one at d = 3), alphas free, at a bound and 0;
+        // narrow rows to the bit, wide ones to the rounding of their kernel values.
+        for d in [3, 7, 12, 37] {
             let l = 700;
             let x: Vec<f32> = (0..l * d)
                 .map(|i| ((i * 7919 % 1013) as f32 - 506.0) / 300.0)
@@ -527,8 +549,20 @@ mod tests {
                 }
             }
             let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
-            assert_eq!(bits(&s.g), bits(&r.g), "d {d}");
-            assert_eq!(bits(&s.g_bar), bits(&r.g_bar), "d {d}");
+            if d < crate::learn::svm::kernel::NARROW {
+                assert_eq!(bits(&s.g), bits(&r.g), "d {d}");
+                assert_eq!(bits(&s.g_bar), bits(&r.g_bar), "d {d}");
+            } else {
+                let worst = |a: &[f64], b: &[f64]| {
+                    a.iter()
+                        .zip(b)
+                        .map(|(x, y)| (x - y).abs())
+                        .fold(0.0, f64::max)
+                };
+                // about 400 terms of at most 1, each kernel value within a few f32 ulps
+                assert!(worst(&s.g, &r.g) < 2e-5, "d {d}: {}", worst(&s.g, &r.g));
+                assert!(worst(&s.g_bar, &r.g_bar) < 2e-5, "d {d}");
+            }
             assert!(s.g_bar.iter().any(|&v| v != 0.0));
             assert!(s.g.iter().any(|&v| v > 0.0) && s.g.iter().any(|&v| v < -1.0));
         }
