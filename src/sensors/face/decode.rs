@@ -122,12 +122,11 @@ pub fn decode_jpeg_gray(bytes: &[u8]) -> Result<GrayImage, DecodeError> {
             return Ok(None);
         }
         let mut s = d.to_colorspace(mozjpeg::ColorSpace::JCS_YCbCr)?;
-        let tables = YccTables::new();
         let mut row = vec![0u8; w * 3];
         let mut gray = vec![0u8; w * h];
         for out in gray.chunks_exact_mut(w.max(1)) {
             s.read_scanlines_into(&mut row[..])?;
-            tables.row_to_gray(&row, out);
+            ycc_row_to_gray(&row, out);
         }
         s.finish()?;
         Ok(Some(GrayImage::new(w, h, gray).ok_or_else(short)?))
@@ -177,13 +176,6 @@ impl YccTables {
         t
     }
 
-    /// One row of interleaved YCbCr to gray.
-    fn row_to_gray(&self, ycc: &[u8], out: &mut [u8]) {
-        for (o, p) in out.iter_mut().zip(ycc.chunks_exact(3)) {
-            *o = self.gray(p[0], p[1], p[2]);
-        }
-    }
-
     /// [`ycc_to_gray`] with these tables.
     #[inline(always)]
     fn gray(&self, y: u8, cb: u8, cr: u8) -> u8 {
@@ -194,6 +186,44 @@ impl YccTables {
         let g = lim(y + ((self.cb_g[cb] + self.cr_g[cr]) >> 16));
         let b = lim(y + self.cb_b[cb]);
         super::pyramid::luma(r, g, b)
+    }
+}
+
+/// libjpeg's YCbCr-to-RGB multipliers (`FIX(x)` of [`YccTables`]): the tables' entries
+/// are these times `x - 128`, rounded as there.
+const FIX_1_402: i32 = 91_881;
+const FIX_1_772: i32 = 116_130;
+const FIX_0_714: i32 = 46_802;
+const FIX_0_344: i32 = 22_554;
+
+/// One row of interleaved YCbCr to gray: [`ycc_to_gray`] pixel by pixel, with the tables'
+/// entries computed instead of looked up, so that the loop vectorises (the same integers:
+/// a test compares every pixel value with the tables).
+fn ycc_row_to_gray(ycc: &[u8], out: &mut [u8]) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(ycc: &[u8], out: &mut [u8]) {
+            ycc_row_plain(ycc, out)
+        }
+        if std::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports the features `avx2` is compiled for.
+            return unsafe { avx2(ycc, out) };
+        }
+    }
+    ycc_row_plain(ycc, out)
+}
+
+#[inline(always)]
+fn ycc_row_plain(ycc: &[u8], out: &mut [u8]) {
+    const HALF: i32 = 1 << 15;
+    for (o, p) in out.iter_mut().zip(ycc.chunks_exact(3)) {
+        let (y, cb, cr) = (p[0] as i32, p[1] as i32 - 128, p[2] as i32 - 128);
+        let lim = |v: i32| v.clamp(0, 255) as u32;
+        let r = lim(y + ((FIX_1_402 * cr + HALF) >> 16));
+        let g = lim(y + ((-FIX_0_344 * cb + HALF - FIX_0_714 * cr) >> 16));
+        let b = lim(y + ((FIX_1_772 * cb + HALF) >> 16));
+        *o = super::pyramid::luma(r, g, b);
     }
 }
 
@@ -218,6 +248,30 @@ fn libjpeg_panic(payload: Box<dyn std::any::Any + Send>) -> DecodeError {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn computed_ycc_rows_are_the_tables_pixels() {
+        let t = YccTables::new();
+        let fix = |x: f64| (x * 65536.0 + 0.5) as i32;
+        assert_eq!(
+            [FIX_1_402, FIX_1_772, FIX_0_714, FIX_0_344],
+            [fix(1.402), fix(1.772), fix(0.71414), fix(0.34414)]
+        );
+        // every (y, cb, cr), a row per (y, cb)
+        let mut row = vec![0u8; 256 * 3];
+        let mut out = vec![0u8; 256];
+        for y in 0..=255u8 {
+            for cb in 0..=255u8 {
+                for (cr, p) in row.chunks_exact_mut(3).enumerate() {
+                    p.copy_from_slice(&[y, cb, cr as u8]);
+                }
+                ycc_row_to_gray(&row, &mut out);
+                for cr in 0..=255u8 {
+                    assert_eq!(out[cr as usize], t.gray(y, cb, cr), "{y} {cb} {cr}");
+                }
+            }
+        }
+    }
 
     fn test_jpeg() -> Vec<u8> {
         let face = image::load_from_memory(include_bytes!("testdata/astronaut_face_96.png"))
