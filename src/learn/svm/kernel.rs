@@ -267,17 +267,22 @@ fn finish(k: KernelFn, qn: f32, norms: &[f32], out: &mut [f32]) {
 }
 
 /// exp(x) for x <= 0 (Cephes expf polynomial, relative error ~1e-7), branch-free so loops
-/// over it vectorise; below -87 it returns ~1e-38 rather than 0.
+/// over it vectorise; below -87 it returns ~1e-38 rather than 0. The reduction and the
+/// polynomial are fused multiply-adds (one rounding each; one instruction each where the
+/// loop is compiled for FMA).
 #[inline(always)]
 pub fn exp_neg(x: f32) -> f32 {
     let x = x.clamp(-87.0, 0.0);
-    let n = (x * std::f32::consts::LOG2_E + 0.5).floor();
-    let r = x - n * 0.693_359_4 - n * -2.121_944_4e-4;
-    let p = ((((1.987_569_1e-4 * r + 1.398_2e-3) * r + 8.333_452e-3) * r + 4.166_579_6e-2) * r
-        + 0.166_666_65)
-        * r
-        + 0.5;
-    let e = p * r * r + r + 1.0;
+    let n = x.mul_add(std::f32::consts::LOG2_E, 0.5).floor();
+    let r = n.mul_add(-0.693_359_4, x);
+    let r = n.mul_add(2.121_944_4e-4, r);
+    let p = 1.987_569_1e-4f32
+        .mul_add(r, 1.398_2e-3)
+        .mul_add(r, 8.333_452e-3)
+        .mul_add(r, 4.166_579_6e-2)
+        .mul_add(r, 0.166_666_65)
+        .mul_add(r, 0.5);
+    let e = p.mul_add(r * r, r) + 1.0;
     // 2^n from the low mantissa bits of (n + 127 + 1.5 * 2^23).
     let bits = ((n + 127.0 + 12_582_912.0)
         .to_bits()
