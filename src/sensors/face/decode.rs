@@ -159,7 +159,6 @@ impl YccTables {
     fn new() -> Self {
         const SCALEBITS: u32 = 16;
         const ONE_HALF: i64 = 1 << (SCALEBITS - 1);
-        let fix = |x: f64| (x * (1i64 << SCALEBITS) as f64 + 0.5) as i64;
         let mut t = Self {
             cr_r: [0; 256],
             cb_b: [0; 256],
@@ -168,10 +167,10 @@ impl YccTables {
         };
         for i in 0..256usize {
             let x = i as i64 - 128;
-            t.cr_r[i] = ((fix(1.40200) * x + ONE_HALF) >> SCALEBITS) as i32;
-            t.cb_b[i] = ((fix(1.77200) * x + ONE_HALF) >> SCALEBITS) as i32;
-            t.cr_g[i] = (-fix(0.71414) * x) as i32;
-            t.cb_g[i] = (-fix(0.34414) * x + ONE_HALF) as i32;
+            t.cr_r[i] = ((FIX_1_402 as i64 * x + ONE_HALF) >> SCALEBITS) as i32;
+            t.cb_b[i] = ((FIX_1_772 as i64 * x + ONE_HALF) >> SCALEBITS) as i32;
+            t.cr_g[i] = (-(FIX_0_714 as i64) * x) as i32;
+            t.cb_g[i] = (-(FIX_0_344 as i64) * x + ONE_HALF) as i32;
         }
         t
     }
@@ -189,8 +188,8 @@ impl YccTables {
     }
 }
 
-/// libjpeg's YCbCr-to-RGB multipliers (`FIX(x)` of [`YccTables`]): the tables' entries
-/// are these times `x - 128`, rounded as there.
+/// libjpeg's YCbCr-to-RGB multipliers, `FIX(x) = x * 65536 + 0.5` truncated (`jdcolor.c`)
+/// for x = 1.402, 1.772, 0.71414 and 0.34414: the tables' entries are these times `x - 128`.
 const FIX_1_402: i32 = 91_881;
 const FIX_1_772: i32 = 116_130;
 const FIX_0_714: i32 = 46_802;

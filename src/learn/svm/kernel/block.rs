@@ -82,7 +82,6 @@ impl Tile {
 pub struct Group {
     q: Vec<f32>,
     norms: [f32; GROUP],
-    n: usize,
     d: usize,
 }
 
@@ -91,7 +90,6 @@ impl Group {
         Self {
             q: vec![0.0; GROUP * d],
             norms: [0.0; GROUP],
-            n: 0,
             d,
         }
     }
@@ -107,16 +105,6 @@ impl Group {
         // A short group's missing queries are zero rows: computed, then not read.
         self.q[idx.len() * d..].fill(0.0);
         self.norms[idx.len()..].fill(0.0);
-        self.n = idx.len();
-    }
-
-    /// Queries held.
-    pub fn len(&self) -> usize {
-        self.n
-    }
-
-    pub fn is_empty(&self) -> bool {
-        self.n == 0
     }
 }
 
