@@ -5,7 +5,8 @@
 //! differs. `RANKING` is a comma list of features, best first (`engage mrmr --json`).
 //! `MAX_TRAIN=0` fits the whole training fold; `COLD=0` fits warm only (the curve as
 //! `engage reproduce` runs it), with no comparison. `CACHE_MB` (default 1000) per binary
-//! problem.
+//! problem. `MERGE=0` solves identical rows one by one (`SvmParams::merge_identical`).
+//! `WARM_MIN_K=4` fits the points below k = 4 from zero (`curve_warm_min_k`; default 2).
 
 use std::path::Path;
 use std::time::Instant;
@@ -45,9 +46,11 @@ fn main() {
     let cold_too = env("COLD", 1) != 0;
     let p = SvmParams {
         cache_mb: env("CACHE_MB", 1000) as f64,
+        merge_identical: env("MERGE", 1) != 0,
         ..SvmParams::default()
     };
     let iterations = |m: &svm::SvmModel| m.pairs.iter().map(|q| q.iterations).sum::<u64>();
+    let warm_min_k = env("WARM_MIN_K", 2);
     let mut start: Option<svm::WarmStart> = None;
     let (mut cold_total, mut warm_total) = (0.0, 0.0);
     println!("k\tcold_s\tcold_iter\tcold_acc\twarm_s\twarm_iter\twarm_acc\tdiffer\ttest");
@@ -67,10 +70,10 @@ fn main() {
             let m = svm::train(&xtr, k, &ytr, d.n_classes(), &d.classes, &p).expect("fit");
             (m, t.elapsed().as_secs_f64())
         });
+        let from = start.as_ref().filter(|_| k >= warm_min_k);
         let t = Instant::now();
         let (warm, solution) =
-            svm::train_from(&xtr, k, &ytr, d.n_classes(), &d.classes, &p, start.as_ref())
-                .expect("fit");
+            svm::train_from(&xtr, k, &ytr, d.n_classes(), &d.classes, &p, from).expect("fit");
         let warm_s = t.elapsed().as_secs_f64();
         let pw = warm.predict(&xte, yte.len());
         let (cold_s, cold_cols) = match &cold {

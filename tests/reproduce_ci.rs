@@ -302,10 +302,11 @@ fn curve_points_are_taken_from_the_first_experiment(dir: &Path, corpus: &Path) {
     let top = points.iter().find(|p| p["k"] == 32).unwrap();
     assert_eq!(top["same_as"], "svm_5class_multimodal");
     assert_eq!(pr(top), weighted("svm_5class_multimodal"));
-    // the other points are fitted, each warm from the one before
+    // the other points are fitted, from k = 4 (`curve_warm_min_k`) each warm from the one
+    // before, below it from zero
     for p in points.iter().filter(|p| p["k"] != 32) {
         assert!(p["same_as"].is_null(), "{p}");
-        let warm = p["k"] != 1;
+        let warm = p["k"].as_u64().unwrap() >= 4;
         assert!(
             p["fits"]
                 .as_array()

@@ -126,6 +126,15 @@ pub struct MrmrSection {
     /// fold (k - 1 features): the same optimum to the solver's tolerance, in fewer steps.
     /// `false` fits every point from zero. Default true.
     pub curve_warm_start: bool,
+    /// With `curve_warm_start`, the smallest k whose fits start from the point before;
+    /// smaller points fit from zero. Over the first features one more feature changes the
+    /// kernel (gamma is 1/k) and the solution so much that the previous solution is a worse
+    /// start than zero. The results do not depend on it (the same optimum to the solver's
+    /// tolerance either way). Measured on the simulated paper-scale corpus (folds 0 and 5,
+    /// 142,353 training frames): k = 2 and 3 took 38 and 24-27 s from zero against 52-58
+    /// and 37-40 s warm, k = 4 and 5 13 s and 8-10 s warm against 23-28 s from zero.
+    /// Default 4.
+    pub curve_warm_min_k: usize,
     /// Features shown of the 99-feature ranking. Default 20.
     pub top_full: usize,
 }
@@ -139,6 +148,7 @@ impl Default for MrmrSection {
             curve_folds: 10,
             curve_max_train: 0,
             curve_warm_start: true,
+            curve_warm_min_k: 4,
             top_full: 20,
         }
     }

@@ -106,12 +106,14 @@ fn svm_points(
     chained: usize,
 ) -> Result<Vec<Scored>, ReproduceError> {
     let spec = curve_spec(run);
-    let warm = run.cfg.mrmr.curve_warm_start;
+    // list i (i + 1 features) starts from list i - 1
+    let (warm, min_k) = (run.cfg.mrmr.curve_warm_start, run.cfg.mrmr.curve_warm_min_k);
+    let warms = |i: usize| warm && i > 0 && i < chained && i + 1 >= min_k;
     let taken: Vec<Option<(String, CvReport)>> = sets
         .iter()
         .enumerate()
         .map(|(i, (_, f))| {
-            let warms_next = warm && i + 1 < chained;
+            let warms_next = warms(i + 1);
             (!warms_next)
                 .then(|| done_cv(run, f, &spec))
                 .flatten()
@@ -135,7 +137,7 @@ fn svm_points(
             set: sets[i].0.clone(),
             map_three: false,
             spec: spec.clone(),
-            warm_from: (warm && i > 0 && i < chained).then(|| {
+            warm_from: warms(i).then(|| {
                 debug_assert_eq!(fitted[j - 1], i - 1);
                 j - 1
             }),
@@ -336,7 +338,7 @@ pub fn mrmr32(run: &mut Run) -> Result<(), ReproduceError> {
     body.push_str(&run.out.figure("mrmr_recall", "Recall evolution with the decreasing number of multimodal features, against the telemeter condition", chart("recall", series(&|p| p.1, tel.1, "recall")).to_svg()?));
     body.push_str(&format!("\nThe paper: {}. Each curve point here is an SVM under {}-fold stratified cross-validation{}.\n", paper::MRMR_CURVE_CLAIM, run.cfg.mrmr.curve_folds, if run.cfg.mrmr.curve_max_train > 0 { format!(" with at most {} training frames per fold", run.cfg.mrmr.curve_max_train) } else { String::new() }));
     if run.cfg.mrmr.curve_warm_start {
-        body.push_str("Each fold's fit of a point starts from the previous point's solution on that fold (`curve_warm_start`): the same optimum to the solver's tolerance in fewer SMO iterations, so a fold's predictions may differ from a fit from zero in a frame or two near the boundary.\n");
+        body.push_str(&format!("Each fold's fit of a point from k = {} on starts from the previous point's solution on that fold (`curve_warm_start`, `curve_warm_min_k`): the same optimum to the solver's tolerance in fewer SMO iterations, so a fold's predictions may differ from a fit from zero in a frame or two near the boundary.\n", run.cfg.mrmr.curve_warm_min_k.max(2)));
     }
     if !taken.is_empty() {
         body.push_str(&format!("The first experiment cross-validated the same features on the same folds for {}: those points are its results, not fitted again (`same_as` in the JSON).\n", taken.join(" and ")));

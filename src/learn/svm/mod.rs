@@ -4,6 +4,7 @@
 
 pub mod cache;
 pub mod kernel;
+mod merge;
 mod select;
 pub mod smo;
 
@@ -95,6 +96,10 @@ pub struct SvmParams {
     pub scale: ScaleKind,
     /// Iteration cap per binary problem; default none (libsvm's max(10^7, 100 l)).
     pub max_iter: Option<u64>,
+    /// Each pair's identical rows (the same features and label) solved as one point whose
+    /// C is their sum: the same optimum and decision function, far fewer SMO steps where
+    /// features repeat (a curve point on one or two features); default true.
+    pub merge_identical: bool,
 }
 
 impl Default for SvmParams {
@@ -110,6 +115,7 @@ impl Default for SvmParams {
             class_weights: BTreeMap::new(),
             scale: ScaleKind::Standard,
             max_iter: None,
+            merge_identical: true,
         }
     }
 }
@@ -293,17 +299,34 @@ pub fn train_from(
                 .iter()
                 .map(|&s| p.c * if s == 1 { weight[a] } else { weight[b] })
                 .collect();
-            let sol = smo::solve(
-                Rows::new(rows, d),
-                &yy,
-                &cc,
-                k,
-                p.tol,
-                p.shrinking,
-                cache_bytes,
-                p.max_iter,
-                start.map(|w| w.pairs[t].as_slice()),
-            );
+            let start = start.map(|w| w.pairs[t].as_slice());
+            let solve = |rows: Vec<f32>, yy: &[i8], cc: &[f64], start: Option<&[f64]>| {
+                let max_iter = p.max_iter;
+                smo::solve(
+                    Rows::new(rows, d),
+                    yy,
+                    cc,
+                    k,
+                    p.tol,
+                    p.shrinking,
+                    cache_bytes,
+                    max_iter,
+                    start,
+                )
+            };
+            let merged = p
+                .merge_identical
+                .then(|| merge::Merged::of(&rows, d, &yy, &cc));
+            let sol = match merged.flatten() {
+                None => solve(rows, &yy, &cc, start),
+                Some(mut m) => {
+                    let start = start.map(|a| m.gather(a, &cc));
+                    let rows = std::mem::take(&mut m.rows);
+                    let mut sol = solve(rows, &m.y, &m.c, start.as_deref());
+                    sol.alpha = m.scatter(&sol.alpha, &cc);
+                    sol
+                }
+            };
             (a, b, idx, sol, yy)
         })
         .collect();

@@ -260,3 +260,41 @@ fn warm_start_from_fewer_features_reaches_the_same_solution() {
     let e = train_from(&x_small, 2, &y_small, 3, &names(3), &p, Some(&w2)).unwrap_err();
     assert!(e.to_string().contains("same rows"), "{e}");
 }
+
+#[test]
+fn identical_rows_merged_or_not_give_one_decision_function() {
+    // Three classes on a 5 x 4 grid of values, each cell repeated 10 to 40 times with
+    // mixed labels: every pair has many identical rows, some with both labels.
+    let (mut x, mut y) = (Vec::new(), Vec::new());
+    for cell in 0..20usize {
+        let (a, b) = ((cell % 5) as f64 - 2.0, (cell / 5) as f64 - 1.5);
+        for r in 0..10 + (cell * 7) % 31 {
+            x.extend([a, b]);
+            y.push(match (cell + r % 3 + r % 5 / 4) % 5 {
+                0 | 1 => 0,
+                2 | 3 => 1,
+                _ => 2,
+            });
+        }
+    }
+    let fit = |merge_identical: bool| {
+        let p = SvmParams {
+            tol: 1e-6,
+            merge_identical,
+            ..Default::default()
+        };
+        train(&x, 2, &y, 3, &names(3), &p).unwrap()
+    };
+    let (rows, merged) = (fit(false), fit(true));
+    let grid: Vec<[f64; 2]> = (0..81)
+        .map(|i| [(i % 9) as f64 * 0.6 - 2.4, (i / 9) as f64 * 0.5 - 2.0])
+        .collect();
+    for q in &grid {
+        let (a, b) = (rows.decision_values(q), merged.decision_values(q));
+        for (u, v) in a.iter().zip(&b) {
+            assert!((u - v).abs() < 1e-3, "at {q:?}: {a:?} against {b:?}");
+        }
+    }
+    // at most one support vector per group away from a bound, as SMO on the rows leaves them
+    assert!(merged.n_support() <= rows.n_support() + 20);
+}
