@@ -301,7 +301,6 @@ pub fn train_from(
                 .collect();
             let start = start.map(|w| w.pairs[t].as_slice());
             let solve = |rows: Vec<f32>, yy: &[i8], cc: &[f64], start: Option<&[f64]>| {
-                let max_iter = p.max_iter;
                 smo::solve(
                     Rows::new(rows, d),
                     yy,
@@ -310,7 +309,7 @@ pub fn train_from(
                     p.tol,
                     p.shrinking,
                     cache_bytes,
-                    max_iter,
+                    p.max_iter,
                     start,
                 )
             };
