@@ -47,16 +47,17 @@ fn main() -> ExitCode {
         }
     };
     cli::init_logging(args.global.verbose, args.global.quiet);
-    let ctx = cli::Context::new(&args.global);
     // a damaged recording read in part makes the command's result one with warnings
-    let outcome = cli::dispatch(&ctx, args.command).map(|o| {
-        let lost = engage::recording::losses_seen();
-        match o {
-            _ if lost == 0 => o,
-            cli::Outcome::Ok => cli::Outcome::Warnings(lost),
-            cli::Outcome::Warnings(n) => cli::Outcome::Warnings(n + lost),
-        }
-    });
+    let outcome = cli::Context::new(&args.global)
+        .and_then(|ctx| cli::dispatch(&ctx, args.command))
+        .map(|o| {
+            let lost = engage::recording::losses_seen();
+            match o {
+                _ if lost == 0 => o,
+                cli::Outcome::Ok => cli::Outcome::Warnings(lost),
+                cli::Outcome::Warnings(n) => cli::Outcome::Warnings(n + lost),
+            }
+        });
     match outcome {
         Ok(cli::Outcome::Ok) => ExitCode::from(cli::EXIT_OK),
         Ok(cli::Outcome::Warnings(n)) => {

@@ -90,12 +90,10 @@ fn train_legs_writes_every_labelled_cluster_with_its_score() {
             .count()
     };
     assert_eq!((held("1"), held("0")), (339, 13_462));
+    let n = forest.features.len();
     for (r, s) in rows.iter().zip(&samples).step_by(997) {
-        let x: Vec<f64> = r[3..3 + s.x.len()]
-            .iter()
-            .map(|v| v.parse().unwrap())
-            .collect();
-        assert_eq!(x, s.x, "features written to the last digit");
+        let x: Vec<f64> = r[3..3 + n].iter().map(|v| v.parse().unwrap()).collect();
+        assert_eq!(x, s.x[..n], "features written to the last digit");
         let p: f64 = r.last().unwrap().parse().unwrap();
         assert_eq!(p, forest.predict(&s.x));
     }
@@ -142,7 +140,7 @@ fn legs_seen_beyond_the_labelled_5_m_are_found_only_by_a_detector_trained_on_cop
         neg_per_pos: 1,
         ..ForestParams::default()
     };
-    let (shipped_like, plain) = train(&samples, ref_inc, &held, &fp, false);
+    let (shipped_like, plain) = train(&samples, ref_inc, &held, &fp, (false, false));
     assert_eq!(
         shipped_like.trees,
         leg_forest().trees,
@@ -150,9 +148,58 @@ fn legs_seen_beyond_the_labelled_5_m_are_found_only_by_a_detector_trained_on_cop
     );
     assert!(plain.far_recall < 0.05, "{plain:?}");
     assert!((plain.precision - 0.1224).abs() < 1e-4 && (plain.recall - 0.8820).abs() < 1e-4);
-    let (_, copies) = train(&samples, ref_inc, &held, &fp, true);
+    let (_, copies) = train(&samples, ref_inc, &held, &fp, (true, false));
     assert!(copies.far_recall > 0.6, "{copies:?}");
     assert!(copies.recall > 0.85, "{copies:?}");
+}
+
+#[test]
+fn a_detector_with_context_features_is_more_precise_and_runs_with_leg_model() {
+    // `train-legs --context` reads what stands around each cluster too; measured at seeds 7,
+    // 1, 2, 3: held-out precision 0.223, 0.203, 0.215, 0.241 at recall 0.920, 0.885, 0.909,
+    // 0.894 (shape alone: 0.122, 0.119, 0.121, 0.123 at 0.882, 0.850, 0.876, 0.856), and on
+    // the benchmark with `--leg-model` MOTA 0.831, 0.841, 0.836, 0.840 (shape alone 0.808,
+    // 0.784, 0.748, 0.765), recall 0.992-0.995.
+    let Some(d) = data() else { return };
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("legs.json");
+    let text = train_legs(&d, 30, &out, &[OsStr::new("--context")]);
+    let num = |key: &str| -> f64 {
+        let at = text.find(key).unwrap_or_else(|| panic!("{key} in {text}")) + key.len();
+        text[at..]
+            .trim_start()
+            .split([',', ' ', ';'])
+            .next()
+            .unwrap()
+            .parse()
+            .unwrap()
+    };
+    assert!((num("precision") - 0.2230).abs() < 1e-4, "{text}");
+    assert!((num("recall") - 0.9204).abs() < 1e-4, "{text}");
+    let model: engage::sensors::laser::forest::Forest =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    assert_eq!(model.features.len(), 16);
+    assert_eq!(model.features[12], "depth_step_min_m");
+    let s = benchmark_scores_with(&["--leg-model".as_ref(), out.as_os_str()]).unwrap();
+    let f = |k: &str| s[k].as_f64().unwrap();
+    assert!((f("mota") - 0.8314).abs() < 1e-3, "{s}");
+    assert!(f("recall") >= 0.99, "{s}");
+    // A model of other features is refused, naming the file.
+    let bad = dir.path().join("bad.json");
+    let text = std::fs::read_to_string(&out)
+        .unwrap()
+        .replace("depth_step_min_m", "something_else");
+    std::fs::write(&bad, text).unwrap();
+    let run = Command::new(env!("CARGO_BIN_EXE_engage"))
+        .args(["--leg-model".as_ref(), bad.as_os_str(), "schema".as_ref()])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&run.stderr);
+    assert_eq!(run.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("bad.json") && err.contains("something_else"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -182,9 +229,15 @@ fn the_person_following_benchmark_reaches_mota_0_85() {
 
 /// `evaluate laser --json` scores on the person-following benchmark, `None` without the data.
 fn benchmark_scores() -> Option<serde_json::Value> {
+    benchmark_scores_with(&[])
+}
+
+/// [`benchmark_scores`] with global options `global` (`--leg-model FILE`).
+fn benchmark_scores_with(global: &[&OsStr]) -> Option<serde_json::Value> {
     let d = data()?;
     let b = d.join("benchmark");
     let run = Command::new(env!("CARGO_BIN_EXE_engage"))
+        .args(global)
         .args([
             "-q",
             "evaluate",

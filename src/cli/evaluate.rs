@@ -478,7 +478,8 @@ mod tests {
                 global: GlobalArgs {
                     verbose: 0,
                     quiet: false,
-                    skip_crc: false
+                    skip_crc: false,
+                    leg_model: None,
                 },
                 command: Command::Evaluate(EvaluateArgs {
                     stage: EvaluateStage::Laser(LaserEvalArgs {

@@ -265,6 +265,12 @@ pub struct TrainLegsArgs {
     /// Train on the copies too (a detector for legs beyond 5 m, with more false alarms there).
     #[arg(long)]
     pub train_on_copies: bool,
+    /// Also read what stands around each cluster (depth steps beside it, the nearest other
+    /// cluster, clusters within 1 m): more precise on the labelled bags, but it misses people
+    /// who walk in groups (corpus-schema/laser.md, "Context features"). Run the model with
+    /// `engage --leg-model FILE`.
+    #[arg(long)]
+    pub context: bool,
     /// Also write every labelled cluster (its label, hold-out flag, features and the new
     /// model's score) to this CSV, to score other classifiers on the same split
     /// (`benches/legs_sklearn.py`).
@@ -295,7 +301,13 @@ pub fn run_train_legs(ctx: &Context, args: TrainLegsArgs) -> anyhow::Result<Outc
         seed: args.seed,
         ..ForestParams::default()
     };
-    let (forest, report) = train(&samples, ref_inc, &held, &fp, args.train_on_copies);
+    let (forest, report) = train(
+        &samples,
+        ref_inc,
+        &held,
+        &fp,
+        (args.train_on_copies, args.context),
+    );
     pb.finish_and_clear();
     engage::fsio::write_bytes_atomic(&args.out, serde_json::to_string(&forest)?.as_bytes())
         .with_context(|| format!("writing {}", args.out.display()))?;

@@ -56,6 +56,10 @@ pub struct GlobalArgs {
     /// damage inside a chunk then goes unnoticed unless its decompressor sees it).
     #[arg(long, global = true)]
     pub skip_crc: bool,
+    /// The laser's leg detector from this file (written by `engage train-legs --out`), in
+    /// place of the one engage ships: one trained for another scanner, or with `--context`.
+    #[arg(long, global = true, value_name = "FILE")]
+    pub leg_model: Option<std::path::PathBuf>,
 }
 
 #[derive(Debug, Subcommand, PartialEq)]
@@ -127,13 +131,18 @@ pub struct Context {
 }
 
 impl Context {
-    pub fn new(g: &GlobalArgs) -> Self {
+    /// Sets the process-wide reading options and leg detector of `g`.
+    pub fn new(g: &GlobalArgs) -> anyhow::Result<Self> {
         engage::recording::ReadOptions {
             verify_crcs: !g.skip_crc,
             ..Default::default()
         }
         .set_default();
-        Self { quiet: g.quiet }
+        if let Some(path) = &g.leg_model {
+            use engage::sensors::laser::feet::{install_leg_forest, read_leg_forest};
+            install_leg_forest(read_leg_forest(path)?)?;
+        }
+        Ok(Self { quiet: g.quiet })
     }
 
     /// A progress bar on stderr (hidden when quiet or when stderr is not a terminal).
@@ -300,7 +309,8 @@ mod tests {
                 global: GlobalArgs {
                     verbose: 2,
                     quiet: false,
-                    skip_crc: false
+                    skip_crc: false,
+                    leg_model: None,
                 },
                 command: Command::Schema(schema::SchemaArgs { json: true }),
             }

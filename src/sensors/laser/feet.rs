@@ -23,7 +23,7 @@ use std::sync::OnceLock;
 
 use super::background::{reading, Reading};
 use super::forest::Forest;
-use super::legs::{centroid, features, Clusterer, Span, FEATURE_NAMES};
+use super::legs::{centroid, cluster_features, Clusterer, Span, FEATURE_NAMES, N_SHAPE};
 use super::params::LaserParams;
 use crate::recording::msgs::LaserScan;
 
@@ -49,18 +49,80 @@ pub struct FootDetection {
     pub merged: bool,
 }
 
-/// The leg detector engage ships (`leg_forest.json`, made by `engage train-legs`).
+static FOREST: OnceLock<Forest> = OnceLock::new();
+
+/// The leg detector in use: one installed by [`install_leg_forest`], else the one engage
+/// ships (`leg_forest.json`, made by `engage train-legs`).
 pub fn leg_forest() -> &'static Forest {
-    static FOREST: OnceLock<Forest> = OnceLock::new();
     FOREST.get_or_init(|| {
         let f: Forest = serde_json::from_str(include_str!("leg_forest.json"))
             .expect("the shipped leg_forest.json parses");
-        assert!(
-            f.features.iter().map(String::as_str).eq(FEATURE_NAMES),
-            "leg_forest.json was trained on other features"
-        );
+        check_features(&f).expect("the shipped leg_forest.json has the detector's features");
         f
     })
+}
+
+/// Why a leg detector cannot be used.
+#[derive(Debug, thiserror::Error)]
+pub enum LegModelError {
+    #[error("{path}: {detail}")]
+    File {
+        path: std::path::PathBuf,
+        detail: String,
+    },
+    #[error("a leg detector is already in use; install another before the first scan")]
+    AlreadyInUse,
+}
+
+fn check_features(f: &Forest) -> Result<(), String> {
+    let n = f.features.len();
+    let names_ok = (n == N_SHAPE || n == FEATURE_NAMES.len())
+        && f.features
+            .iter()
+            .map(String::as_str)
+            .eq(FEATURE_NAMES[..n].iter().copied());
+    if !names_ok {
+        return Err(format!(
+            "trained on features {:?}; engage's detector reads the first {N_SHAPE} or all of {:?}",
+            f.features, FEATURE_NAMES
+        ));
+    }
+    if !(f.reference_increment_rad > 0.0) || f.trees.is_empty() {
+        return Err("no trees or no reference resolution".into());
+    }
+    Ok(())
+}
+
+/// Reads a leg detector written by `engage train-legs --out FILE`.
+pub fn read_leg_forest(path: &std::path::Path) -> Result<Forest, LegModelError> {
+    let err = |detail: String| LegModelError::File {
+        path: path.into(),
+        detail,
+    };
+    let text = std::fs::read_to_string(path).map_err(|e| err(e.to_string()))?;
+    let f: Forest =
+        serde_json::from_str(&text).map_err(|e| err(format!("not a leg detector: {e}")))?;
+    check_features(&f).map_err(err)?;
+    Ok(f)
+}
+
+/// Makes `f` the leg detector of every tracker of this process, in place of the shipped one;
+/// only before the first scan is tracked.
+pub fn install_leg_forest(f: Forest) -> Result<(), LegModelError> {
+    FOREST.set(f).map_err(|_| LegModelError::AlreadyInUse)
+}
+
+/// The leg probability of cluster `k` of the scan `c` last clustered (`scan`).
+fn leg_probability(c: &Clusterer, scan: &LaserScan, k: usize) -> f64 {
+    let forest = leg_forest();
+    let context = forest.features.len() > N_SHAPE;
+    forest.predict(&cluster_features(
+        c,
+        scan,
+        k,
+        forest.reference_increment_rad,
+        context,
+    ))
 }
 
 /// Clusters scans into feet.
@@ -80,10 +142,9 @@ impl FeetDetector {
         out: &mut Vec<FootDetection>,
     ) {
         out.clear();
-        let forest = leg_forest();
         let inc = (scan.angle_increment as f64).abs();
         self.clusters.cluster(scan, None, p);
-        for s in &self.clusters.spans {
+        for (k, s) in self.clusters.spans.iter().enumerate() {
             let pts = self.clusters.points(s);
             let n = pts.len();
             let mean_r = pts.iter().map(|q| q[0].hypot(q[1])).sum::<f64>() / n as f64;
@@ -101,7 +162,7 @@ impl FeetDetector {
                 continue;
             }
             let leg_prob = if n >= 3 {
-                forest.predict(&features(pts, inc, forest.reference_increment_rad))
+                leg_probability(&self.clusters, scan, k)
             } else if min_points(p, mean_r, inc) < 3 {
                 // Too far, or too coarse a scanner, for a shape: a shin-wide cluster is a leg
                 // as likely as not.
@@ -174,8 +235,7 @@ fn hidden_by_non_leg(c: &Clusterer, scan: &LaserScan, s: &Span, p: &LaserParams,
             n >= 3
                 && width >= p.foot_min_width_m
                 && width <= p.merged_max_width_m
-                && leg_forest().predict(&features(pts, inc, leg_forest().reference_increment_rad))
-                    >= p.leg_min_prob
+                && leg_probability(c, scan, k) >= p.leg_min_prob
         })
     };
     let hidden = |end: usize, beside: Option<usize>| match (r(end), beside) {
@@ -204,6 +264,30 @@ fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_leg_model_file_is_read_and_checked() {
+        let dir = tempfile::tempdir().unwrap();
+        let good = dir.path().join("legs.json");
+        std::fs::write(&good, include_str!("leg_forest.json")).unwrap();
+        assert_eq!(read_leg_forest(&good).unwrap().trees, leg_forest().trees);
+        let mut f = leg_forest().clone();
+        f.features.swap(0, 1);
+        let bad = dir.path().join("swapped.json");
+        std::fs::write(&bad, serde_json::to_string(&f).unwrap()).unwrap();
+        let e = read_leg_forest(&bad).unwrap_err().to_string();
+        assert!(
+            e.contains("swapped.json") && e.contains("trained on features"),
+            "{e}"
+        );
+        let e = read_leg_forest(&dir.path().join("absent.json"))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("absent.json"), "{e}");
+        std::fs::write(&bad, "{\"trees\": 3}").unwrap();
+        let e = read_leg_forest(&bad).unwrap_err().to_string();
+        assert!(e.contains("not a leg detector"), "{e}");
+    }
 
     /// Ray-casts circles of `radius` at `centres` into a scan of `n` beams over ±90°, wall at 6 m.
     fn scan_of(centres: &[[f64; 2]], radius: f64, n: usize) -> LaserScan {

@@ -8,17 +8,22 @@
 //! width, linearity, circularity, fitted radius, boundary length and regularity, mean
 //! curvature, mean angular difference, and its distance from the laser. The number of points
 //! is expressed in beams of the resolution the classifier was trained at, so that a detector
-//! trained at 0.33° keeps its meaning on a 0.25° or 1° scanner.
+//! trained at 0.33° keeps its meaning on a 0.25° or 1° scanner. Four features of what stands
+//! around the cluster follow them ([`super::context`]); a detector uses either the shape
+//! features alone (the shipped one) or all of them.
 
 use super::background::{reading, Reading};
+use super::context::{context_features, fill_centroids, CONTEXT_NAMES, N_CONTEXT};
 use super::params::LaserParams;
 use crate::recording::msgs::LaserScan;
 
-/// Number of features of a cluster.
-pub const N_FEATURES: usize = 12;
+/// Number of shape features of a cluster.
+pub const N_SHAPE: usize = 12;
+/// Number of features of a cluster: its shape, then its context.
+pub const N_FEATURES: usize = N_SHAPE + N_CONTEXT;
 
-/// Feature names, in order.
-pub const FEATURE_NAMES: [&str; N_FEATURES] = [
+/// Shape feature names, in order.
+pub const SHAPE_NAMES: [&str; N_SHAPE] = [
     "points_at_reference_resolution",
     "std_m",
     "mean_deviation_from_median_m",
@@ -32,6 +37,21 @@ pub const FEATURE_NAMES: [&str; N_FEATURES] = [
     "mean_angular_difference_rad",
     "range_m",
 ];
+
+/// Feature names, in order: [`SHAPE_NAMES`] then [`CONTEXT_NAMES`].
+pub const FEATURE_NAMES: [&str; N_FEATURES] = {
+    let mut names = [""; N_FEATURES];
+    let mut k = 0;
+    while k < N_FEATURES {
+        names[k] = if k < N_SHAPE {
+            SHAPE_NAMES[k]
+        } else {
+            CONTEXT_NAMES[k - N_SHAPE]
+        };
+        k += 1;
+    }
+    names
+};
 
 /// Index of `range_m` in [`FEATURE_NAMES`].
 pub const RANGE_FEATURE: usize = 11;
@@ -56,6 +76,8 @@ pub struct Clusterer {
     pub pts: Vec<[f64; 2]>,
     /// Clusters of the last scan.
     pub spans: Vec<Span>,
+    /// Each cluster's centroid.
+    pub centroids: Vec<[f64; 2]>,
 }
 
 fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
@@ -113,6 +135,7 @@ impl Clusterer {
         if let Some(c) = cur {
             self.spans.push(c);
         }
+        fill_centroids(&self.pts, &self.spans, &mut self.centroids);
     }
 
     /// The returns of a cluster.
@@ -195,9 +218,37 @@ fn circle_fit(pts: &[[f64; 2]], c: [f64; 2]) -> Option<(f64, f64)> {
     Some((r, (ss / n).sqrt()))
 }
 
+/// Shape and context features of cluster `k` of the scan `c` last clustered (`scan`), for a
+/// detector trained at angular resolution `ref_inc_rad`; with `context` false the context
+/// features are left at zero (for a shape-only detector, which never reads them).
+pub fn cluster_features(
+    c: &Clusterer,
+    scan: &LaserScan,
+    k: usize,
+    ref_inc_rad: f64,
+    context: bool,
+) -> [f64; N_FEATURES] {
+    let inc = (scan.angle_increment as f64).abs();
+    let shape = shape_features(c.points(&c.spans[k]), inc, ref_inc_rad);
+    let around = if context {
+        context_features(c, scan, k)
+    } else {
+        [0.0; N_CONTEXT]
+    };
+    join(shape, around)
+}
+
+/// The feature vector of `shape` and `context`.
+pub fn join(shape: [f64; N_SHAPE], context: [f64; N_CONTEXT]) -> [f64; N_FEATURES] {
+    let mut x = [0.0; N_FEATURES];
+    x[..N_SHAPE].copy_from_slice(&shape);
+    x[N_SHAPE..].copy_from_slice(&context);
+    x
+}
+
 /// Shape features of a cluster of `pts` (at least one) on a scanner of angular resolution
 /// `inc_rad`, the classifier trained at `ref_inc_rad`.
-pub fn features(pts: &[[f64; 2]], inc_rad: f64, ref_inc_rad: f64) -> [f64; N_FEATURES] {
+pub fn shape_features(pts: &[[f64; 2]], inc_rad: f64, ref_inc_rad: f64) -> [f64; N_SHAPE] {
     let n = pts.len();
     let nf = n as f64;
     let c = centroid(pts);
@@ -288,12 +339,12 @@ mod tests {
 
     #[test]
     fn a_circle_arc_has_its_radius_and_a_line_is_linear() {
-        let f = features(&arc(2.0, 0.5, 0.06, 9), 0.005, 0.005);
+        let f = shape_features(&arc(2.0, 0.5, 0.06, 9), 0.005, 0.005);
         assert!((f[6] - 0.06).abs() < 1e-6, "radius {}", f[6]);
         assert!(f[5] < 1e-9, "circularity {}", f[5]);
         assert!((f[11] - (4.25f64).sqrt()).abs() < 0.07);
         let line: Vec<[f64; 2]> = (0..10).map(|k| [3.0, -0.3 + 0.06 * k as f64]).collect();
-        let g = features(&line, 0.02, 0.005);
+        let g = shape_features(&line, 0.02, 0.005);
         assert!(g[4] < 1e-9, "linearity {}", g[4]);
         assert!((g[3] - 0.54).abs() < 1e-9);
         assert!((g[0] - 40.0).abs() < 1e-9, "points at reference {}", g[0]);

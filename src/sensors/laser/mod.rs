@@ -15,6 +15,7 @@
 pub mod assign;
 pub mod backfill;
 pub mod background;
+pub mod context;
 pub mod farther;
 pub mod feet;
 pub mod forest;

@@ -26,7 +26,10 @@ use rand_chacha::ChaCha8Rng;
 
 use super::farther::seen_at;
 use super::forest::{Forest, ForestParams};
-use super::legs::{centroid, features, Clusterer, FEATURE_NAMES, RANGE_FEATURE};
+use super::legs::{
+    centroid, cluster_features, join, shape_features, Clusterer, FEATURE_NAMES, N_FEATURES,
+    N_SHAPE, RANGE_FEATURE,
+};
 use super::params::LaserParams;
 use crate::recording::msgs::LaserScan;
 use crate::recording::{Recording, RecordingError, Topics};
@@ -111,50 +114,63 @@ fn scans(rec: &Recording, topic: &str) -> Result<Vec<LaserScan>, TrainError> {
         .collect())
 }
 
-/// The clusters (≥ [`MIN_POINTS`] returns) of a scan: centroid and returns.
+/// One cluster of a scan (≥ [`MIN_POINTS`] returns): centroid, returns and features.
+pub struct ScanCluster {
+    pub centroid: [f64; 2],
+    pub pts: Vec<[f64; 2]>,
+    pub x: [f64; N_FEATURES],
+}
+
+/// The clusters (≥ [`MIN_POINTS`] returns) of a scan, featured for a detector trained at
+/// `ref_inc`.
 pub fn scan_clusters(
     c: &mut Clusterer,
     scan: &LaserScan,
     p: &LaserParams,
-) -> Vec<([f64; 2], Vec<[f64; 2]>)> {
+    ref_inc: f64,
+) -> Vec<ScanCluster> {
     c.cluster(scan, None, p);
-    c.spans
-        .iter()
-        .filter(|s| s.end - s.start >= MIN_POINTS)
-        .map(|s| {
-            let pts = c.points(s);
-            (centroid(pts), pts.to_vec())
+    (0..c.spans.len())
+        .filter(|&k| c.spans[k].end - c.spans[k].start >= MIN_POINTS)
+        .map(|k| {
+            let pts = c.points(&c.spans[k]);
+            ScanCluster {
+                centroid: centroid(pts),
+                pts: pts.to_vec(),
+                x: cluster_features(c, scan, k, ref_inc, true),
+            }
         })
         .collect()
 }
 
-/// Pushes the sample of cluster `pts` and its `copies` farther copies.
+/// Pushes the sample of cluster `cl` and its `copies` farther copies. A copy is the
+/// cluster's returns seen from farther away with the cluster's own context (what stood
+/// around it is not moved along).
 fn push_with_copies(
     out: &mut Vec<Sample>,
-    pts: &[[f64; 2]],
-    inc: f64,
-    ref_inc: f64,
+    cl: &ScanCluster,
+    (inc, ref_inc): (f64, f64),
     (leg, held_out): (bool, bool),
     copies: usize,
     rng: &mut ChaCha8Rng,
 ) {
     out.push(Sample {
-        x: features(pts, inc, ref_inc).to_vec(),
+        x: cl.x.to_vec(),
         leg,
         held_out,
         moved_to_m: None,
     });
-    let c = centroid(pts);
-    let r = c[0].hypot(c[1]);
+    let r = cl.centroid[0].hypot(cl.centroid[1]);
     if r >= FARTHEST_M {
         return;
     }
+    let context: [f64; N_FEATURES - N_SHAPE] = cl.x[N_SHAPE..].try_into().expect("sizes");
     for _ in 0..copies {
         let to = rng.gen_range(r..FARTHEST_M);
-        let far = seen_at(pts, to, inc, rng);
+        let far = seen_at(&cl.pts, to, inc, rng);
         if far.len() >= MIN_POINTS {
             out.push(Sample {
-                x: features(&far, inc, ref_inc).to_vec(),
+                x: join(shape_features(&far, inc, ref_inc), context).to_vec(),
                 leg,
                 held_out,
                 moved_to_m: Some(to),
@@ -233,24 +249,26 @@ pub fn read_samples_counted(
         }
         let inc = *ref_inc.get_or_insert(ss[0].angle_increment.abs() as f64);
         for (scan, legs) in ss.iter().zip(&labels) {
-            let cl = scan_clusters(&mut c, scan, &p);
+            let cl = scan_clusters(&mut c, scan, &p, inc);
             labelled.1 += legs.len();
             labelled.0 += legs
                 .iter()
                 .filter(|l| {
-                    cl.iter().any(|(cen, _)| {
+                    cl.iter().any(|k| {
+                        let cen = k.centroid;
                         ((l[0] - cen[0]).powi(2) + (l[1] - cen[1]).powi(2)).sqrt() < LABEL_MATCH_M
                     })
                 })
                 .count();
-            for (cen, pts) in cl {
+            for k in &cl {
+                let cen = k.centroid;
                 let near = legs.iter().any(|l| {
                     ((l[0] - cen[0]).powi(2) + (l[1] - cen[1]).powi(2)).sqrt() < LABEL_MATCH_M
                 });
                 if near {
                     let scan_inc = scan.angle_increment.abs() as f64;
                     let label = (true, **name == held);
-                    push_with_copies(&mut out, &pts, scan_inc, inc, label, copies, &mut rng);
+                    push_with_copies(&mut out, k, (scan_inc, inc), label, copies, &mut rng);
                 }
             }
         }
@@ -271,9 +289,9 @@ pub fn read_samples_counted(
             let cut = ((1.0 - HOLDOUT_FRACTION) * ss.len() as f64).round() as usize;
             for (k, scan) in ss.iter().enumerate() {
                 let inc = scan.angle_increment.abs() as f64;
-                for (_, pts) in scan_clusters(&mut c, scan, &p) {
+                for cl in scan_clusters(&mut c, scan, &p, ref_inc) {
                     let label = (false, k >= cut);
-                    push_with_copies(&mut out, &pts, inc, ref_inc, label, copies, &mut rng);
+                    push_with_copies(&mut out, &cl, (inc, ref_inc), label, copies, &mut rng);
                 }
             }
         }
@@ -286,13 +304,14 @@ pub fn read_samples_counted(
 /// farther copy, empty for a real cluster), the [`FEATURE_NAMES`], and `engage_prob`,
 /// `forest`'s score of the cluster.
 pub fn features_csv(samples: &[Sample], forest: &Forest) -> String {
+    let n = forest.features.len();
     let mut out = format!(
         "leg,held_out,moved_to_m,{},engage_prob\n",
-        FEATURE_NAMES.join(",")
+        forest.features.join(",")
     );
     for s in samples {
         let moved = s.moved_to_m.map(|m| format!("{m:.4}")).unwrap_or_default();
-        let x: Vec<String> = s.x.iter().map(|v| format!("{v}")).collect();
+        let x: Vec<String> = s.x[..n].iter().map(|v| format!("{v}")).collect();
         out += &format!(
             "{},{},{moved},{},{}\n",
             u8::from(s.leg),
@@ -323,23 +342,25 @@ fn score(forest: &Forest, samples: &[&Sample]) -> (f64, f64) {
 
 /// Trains on the training part of `samples` (the real clusters, and their farther copies
 /// when `with_copies`) and scores the held-out real clusters, and apart the held-out
-/// clusters and copies beyond [`FAR_FROM_M`].
+/// clusters and copies beyond [`FAR_FROM_M`]. The forest reads the shape features, and
+/// the context features too when `context`.
 pub fn train(
     samples: &[Sample],
     ref_inc: f64,
     held_bag: &str,
     fp: &ForestParams,
-    with_copies: bool,
+    (with_copies, context): (bool, bool),
 ) -> (Forest, TrainReport) {
+    let n = if context { N_FEATURES } else { N_SHAPE };
     let far_of = |s: &&Sample| s.x[RANGE_FEATURE] > FAR_FROM_M;
     let (train, test): (Vec<&Sample>, Vec<&Sample>) = samples
         .iter()
         .filter(|s| with_copies || s.held_out || s.moved_to_m.is_none())
         .partition(|s| !s.held_out);
-    let x: Vec<Vec<f64>> = train.iter().map(|s| s.x.clone()).collect();
+    let x: Vec<Vec<f64>> = train.iter().map(|s| s.x[..n].to_vec()).collect();
     let y: Vec<bool> = train.iter().map(|s| s.leg).collect();
     let mut forest = Forest::train(&x, &y, fp);
-    forest.features = FEATURE_NAMES.iter().map(|s| s.to_string()).collect();
+    forest.features = FEATURE_NAMES[..n].iter().map(|s| s.to_string()).collect();
     forest.reference_increment_rad = ref_inc;
     let real: Vec<&Sample> = test
         .iter()
@@ -363,10 +384,11 @@ pub fn train(
     };
     let copies = train.iter().filter(|s| s.moved_to_m.is_some()).count();
     forest.provenance = format!(
-        "engage train-legs: {} trees, depth {}, min leaf {}, {} features per split, {} negatives per positive (0: all), seed {}; \
+        "engage train-legs: {} features, {} trees, depth {}, min leaf {}, {} features per split, {} negatives per positive (0: all), seed {}; \
          trained on {} leg and {} non-leg clusters ({} of them copies seen farther away); held out {} and the last {:.0} % of each \
          negative scan topic ({} legs, {} non-legs): precision {:.4}, recall {:.4} at 0.5; \
          held-out clusters and copies beyond {FAR_FROM_M} m ({} legs, {} non-legs): precision {:.4}, recall {:.4}",
+        if context { "shape and context" } else { "shape" },
         fp.trees,
         fp.max_depth,
         fp.min_leaf,
