@@ -44,6 +44,18 @@ fn the_shipped_leg_detector_scores_the_held_out_clusters() {
     assert!(precision >= 0.9 && recall >= 0.9, "{precision} {recall}");
 }
 
+/// The number printed after the first `key` in `text` (`precision 0.1224, recall ...`).
+fn printed_number(text: &str, key: &str) -> f64 {
+    let at = text.find(key).unwrap_or_else(|| panic!("{key} in {text}")) + key.len();
+    text[at..]
+        .trim_start()
+        .split([',', ' ', ';', '\n'])
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap()
+}
+
 /// Runs `engage train-legs` with `trees` trees on the labelled bags into `out`, with `extra`
 /// arguments; returns what it printed.
 fn train_legs(data: &Path, trees: usize, out: &Path, extra: &[&OsStr]) -> String {
@@ -106,16 +118,7 @@ fn train_legs_writes_a_model_that_generalises() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("legs.json");
     let text = train_legs(&d, 8, &out, &[]);
-    let num = |key: &str| -> f64 {
-        let at = text.find(key).unwrap_or_else(|| panic!("{key} in {text}")) + key.len();
-        text[at..]
-            .trim_start()
-            .split([',', ' ', '\n'])
-            .next()
-            .unwrap()
-            .parse()
-            .unwrap()
-    };
+    let num = |key: &str| printed_number(&text, key);
     assert!(num("precision") >= 0.9 && num("recall") >= 0.9, "{text}");
     let model: engage::sensors::laser::forest::Forest =
         serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
@@ -164,16 +167,7 @@ fn a_detector_with_context_features_is_more_precise_and_runs_with_leg_model() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("legs.json");
     let text = train_legs(&d, 30, &out, &[OsStr::new("--context")]);
-    let num = |key: &str| -> f64 {
-        let at = text.find(key).unwrap_or_else(|| panic!("{key} in {text}")) + key.len();
-        text[at..]
-            .trim_start()
-            .split([',', ' ', ';'])
-            .next()
-            .unwrap()
-            .parse()
-            .unwrap()
-    };
+    let num = |key: &str| printed_number(&text, key);
     assert!((num("precision") - 0.2230).abs() < 1e-4, "{text}");
     assert!((num("recall") - 0.9204).abs() < 1e-4, "{text}");
     let model: engage::sensors::laser::forest::Forest =

@@ -102,14 +102,7 @@ mod tests {
         ranges[40..=47].fill(2.0);
         ranges[60..=65].fill(2.0);
         ranges[66] = 1.5;
-        let scan = LaserScan {
-            angle_min: a0 as f32,
-            angle_increment: inc as f32,
-            range_min: 0.05,
-            range_max: 10.0,
-            ranges,
-            ..Default::default()
-        };
+        let scan = super::super::legs::test_scan(a0 as f32, inc as f32, ranges);
         let mut c = Clusterer::default();
         c.cluster(&scan, None, &LaserParams::default());
         let find = |first: usize| c.spans.iter().position(|s| s.first == first).unwrap();

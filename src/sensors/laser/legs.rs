@@ -322,6 +322,19 @@ pub fn shape_features(pts: &[[f64; 2]], inc_rad: f64, ref_inc_rad: f64) -> [f64;
     ]
 }
 
+/// A scan of `ranges` from `angle_min` in steps of `inc` (rad), returns 0.05–10 m.
+#[cfg(test)]
+pub(super) fn test_scan(angle_min: f32, inc: f32, ranges: Vec<f32>) -> LaserScan {
+    LaserScan {
+        angle_min,
+        angle_increment: inc,
+        range_min: 0.05,
+        range_max: 10.0,
+        ranges,
+        ..Default::default()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -359,14 +372,7 @@ mod tests {
         }
         ranges[22] = f32::NAN;
         ranges[40] = 0.0;
-        let scan = LaserScan {
-            angle_min: -0.3,
-            angle_increment: 0.01,
-            range_min: 0.05,
-            range_max: 10.0,
-            ranges,
-            ..Default::default()
-        };
+        let scan = test_scan(-0.3, 0.01, ranges);
         let mut c = Clusterer::default();
         c.cluster(&scan, None, &LaserParams::default());
         let spans: Vec<(usize, usize)> = c.spans.iter().map(|s| (s.first, s.last)).collect();
