@@ -159,24 +159,24 @@ fn legs_seen_beyond_the_labelled_5_m_are_found_only_by_a_detector_trained_on_cop
 #[test]
 fn a_detector_with_context_features_is_more_precise_and_runs_with_leg_model() {
     // `train-legs --context` reads what stands around each cluster too; measured at seeds 7,
-    // 1, 2, 3: held-out precision 0.223, 0.203, 0.215, 0.241 at recall 0.920, 0.885, 0.909,
-    // 0.894 (shape alone: 0.122, 0.119, 0.121, 0.123 at 0.882, 0.850, 0.876, 0.856), and on
-    // the benchmark with `--leg-model` MOTA 0.831, 0.841, 0.836, 0.840 (shape alone 0.808,
-    // 0.784, 0.748, 0.765), recall 0.992-0.995.
+    // 1, 2, 3: held-out precision 0.189, 0.175, 0.194, 0.180 at recall 0.906, 0.888, 0.900,
+    // 0.888 (shape alone: 0.122, 0.119, 0.121, 0.123 at 0.882, 0.850, 0.876, 0.856), and on
+    // the benchmark with `--leg-model` MOTA 0.843, 0.832, 0.843, 0.843 (shape alone 0.808,
+    // 0.784, 0.748, 0.765), recall 0.992.
     let Some(d) = data() else { return };
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("legs.json");
     let text = train_legs(&d, 30, &out, &[OsStr::new("--context")]);
     let num = |key: &str| printed_number(&text, key);
-    assert!((num("precision") - 0.2230).abs() < 1e-4, "{text}");
-    assert!((num("recall") - 0.9204).abs() < 1e-4, "{text}");
+    assert!((num("precision") - 0.1885).abs() < 1e-4, "{text}");
+    assert!((num("recall") - 0.9056).abs() < 1e-4, "{text}");
     let model: engage::sensors::laser::forest::Forest =
         serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
     assert_eq!(model.features.len(), 16);
     assert_eq!(model.features[12], "depth_step_min_m");
     let s = benchmark_scores_with(&["--leg-model".as_ref(), out.as_os_str()]).unwrap();
     let f = |k: &str| s[k].as_f64().unwrap();
-    assert!((f("mota") - 0.8314).abs() < 1e-3, "{s}");
+    assert!((f("mota") - 0.8427).abs() < 1e-3, "{s}");
     assert!(f("recall") >= 0.99, "{s}");
     // A model of other features is refused, naming the file.
     let bad = dir.path().join("bad.json");

@@ -3,15 +3,13 @@
 //! Shape alone cannot tell a shin from a table leg, a bin or the edge of a door frame: on the
 //! `leg_tracker` bags one cluster in six of a cluttered office is as leg-shaped as the legs.
 //! What stands around it can help: a leg stands free (the beams beside it reach farther), a
-//! person's other leg is close, and little else is. Four numbers say so: the depth step to
-//! the beam just outside each end (smaller and larger), the distance to the nearest other
-//! cluster's centroid, and how many clusters have their centroid within 1 m.
-//!
-//! The shipped detector does not use them (`engage train-legs --context` makes one that
-//! does, `--leg-model` runs it; measured in `corpus-schema/laser.md`, "Context features"):
-//! on the labelled bags the people walk alone and the office is crowded with furniture, so
-//! the count within a metre also calls the people of a group clutter (each leg of two people
-//! side by side has three others within 0.6 m).
+//! person's other leg is close, and nothing but legs stands within a metre. Four numbers say
+//! so: the depth step to the beam just outside each end (smaller and larger), the distance to
+//! the nearest other cluster's centroid, and how many clusters that are not leg-sized (fewer
+//! than 3 returns, or a chord wider than [`LEG_SIZED_MAX_WIDTH_M`]) have their centroid
+//! within 1 m. Leg-sized neighbours are not counted: each leg of two people side by side has
+//! three within 0.6 m, and the labelled people walk alone, so a count of every neighbour
+//! would teach the detector that people in a group are clutter.
 //!
 //! Every number is bounded ([`STEP_BOUND_M`], [`NEAREST_BOUND_M`]) to what describes a leg and
 //! its person, not the room: the labelled legs were recorded in an open hall and the
@@ -30,7 +28,7 @@ pub const CONTEXT_NAMES: [&str; N_CONTEXT] = [
     "depth_step_min_m",
     "depth_step_max_m",
     "nearest_cluster_m",
-    "clusters_within_1m",
+    "non_leg_clusters_within_1m",
 ];
 
 /// Bound of a depth step, either sign; also the step recorded when the beam beside a cluster
@@ -38,6 +36,8 @@ pub const CONTEXT_NAMES: [&str; N_CONTEXT] = [
 pub const STEP_BOUND_M: f64 = 0.5;
 /// Bound of the nearest-cluster distance; also its value for a cluster alone in its scan.
 pub const NEAREST_BOUND_M: f64 = 1.0;
+/// The widest chord (end to end) of a leg-sized neighbour.
+pub const LEG_SIZED_MAX_WIDTH_M: f64 = 0.25;
 
 fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
     ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
@@ -62,11 +62,15 @@ pub fn context_features(c: &Clusterer, scan: &LaserScan, k: usize) -> [f64; N_CO
     );
     let centre = c.centroids[k];
     let (mut nearest, mut within_1m) = (NEAREST_BOUND_M, 0usize);
-    for (j, &o) in c.centroids.iter().enumerate() {
+    for (j, (o, &oc)) in c.spans.iter().zip(&c.centroids).enumerate() {
         if j != k {
-            let d = dist(centre, o);
+            let d = dist(centre, oc);
             nearest = nearest.min(d);
-            within_1m += usize::from(d < 1.0);
+            if d < 1.0 {
+                let q = c.points(o);
+                let leg_sized = q.len() >= 3 && dist(q[0], q[q.len() - 1]) <= LEG_SIZED_MAX_WIDTH_M;
+                within_1m += usize::from(!leg_sized);
+            }
         }
     }
     [
@@ -121,16 +125,17 @@ mod tests {
         let x = context_features(&c, &scan, leg);
         assert_eq!(x[..2], [STEP_BOUND_M, STEP_BOUND_M]);
         assert!((x[2] - gap).abs() < 1e-4, "{x:?} {gap}");
-        // Within 1 m: the other cluster and the single return; the wall's pieces are not.
+        // Within 1 m: the other, leg-sized cluster (not counted) and the single return
+        // (counted); the wall's pieces are farther.
         assert!(dist(c_leg, c_near) < 1.0);
-        assert_eq!(x[3], 2.0, "{x:?}");
+        assert_eq!(x[3], 1.0, "{x:?}");
         // The other: the return after it is 0.5 m nearer.
         let y = context_features(&c, &scan, other);
         assert_eq!(y[0], -STEP_BOUND_M);
         assert_eq!(y[1], STEP_BOUND_M);
         let nearest = gap.min(dist(c_other, c_near));
         assert!((y[2] - nearest).abs() < 1e-4, "{y:?}");
-        assert_eq!(y[3], 2.0);
+        assert_eq!(y[3], 1.0);
         // A step inside the bound is kept as measured.
         let mut closer = scan.clone();
         closer.ranges[66] = 1.8;
