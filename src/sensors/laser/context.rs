@@ -43,8 +43,14 @@ fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
     ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
 }
 
-/// Context features of cluster `k` of the scan `c` last clustered (`scan`).
+/// Context features of cluster `k` of the scan `c` last clustered (`scan`), its centroids
+/// computed ([`Clusterer::compute_centroids`]).
 pub fn context_features(c: &Clusterer, scan: &LaserScan, k: usize) -> [f64; N_CONTEXT] {
+    assert_eq!(
+        c.centroids.len(),
+        c.spans.len(),
+        "context features need the scan's cluster centroids"
+    );
     let s = &c.spans[k];
     let range_at = |i: usize| match reading(scan.ranges[i], scan.range_min, scan.range_max) {
         Reading::Hit(r) => Some(r as f64),
@@ -109,6 +115,7 @@ mod tests {
         let scan = super::super::legs::test_scan(a0 as f32, inc as f32, ranges);
         let mut c = Clusterer::default();
         c.cluster(&scan, None, &LaserParams::default());
+        c.compute_centroids();
         let find = |first: usize| c.spans.iter().position(|s| s.first == first).unwrap();
         let (leg, other) = (find(40), find(60));
         assert_eq!(c.spans[find(66)].last, 66);
@@ -141,6 +148,7 @@ mod tests {
         closer.ranges[66] = 1.8;
         let mut c = Clusterer::default();
         c.cluster(&closer, None, &LaserParams::default());
+        c.compute_centroids();
         let other = c.spans.iter().position(|s| s.first == 60).unwrap();
         let z = context_features(&c, &closer, other);
         assert!((z[0] + 0.2).abs() < 1e-6, "{z:?}");

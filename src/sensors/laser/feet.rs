@@ -144,6 +144,9 @@ impl FeetDetector {
         out.clear();
         let inc = (scan.angle_increment as f64).abs();
         self.clusters.cluster(scan, None, p);
+        if leg_forest().features.len() > N_SHAPE {
+            self.clusters.compute_centroids();
+        }
         for (k, s) in self.clusters.spans.iter().enumerate() {
             let pts = self.clusters.points(s);
             let n = pts.len();

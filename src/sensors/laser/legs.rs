@@ -76,7 +76,7 @@ pub struct Clusterer {
     pub pts: Vec<[f64; 2]>,
     /// Clusters of the last scan.
     pub spans: Vec<Span>,
-    /// Each cluster's centroid.
+    /// Each cluster's centroid, once [`Self::compute_centroids`] ran on the last scan.
     pub centroids: Vec<[f64; 2]>,
 }
 
@@ -135,6 +135,12 @@ impl Clusterer {
         if let Some(c) = cur {
             self.spans.push(c);
         }
+        self.centroids.clear();
+    }
+
+    /// Fills [`Self::centroids`] for the clusters of the last scan (the context features
+    /// need them; a shape-only detector does not).
+    pub fn compute_centroids(&mut self) {
         fill_centroids(&self.pts, &self.spans, &mut self.centroids);
     }
 

@@ -130,6 +130,7 @@ pub fn scan_clusters(
     ref_inc: f64,
 ) -> Vec<ScanCluster> {
     c.cluster(scan, None, p);
+    c.compute_centroids();
     (0..c.spans.len())
         .filter(|&k| c.spans[k].end - c.spans[k].start >= MIN_POINTS)
         .map(|k| {
