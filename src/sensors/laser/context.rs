@@ -17,7 +17,7 @@
 //! is would learn the hall, and miss people who stand near a wall.
 
 use super::background::{reading, Reading};
-use super::legs::{Clusterer, Span};
+use super::legs::{dist, Clusterer};
 use crate::recording::msgs::LaserScan;
 
 /// Number of context features.
@@ -38,10 +38,6 @@ pub const STEP_BOUND_M: f64 = 0.5;
 pub const NEAREST_BOUND_M: f64 = 1.0;
 /// The widest chord (end to end) of a leg-sized neighbour.
 pub const LEG_SIZED_MAX_WIDTH_M: f64 = 0.25;
-
-fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
-    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
-}
 
 /// Context features of cluster `k` of the scan `c` last clustered (`scan`), its centroids
 /// computed ([`Clusterer::compute_centroids`]).
@@ -85,16 +81,6 @@ pub fn context_features(c: &Clusterer, scan: &LaserScan, k: usize) -> [f64; N_CO
         nearest,
         within_1m as f64,
     ]
-}
-
-/// Fills `centroids` with those of `spans`.
-pub(super) fn fill_centroids(pts: &[[f64; 2]], spans: &[Span], centroids: &mut Vec<[f64; 2]>) {
-    centroids.clear();
-    centroids.extend(
-        spans
-            .iter()
-            .map(|s| super::legs::centroid(&pts[s.start..s.end])),
-    );
 }
 
 #[cfg(test)]

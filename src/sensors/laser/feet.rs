@@ -23,7 +23,7 @@ use std::sync::OnceLock;
 
 use super::background::{reading, Reading};
 use super::forest::Forest;
-use super::legs::{centroid, cluster_features, Clusterer, Span, FEATURE_NAMES, N_SHAPE};
+use super::legs::{centroid, cluster_features, dist, Clusterer, Span, FEATURE_NAMES, N_SHAPE};
 use super::params::LaserParams;
 use crate::recording::msgs::LaserScan;
 
@@ -258,10 +258,6 @@ fn hidden_by_non_leg(c: &Clusterer, scan: &LaserScan, s: &Span, p: &LaserParams,
 pub fn min_points(p: &LaserParams, range: f64, inc: f64) -> usize {
     let across = (2.0 * p.shin_radius_m / (range * inc).max(1e-9)).floor();
     (p.foot_min_points as usize).min(across.max(1.0) as usize)
-}
-
-fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
-    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
 }
 
 #[cfg(test)]

@@ -13,7 +13,7 @@
 //! features alone (the shipped one) or all of them.
 
 use super::background::{reading, Reading};
-use super::context::{context_features, fill_centroids, CONTEXT_NAMES, N_CONTEXT};
+use super::context::{context_features, CONTEXT_NAMES, N_CONTEXT};
 use super::params::LaserParams;
 use crate::recording::msgs::LaserScan;
 
@@ -80,7 +80,7 @@ pub struct Clusterer {
     pub centroids: Vec<[f64; 2]>,
 }
 
-fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
+pub(super) fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
     ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
 }
 
@@ -141,7 +141,10 @@ impl Clusterer {
     /// Fills [`Self::centroids`] for the clusters of the last scan (the context features
     /// need them; a shape-only detector does not).
     pub fn compute_centroids(&mut self) {
-        fill_centroids(&self.pts, &self.spans, &mut self.centroids);
+        self.centroids.clear();
+        let pts = &self.pts;
+        let of_span = |s: &Span| centroid(&pts[s.start..s.end]);
+        self.centroids.extend(self.spans.iter().map(of_span));
     }
 
     /// The returns of a cluster.

@@ -24,6 +24,7 @@ use std::path::{Path, PathBuf};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
+use super::context::N_CONTEXT;
 use super::farther::seen_at;
 use super::forest::{Forest, ForestParams};
 use super::legs::{
@@ -165,7 +166,7 @@ fn push_with_copies(
     if r >= FARTHEST_M {
         return;
     }
-    let context: [f64; N_FEATURES - N_SHAPE] = cl.x[N_SHAPE..].try_into().expect("sizes");
+    let context: [f64; N_CONTEXT] = cl.x[N_SHAPE..].try_into().expect("sizes");
     for _ in 0..copies {
         let to = rng.gen_range(r..FARTHEST_M);
         let far = seen_at(&cl.pts, to, inc, rng);
