@@ -300,15 +300,64 @@ fn labelled_people(
 /// Labelled people of `bag` with a track within 0.5 m, of all labelled people, and of those
 /// in its first 8 s.
 fn people_tracked(bag: &std::path::Path) -> (usize, usize, usize) {
+    people_tracked_turning(bag, |_| 0)
+}
+
+/// [`people_tracked`] with the robot turning in place: at scan time `t` (seconds from the
+/// first scan) it has turned `beams_turned(t)` beam spacings counter-clockwise. The real scan
+/// is turned with it (beam `j` reads what beam `j + k` read; beams turned in from outside the
+/// field of view read nothing) and `/odom` says so, as ROS does: the base's pose in the odometry
+/// frame, yaw counter-clockwise. A pure turn about the scanner is the one motion a recorded
+/// scan can be re-rendered for exactly. The labelled people are compared in the robot frame.
+fn people_tracked_turning(
+    bag: &std::path::Path,
+    beams_turned: impl Fn(f64) -> i64,
+) -> (usize, usize, usize) {
+    use engage::recording::msgs::{Header, Odometry, Transform};
+    use engage::recording::Stamped;
     use engage::sensors::laser::{track_scans, LaserParams};
-    let (scans, people) = labelled_people(bag);
-    let stream = track_scans(&scans, None, &[], &LaserParams::default()).unwrap();
+    let (mut scans, people) = labelled_people(bag);
+    let t0 = scans[0].time_nanos;
+    let mut odom = Vec::new();
+    let mut yaws = Vec::new();
+    for s in &mut scans {
+        let k = beams_turned((s.time_nanos - t0) as f64 / 1e9);
+        let inc = s.msg.angle_increment as f64;
+        let n = s.msg.ranges.len() as i64;
+        let old = std::mem::take(&mut s.msg.ranges);
+        s.msg.ranges = (0..n)
+            .map(|j| {
+                old.get((j + k) as usize)
+                    .filter(|_| j + k >= 0)
+                    .copied()
+                    .unwrap_or(f32::NAN)
+            })
+            .collect();
+        let yaw = k as f64 * inc;
+        yaws.push(yaw);
+        if k != 0 || !odom.is_empty() {
+            odom.push(Stamped {
+                time_nanos: s.time_nanos,
+                msg: Odometry {
+                    header: Header::new(s.time_nanos, "odom"),
+                    child_frame_id: "base_link".into(),
+                    pose: Transform::from_xyz_yaw([0.0; 3], yaw),
+                    twist: [0.0; 6],
+                },
+            });
+        }
+    }
+    let stream = track_scans(&scans, None, &odom, &LaserParams::default()).unwrap();
     assert_eq!(stream.samples.len(), scans.len());
     let (mut found, mut total, mut early) = (0usize, 0usize, 0usize);
-    let t0 = scans[0].time_nanos;
-    for ((sample, scan), truth) in stream.samples.iter().zip(&scans).zip(&people) {
+    for (((sample, scan), truth), yaw) in stream.samples.iter().zip(&scans).zip(&people).zip(&yaws)
+    {
         assert_eq!(sample.time_nanos, scan.time_nanos);
-        for p in truth {
+        let (sin, cos) = (-yaw).sin_cos();
+        for p in truth
+            .iter()
+            .map(|p| [cos * p[0] - sin * p[1], sin * p[0] + cos * p[1]])
+        {
             total += 1;
             let near = sample
                 .people
@@ -340,6 +389,34 @@ fn people_on_the_labelled_bags_are_tracked() {
         shares.push(share);
     }
     assert!(shares.iter().all(|&s| s >= 0.93), "{shares:?}");
+}
+
+#[test]
+fn people_on_the_labelled_bags_are_tracked_by_a_turning_robot() {
+    // The same real scans seen by a robot that sways 40° left and right every 8 s (up to
+    // 0.5 rad/s, some 9 beams per scan at 7.5 Hz; the labelled people stay in view), tracked
+    // in the odometry frame: as many people are found as by the robot standing still.
+    // Measured 2026-12-24: standing 0.981, 0.976, 0.971, 0.959, 0.995, 0.940; turning 0.981,
+    // 0.976, 0.988, 0.959, 0.995, 0.948. With the odometry's yaw taken the wrong way round,
+    // positive_1 falls to 0.957.
+    let Some(d) = data() else { return };
+    for b in [1, 2, 3, 4, 6, 7] {
+        let bag = d.join(format!("leg_tracker/training/positive_{b}_extracted.bag"));
+        let (still, total, _) = people_tracked(&bag);
+        let inc = 0.33f64.to_radians();
+        let sway = |t: f64| {
+            let yaw = 40f64.to_radians() * (std::f64::consts::TAU * t / 8.0).sin();
+            (yaw / inc).round() as i64
+        };
+        let (turning, total_turning, _) = people_tracked_turning(&bag, sway);
+        assert_eq!(total, total_turning);
+        let (a, b2) = (still as f64 / total as f64, turning as f64 / total as f64);
+        eprintln!("positive_{b}: {still} standing, {turning} turning of {total} ({a:.3}, {b2:.3})");
+        assert!(
+            b2 >= a - 0.02,
+            "positive_{b}: {b2:.3} turning against {a:.3} standing"
+        );
+    }
 }
 
 #[test]
