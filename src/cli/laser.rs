@@ -317,7 +317,7 @@ pub fn run_train_legs(ctx: &Context, args: TrainLegsArgs) -> anyhow::Result<Outc
             .with_context(|| format!("writing {}", path.display()))?;
     }
     println!(
-        "leg detector: trained on {} legs, {} non-legs; held out {} ({} legs) and {} non-legs: precision {:.4}, recall {:.4}; held-out clusters and their copies beyond 5 m: precision {:.4}, recall {:.4}",
+        "leg detector: trained on {} legs, {} non-legs; held out {} ({} legs) and {} non-legs: precision {:.4}, recall {:.4}; held-out clusters and their copies beyond 5 m: precision {:.4}, recall {:.4}; held-out non-legs called legs {:.4} (with as many held-out legs as non-legs the precision would be {:.4})",
         report.train_positives,
         report.train_negatives,
         report.heldout_bag,
@@ -326,7 +326,9 @@ pub fn run_train_legs(ctx: &Context, args: TrainLegsArgs) -> anyhow::Result<Outc
         report.precision,
         report.recall,
         report.far_precision,
-        report.far_recall
+        report.far_recall,
+        report.false_positive_rate,
+        report.precision_at_equal_prevalence
     );
     Ok(Outcome::Ok)
 }

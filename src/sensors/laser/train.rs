@@ -80,6 +80,12 @@ pub struct TrainReport {
     pub heldout_bag: String,
     pub precision: f64,
     pub recall: f64,
+    /// Share of the held-out non-legs called legs at 0.5.
+    pub false_positive_rate: f64,
+    /// The precision a held-out set with as many legs as non-legs would give:
+    /// recall / (recall + false positive rate). `precision` depends on the held-out set's
+    /// class ratio (about 40 non-legs per leg here); this does not.
+    pub precision_at_equal_prevalence: f64,
     /// Precision and recall on the held-out clusters' farther copies beyond 5 m (the range
     /// of no labelled leg).
     pub far_precision: f64,
@@ -325,21 +331,31 @@ pub fn features_csv(samples: &[Sample], forest: &Forest) -> String {
     out
 }
 
-/// Precision and recall at probability 0.5 of `forest` on `samples`.
-fn score(forest: &Forest, samples: &[&Sample]) -> (f64, f64) {
-    let (mut tp, mut fpos, mut fneg) = (0usize, 0usize, 0usize);
+/// Precision, recall and false positive rate at probability 0.5 of `forest` on `samples`.
+fn score(forest: &Forest, samples: &[&Sample]) -> (f64, f64, f64) {
+    let (mut tp, mut fpos, mut fneg, mut tneg) = (0usize, 0usize, 0usize, 0usize);
     for s in samples {
         match (forest.predict(&s.x) >= 0.5, s.leg) {
             (true, true) => tp += 1,
             (true, false) => fpos += 1,
             (false, true) => fneg += 1,
-            _ => {}
+            (false, false) => tneg += 1,
         }
     }
     (
         tp as f64 / (tp + fpos).max(1) as f64,
         tp as f64 / (tp + fneg).max(1) as f64,
+        fpos as f64 / (fpos + tneg).max(1) as f64,
     )
+}
+
+/// recall / (recall + false positive rate): precision on as many legs as non-legs.
+fn equal_prevalence_precision(recall: f64, fpr: f64) -> f64 {
+    if recall + fpr > 0.0 {
+        recall / (recall + fpr)
+    } else {
+        0.0
+    }
 }
 
 /// Trains on the training part of `samples` (the real clusters, and their farther copies
@@ -370,8 +386,8 @@ pub fn train(
         .filter(|s| s.moved_to_m.is_none())
         .collect();
     let far: Vec<&Sample> = test.iter().copied().filter(far_of).collect();
-    let (precision, recall) = score(&forest, &real);
-    let (far_precision, far_recall) = score(&forest, &far);
+    let (precision, recall, false_positive_rate) = score(&forest, &real);
+    let (far_precision, far_recall, _) = score(&forest, &far);
     let count = |v: &[&Sample], leg: bool| v.iter().filter(|s| s.leg == leg).count();
     let report = TrainReport {
         train_positives: count(&train, true),
@@ -381,6 +397,8 @@ pub fn train(
         heldout_bag: held_bag.to_string(),
         precision,
         recall,
+        false_positive_rate,
+        precision_at_equal_prevalence: equal_prevalence_precision(recall, false_positive_rate),
         far_precision,
         far_recall,
     };
@@ -412,4 +430,53 @@ pub fn train(
         report.far_recall
     );
     (forest, report)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sensors::laser::forest::Tree;
+
+    #[test]
+    fn scores_count_by_hand() {
+        // One stump: a cluster is a leg when its first feature is at most 1.
+        let forest = Forest {
+            features: vec!["a".into()],
+            reference_increment_rad: 0.01,
+            provenance: String::new(),
+            trees: vec![Tree {
+                feature: vec![0, u16::MAX, u16::MAX],
+                threshold: vec![1.0, 0.0, 0.0],
+                left: vec![1, 0, 0],
+                right: vec![2, 0, 0],
+                value: vec![0.0, 1.0, 0.0],
+            }],
+        };
+        let s = |x: f64, leg: bool| Sample {
+            x: vec![x],
+            leg,
+            held_out: true,
+            moved_to_m: None,
+        };
+        // 3 legs (2 found), 8 non-legs (2 called legs)
+        let v = [
+            s(0.0, true),
+            s(0.5, true),
+            s(2.0, true),
+            s(0.9, false),
+            s(1.0, false),
+            s(3.0, false),
+            s(3.0, false),
+            s(4.0, false),
+            s(5.0, false),
+            s(6.0, false),
+            s(7.0, false),
+        ];
+        let refs: Vec<&Sample> = v.iter().collect();
+        let (p, r, fpr) = score(&forest, &refs);
+        assert_eq!((p, r, fpr), (0.5, 2.0 / 3.0, 0.25));
+        // (2/3) / (2/3 + 1/4) = 8/11
+        assert!((equal_prevalence_precision(r, fpr) - 8.0 / 11.0).abs() < 1e-12);
+        assert_eq!(equal_prevalence_precision(0.0, 0.0), 0.0);
+    }
 }
