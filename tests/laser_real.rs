@@ -434,3 +434,91 @@ fn a_person_standing_in_view_from_the_start_is_tracked_on_the_held_out_bag() {
     assert!(recall >= 0.75, "{recall}");
     assert!(early >= 40, "{early}");
 }
+
+/// Labelled people of the held-out bag with a track within 0.5 m, and all of them, for the
+/// bag's scans with every `every`-th beam, tracked by `engage [--leg-model MODEL] laser`.
+fn people_tracked_coarser(d: &Path, every: usize, model: Option<&Path>) -> (usize, usize) {
+    use engage::recording::{RecordingWriter, WriterOptions};
+    use engage::sensors::laser::train::coarser;
+    let (scans, people) = labelled_people(&d.join("leg_tracker/training/positive_7_extracted.bag"));
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("coarser.mcap");
+    let mut w = RecordingWriter::create(&path, &WriterOptions::default()).unwrap();
+    // one phase throughout: a scanner's beam layout does not change from scan to scan
+    for s in &scans {
+        w.write("/training_scan", s.time_nanos, &coarser(&s.msg, every, 0))
+            .unwrap();
+    }
+    w.finish().unwrap();
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_engage"));
+    cmd.arg("-q");
+    if let Some(m) = model {
+        cmd.arg("--leg-model").arg(m);
+    }
+    let run = cmd
+        .args(["laser", "--topic", "/training_scan"])
+        .arg(&path)
+        .output()
+        .unwrap();
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let mut tracks: std::collections::HashMap<i64, Vec<[f64; 2]>> = Default::default();
+    for line in String::from_utf8_lossy(&run.stdout).lines().skip(1) {
+        let v: Vec<&str> = line.split(',').collect();
+        let (Ok(t), Ok(x), Ok(y)) = (
+            v[1].parse::<f64>(),
+            v[4].parse::<f64>(),
+            v[5].parse::<f64>(),
+        ) else {
+            continue;
+        };
+        tracks
+            .entry((t * 1e4).round() as i64)
+            .or_default()
+            .push([x, y]);
+    }
+    let (mut found, mut total) = (0, 0);
+    for (s, truth) in scans.iter().zip(&people) {
+        let at = tracks.get(&((s.time_nanos as f64 / 1e5).round() as i64));
+        for p in truth {
+            total += 1;
+            found += at.is_some_and(|v| v.iter().any(|q| (q[0] - p[0]).hypot(q[1] - p[1]) < 0.5))
+                as usize;
+        }
+    }
+    (found, total)
+}
+
+#[test]
+fn people_are_tracked_by_coarser_scanners() {
+    // The held-out bag with every second and every third beam (0.70° and 1.05°, as coarser
+    // scanners see it). Measured 2026-12-24, share of labelled people with a track within
+    // 0.5 m: the shipped detector (trained at 0.35°) 0.925 and 0.899 (0.940 on the full
+    // scans); a detector trained by `train-legs --every-nth-beam 3` on the 1.05° scans 0.963,
+    // at the cost of more false tracks (corpus-schema/laser.md, "Coarser scanners").
+    let Some(d) = data() else { return };
+    let share = |(f, t): (usize, usize)| f as f64 / t as f64;
+    let two = share(people_tracked_coarser(&d, 2, None));
+    let three = share(people_tracked_coarser(&d, 3, None));
+    eprintln!("shipped detector: every 2nd beam {two:.3}, every 3rd {three:.3}");
+    assert!(two >= 0.90 && three >= 0.87, "{two} {three}");
+    let dir = tempfile::tempdir().unwrap();
+    let model = dir.path().join("legs_1deg.json");
+    let printed = train_legs(
+        &d,
+        30,
+        &model,
+        &[OsStr::new("--every-nth-beam"), OsStr::new("3")],
+    );
+    assert!(printed_number(&printed, "recall ") >= 0.80, "{printed}");
+    let m: serde_json::Value = serde_json::from_slice(&std::fs::read(&model).unwrap()).unwrap();
+    let inc = m["reference_increment_rad"].as_f64().unwrap();
+    let full = leg_forest().reference_increment_rad;
+    assert!((inc - 3.0 * full).abs() < 1e-6, "{inc} against {full}");
+    let trained = share(people_tracked_coarser(&d, 3, Some(&model)));
+    eprintln!("detector trained on every 3rd beam: {trained:.3}");
+    assert!(trained >= three + 0.03, "{trained} against {three}");
+}

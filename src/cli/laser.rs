@@ -271,6 +271,12 @@ pub struct TrainLegsArgs {
     /// `engage --leg-model FILE`.
     #[arg(long)]
     pub context: bool,
+    /// Train on every n-th beam of the labelled scans: a detector for a scanner n times
+    /// coarser than their 0.35° (2: 0.70°, 3: 1.05°), run with `engage --leg-model FILE`. The
+    /// shipped detector, trained at 0.35°, finds fewer people on coarser scans
+    /// (corpus-schema/laser.md, "Coarser scanners").
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=8))]
+    pub every_nth_beam: u32,
     /// Also write every labelled cluster (its label, hold-out flag, features and the new
     /// model's score) to this CSV, to score other classifiers on the same split
     /// (`benches/legs_sklearn.py`).
@@ -284,8 +290,12 @@ pub fn run_train_legs(ctx: &Context, args: TrainLegsArgs) -> anyhow::Result<Outc
     use engage::sensors::laser::forest::ForestParams;
     use engage::sensors::laser::train::{read_samples_counted, train};
     let pb = ctx.progress(2, "train-legs");
-    let (samples, ref_inc, held, labelled) = read_samples_counted(&args.data, args.farther_copies)
-        .with_context(|| format!("reading {}", args.data.display()))?;
+    let (samples, ref_inc, held, labelled) = read_samples_counted(
+        &args.data,
+        args.farther_copies,
+        args.every_nth_beam as usize,
+    )
+    .with_context(|| format!("reading {}", args.data.display()))?;
     pb.inc(1);
     pb.suspend(|| {
         eprintln!(

@@ -8,7 +8,7 @@
 //! width, linearity, circularity, fitted radius, boundary length and regularity, mean
 //! curvature, mean angular difference, and its distance from the laser. The number of points
 //! is expressed in beams of the resolution the classifier was trained at, so that a detector
-//! trained at 0.33° keeps its meaning on a 0.25° or 1° scanner. Four features of what stands
+//! trained at 0.35° keeps its meaning on a 0.25° or 1° scanner. Four features of what stands
 //! around the cluster follow them ([`super::context`]); a detector uses either the shape
 //! features alone (the shipped one) or all of them.
 

@@ -18,6 +18,9 @@
 //! training on the copies too is an option (`--train-on-copies`), not the shipped detector's
 //! (on the real benchmark it costs more false tracks than it finds people, see
 //! `corpus-schema/laser.md`).
+//!
+//! A detector for a coarser scanner is trained on the same scans with every n-th beam
+//! ([`coarser`], `--every-nth-beam`): the labels stay those of the full scans.
 
 use std::path::{Path, PathBuf};
 
@@ -187,18 +190,38 @@ fn push_with_copies(
     }
 }
 
+/// The scan a scanner `every` times coarser would have made: every `every`-th beam, from
+/// beam `phase % every` (varied from scan to scan, so that every beam is used).
+pub fn coarser(scan: &LaserScan, every: usize, phase: usize) -> LaserScan {
+    let every = every.max(1);
+    let first = phase % every;
+    let pick = |v: &[f32]| v.iter().skip(first).step_by(every).copied().collect();
+    let mut out = scan.clone();
+    out.ranges = pick(&scan.ranges);
+    if !scan.intensities.is_empty() {
+        out.intensities = pick(&scan.intensities);
+    }
+    out.angle_min = scan.angle_min + first as f32 * scan.angle_increment;
+    out.angle_increment = scan.angle_increment * every as f32;
+    out.angle_max = out.angle_min + out.angle_increment * out.ranges.len().saturating_sub(1) as f32;
+    out.time_increment = scan.time_increment * every as f32;
+    out
+}
+
 /// Reads the labelled clusters of a training directory; `ref_inc` is the resolution of the
 /// positive scans (the reference of the point count feature). Also returns the held-out bag
 /// and how many labelled positions a cluster matched, of how many.
 pub fn read_samples(dir: &Path) -> Result<(Vec<Sample>, f64, String), TrainError> {
-    read_samples_counted(dir, FARTHER_COPIES).map(|(s, r, h, _)| (s, r, h))
+    read_samples_counted(dir, FARTHER_COPIES, 1).map(|(s, r, h, _)| (s, r, h))
 }
 
 /// [`read_samples`] with `copies` farther copies of each cluster, and the labelled positions
-/// matched by a cluster and their number.
+/// matched by a cluster and their number. With `every` above 1 every scan is first made
+/// [`coarser`]: the samples of a scanner `every` times coarser than the training scans.
 pub fn read_samples_counted(
     dir: &Path,
     copies: usize,
+    every: usize,
 ) -> Result<(Vec<Sample>, f64, String, (usize, usize)), TrainError> {
     let mut names: Vec<String> = std::fs::read_dir(dir)
         .map_err(|e| TrainError::Data {
@@ -255,6 +278,11 @@ pub fn read_samples_counted(
                 ),
             });
         }
+        let ss: Vec<LaserScan> = ss
+            .iter()
+            .enumerate()
+            .map(|(k, s)| coarser(s, every, k))
+            .collect();
         let inc = *ref_inc.get_or_insert(ss[0].angle_increment.abs() as f64);
         for (scan, legs) in ss.iter().zip(&labels) {
             let cl = scan_clusters(&mut c, scan, &p, inc);
@@ -296,6 +324,7 @@ pub fn read_samples_counted(
             let ss = scans(&rec, &topic)?;
             let cut = ((1.0 - HOLDOUT_FRACTION) * ss.len() as f64).round() as usize;
             for (k, scan) in ss.iter().enumerate() {
+                let scan = &coarser(scan, every, k);
                 let inc = scan.angle_increment.abs() as f64;
                 for cl in scan_clusters(&mut c, scan, &p, ref_inc) {
                     let label = (false, k >= cut);
@@ -436,6 +465,23 @@ pub fn train(
 mod tests {
     use super::*;
     use crate::sensors::laser::forest::Tree;
+
+    #[test]
+    fn a_coarser_scan_keeps_every_nth_beam_where_it_points() {
+        let mut scan =
+            crate::sensors::laser::legs::test_scan(-1.0, 0.01, (0..10).map(|i| i as f32).collect());
+        scan.intensities = (0..10).map(|i| 100.0 + i as f32).collect();
+        let c = coarser(&scan, 3, 4); // phase 4 → from beam 1
+        assert_eq!(c.ranges, vec![1.0, 4.0, 7.0]);
+        assert_eq!(c.intensities, vec![101.0, 104.0, 107.0]);
+        assert!((c.angle_increment - 0.03).abs() < 1e-7);
+        for (j, &r) in c.ranges.iter().enumerate() {
+            // the beam reads what the full scan's beam at the same bearing read
+            assert!((c.beam_angle(j) - scan.beam_angle(r as usize)).abs() < 1e-6);
+        }
+        assert!((c.angle_max - (-0.99 + 0.06)).abs() < 1e-6);
+        assert_eq!(coarser(&scan, 1, 5).ranges, scan.ranges);
+    }
 
     #[test]
     fn scores_count_by_hand() {
