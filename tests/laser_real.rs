@@ -522,3 +522,58 @@ fn people_are_tracked_by_coarser_scanners() {
     eprintln!("detector trained on every 3rd beam: {trained:.3}");
     assert!(trained >= three + 0.03, "{trained} against {three}");
 }
+
+#[test]
+fn the_person_following_benchmark_is_tracked_at_half_its_scan_rate() {
+    // Every second scan of the 10 Hz benchmark (5 Hz, the slowest rate engage is made for)
+    // and the annotations of those scans. Measured 2026-12-24: recall 0.973 (0.996 at 10 Hz),
+    // median error 0.067 m, MOTA 0.750 (0.808), 0.904 without the scans with nobody
+    // annotated (0.970). A scan that misses both legs of someone 2 m away happens at either
+    // rate; at 5 Hz two of them in a row outlast a foot track (`foot_coast_secs`, 0.4 s).
+    // Longer coasting finds more (0.6 s: recall 0.989) but makes up more (MOTA 0.655).
+    use engage::evaluate::laser_real::{evaluate_recording, TruthFrame};
+    use engage::recording::{Recording, RecordingWriter, Topics, WriterOptions};
+    use engage::sensors::laser::LaserParams;
+    let Some(d) = data() else { return };
+    let b = d.join("benchmark");
+    let topics = Topics {
+        laser: "/scan_base2".into(),
+        ..Topics::default()
+    };
+    let rec = Recording::open(&b.join("person_following_outdoor_1.bag"), &topics).unwrap();
+    let scans = rec.laser_scans().unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("half_rate.mcap");
+    let mut w = RecordingWriter::create(&path, &WriterOptions::default()).unwrap();
+    for s in scans.iter().step_by(2) {
+        w.write("/scan_base2", s.time_nanos, &s.msg).unwrap();
+    }
+    w.finish().unwrap();
+    let truth =
+        std::fs::read_to_string(b.join("person_following_outdoor_1_ground_truth.csv")).unwrap();
+    let mut lines = truth.lines();
+    let mut kept = vec![lines.next().unwrap().to_string()];
+    kept.extend(
+        lines
+            .filter(|l| l.split(',').next().unwrap().parse::<usize>().unwrap() % 2 == 0)
+            .map(str::to_string),
+    );
+    let truth_path = dir.path().join("half_rate_truth.csv");
+    std::fs::write(&truth_path, kept.join("\n") + "\n").unwrap();
+    let ev = evaluate_recording(
+        &path,
+        &topics,
+        &truth_path,
+        TruthFrame::Laser,
+        &LaserParams::default(),
+        0.75,
+        0.5,
+    )
+    .unwrap();
+    let s = ev.scores;
+    eprintln!("benchmark at 5 Hz: {s:?}");
+    assert_eq!(s.objects as usize, kept.len() - 1);
+    assert!(s.recall >= 0.96, "{s:?}");
+    assert!(s.median_error_m <= 0.10, "{s:?}");
+    assert!(s.mota_annotated_scans >= 0.88, "{s:?}");
+}
