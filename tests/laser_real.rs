@@ -59,14 +59,19 @@ fn printed_number(text: &str, key: &str) -> f64 {
 /// Runs `engage train-legs` with `trees` trees on the labelled bags into `out`, with `extra`
 /// arguments; returns what it printed.
 fn train_legs(data: &Path, trees: usize, out: &Path, extra: &[&OsStr]) -> String {
-    let run = Command::new(env!("CARGO_BIN_EXE_engage"))
-        .args(["-q", "train-legs", "--trees", &trees.to_string(), "--data"])
-        .arg(data.join("leg_tracker/training"))
-        .arg("--out")
-        .arg(out)
-        .args(extra)
-        .output()
-        .unwrap();
+    succeeds(
+        Command::new(env!("CARGO_BIN_EXE_engage"))
+            .args(["-q", "train-legs", "--trees", &trees.to_string(), "--data"])
+            .arg(data.join("leg_tracker/training"))
+            .arg("--out")
+            .arg(out)
+            .args(extra),
+    )
+}
+
+/// Runs `cmd`, checks that it succeeded (else fails with its stderr), returns its stdout.
+fn succeeds(cmd: &mut Command) -> String {
+    let run = cmd.output().unwrap();
     assert!(
         run.status.success(),
         "{}",
@@ -455,18 +460,9 @@ fn people_tracked_coarser(d: &Path, every: usize, model: Option<&Path>) -> (usiz
     if let Some(m) = model {
         cmd.arg("--leg-model").arg(m);
     }
-    let run = cmd
-        .args(["laser", "--topic", "/training_scan"])
-        .arg(&path)
-        .output()
-        .unwrap();
-    assert!(
-        run.status.success(),
-        "{}",
-        String::from_utf8_lossy(&run.stderr)
-    );
+    let out = succeeds(cmd.args(["laser", "--topic", "/training_scan"]).arg(&path));
     let mut tracks: std::collections::HashMap<i64, Vec<[f64; 2]>> = Default::default();
-    for line in String::from_utf8_lossy(&run.stdout).lines().skip(1) {
+    for line in out.lines().skip(1) {
         let v: Vec<&str> = line.split(',').collect();
         let (Ok(t), Ok(x), Ok(y)) = (
             v[1].parse::<f64>(),
