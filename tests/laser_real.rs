@@ -340,6 +340,8 @@ fn people_tracked_turning(
             .collect();
         let yaw = k as f64 * inc;
         yaws.push(yaw);
+        // no odometry until the robot first turns: a robot that never turns is tracked
+        // exactly as `people_tracked` always tracked it
         if k != 0 || !odom.is_empty() {
             odom.push(Stamped {
                 time_nanos: s.time_nanos,
@@ -408,7 +410,7 @@ fn people_on_the_labelled_bags_are_tracked_by_a_turning_robot() {
     for b in [1, 2, 3, 4, 6, 7] {
         let bag = d.join(format!("leg_tracker/training/positive_{b}_extracted.bag"));
         let (still, total, _) = people_tracked(&bag);
-        let inc = 0.33f64.to_radians();
+        let inc = leg_forest().reference_increment_rad; // the bags' beam spacing
         let sway = |t: f64| {
             let yaw = 40f64.to_radians() * (std::f64::consts::TAU * t / 8.0).sin();
             (yaw / inc).round() as i64

@@ -278,11 +278,14 @@ pub fn read_samples_counted(
                 ),
             });
         }
-        let ss: Vec<LaserScan> = ss
-            .iter()
-            .enumerate()
-            .map(|(k, s)| coarser(s, every, k))
-            .collect();
+        let ss: Vec<LaserScan> = if every > 1 {
+            ss.iter()
+                .enumerate()
+                .map(|(k, s)| coarser(s, every, k))
+                .collect()
+        } else {
+            ss
+        };
         let inc = *ref_inc.get_or_insert(ss[0].angle_increment.abs() as f64);
         for (scan, legs) in ss.iter().zip(&labels) {
             let cl = scan_clusters(&mut c, scan, &p, inc);
@@ -324,7 +327,13 @@ pub fn read_samples_counted(
             let ss = scans(&rec, &topic)?;
             let cut = ((1.0 - HOLDOUT_FRACTION) * ss.len() as f64).round() as usize;
             for (k, scan) in ss.iter().enumerate() {
-                let scan = &coarser(scan, every, k);
+                let coarse;
+                let scan = if every > 1 {
+                    coarse = coarser(scan, every, k);
+                    &coarse
+                } else {
+                    scan
+                };
                 let inc = scan.angle_increment.abs() as f64;
                 for cl in scan_clusters(&mut c, scan, &p, ref_inc) {
                     let label = (false, k >= cut);
