@@ -33,6 +33,7 @@ pub fn run(_ctx: &Context, args: InspectArgs) -> anyhow::Result<Outcome> {
         ("kinect sound source report", &topics.sound_source),
         ("tablet touches (labels)", &topics.touches),
         ("sensor poses", &topics.tf_static),
+        ("transforms (odom → base_link)", &topics.tf),
         ("odometry", &topics.odom),
     ];
     if args.json {

@@ -1,6 +1,7 @@
 //! `engage laser FILE...`: the pedestrians the laser extractor tracks, per scan and person,
 //! as CSV or JSON, for checking the tracker on one's own scans: a recording's laser topic
-//! (MCAP or ROS 1 bag, with its `/tf_static` mount and `/odom`) or a CARMEN log
+//! (MCAP or ROS 1 bag, with its mount from `/tf_static` or `/tf` and its odometry from `/odom`
+//! or `/tf`) or a CARMEN log
 //! (`ROBOTLASER`, `RAWLASER`, `FLASER`/`RLASER` and `ODOM` lines).
 
 use std::collections::BTreeSet;

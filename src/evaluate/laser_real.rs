@@ -273,7 +273,7 @@ pub fn evaluate_recording(
     let rec = Recording::open(rec_path, topics)?;
     let topics = rec.topics().clone();
     let scans = rec.laser_scans()?;
-    let transforms = rec.static_transforms()?;
+    let transforms = rec.transforms()?;
     let odom = match rec.read::<Odometry>(&topics.odom, |m| m.header.stamp_nanos)? {
         Some(odom) => odom,
         None => odometry_from_tf(&transforms),

@@ -94,7 +94,7 @@ fn enabled<'a>(
     // An extractor runs when one of its sensor channels is present; poses, odometry and
     // the audio format only accompany them.
     let t = rec.topics();
-    let auxiliary = [&t.tf_static, &t.odom, &t.audio_info];
+    let auxiliary = [&t.tf_static, &t.tf, &t.odom, &t.audio_info];
     let on: Vec<&dyn Extractor> = all
         .iter()
         .filter(|e| {

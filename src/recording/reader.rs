@@ -459,6 +459,19 @@ impl Recording {
             .collect())
     }
 
+    /// The static transforms, then those of `/tf` when it is another topic (the odometry's
+    /// `odom → base_link`, and mounts that a ROS 1 recording republishes there): what the
+    /// laser's mount and, without an odometry topic, the robot's odometry are looked for in.
+    pub fn transforms(&self) -> Result<Vec<TransformStamped>, RecordingError> {
+        let mut all = self.static_transforms()?;
+        if self.topics.tf != self.topics.tf_static {
+            let topic = self.topics.tf.clone();
+            let moving = self.read::<TfMessage>(&topic, |_| 0)?.unwrap_or_default();
+            all.extend(moving.into_iter().flat_map(|m| m.msg.transforms));
+        }
+        Ok(all)
+    }
+
     /// The experimenter notes carried in the recording, if any.
     pub fn notes(&self) -> Option<Result<Vec<Note>, notes::NotesError>> {
         let span = (self.session.end_nanos > self.session.start_nanos)

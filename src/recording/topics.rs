@@ -24,8 +24,12 @@ pub struct Topics {
     pub sound_source: String,
     /// `engage_msgs/msg/Touch`, robot clock. Default `/tablet/touch`.
     pub touches: String,
-    /// `tf2_msgs/msg/TFMessage`. Default `/tf_static`.
+    /// `tf2_msgs/msg/TFMessage`, the fixed poses of the sensors. Default `/tf_static`.
     pub tf_static: String,
+    /// `tf2_msgs/msg/TFMessage`, the transforms that change: the robot's `odom → base_link`
+    /// (its odometry when there is no odometry topic) and, in many ROS 1 recordings, the
+    /// sensors' mounts republished all along. Default `/tf`.
+    pub tf: String,
     /// `nav_msgs/msg/Odometry`, robot clock. Default `/odom`.
     pub odom: String,
 }
@@ -42,6 +46,7 @@ impl Default for Topics {
             sound_source: "/kinect/sound_source".into(),
             touches: "/tablet/touch".into(),
             tf_static: "/tf_static".into(),
+            tf: "/tf".into(),
             odom: "/odom".into(),
         }
     }

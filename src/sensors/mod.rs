@@ -72,7 +72,7 @@ pub trait StreamingExtractor: Send {
 pub trait Extractor: Sync {
     /// Short name (`laser`, `body`, `face`, `audio`).
     fn name(&self) -> &'static str;
-    /// Topics this extractor reads. It runs when any of them other than `/tf_static`,
+    /// Topics this extractor reads. It runs when any of them other than `/tf_static`, `/tf`,
     /// `/odom` and the audio format channel is present.
     fn topics(&self, topics: &Topics) -> Vec<String>;
     /// Other sensors' topics it also reads, which do not by themselves make it run.

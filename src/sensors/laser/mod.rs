@@ -336,7 +336,7 @@ pub fn track_scans(
     Ok(stream)
 }
 
-/// The laser [`Extractor`]: reads the scans, `/tf_static` and `/odom`.
+/// The laser [`Extractor`]: reads the scans, `/tf_static`, `/tf` and `/odom`.
 #[derive(Debug, Clone, Default)]
 pub struct LaserExtractor {
     pub params: LaserParams,
@@ -348,11 +348,15 @@ impl Extractor for LaserExtractor {
     }
 
     fn topics(&self, topics: &Topics) -> Vec<String> {
-        vec![
+        let mut t = vec![
             topics.laser.clone(),
             topics.tf_static.clone(),
             topics.odom.clone(),
-        ]
+        ];
+        if topics.tf != topics.tf_static {
+            t.push(topics.tf.clone());
+        }
+        t
     }
 
     fn start(&self, recording: &Recording) -> Result<Box<dyn StreamingExtractor>, SensorError> {

@@ -183,6 +183,14 @@ pub struct LaserParams {
     /// Measurement sigma when only one foot is seen (its position stands for the midpoint).
     /// Default 0.30 m.
     pub ped_meas_sigma_one_m: f64,
+    /// The midpoint's measurement errors come from the gait and the legs' shape, which last
+    /// longer than one scan of a fast scanner: scans closer together than this are not
+    /// independent measurements. When scans come faster, the measurement variances above are
+    /// multiplied by this interval over the time between scans, so that a 50 Hz scanner
+    /// weighs the walk as much per second as the scanners the sigmas were set for, and its
+    /// speed does not follow every step. 0 treats every scan as independent. Default 0.08 s
+    /// (12.5 Hz; slower scanners unchanged).
+    pub ped_meas_decorrelation_secs: f64,
     /// Two pedestrians closer than this are one: the younger is dropped. Default 0.25 m.
     pub ped_merge_m: f64,
     /// A gap between scans longer than this clears all tracks. Default 1.0 s.
@@ -250,6 +258,7 @@ impl Default for LaserParams {
             ped_manoeuvre_rate_hz: 0.5,
             ped_meas_sigma_two_m: 0.06,
             ped_meas_sigma_one_m: 0.30,
+            ped_meas_decorrelation_secs: 0.08,
             ped_merge_m: 0.25,
             max_gap_secs: 1.0,
             backfill_secs: 1.5,
@@ -313,6 +322,10 @@ impl LaserParams {
             ("ped_merge_m", self.ped_merge_m),
             ("still_secs", self.still_secs),
             ("backfill_secs", self.backfill_secs),
+            (
+                "ped_meas_decorrelation_secs",
+                self.ped_meas_decorrelation_secs,
+            ),
         ];
         for (name, v) in non_negative {
             if !(v.is_finite() && v >= 0.0) {

@@ -125,6 +125,12 @@ impl PedestrianTracker {
         self.pair(time_nanos, feet, p);
         self.confirm(time_nanos, feet, p);
         self.confirm_lone(time_nanos, feet, p);
+        // scans closer than the decorrelation time share their errors (parameter doc)
+        let inflate = if dt > 0.0 {
+            (p.ped_meas_decorrelation_secs / dt).max(1.0).sqrt()
+        } else {
+            1.0
+        };
         for ped in &mut self.peds {
             let seen: Vec<[f64; 2]> = ped
                 .feet
@@ -137,11 +143,11 @@ impl PedestrianTracker {
             match seen.as_slice() {
                 [a, b] => {
                     let mid = [(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0];
-                    ped.kf.update(mid, p.ped_meas_sigma_two_m);
+                    ped.kf.update(mid, p.ped_meas_sigma_two_m * inflate);
                     ped.pos = mid;
                 }
                 [a] => {
-                    ped.kf.update(*a, p.ped_meas_sigma_one_m);
+                    ped.kf.update(*a, p.ped_meas_sigma_one_m * inflate);
                     ped.pos = ped.kf.pos();
                 }
                 _ => ped.pos = ped.kf.pos(),

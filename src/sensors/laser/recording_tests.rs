@@ -194,3 +194,67 @@ fn a_recording_with_its_odometry_and_mount_only_on_tf_is_tracked_in_the_world() 
     let odom = super::pose::odometry_from_tf(&rec.static_transforms().unwrap());
     assert_eq!(odom.len(), 130);
 }
+
+#[test]
+fn odometry_on_tf_is_read_beside_a_mount_on_tf_static() {
+    // `/scan`, `/tf` and `/tf_static` alone (a common way to record a moving robot): the
+    // mount is static, the odometry is only the `odom → base_link` of `/tf`. Read from the
+    // static topic alone, the robot would be taken for one standing still.
+    use crate::recording::{RecordingWriter, WriterOptions};
+    let mut scene = Scene::room(vec![straight_walker()]);
+    scene.robot_motion = Some(([0.15, 0.05], 0.12));
+    scene.mount = (0.25, 0.05, 0.3);
+    let frames = scene.render(130, 19);
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("tf2.mcap");
+    let topics = Topics::default();
+    let mut w = RecordingWriter::create(&path, &WriterOptions::default()).unwrap();
+    let mount = TfMessage {
+        transforms: vec![TransformStamped {
+            header: Header::new(0, frame::ROBOT),
+            child_frame_id: frame::LASER.into(),
+            transform: Transform::from_xyz_yaw([0.25, 0.05, 0.2], 0.3),
+        }],
+    };
+    w.write(&topics.tf_static, 0, &mount).unwrap();
+    for (s, f) in scans(&scene, &frames).iter().zip(&frames) {
+        w.write(&topics.laser, s.time_nanos, &s.msg).unwrap();
+        let odom = TfMessage {
+            transforms: vec![TransformStamped {
+                header: Header::new(f.time_nanos, frame::ODOM),
+                child_frame_id: frame::ROBOT.into(),
+                transform: Transform::from_xyz_yaw([f.robot.0, f.robot.1, 0.0], f.robot.2),
+            }],
+        };
+        w.write(&topics.tf, s.time_nanos + 1_000_000, &odom)
+            .unwrap();
+    }
+    w.finish().unwrap();
+    let rec = Recording::open(&path, &topics).unwrap();
+    assert_eq!(
+        (rec.topics().tf_static.as_str(), rec.topics().tf.as_str()),
+        ("/tf_static", "/tf")
+    );
+    let out = LaserExtractor::default().extract(&rec).unwrap();
+    assert_eq!(out[0].samples.len(), 130);
+    let s = score(&out[0], &frames, 1, 4.0, 1.5);
+    assert!(s.pos_rmse() < 0.06, "{s:?}");
+    assert!(s.vel_rmse() < 0.2, "{s:?}");
+    assert_eq!(s.false_positives, 0, "{s:?}");
+    assert_eq!(s.ids[0].len(), 1, "{s:?}");
+    // the whole-recording path of `engage evaluate laser` finds both
+    let all = rec.transforms().unwrap();
+    assert_eq!(super::pose::odometry_from_tf(&all).len(), 130);
+    let m = laser_mount(&all, frame::LASER).unwrap();
+    assert!((m.translation[0] - 0.25).abs() < 1e-12);
+    assert!(super::pose::odometry_from_tf(&rec.static_transforms().unwrap()).is_empty());
+    // with the static topic alone, the robot stands still and the walker is off
+    let static_only = Topics {
+        tf: topics.tf_static.clone(),
+        ..Topics::default()
+    };
+    let rec = Recording::open(&path, &static_only).unwrap();
+    let out = LaserExtractor::default().extract(&rec).unwrap();
+    let s = score(&out[0], &frames, 1, 4.0, 1.5);
+    assert!(s.misses * 2 > s.objects && s.vel_rmse() > 0.5, "{s:?}");
+}

@@ -1,11 +1,13 @@
 //! The laser extractor as a stream: scans are tracked one at a time as they arrive. A scan
 //! waits only for the odometry message after it (its pose is interpolated between the
 //! surrounding ones, as [`OdomTrack`] does), at most [`ODOM_WAIT_NANOS`]. The laser's mount
-//! comes from the transforms received before the first scan is tracked; that scan waits for
-//! a transform of its frame as long as for odometry, since a ROS 1 recording republishes its
-//! static transforms on `/tf` and may begin with scans. Without an odometry topic, the
-//! `odom → base_link` transforms of that topic are the odometry. Only the newest transform of
-//! each child frame is kept, so memory does not grow with a `/tf` that streams all along.
+//! comes from the transforms (of `/tf_static` and `/tf`) received before the first scan is
+//! tracked; that scan waits for a transform of its frame as long as for odometry, since a
+//! ROS 1 recording republishes its static transforms on `/tf` and may begin with scans.
+//! Without an odometry topic, the `odom → base_link` transforms of either are the odometry
+//! (a recording of `/scan`, `/tf` and `/tf_static` alone has it only there). Only the newest
+//! transform of each child frame is kept, so memory does not grow with a `/tf` that streams
+//! all along.
 
 use std::collections::VecDeque;
 
@@ -23,7 +25,8 @@ pub const ODOM_WAIT_NANOS: i64 = 1_000_000_000;
 pub struct LaserStream {
     params: LaserParams,
     scans: Option<TopicDecoder<LaserScan>>,
-    tf: Option<TopicDecoder<TfMessage>>,
+    /// `/tf_static`, and `/tf` when it is another topic.
+    tf: Vec<TopicDecoder<TfMessage>>,
     odom_dec: Option<TopicDecoder<Odometry>>,
     transforms: Vec<TransformStamped>,
     odom: VecDeque<Stamped<Odometry>>,
@@ -42,7 +45,15 @@ impl LaserStream {
         Ok(Self {
             params,
             scans: TopicDecoder::new(recording, &t.laser, |m: &LaserScan| m.header.stamp_nanos)?,
-            tf: TopicDecoder::new(recording, &t.tf_static, |_: &TfMessage| 0)?,
+            tf: [&t.tf_static, &t.tf]
+                .into_iter()
+                .enumerate()
+                .filter(|&(i, topic)| i == 0 || *topic != t.tf_static)
+                .map(|(_, topic)| TopicDecoder::new(recording, topic, |_: &TfMessage| 0))
+                .collect::<Result<Vec<_>, _>>()?
+                .into_iter()
+                .flatten()
+                .collect(),
             odom_dec: TopicDecoder::new(recording, &t.odom, |m: &Odometry| m.header.stamp_nanos)?,
             transforms: Vec::new(),
             odom: VecDeque::new(),
@@ -63,9 +74,9 @@ impl LaserStream {
             // not start at an identity pose and jump.
             let expects_odom = self.odom_dec.is_some()
                 || !self.odom.is_empty()
-                || (self.tf.is_some() && self.tracker.is_none());
+                || (!self.tf.is_empty() && self.tracker.is_none());
             let expects_mount = self.tracker.is_none()
-                && self.tf.is_some()
+                && !self.tf.is_empty()
                 && laser_mount(&self.transforms, &s.msg.header.frame_id).is_none();
             let ready = all
                 || ((!expects_odom || odom_last.is_some_and(|o| o > t)) && !expects_mount)
@@ -130,7 +141,7 @@ impl StreamingExtractor for LaserStream {
                 Ok(o) => self.odom.push_back(o),
                 Err(skip) => out.skips.push((0, skip)),
             }
-        } else if let Some(d) = self.tf.as_mut().filter(|d| d.topic() == topic) {
+        } else if let Some(d) = self.tf.iter_mut().find(|d| d.topic() == topic) {
             if let Ok(m) = d.decode(log_time_nanos, payload)? {
                 for tf in m.msg.transforms {
                     if let Some(o) = odometry_of(&tf).filter(|_| self.odom_dec.is_none()) {

@@ -45,8 +45,8 @@ pub(super) fn odom(frames: &[Frame]) -> Vec<Stamped<Odometry>> {
 /// CLEAR-MOT-style score within `radius_m` of the robot, 0.5 m gate.
 #[derive(Debug, Default)]
 pub(super) struct Score {
-    objects: usize,
-    misses: usize,
+    pub(super) objects: usize,
+    pub(super) misses: usize,
     pub(super) false_positives: usize,
     switches: usize,
     pos_sq: f64,
@@ -440,5 +440,50 @@ fn without_odometry_the_robot_stands_unless_the_background_is_turned_off() {
             .map(|k| t.immobile(k * 80_000_000, &Affine2::IDENTITY))
             .last();
         assert_eq!(still, Some(want), "background = {background}");
+    }
+}
+
+#[test]
+fn people_are_tracked_at_any_scan_rate_and_resolution() {
+    // A walker crossing at 1.2 m/s and a person standing in view from the start (feet side by
+    // side), seen by 270° scanners of 0.25° and 0.5° at 5, 12.5, 25 and 50 Hz for 12 s, from
+    // a robot standing still and from one driving with odometry; range noise as measured on
+    // real scanners, no clutter. The parameters are in metres and seconds, so one set of
+    // defaults serves every scanner. Measured: MOTA 0.978–1.000, position RMSE 0.019–0.073 m,
+    // speed RMSE 0.098–0.252 m/s (0.74–0.76 m/s at 50 Hz before the midpoint's measurement
+    // variance grew for scans closer than `ped_meas_decorrelation_secs`). A 1° scanner needs a
+    // detector trained for it (`engage train-legs --every-nth-beam 3`): with the shipped one,
+    // the person standing 3.3 m from the still robot (two returns per shin) is never found.
+    let mut standing = Walker::new(vec![(0.0, 3.0, -1.2), (12.0, 3.0, -1.2)]);
+    standing.step_m = 0.1;
+    for res_deg in [0.25, 0.5] {
+        for hz in [5.0, 12.5, 25.0, 50.0] {
+            for moving in [false, true] {
+                let mut scene = Scene::room(vec![straight_walker(), standing.clone()]);
+                scene.noise_m = 0.003;
+                scene.posts.clear();
+                scene.angle_increment = f64::to_radians(res_deg);
+                scene.beams = (270.0 / res_deg) as usize + 1;
+                scene.period_s = 1.0 / hz;
+                if moving {
+                    scene.robot_motion = Some(([0.2, 0.03], 0.05));
+                }
+                let frames = scene.render((12.0 * hz) as usize, 21);
+                let odometry = if moving { odom(&frames) } else { Vec::new() };
+                let stream = track_scans(
+                    &scans(&scene, &frames),
+                    None,
+                    &odometry,
+                    &LaserParams::default(),
+                )
+                .unwrap();
+                let s = score(&stream, &frames, 2, 5.0, 1.5);
+                let what = format!("{res_deg}° {hz} Hz, robot moving {moving}: {s:?}");
+                assert!(s.mota() > 0.95, "{what}");
+                assert!(s.pos_rmse() < 0.08, "{what}");
+                assert!(s.vel_rmse() < 0.3, "{what}");
+                assert!(s.ids.iter().all(|i| i.len() == 1), "{what}");
+            }
+        }
     }
 }
