@@ -438,6 +438,22 @@ fn run_laser_recording(
         "recall within {} m: {:.3}, median error {:.3} m",
         ev.recall_m, s.recall, s.median_error_m
     );
+    let bands: Vec<String> = s
+        .recall_by_range
+        .iter()
+        .filter(|b| b.objects > 0)
+        .map(|b| {
+            let to = if b.to_m.is_finite() {
+                format!("{}", b.to_m)
+            } else {
+                String::new()
+            };
+            format!("{}–{to} m {:.3} ({})", b.from_m, b.recall, b.objects)
+        })
+        .collect();
+    if !bands.is_empty() {
+        println!("recall by distance (truth rows): {}", bands.join(", "));
+    }
     if s.unannotated_scans > 0 {
         println!(
             "scans with nobody annotated {}: {} of the false positives; MOTA with those left out {:.3} (not the benchmark's figure)",

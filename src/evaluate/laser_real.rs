@@ -79,6 +79,31 @@ pub struct RealScores {
     /// Truth rows whose scan the tracker skipped or that fall between scans (counted as misses).
     pub truth_without_scan: u64,
     pub skipped_scans: u64,
+    /// Recall within the recall distance by the truth's distance from the origin of its frame
+    /// (the laser, or the robot with `--truth-frame robot`), over the truth rows placed on a
+    /// scan: where the tracker loses people.
+    pub recall_by_range: Vec<RangeBand>,
+}
+
+/// Recall of the truth rows whose distance lies in `[from_m, to_m)`.
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+pub struct RangeBand {
+    pub from_m: f64,
+    pub to_m: f64,
+    pub objects: u64,
+    pub found: u64,
+    pub recall: f64,
+}
+
+/// Edges of the range bands of [`RealScores::recall_by_range`], metres; the last band is open.
+pub const RANGE_BAND_EDGES_M: [f64; 5] = [0.0, 2.0, 4.0, 6.0, 8.0];
+
+fn band_of(pos: [f64; 2]) -> usize {
+    let r = pos[0].hypot(pos[1]);
+    RANGE_BAND_EDGES_M
+        .iter()
+        .rposition(|&e| r >= e)
+        .unwrap_or(0)
 }
 
 /// The whole evaluation.
@@ -181,6 +206,18 @@ pub fn score_frames(frames: &[Frame], unplaced: u64, gate: f64, recall_m: f64) -
     let mut by_track: HashMap<i64, i64> = HashMap::new();
     let (mut motp, mut near, mut errors) = (0.0, 0u64, Vec::new());
     let mut n_tracks = 0u64;
+    let mut bands: Vec<RangeBand> = RANGE_BAND_EDGES_M
+        .iter()
+        .enumerate()
+        .map(|(i, &from_m)| RangeBand {
+            from_m,
+            to_m: RANGE_BAND_EDGES_M
+                .get(i + 1)
+                .copied()
+                .unwrap_or(f64::INFINITY),
+            ..Default::default()
+        })
+        .collect();
     for (tracks, truth) in frames {
         n_tracks += tracks.len() as u64;
         s.objects += truth.len() as u64;
@@ -230,12 +267,23 @@ pub fn score_frames(frames: &[Frame], unplaced: u64, gate: f64, recall_m: f64) -
         let mut taken2 = vec![false; tracks.len()];
         match_frame(tracks, truth, recall_m, &mut m2, &mut taken2);
         for (g, k) in m2.iter().enumerate() {
+            let band = &mut bands[band_of(truth[g].1)];
+            band.objects += 1;
             if let Some(k) = k {
                 near += 1;
+                band.found += 1;
                 errors.push(d(truth[g].1, tracks[*k].1));
             }
         }
     }
+    for b in &mut bands {
+        b.recall = if b.objects > 0 {
+            b.found as f64 / b.objects as f64
+        } else {
+            f64::NAN
+        };
+    }
+    s.recall_by_range = bands;
     let div = |a: f64, b: u64| if b > 0 { a / b as f64 } else { f64::NAN };
     s.mota = 1.0
         - div(
@@ -395,6 +443,37 @@ mod tests {
         assert!((s.recall - 2.0 / 5.0).abs() < 1e-12);
         assert!((s.median_error_m - 0.2).abs() < 1e-9);
         assert!((s.tracks_per_scan - 1.0).abs() < 1e-12);
+        // all four placed rows lie 1 m away, two of them found within 0.5 m
+        let near = &s.recall_by_range[0];
+        assert_eq!(
+            (near.from_m, near.to_m, near.objects, near.found),
+            (0.0, 2.0, 4, 2)
+        );
+        assert!((near.recall - 0.5).abs() < 1e-12);
+        assert!(s.recall_by_range[1..].iter().all(|b| b.objects == 0));
+    }
+
+    #[test]
+    fn recall_is_broken_down_by_range() {
+        // Rows at 1.5, 3, 5, 7 and 9 m: found at 3 and 9 m only.
+        let frames: Vec<Frame> = vec![(
+            vec![(1, [3.1, 0.0]), (2, [0.0, 9.2])],
+            vec![
+                (1, [1.5, 0.0]),
+                (2, [3.0, 0.0]),
+                (3, [0.0, -5.0]),
+                (4, [-7.0, 0.0]),
+                (5, [0.0, 9.0]),
+            ],
+        )];
+        let s = score_frames(&frames, 0, 0.75, 0.5);
+        let got: Vec<(u64, u64)> = s
+            .recall_by_range
+            .iter()
+            .map(|b| (b.objects, b.found))
+            .collect();
+        assert_eq!(got, [(1, 0), (1, 1), (1, 0), (1, 0), (1, 1)]);
+        assert!(s.recall_by_range[4].to_m.is_infinite());
     }
 
     #[test]
