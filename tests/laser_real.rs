@@ -217,6 +217,20 @@ fn the_person_following_benchmark_is_tracked() {
     let elsewhere = f("false_positives") - f("unannotated_false_positives");
     assert!((0.0..=300.0).contains(&elsewhere), "{s}");
     assert!(f("mota_annotated_scans") >= 0.95, "{s}");
+    // by distance: the followed person stays within 4 m of the 5.6 m scanner; measured 0.995
+    // of 5,538 positions within 2 m and 0.997 of 641 at 2-4 m
+    let bands = s["recall_by_range"].as_array().unwrap();
+    let objects: Vec<u64> = bands
+        .iter()
+        .map(|b| b["objects"].as_u64().unwrap())
+        .collect();
+    assert_eq!(objects, [5538, 641, 0, 0, 0], "{s}");
+    assert!(
+        bands[..2]
+            .iter()
+            .all(|b| b["recall"].as_f64().unwrap() >= 0.99),
+        "{s}"
+    );
 }
 
 #[test]
