@@ -264,6 +264,31 @@ fn truth_csv(corpus: &Path, session: &str, laser_frame: bool) -> std::path::Path
     path
 }
 
+/// The robot-frame truth CSV `robot_csv` moved into the odometry frame by the odometry of
+/// `rec` (its `/odom`, interpolated at each row's time).
+fn odom_frame_csv(rec: &Path, robot_csv: &Path) -> std::path::PathBuf {
+    use engage::sensors::laser::pose::OdomTrack;
+    let r = Recording::open(rec, &Topics::default()).unwrap();
+    let odom = r
+        .read::<Odometry>("/odom", |m| m.header.stamp_nanos)
+        .unwrap()
+        .unwrap();
+    let track = OdomTrack::new(&odom);
+    let text = std::fs::read_to_string(robot_csv).unwrap();
+    let mut out = String::from("scan_stamp_s,person_id,x,y\n");
+    for line in text.lines().skip(1) {
+        let v: Vec<&str> = line.split(',').collect();
+        let t: f64 = v[0].parse().unwrap();
+        let p = track
+            .at((t * 1e9).round() as i64)
+            .apply([v[2].parse().unwrap(), v[3].parse().unwrap()]);
+        out.push_str(&format!("{},{},{:.6},{:.6}\n", v[0], v[1], p[0], p[1]));
+    }
+    let path = robot_csv.with_extension("odom.csv");
+    std::fs::write(&path, out).unwrap();
+    path
+}
+
 /// (misses, recall, median error) of `engage evaluate laser --recording` at a 0.5 m gate.
 fn evaluate_recording(rec: &Path, truth: &Path, frame: &str) -> (u64, f64, f64) {
     let ev = engage(&[
@@ -311,6 +336,18 @@ fn a_driving_recording_scores_the_same_in_the_laser_and_the_robot_frame() {
         (wrong.2 - median - 0.10).abs() < 0.03,
         "a 10 cm frame error shows in the median: {wrong:?} against {robot:?}"
     );
+    // the same annotations moved into the odometry frame by the recorded odometry score the
+    // same with --truth-frame odom, and badly when taken for the robot frame
+    let odom_truth = odom_frame_csv(&rec, &truth_csv(corpus, "S01", false));
+    let odom = evaluate_recording(&rec, &odom_truth, "odom");
+    assert_eq!(
+        (odom.0, odom.1),
+        (misses, recall),
+        "{odom:?} against {robot:?}"
+    );
+    assert!((odom.2 - median).abs() < 1e-4, "{odom:?} against {robot:?}");
+    let as_robot = evaluate_recording(&rec, &odom_truth, "robot");
+    assert!(as_robot.1 < 0.2 * recall, "{as_robot:?} against {robot:?}");
     let v = evaluate_json(corpus);
     let s1 = v["sessions"]
         .as_array()

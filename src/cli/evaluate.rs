@@ -79,10 +79,11 @@ pub struct LaserEvalArgs {
     #[arg(long, requires = "truth")]
     pub recording: Option<PathBuf>,
     /// Truth CSV of --recording: columns scan_stamp_s (the scan's header stamp, s),
-    /// person_id, x, y (metres, laser frame unless --truth-frame robot); others ignored.
+    /// person_id, x, y (metres, laser frame unless --truth-frame robot or odom); others ignored.
     #[arg(long, requires = "recording")]
     pub truth: Option<PathBuf>,
-    /// Frame of the truth positions: laser (the scans' frame) or robot (base_link).
+    /// Frame of the truth positions: laser (the scans' frame), robot (base_link) or odom (the
+    /// odometry frame, for annotations made in the world; needs the recording's odometry).
     #[arg(long, value_enum, default_value = "laser")]
     pub truth_frame: TruthFrameArg,
     /// Laser topic of --recording.
@@ -122,6 +123,7 @@ pub struct LaserEvalArgs {
 pub enum TruthFrameArg {
     Laser,
     Robot,
+    Odom,
 }
 
 pub fn run(ctx: &Context, args: EvaluateArgs) -> anyhow::Result<Outcome> {
@@ -414,6 +416,7 @@ fn run_laser_recording(
     let frame = match args.truth_frame {
         TruthFrameArg::Laser => TruthFrame::Laser,
         TruthFrameArg::Robot => TruthFrame::Robot,
+        TruthFrameArg::Odom => TruthFrame::Odom,
     };
     let ev = evaluate_recording(rec, &topics, truth, frame, params, gate, args.recall_within)?;
     if args.json {

@@ -47,6 +47,8 @@ pub enum LaserEvalError {
         line: usize,
         detail: String,
     },
+    #[error("{path}: the truth is in the odometry frame, but the recording has no odometry (no odometry topic, no odom → base_link transform on /tf)")]
+    NoOdometry { path: PathBuf },
     #[error("{path}: {source}")]
     Io {
         path: PathBuf,

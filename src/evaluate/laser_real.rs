@@ -5,8 +5,10 @@
 //! - `scan_stamp_s`: header stamp of the scan the position belongs to (seconds, the
 //!   recording's clock; the scan whose stamp is nearest, within half a scan period, takes it),
 //! - `person_id`: the annotated person (any integer, stable over the recording),
-//! - `x`, `y`: the person's centre in metres, in the laser frame (x forward, y left) by default
-//!   or in the robot frame (`base_link`) with `--truth-frame robot`.
+//! - `x`, `y`: the person's centre in metres, in the laser frame (x forward, y left) by default,
+//!   in the robot frame (`base_link`) with `--truth-frame robot`, or in the odometry frame
+//!   with `--truth-frame odom` (annotations made in the world; the tracks are moved there by
+//!   the robot's odometry pose at each scan).
 //!
 //! Other columns (`scan_idx`, `bag_time_ns`, ...) are ignored; this is the layout of the
 //! `leg_tracker` benchmark's ground truth. Every scan the tracker reports is one CLEAR-MOT
@@ -26,7 +28,7 @@ use serde::Serialize;
 use super::laser::{match_rest, LaserEvalError};
 use crate::recording::msgs::Odometry;
 use crate::recording::{Recording, Topics};
-use crate::sensors::laser::pose::{odometry_from_tf, Affine2};
+use crate::sensors::laser::pose::{odometry_from_tf, Affine2, OdomTrack};
 use crate::sensors::laser::{laser_mount, track_scans, LaserParams};
 
 /// The frame of the truth's positions.
@@ -37,6 +39,8 @@ pub enum TruthFrame {
     Laser,
     /// The robot frame the tracker reports in (`base_link`).
     Robot,
+    /// The odometry frame (`odom`): the robot frame moved by the odometry pose of each scan.
+    Odom,
 }
 
 /// One annotated position.
@@ -328,12 +332,19 @@ pub fn evaluate_recording(
     };
     let frame_id = scans.first().map_or("", |s| s.msg.header.frame_id.as_str());
     let mount = laser_mount(&transforms, frame_id);
+    if frame == TruthFrame::Odom && odom.is_empty() {
+        return Err(LaserEvalError::NoOdometry {
+            path: rec_path.to_path_buf(),
+        });
+    }
     let stream = track_scans(&scans, mount.as_ref(), &odom, params)?;
-    // Robot frame → truth frame.
-    let to_truth = match (frame, &mount) {
+    // Robot frame → truth frame, at a scan time.
+    let odom_track = OdomTrack::new(&odom);
+    let to_truth = |time_nanos: i64| match (frame, &mount) {
         (TruthFrame::Laser, Some(m)) => Affine2::from_transform(m)
             .inverse()
             .unwrap_or(Affine2::IDENTITY),
+        (TruthFrame::Odom, _) => odom_track.at(time_nanos),
         _ => Affine2::IDENTITY,
     };
     let cols = &stream.person_columns;
@@ -357,6 +368,7 @@ pub fn evaluate_recording(
         .samples
         .iter()
         .map(|s| {
+            let to_truth = to_truth(s.time_nanos);
             let tracks = s
                 .people
                 .iter()
