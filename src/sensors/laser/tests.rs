@@ -487,3 +487,37 @@ fn people_are_tracked_at_any_scan_rate_and_resolution() {
         }
     }
 }
+
+#[test]
+fn a_scan_with_a_negative_increment_gives_the_same_people() {
+    // Some drivers (and lasers mounted upside down, published without a flipped frame) sweep
+    // clockwise: angle_min above angle_max, a negative increment. The same returns in that
+    // order are the same scene.
+    let mut standing = Walker::new(vec![(0.0, 3.0, -1.2), (12.0, 3.0, -1.2)]);
+    standing.step_m = 0.1;
+    let mut scene = Scene::room(vec![straight_walker(), standing]);
+    scene.noise_m = 0.003;
+    let frames = scene.render(150, 23);
+    let forward = scans(&scene, &frames);
+    let backward: Vec<Stamped<LaserScan>> = forward
+        .iter()
+        .map(|s| {
+            let mut m = s.msg.clone();
+            std::mem::swap(&mut m.angle_min, &mut m.angle_max);
+            m.angle_increment = -m.angle_increment;
+            m.ranges.reverse();
+            Stamped {
+                time_nanos: s.time_nanos,
+                msg: m,
+            }
+        })
+        .collect();
+    let p = LaserParams::default();
+    let a = track_scans(&forward, None, &[], &p).unwrap();
+    let b = track_scans(&backward, None, &[], &p).unwrap();
+    let (sa, sb) = (score(&a, &frames, 2, 5.0, 1.5), score(&b, &frames, 2, 5.0, 1.5));
+    assert!(sa.mota() > 0.95, "{sa:?}");
+    assert!(sb.mota() > 0.95, "{sb:?}");
+    assert!((sa.pos_rmse() - sb.pos_rmse()).abs() < 0.01, "{sa:?} {sb:?}");
+    assert!(b.skipped.is_empty(), "{:?}", b.skipped);
+}
