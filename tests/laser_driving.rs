@@ -289,6 +289,34 @@ fn odom_frame_csv(rec: &Path, robot_csv: &Path) -> std::path::PathBuf {
     path
 }
 
+/// ((objects, recall) standing, (objects, recall) walking) of `engage evaluate laser
+/// --recording` on robot-frame annotations.
+fn motion_parts(rec: &Path, truth: &Path) -> ((u64, f64), (u64, f64)) {
+    let ev = engage(&[
+        "-q",
+        "evaluate",
+        "laser",
+        "--json",
+        "--recording",
+        rec.to_str().unwrap(),
+        "--truth",
+        truth.to_str().unwrap(),
+        "--truth-frame",
+        "robot",
+    ]);
+    assert!(ev.status.success(), "{ev:?}");
+    let v: serde_json::Value = serde_json::from_slice(&ev.stdout).unwrap();
+    let part = |k: &str| {
+        let p = &v["scores"][k];
+        (
+            p["objects"].as_u64().unwrap(),
+            p["recall"].as_f64().unwrap(),
+        )
+    };
+    assert_eq!(v["has_odometry"], true);
+    (part("recall_standing"), part("recall_walking"))
+}
+
 /// (misses, recall, median error) of `engage evaluate laser --recording` at a 0.5 m gate.
 fn evaluate_recording(rec: &Path, truth: &Path, frame: &str) -> (u64, f64, f64) {
     let ev = engage(&[
@@ -348,6 +376,34 @@ fn a_driving_recording_scores_the_same_in_the_laser_and_the_robot_frame() {
     assert!((odom.2 - median).abs() < 1e-4, "{odom:?} against {robot:?}");
     let as_robot = evaluate_recording(&rec, &odom_truth, "robot");
     assert!(as_robot.1 < 0.2 * recall, "{as_robot:?} against {robot:?}");
+    // standing and walking people, by their annotated speed in the odometry frame
+    // (measured: 6,332 standing, recall 0.657, and 739 walking, recall 0.851, against the
+    // simulator's 6,389 and 750 by the people's true speed)
+    let ((standing, _), (walking, _)) = motion_parts(&rec, &truth_csv(corpus, "S01", false));
+    let t = Table::read(&corpus.join("truth").join("S01_people.parquet")).unwrap();
+    let (x, y, vx, vy, n) = (
+        t.numbers("x_m").unwrap(),
+        t.numbers("y_m").unwrap(),
+        t.numbers("vx_mps").unwrap(),
+        t.numbers("vy_mps").unwrap(),
+        t.numbers("laser_returns").unwrap(),
+    );
+    let (mut true_standing, mut true_walking) = (0u64, 0u64);
+    for i in 0..x.len() {
+        if x[i].hypot(y[i]) <= 4.0 && n[i] >= 2.0 {
+            if vx[i].hypot(vy[i]) < 0.3 {
+                true_standing += 1;
+            } else {
+                true_walking += 1;
+            }
+        }
+    }
+    let all = (true_standing + true_walking) as f64;
+    assert!(
+        standing.abs_diff(true_standing) as f64 <= 0.02 * all
+            && walking.abs_diff(true_walking) as f64 <= 0.02 * all,
+        "standing {standing} walking {walking}, truth {true_standing} {true_walking}"
+    );
     let v = evaluate_json(corpus);
     let s1 = v["sessions"]
         .as_array()

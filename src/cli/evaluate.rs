@@ -457,6 +457,21 @@ fn run_laser_recording(
     if !bands.is_empty() {
         println!("recall by distance (truth rows): {}", bands.join(", "));
     }
+    let (st, wa) = (&s.recall_standing, &s.recall_walking);
+    if st.objects + wa.objects > 0 {
+        println!(
+            "recall of people standing {:.3} ({}), walking {:.3} ({}){}",
+            st.recall,
+            st.objects,
+            wa.recall,
+            wa.objects,
+            if ev.has_odometry {
+                ""
+            } else {
+                " (speeds relative to the robot: the recording has no odometry)"
+            }
+        );
+    }
     if s.unannotated_scans > 0 {
         println!(
             "scans with nobody annotated {}: {} of the false positives; MOTA with those left out {:.3} (not the benchmark's figure)",

@@ -87,6 +87,20 @@ pub struct RealScores {
     /// (the laser, or the robot with `--truth-frame robot`), over the truth rows placed on a
     /// scan: where the tracker loses people.
     pub recall_by_range: Vec<RangeBand>,
+    /// Recall of the annotated people standing (slower than [`STANDING_MAX_MPS`]) and of
+    /// those walking, their speed taken from their annotations 0.5 s before and after, in
+    /// the odometry frame when the recording has odometry (else relative to the robot).
+    /// Rows without annotations on both sides are in neither.
+    pub recall_standing: MotionPart,
+    pub recall_walking: MotionPart,
+}
+
+/// Recall over the truth rows of one kind of motion.
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+pub struct MotionPart {
+    pub objects: u64,
+    pub found: u64,
+    pub recall: f64,
 }
 
 /// Recall of the truth rows whose distance lies in `[from_m, to_m)`.
@@ -118,6 +132,8 @@ pub struct RealEvaluation {
     pub truth_frame: TruthFrame,
     pub gate_m: f64,
     pub recall_m: f64,
+    /// The recording has odometry (an odometry topic, or `odom → base_link` on `/tf`).
+    pub has_odometry: bool,
     pub params: LaserParams,
     pub scores: RealScores,
 }
@@ -198,6 +214,18 @@ fn match_frame(
 
 /// Scores frames in time order; `unplaced` truth rows had no frame (misses).
 pub fn score_frames(frames: &[Frame], unplaced: u64, gate: f64, recall_m: f64) -> RealScores {
+    score_frames_found(frames, unplaced, gate, recall_m).0
+}
+
+/// [`score_frames`], and for each truth row of each frame whether a track was within
+/// `recall_m` of it.
+fn score_frames_found(
+    frames: &[Frame],
+    unplaced: u64,
+    gate: f64,
+    recall_m: f64,
+) -> (RealScores, Vec<Vec<bool>>) {
+    let mut found_rows = Vec::with_capacity(frames.len());
     let mut s = RealScores {
         scans: frames.len() as u64,
         objects: unplaced,
@@ -270,6 +298,7 @@ pub fn score_frames(frames: &[Frame], unplaced: u64, gate: f64, recall_m: f64) -
         let mut m2 = vec![None; truth.len()];
         let mut taken2 = vec![false; tracks.len()];
         match_frame(tracks, truth, recall_m, &mut m2, &mut taken2);
+        found_rows.push(m2.iter().map(Option::is_some).collect());
         for (g, k) in m2.iter().enumerate() {
             let band = &mut bands[band_of(truth[g].1)];
             band.objects += 1;
@@ -308,7 +337,41 @@ pub fn score_frames(frames: &[Frame], unplaced: u64, gate: f64, recall_m: f64) -
         errors[errors.len() / 2]
     };
     s.tracks_per_scan = div(n_tracks as f64, s.scans);
-    s
+    (s, found_rows)
+}
+
+/// An annotated person moving slower than this counts as standing (m/s).
+pub const STANDING_MAX_MPS: f64 = 0.3;
+
+/// Speed of each truth row: the person's displacement between its annotations about
+/// `half_window` before and after (the nearest ones within twice that), over the time
+/// between them; `None` for a row with no annotation of the person on one side.
+fn truth_speeds(rows: &[(i64, i64, [f64; 2])], half_window: i64) -> Vec<Option<f64>> {
+    let mut by_person: HashMap<i64, Vec<usize>> = HashMap::new();
+    for (i, r) in rows.iter().enumerate() {
+        by_person.entry(r.1).or_default().push(i);
+    }
+    let mut out = vec![None; rows.len()];
+    for idx in by_person.values() {
+        for (k, &i) in idx.iter().enumerate() {
+            let t = rows[i].0;
+            let near = |j: &&usize| (rows[**j].0 - t).abs() <= 2 * half_window;
+            let before = idx[..k]
+                .iter()
+                .rev()
+                .filter(near)
+                .min_by_key(|&&j| (t - rows[j].0 - half_window).abs());
+            let after = idx[k + 1..]
+                .iter()
+                .filter(near)
+                .min_by_key(|&&j| (rows[j].0 - t - half_window).abs());
+            if let (Some(&a), Some(&b)) = (before, after) {
+                let dt = (rows[b].0 - rows[a].0) as f64 / 1e9;
+                out[i] = Some(d(rows[a].2, rows[b].2) / dt);
+            }
+        }
+    }
+    out
 }
 
 /// Tracks the laser of `rec_path` and scores it against `truth`.
@@ -377,19 +440,55 @@ pub fn evaluate_recording(
             (tracks, Vec::new())
         })
         .collect();
+    // Each truth row in the odometry frame, for its speed.
+    let truth_to_odom = |tp: &TruthPoint| match (frame, &mount) {
+        (TruthFrame::Odom, _) => tp.pos,
+        (TruthFrame::Laser, Some(m)) => odom_track
+            .at(tp.time_nanos)
+            .compose(&Affine2::from_transform(m))
+            .apply(tp.pos),
+        _ => odom_track.at(tp.time_nanos).apply(tp.pos),
+    };
+    let in_odom: Vec<(i64, i64, [f64; 2])> = truth
+        .iter()
+        .map(|tp| (tp.time_nanos, tp.person, truth_to_odom(tp)))
+        .collect();
+    let speeds = truth_speeds(&in_odom, 500_000_000);
     let mut unplaced = 0;
-    for tp in &truth {
+    let mut speed_rows: Vec<Vec<Option<f64>>> = vec![Vec::new(); frames.len()];
+    for (tp, speed) in truth.iter().zip(&speeds) {
         let k = times.partition_point(|&t| t < tp.time_nanos);
         let best = [k.checked_sub(1), (k < times.len()).then_some(k)]
             .into_iter()
             .flatten()
             .min_by_key(|&j| (times[j] - tp.time_nanos).abs());
         match best.filter(|&j| (times[j] - tp.time_nanos).abs() <= half) {
-            Some(j) => frames[j].1.push((tp.person, tp.pos)),
+            Some(j) => {
+                frames[j].1.push((tp.person, tp.pos));
+                speed_rows[j].push(*speed);
+            }
             None => unplaced += 1,
         }
     }
-    let mut scores = score_frames(&frames, unplaced, gate_m, recall_m);
+    let (mut scores, found) = score_frames_found(&frames, unplaced, gate_m, recall_m);
+    for (speeds, found) in speed_rows.iter().zip(&found) {
+        for (speed, found) in speeds.iter().zip(found) {
+            let part = match speed {
+                Some(v) if *v < STANDING_MAX_MPS => &mut scores.recall_standing,
+                Some(_) => &mut scores.recall_walking,
+                None => continue,
+            };
+            part.objects += 1;
+            part.found += u64::from(*found);
+        }
+    }
+    for part in [&mut scores.recall_standing, &mut scores.recall_walking] {
+        part.recall = if part.objects > 0 {
+            part.found as f64 / part.objects as f64
+        } else {
+            f64::NAN
+        };
+    }
     scores.skipped_scans = stream.skipped.len() as u64;
     Ok(RealEvaluation {
         recording: rec_path.to_path_buf(),
@@ -397,6 +496,7 @@ pub fn evaluate_recording(
         truth_frame: frame,
         gate_m,
         recall_m,
+        has_odometry: !odom.is_empty(),
         params: params.clone(),
         scores,
     })
@@ -463,6 +563,28 @@ mod tests {
         );
         assert!((near.recall - 0.5).abs() < 1e-12);
         assert!(s.recall_by_range[1..].iter().all(|b| b.objects == 0));
+    }
+
+    #[test]
+    fn truth_speeds_by_hand() {
+        // Person 1 walks 1 m/s along x, annotated every 0.25 s; person 2 stands. A row needs
+        // annotations on both sides.
+        let mut rows = Vec::new();
+        for k in 0..9i64 {
+            let t = k * 250_000_000;
+            rows.push((t, 1, [k as f64 * 0.25, 0.0]));
+            rows.push((t, 2, [2.0, 1.0]));
+        }
+        let v = truth_speeds(&rows, 500_000_000);
+        for (r, v) in rows.iter().zip(&v) {
+            let edge = r.0 == 0 || r.0 == 2_000_000_000;
+            match (edge, v) {
+                (true, None) => {}
+                (false, Some(v)) if r.1 == 1 => assert!((v - 1.0).abs() < 1e-9, "{v}"),
+                (false, Some(v)) => assert!(v.abs() < 1e-12),
+                _ => panic!("{r:?}: {v:?}"),
+            }
+        }
     }
 
     #[test]

@@ -515,9 +515,15 @@ fn a_scan_with_a_negative_increment_gives_the_same_people() {
     let p = LaserParams::default();
     let a = track_scans(&forward, None, &[], &p).unwrap();
     let b = track_scans(&backward, None, &[], &p).unwrap();
-    let (sa, sb) = (score(&a, &frames, 2, 5.0, 1.5), score(&b, &frames, 2, 5.0, 1.5));
+    let (sa, sb) = (
+        score(&a, &frames, 2, 5.0, 1.5),
+        score(&b, &frames, 2, 5.0, 1.5),
+    );
     assert!(sa.mota() > 0.95, "{sa:?}");
     assert!(sb.mota() > 0.95, "{sb:?}");
-    assert!((sa.pos_rmse() - sb.pos_rmse()).abs() < 0.01, "{sa:?} {sb:?}");
+    assert!(
+        (sa.pos_rmse() - sb.pos_rmse()).abs() < 0.01,
+        "{sa:?} {sb:?}"
+    );
     assert!(b.skipped.is_empty(), "{:?}", b.skipped);
 }
