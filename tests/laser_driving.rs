@@ -289,9 +289,8 @@ fn odom_frame_csv(rec: &Path, robot_csv: &Path) -> std::path::PathBuf {
     path
 }
 
-/// ((objects, recall) standing, (objects, recall) walking) of `engage evaluate laser
-/// --recording` on robot-frame annotations.
-fn motion_parts(rec: &Path, truth: &Path) -> ((u64, f64), (u64, f64)) {
+/// `engage evaluate laser --recording --json` with annotations in `frame`, at `gate` metres.
+fn evaluate_recording_json(rec: &Path, truth: &Path, frame: &str, gate: &str) -> serde_json::Value {
     let ev = engage(&[
         "-q",
         "evaluate",
@@ -302,10 +301,18 @@ fn motion_parts(rec: &Path, truth: &Path) -> ((u64, f64), (u64, f64)) {
         "--truth",
         truth.to_str().unwrap(),
         "--truth-frame",
-        "robot",
+        frame,
+        "--gate",
+        gate,
     ]);
     assert!(ev.status.success(), "{ev:?}");
-    let v: serde_json::Value = serde_json::from_slice(&ev.stdout).unwrap();
+    serde_json::from_slice(&ev.stdout).unwrap()
+}
+
+/// ((objects, recall) standing, (objects, recall) walking) of `engage evaluate laser
+/// --recording` on robot-frame annotations.
+fn motion_parts(rec: &Path, truth: &Path) -> ((u64, f64), (u64, f64)) {
+    let v = evaluate_recording_json(rec, truth, "robot", "0.75");
     let part = |k: &str| {
         let p = &v["scores"][k];
         (
@@ -319,22 +326,7 @@ fn motion_parts(rec: &Path, truth: &Path) -> ((u64, f64), (u64, f64)) {
 
 /// (misses, recall, median error) of `engage evaluate laser --recording` at a 0.5 m gate.
 fn evaluate_recording(rec: &Path, truth: &Path, frame: &str) -> (u64, f64, f64) {
-    let ev = engage(&[
-        "-q",
-        "evaluate",
-        "laser",
-        "--json",
-        "--recording",
-        rec.to_str().unwrap(),
-        "--truth",
-        truth.to_str().unwrap(),
-        "--truth-frame",
-        frame,
-        "--gate",
-        "0.5",
-    ]);
-    assert!(ev.status.success(), "{ev:?}");
-    let v: serde_json::Value = serde_json::from_slice(&ev.stdout).unwrap();
+    let v = evaluate_recording_json(rec, truth, frame, "0.5");
     let s = &v["scores"];
     (
         s["misses"].as_u64().unwrap(),

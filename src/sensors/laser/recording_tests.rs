@@ -149,47 +149,70 @@ fn the_mount_composes_a_chain_of_static_transforms() {
     assert!((laser_mount(&footprint, "laser").unwrap().translation[0] - 0.2).abs() < 1e-12);
 }
 
-#[test]
-fn a_recording_with_its_odometry_and_mount_only_on_tf_is_tracked_in_the_world() {
-    // A ROS 1-era recording: no /odom and no /tf_static; /tf carries odom → base_link and the
-    // laser's mount, each published just after the scan it belongs to.
+/// Writes to `path` a walker seen from a robot driving with its odometry only on `/tf`
+/// (`odom → base_link`, just after each scan) and the laser's mount on `/tf_static` (once)
+/// or, with `mount_on_tf`, beside the odometry on `/tf`; returns the scene's frames.
+fn write_driving_with_tf(
+    path: &std::path::Path,
+    mount_on_tf: bool,
+) -> Vec<super::testscene::Frame> {
     use crate::recording::{RecordingWriter, WriterOptions};
     let mut scene = Scene::room(vec![straight_walker()]);
     scene.robot_motion = Some(([0.15, 0.05], 0.12));
     scene.mount = (0.25, 0.05, 0.3);
     let frames = scene.render(130, 19);
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("tf1.mcap");
     let topics = Topics::default();
-    let mut w = RecordingWriter::create(&path, &WriterOptions::default()).unwrap();
+    let mount = |stamp| TransformStamped {
+        header: Header::new(stamp, frame::ROBOT),
+        child_frame_id: frame::LASER.into(),
+        transform: Transform::from_xyz_yaw([0.25, 0.05, 0.2], 0.3),
+    };
+    let mut w = RecordingWriter::create(path, &WriterOptions::default()).unwrap();
+    if !mount_on_tf {
+        let tf = TfMessage {
+            transforms: vec![mount(0)],
+        };
+        w.write(&topics.tf_static, 0, &tf).unwrap();
+    }
     for (s, f) in scans(&scene, &frames).iter().zip(&frames) {
         w.write(&topics.laser, s.time_nanos, &s.msg).unwrap();
-        let tf = TfMessage {
-            transforms: vec![
-                TransformStamped {
-                    header: Header::new(f.time_nanos, frame::ODOM),
-                    child_frame_id: frame::ROBOT.into(),
-                    transform: Transform::from_xyz_yaw([f.robot.0, f.robot.1, 0.0], f.robot.2),
-                },
-                TransformStamped {
-                    header: Header::new(f.time_nanos, frame::ROBOT),
-                    child_frame_id: frame::LASER.into(),
-                    transform: Transform::from_xyz_yaw([0.25, 0.05, 0.2], 0.3),
-                },
-            ],
+        let mut tf = TfMessage {
+            transforms: vec![TransformStamped {
+                header: Header::new(f.time_nanos, frame::ODOM),
+                child_frame_id: frame::ROBOT.into(),
+                transform: Transform::from_xyz_yaw([f.robot.0, f.robot.1, 0.0], f.robot.2),
+            }],
         };
+        if mount_on_tf {
+            tf.transforms.push(mount(f.time_nanos));
+        }
         w.write("/tf", s.time_nanos + 1_000_000, &tf).unwrap();
     }
     w.finish().unwrap();
-    let rec = Recording::open(&path, &topics).unwrap();
-    assert_eq!(rec.topics().tf_static, "/tf");
-    let out = LaserExtractor::default().extract(&rec).unwrap();
-    assert_eq!(out[0].samples.len(), 130);
-    let s = score(&out[0], &frames, 1, 4.0, 1.5);
+    frames
+}
+
+/// The walker of [`write_driving_with_tf`] is tracked in the world: one id, no false track.
+fn assert_tracked_in_world(out: &SensorStream, frames: &[super::testscene::Frame]) {
+    assert_eq!(out.samples.len(), 130);
+    let s = score(out, frames, 1, 4.0, 1.5);
     assert!(s.pos_rmse() < 0.06, "{s:?}");
     assert!(s.vel_rmse() < 0.2, "{s:?}");
     assert_eq!(s.false_positives, 0, "{s:?}");
     assert_eq!(s.ids[0].len(), 1, "{s:?}");
+}
+
+#[test]
+fn a_recording_with_its_odometry_and_mount_only_on_tf_is_tracked_in_the_world() {
+    // A ROS 1-era recording: no /odom and no /tf_static; /tf carries odom → base_link and the
+    // laser's mount, each published just after the scan it belongs to.
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("tf1.mcap");
+    let frames = write_driving_with_tf(&path, true);
+    let rec = Recording::open(&path, &Topics::default()).unwrap();
+    assert_eq!(rec.topics().tf_static, "/tf");
+    let out = LaserExtractor::default().extract(&rec).unwrap();
+    assert_tracked_in_world(&out[0], &frames);
     // the same through the whole-recording path of `engage evaluate laser`
     let odom = super::pose::odometry_from_tf(&rec.static_transforms().unwrap());
     assert_eq!(odom.len(), 130);
@@ -200,48 +223,17 @@ fn odometry_on_tf_is_read_beside_a_mount_on_tf_static() {
     // `/scan`, `/tf` and `/tf_static` alone (a common way to record a moving robot): the
     // mount is static, the odometry is only the `odom → base_link` of `/tf`. Read from the
     // static topic alone, the robot would be taken for one standing still.
-    use crate::recording::{RecordingWriter, WriterOptions};
-    let mut scene = Scene::room(vec![straight_walker()]);
-    scene.robot_motion = Some(([0.15, 0.05], 0.12));
-    scene.mount = (0.25, 0.05, 0.3);
-    let frames = scene.render(130, 19);
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("tf2.mcap");
+    let frames = write_driving_with_tf(&path, false);
     let topics = Topics::default();
-    let mut w = RecordingWriter::create(&path, &WriterOptions::default()).unwrap();
-    let mount = TfMessage {
-        transforms: vec![TransformStamped {
-            header: Header::new(0, frame::ROBOT),
-            child_frame_id: frame::LASER.into(),
-            transform: Transform::from_xyz_yaw([0.25, 0.05, 0.2], 0.3),
-        }],
-    };
-    w.write(&topics.tf_static, 0, &mount).unwrap();
-    for (s, f) in scans(&scene, &frames).iter().zip(&frames) {
-        w.write(&topics.laser, s.time_nanos, &s.msg).unwrap();
-        let odom = TfMessage {
-            transforms: vec![TransformStamped {
-                header: Header::new(f.time_nanos, frame::ODOM),
-                child_frame_id: frame::ROBOT.into(),
-                transform: Transform::from_xyz_yaw([f.robot.0, f.robot.1, 0.0], f.robot.2),
-            }],
-        };
-        w.write(&topics.tf, s.time_nanos + 1_000_000, &odom)
-            .unwrap();
-    }
-    w.finish().unwrap();
     let rec = Recording::open(&path, &topics).unwrap();
     assert_eq!(
         (rec.topics().tf_static.as_str(), rec.topics().tf.as_str()),
         ("/tf_static", "/tf")
     );
     let out = LaserExtractor::default().extract(&rec).unwrap();
-    assert_eq!(out[0].samples.len(), 130);
-    let s = score(&out[0], &frames, 1, 4.0, 1.5);
-    assert!(s.pos_rmse() < 0.06, "{s:?}");
-    assert!(s.vel_rmse() < 0.2, "{s:?}");
-    assert_eq!(s.false_positives, 0, "{s:?}");
-    assert_eq!(s.ids[0].len(), 1, "{s:?}");
+    assert_tracked_in_world(&out[0], &frames);
     // the whole-recording path of `engage evaluate laser` finds both
     let all = rec.transforms().unwrap();
     assert_eq!(super::pose::odometry_from_tf(&all).len(), 130);
