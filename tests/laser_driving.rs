@@ -368,6 +368,13 @@ fn a_driving_recording_scores_the_same_in_the_laser_and_the_robot_frame() {
     assert!((odom.2 - median).abs() < 1e-4, "{odom:?} against {robot:?}");
     let as_robot = evaluate_recording(&rec, &odom_truth, "robot");
     assert!(as_robot.1 < 0.2 * recall, "{as_robot:?} against {robot:?}");
+    // distances are from the robot in either frame
+    let bands = |frame: &str, truth: &Path| {
+        let v = evaluate_recording_json(&rec, truth, frame, "0.5");
+        v["scores"]["recall_by_range"].clone()
+    };
+    let robot_truth = truth_csv(corpus, "S01", false);
+    assert_eq!(bands("odom", &odom_truth), bands("robot", &robot_truth));
     // standing and walking people, by their annotated speed in the odometry frame
     // (measured: 6,332 standing, recall 0.657, and 739 walking, recall 0.851, against the
     // simulator's 6,389 and 750 by the people's true speed)

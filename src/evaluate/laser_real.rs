@@ -83,9 +83,9 @@ pub struct RealScores {
     /// Truth rows whose scan the tracker skipped or that fall between scans (counted as misses).
     pub truth_without_scan: u64,
     pub skipped_scans: u64,
-    /// Recall within the recall distance by the truth's distance from the origin of its frame
-    /// (the laser, or the robot with `--truth-frame robot`), over the truth rows placed on a
-    /// scan: where the tracker loses people.
+    /// Recall within the recall distance by the truth's distance from the laser (from the
+    /// robot with `--truth-frame robot` or `odom`), over the truth rows placed on a scan:
+    /// where the tracker loses people.
     pub recall_by_range: Vec<RangeBand>,
     /// Recall of the annotated people standing (slower than [`STANDING_MAX_MPS`]) and of
     /// those walking, their speed taken from their annotations 0.5 s before and after, in
@@ -115,14 +115,6 @@ pub struct RangeBand {
 
 /// Edges of the range bands of [`RealScores::recall_by_range`], metres; the last band is open.
 pub const RANGE_BAND_EDGES_M: [f64; 5] = [0.0, 2.0, 4.0, 6.0, 8.0];
-
-fn band_of(pos: [f64; 2]) -> usize {
-    let r = pos[0].hypot(pos[1]);
-    RANGE_BAND_EDGES_M
-        .iter()
-        .rposition(|&e| r >= e)
-        .unwrap_or(0)
-}
 
 /// The whole evaluation.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -213,8 +205,48 @@ fn match_frame(
 }
 
 /// Scores frames in time order; `unplaced` truth rows had no frame (misses).
+/// The recall by range is over the truth's distance from the origin of its frame.
 pub fn score_frames(frames: &[Frame], unplaced: u64, gate: f64, recall_m: f64) -> RealScores {
-    score_frames_found(frames, unplaced, gate, recall_m).0
+    let (mut s, found) = score_frames_found(frames, unplaced, gate, recall_m);
+    let ranges: Vec<Vec<f64>> = frames
+        .iter()
+        .map(|(_, truth)| truth.iter().map(|t| t.1[0].hypot(t.1[1])).collect())
+        .collect();
+    s.recall_by_range = recall_by_range(&ranges, &found);
+    s
+}
+
+/// Recall by range band of truth rows at distances `ranges`, found or not (`found`), both
+/// per frame.
+fn recall_by_range(ranges: &[Vec<f64>], found: &[Vec<bool>]) -> Vec<RangeBand> {
+    let mut bands: Vec<RangeBand> = RANGE_BAND_EDGES_M
+        .iter()
+        .enumerate()
+        .map(|(i, &from_m)| RangeBand {
+            from_m,
+            to_m: RANGE_BAND_EDGES_M
+                .get(i + 1)
+                .copied()
+                .unwrap_or(f64::INFINITY),
+            ..Default::default()
+        })
+        .collect();
+    for (r, f) in ranges.iter().flatten().zip(found.iter().flatten()) {
+        let b = &mut bands[RANGE_BAND_EDGES_M
+            .iter()
+            .rposition(|&e| *r >= e)
+            .unwrap_or(0)];
+        b.objects += 1;
+        b.found += u64::from(*f);
+    }
+    for b in &mut bands {
+        b.recall = if b.objects > 0 {
+            b.found as f64 / b.objects as f64
+        } else {
+            f64::NAN
+        };
+    }
+    bands
 }
 
 /// [`score_frames`], and for each truth row of each frame whether a track was within
@@ -238,18 +270,6 @@ fn score_frames_found(
     let mut by_track: HashMap<i64, i64> = HashMap::new();
     let (mut motp, mut near, mut errors) = (0.0, 0u64, Vec::new());
     let mut n_tracks = 0u64;
-    let mut bands: Vec<RangeBand> = RANGE_BAND_EDGES_M
-        .iter()
-        .enumerate()
-        .map(|(i, &from_m)| RangeBand {
-            from_m,
-            to_m: RANGE_BAND_EDGES_M
-                .get(i + 1)
-                .copied()
-                .unwrap_or(f64::INFINITY),
-            ..Default::default()
-        })
-        .collect();
     for (tracks, truth) in frames {
         n_tracks += tracks.len() as u64;
         s.objects += truth.len() as u64;
@@ -300,23 +320,12 @@ fn score_frames_found(
         match_frame(tracks, truth, recall_m, &mut m2, &mut taken2);
         found_rows.push(m2.iter().map(Option::is_some).collect());
         for (g, k) in m2.iter().enumerate() {
-            let band = &mut bands[band_of(truth[g].1)];
-            band.objects += 1;
             if let Some(k) = k {
                 near += 1;
-                band.found += 1;
                 errors.push(d(truth[g].1, tracks[*k].1));
             }
         }
     }
-    for b in &mut bands {
-        b.recall = if b.objects > 0 {
-            b.found as f64 / b.objects as f64
-        } else {
-            f64::NAN
-        };
-    }
-    s.recall_by_range = bands;
     let div = |a: f64, b: u64| if b > 0 { a / b as f64 } else { f64::NAN };
     s.mota = 1.0
         - div(
@@ -456,6 +465,7 @@ pub fn evaluate_recording(
     let speeds = truth_speeds(&in_odom, 500_000_000);
     let mut unplaced = 0;
     let mut speed_rows: Vec<Vec<Option<f64>>> = vec![Vec::new(); frames.len()];
+    let mut range_rows: Vec<Vec<f64>> = vec![Vec::new(); frames.len()];
     for (tp, speed) in truth.iter().zip(&speeds) {
         let k = times.partition_point(|&t| t < tp.time_nanos);
         let best = [k.checked_sub(1), (k < times.len()).then_some(k)]
@@ -466,11 +476,21 @@ pub fn evaluate_recording(
             Some(j) => {
                 frames[j].1.push((tp.person, tp.pos));
                 speed_rows[j].push(*speed);
+                let near = match frame {
+                    TruthFrame::Odom => odom_track
+                        .at(tp.time_nanos)
+                        .inverse()
+                        .unwrap_or(Affine2::IDENTITY)
+                        .apply(tp.pos),
+                    _ => tp.pos,
+                };
+                range_rows[j].push(near[0].hypot(near[1]));
             }
             None => unplaced += 1,
         }
     }
     let (mut scores, found) = score_frames_found(&frames, unplaced, gate_m, recall_m);
+    scores.recall_by_range = recall_by_range(&range_rows, &found);
     for (speeds, found) in speed_rows.iter().zip(&found) {
         for (speed, found) in speeds.iter().zip(found) {
             let part = match speed {
