@@ -26,6 +26,9 @@ use std::path::{Path, PathBuf};
 use serde::Serialize;
 
 use super::laser::{match_rest, LaserEvalError};
+use super::laser_breakdown::{
+    recall_by_motion, recall_by_range, truth_speeds, MotionPart, RangeBand,
+};
 use crate::recording::msgs::Odometry;
 use crate::recording::{Recording, Topics};
 use crate::sensors::laser::pose::{odometry_from_tf, Affine2, OdomTrack};
@@ -87,34 +90,14 @@ pub struct RealScores {
     /// robot with `--truth-frame robot` or `odom`), over the truth rows placed on a scan:
     /// where the tracker loses people.
     pub recall_by_range: Vec<RangeBand>,
-    /// Recall of the annotated people standing (slower than [`STANDING_MAX_MPS`]) and of
-    /// those walking, their speed taken from their annotations 0.5 s before and after, in
-    /// the odometry frame when the recording has odometry (else relative to the robot).
-    /// Rows without annotations on both sides are in neither.
+    /// Recall of the annotated people standing (slower than
+    /// [`super::laser_breakdown::STANDING_MAX_MPS`]) and of those walking, their speed taken
+    /// from their annotations 0.5 s before and after, in the odometry frame when the
+    /// recording has odometry (else relative to the robot). Rows without annotations on both
+    /// sides are in neither.
     pub recall_standing: MotionPart,
     pub recall_walking: MotionPart,
 }
-
-/// Recall over the truth rows of one kind of motion.
-#[derive(Debug, Clone, PartialEq, Serialize, Default)]
-pub struct MotionPart {
-    pub objects: u64,
-    pub found: u64,
-    pub recall: f64,
-}
-
-/// Recall of the truth rows whose distance lies in `[from_m, to_m)`.
-#[derive(Debug, Clone, PartialEq, Serialize, Default)]
-pub struct RangeBand {
-    pub from_m: f64,
-    pub to_m: f64,
-    pub objects: u64,
-    pub found: u64,
-    pub recall: f64,
-}
-
-/// Edges of the range bands of [`RealScores::recall_by_range`], metres; the last band is open.
-pub const RANGE_BAND_EDGES_M: [f64; 5] = [0.0, 2.0, 4.0, 6.0, 8.0];
 
 /// The whole evaluation.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -188,7 +171,7 @@ pub fn read_truth_csv(path: &Path) -> Result<Vec<TruthPoint>, LaserEvalError> {
 /// One frame: tracks (id, position) and truth (person, position).
 pub type Frame = (Vec<(i64, [f64; 2])>, Vec<(i64, [f64; 2])>);
 
-fn d(a: [f64; 2], b: [f64; 2]) -> f64 {
+pub(super) fn d(a: [f64; 2], b: [f64; 2]) -> f64 {
     ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
 }
 
@@ -214,39 +197,6 @@ pub fn score_frames(frames: &[Frame], unplaced: u64, gate: f64, recall_m: f64) -
         .collect();
     s.recall_by_range = recall_by_range(&ranges, &found);
     s
-}
-
-/// Recall by range band of truth rows at distances `ranges`, found or not (`found`), both
-/// per frame.
-fn recall_by_range(ranges: &[Vec<f64>], found: &[Vec<bool>]) -> Vec<RangeBand> {
-    let mut bands: Vec<RangeBand> = RANGE_BAND_EDGES_M
-        .iter()
-        .enumerate()
-        .map(|(i, &from_m)| RangeBand {
-            from_m,
-            to_m: RANGE_BAND_EDGES_M
-                .get(i + 1)
-                .copied()
-                .unwrap_or(f64::INFINITY),
-            ..Default::default()
-        })
-        .collect();
-    for (r, f) in ranges.iter().flatten().zip(found.iter().flatten()) {
-        let b = &mut bands[RANGE_BAND_EDGES_M
-            .iter()
-            .rposition(|&e| *r >= e)
-            .unwrap_or(0)];
-        b.objects += 1;
-        b.found += u64::from(*f);
-    }
-    for b in &mut bands {
-        b.recall = if b.objects > 0 {
-            b.found as f64 / b.objects as f64
-        } else {
-            f64::NAN
-        };
-    }
-    bands
 }
 
 /// [`score_frames`], and for each truth row of each frame whether a track was within
@@ -347,40 +297,6 @@ fn score_frames_found(
     };
     s.tracks_per_scan = div(n_tracks as f64, s.scans);
     (s, found_rows)
-}
-
-/// An annotated person moving slower than this counts as standing (m/s).
-pub const STANDING_MAX_MPS: f64 = 0.3;
-
-/// Speed of each truth row: the person's displacement between its annotations about
-/// `half_window` before and after (the nearest ones within twice that), over the time
-/// between them; `None` for a row with no annotation of the person on one side.
-fn truth_speeds(rows: &[(i64, i64, [f64; 2])], half_window: i64) -> Vec<Option<f64>> {
-    let mut by_person: HashMap<i64, Vec<usize>> = HashMap::new();
-    for (i, r) in rows.iter().enumerate() {
-        by_person.entry(r.1).or_default().push(i);
-    }
-    let mut out = vec![None; rows.len()];
-    for idx in by_person.values() {
-        for (k, &i) in idx.iter().enumerate() {
-            let t = rows[i].0;
-            let near = |j: &&usize| (rows[**j].0 - t).abs() <= 2 * half_window;
-            let before = idx[..k]
-                .iter()
-                .rev()
-                .filter(near)
-                .min_by_key(|&&j| (t - rows[j].0 - half_window).abs());
-            let after = idx[k + 1..]
-                .iter()
-                .filter(near)
-                .min_by_key(|&&j| (rows[j].0 - t - half_window).abs());
-            if let (Some(&a), Some(&b)) = (before, after) {
-                let dt = (rows[b].0 - rows[a].0) as f64 / 1e9;
-                out[i] = Some(d(rows[a].2, rows[b].2) / dt);
-            }
-        }
-    }
-    out
 }
 
 /// Tracks the laser of `rec_path` and scores it against `truth`.
@@ -491,24 +407,7 @@ pub fn evaluate_recording(
     }
     let (mut scores, found) = score_frames_found(&frames, unplaced, gate_m, recall_m);
     scores.recall_by_range = recall_by_range(&range_rows, &found);
-    for (speeds, found) in speed_rows.iter().zip(&found) {
-        for (speed, found) in speeds.iter().zip(found) {
-            let part = match speed {
-                Some(v) if *v < STANDING_MAX_MPS => &mut scores.recall_standing,
-                Some(_) => &mut scores.recall_walking,
-                None => continue,
-            };
-            part.objects += 1;
-            part.found += u64::from(*found);
-        }
-    }
-    for part in [&mut scores.recall_standing, &mut scores.recall_walking] {
-        part.recall = if part.objects > 0 {
-            part.found as f64 / part.objects as f64
-        } else {
-            f64::NAN
-        };
-    }
+    (scores.recall_standing, scores.recall_walking) = recall_by_motion(&speed_rows, &found);
     scores.skipped_scans = stream.skipped.len() as u64;
     Ok(RealEvaluation {
         recording: rec_path.to_path_buf(),
@@ -583,28 +482,6 @@ mod tests {
         );
         assert!((near.recall - 0.5).abs() < 1e-12);
         assert!(s.recall_by_range[1..].iter().all(|b| b.objects == 0));
-    }
-
-    #[test]
-    fn truth_speeds_by_hand() {
-        // Person 1 walks 1 m/s along x, annotated every 0.25 s; person 2 stands. A row needs
-        // annotations on both sides.
-        let mut rows = Vec::new();
-        for k in 0..9i64 {
-            let t = k * 250_000_000;
-            rows.push((t, 1, [k as f64 * 0.25, 0.0]));
-            rows.push((t, 2, [2.0, 1.0]));
-        }
-        let v = truth_speeds(&rows, 500_000_000);
-        for (r, v) in rows.iter().zip(&v) {
-            let edge = r.0 == 0 || r.0 == 2_000_000_000;
-            match (edge, v) {
-                (true, None) => {}
-                (false, Some(v)) if r.1 == 1 => assert!((v - 1.0).abs() < 1e-9, "{v}"),
-                (false, Some(v)) => assert!(v.abs() < 1e-12),
-                _ => panic!("{r:?}: {v:?}"),
-            }
-        }
     }
 
     #[test]

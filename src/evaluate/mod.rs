@@ -6,6 +6,7 @@ pub mod body;
 pub mod faces;
 pub mod labels;
 pub mod laser;
+pub mod laser_breakdown;
 pub mod laser_real;
 #[cfg(test)]
 mod laser_tests;

@@ -42,14 +42,16 @@ impl LaserStream {
     pub fn new(params: LaserParams, recording: &Recording) -> Result<Self, SensorError> {
         params.check()?;
         let t = recording.topics();
+        let mut tf_topics = vec![&t.tf_static];
+        if t.tf != t.tf_static {
+            tf_topics.push(&t.tf);
+        }
         Ok(Self {
             params,
             scans: TopicDecoder::new(recording, &t.laser, |m: &LaserScan| m.header.stamp_nanos)?,
-            tf: [&t.tf_static, &t.tf]
+            tf: tf_topics
                 .into_iter()
-                .enumerate()
-                .filter(|&(i, topic)| i == 0 || *topic != t.tf_static)
-                .map(|(_, topic)| TopicDecoder::new(recording, topic, |_: &TfMessage| 0))
+                .map(|topic| TopicDecoder::new(recording, topic, |_: &TfMessage| 0))
                 .collect::<Result<Vec<_>, _>>()?
                 .into_iter()
                 .flatten()
