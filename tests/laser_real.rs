@@ -8,6 +8,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use engage::sensors::laser::feet::leg_forest;
+use engage::sensors::laser::legs::{leg_score, RANGE_FEATURE};
 use engage::sensors::laser::train::read_samples;
 
 fn data() -> Option<PathBuf> {
@@ -112,7 +113,7 @@ fn train_legs_writes_every_labelled_cluster_with_its_score() {
         let x: Vec<f64> = r[3..3 + n].iter().map(|v| v.parse().unwrap()).collect();
         assert_eq!(x, s.x[..n], "features written to the last digit");
         let p: f64 = r.last().unwrap().parse().unwrap();
-        assert_eq!(p, forest.predict(&s.x));
+        assert_eq!(p, leg_score(&forest, &s.x[..n]));
     }
 }
 
@@ -136,10 +137,13 @@ fn train_legs_writes_a_model_that_generalises() {
 }
 
 #[test]
-fn legs_seen_beyond_the_labelled_5_m_are_found_only_by_a_detector_trained_on_copies() {
+fn legs_seen_beyond_the_labelled_5_m_are_judged_as_at_its_edge() {
     // The labelled legs lie within 5 m; the held-out legs moved to 5-8 m and re-sampled at the
-    // scanner's resolution. Measured: the shipped detector's recall there 0.000 (it learned
-    // that nothing beyond 5 m is a leg); trained on the copies too 0.721, at precision 0.083.
+    // scanner's resolution. A cluster beyond the farthest labelled leg is scored as if it lay
+    // at that range (`Forest::labelled_range_m`). Measured: recall there 0.230 at precision
+    // 0.156 (above the 0.116 of the held-out clusters within 5 m); scored at their own range,
+    // 0.000 (the trees split between the farthest leg and the non-legs behind it); trained on
+    // the copies too, 0.721 at precision 0.083.
     use engage::sensors::laser::forest::ForestParams;
     use engage::sensors::laser::train::train;
     let Some(d) = data() else { return };
@@ -154,8 +158,30 @@ fn legs_seen_beyond_the_labelled_5_m_are_found_only_by_a_detector_trained_on_cop
         leg_forest().trees,
         "the shipped detector is the default training's"
     );
-    assert!(plain.far_recall < 0.05, "{plain:?}");
-    assert!((plain.precision - 0.1224).abs() < 1e-4 && (plain.recall - 0.8820).abs() < 1e-4);
+    assert_eq!(shipped_like.labelled_range_m, leg_forest().labelled_range_m);
+    let edge = shipped_like.labelled_range_m.unwrap();
+    assert!(edge > 4.9 && edge <= 5.0, "{edge}");
+    assert!((plain.far_recall - 0.2301).abs() < 1e-4, "{plain:?}");
+    assert!((plain.far_precision - 0.1556).abs() < 1e-4, "{plain:?}");
+    assert!((plain.precision - 0.1163).abs() < 1e-4 && (plain.recall - 0.8820).abs() < 1e-4);
+    // Unbounded, the same trees find none of the far legs.
+    let unbounded = engage::sensors::laser::forest::Forest {
+        labelled_range_m: None,
+        ..shipped_like.clone()
+    };
+    let far_legs: Vec<_> = samples
+        .iter()
+        .filter(|s| s.leg && s.held_out && s.x[RANGE_FEATURE] > edge)
+        .collect();
+    assert!(far_legs.len() > 300, "{}", far_legs.len());
+    let found = |f: &engage::sensors::laser::forest::Forest| {
+        far_legs
+            .iter()
+            .filter(|s| leg_score(f, &s.x[..12]) >= 0.5)
+            .count()
+    };
+    assert_eq!(found(&unbounded), 0);
+    assert!(found(&shipped_like) as f64 > 0.2 * far_legs.len() as f64);
     let (_, copies) = train(&samples, ref_inc, &held, &fp, (true, false));
     assert!(copies.far_recall > 0.6, "{copies:?}");
     assert!(copies.recall > 0.85, "{copies:?}");
@@ -173,7 +199,7 @@ fn a_detector_with_context_features_is_more_precise_and_runs_with_leg_model() {
     let out = dir.path().join("legs.json");
     let text = train_legs(&d, 30, &out, &[OsStr::new("--context")]);
     let num = |key: &str| printed_number(&text, key);
-    assert!((num("precision") - 0.1885).abs() < 1e-4, "{text}");
+    assert!((num("precision") - 0.1824).abs() < 1e-4, "{text}");
     assert!((num("recall") - 0.9056).abs() < 1e-4, "{text}");
     let model: engage::sensors::laser::forest::Forest =
         serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();

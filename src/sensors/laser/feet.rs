@@ -23,7 +23,9 @@ use std::sync::OnceLock;
 
 use super::background::{reading, Reading};
 use super::forest::Forest;
-use super::legs::{centroid, cluster_features, dist, Clusterer, Span, FEATURE_NAMES, N_SHAPE};
+use super::legs::{
+    centroid, cluster_features, dist, leg_score, Clusterer, Span, FEATURE_NAMES, N_SHAPE,
+};
 use super::params::LaserParams;
 use crate::recording::msgs::LaserScan;
 
@@ -116,13 +118,8 @@ pub fn install_leg_forest(f: Forest) -> Result<(), LegModelError> {
 fn leg_probability(c: &Clusterer, scan: &LaserScan, k: usize) -> f64 {
     let forest = leg_forest();
     let context = forest.features.len() > N_SHAPE;
-    forest.predict(&cluster_features(
-        c,
-        scan,
-        k,
-        forest.reference_increment_rad,
-        context,
-    ))
+    let x = cluster_features(c, scan, k, forest.reference_increment_rad, context);
+    leg_score(forest, &x[..forest.features.len()])
 }
 
 /// Clusters scans into feet.

@@ -48,6 +48,13 @@ pub struct Forest {
     pub reference_increment_rad: f64,
     /// How the model was made (data, hold-out, scores), for the record.
     pub provenance: String,
+    /// Range of the farthest leg it was trained on (m): a cluster farther away is scored as
+    /// if it lay there ([`crate::sensors::laser::legs::leg_score`]). Trees know nothing of
+    /// ranges beyond their data, and a split between the farthest leg and the non-legs
+    /// behind it would call nothing farther a leg. Absent: no bound (files written before
+    /// the field existed).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub labelled_range_m: Option<f64>,
     pub trees: Vec<Tree>,
 }
 
@@ -122,6 +129,7 @@ impl Forest {
             features: Vec::new(),
             reference_increment_rad: 0.0,
             provenance: String::new(),
+            labelled_range_m: None,
             trees,
         }
     }

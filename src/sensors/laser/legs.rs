@@ -14,6 +14,7 @@
 
 use super::background::{reading, Reading};
 use super::context::{context_features, CONTEXT_NAMES, N_CONTEXT};
+use super::forest::Forest;
 use super::params::LaserParams;
 use crate::recording::msgs::LaserScan;
 
@@ -247,6 +248,22 @@ pub fn cluster_features(
     join(shape, around)
 }
 
+/// The probability `forest` gives a cluster of features `x` to be a leg, its range bounded
+/// to the farthest leg the forest was trained on ([`Forest::labelled_range_m`]): beyond the
+/// labelled range a cluster is judged by its shape as if it lay at the edge of that range.
+pub fn leg_score(forest: &Forest, x: &[f64]) -> f64 {
+    match forest.labelled_range_m {
+        Some(edge) if x.get(RANGE_FEATURE).is_some_and(|&r| r > edge) => {
+            let mut y = [0.0; N_FEATURES];
+            let n = x.len().min(N_FEATURES);
+            y[..n].copy_from_slice(&x[..n]);
+            y[RANGE_FEATURE] = edge;
+            forest.predict(&y[..n])
+        }
+        _ => forest.predict(x),
+    }
+}
+
 /// The feature vector of `shape` and `context`.
 pub fn join(shape: [f64; N_SHAPE], context: [f64; N_CONTEXT]) -> [f64; N_FEATURES] {
     let mut x = [0.0; N_FEATURES];
@@ -347,6 +364,47 @@ pub(super) fn test_scan(angle_min: f32, inc: f32, ranges: Vec<f32>) -> LaserScan
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::sensors::laser::forest::Tree;
+
+    #[test]
+    fn a_cluster_beyond_the_labelled_range_is_scored_at_its_edge() {
+        // One stump on the range: a leg within 4.8 m, none beyond (as trees split between
+        // the farthest labelled leg and the non-legs behind it).
+        let stump = |labelled_range_m| Forest {
+            features: SHAPE_NAMES.iter().map(|s| s.to_string()).collect(),
+            reference_increment_rad: 0.006,
+            provenance: String::new(),
+            labelled_range_m,
+            trees: vec![Tree {
+                feature: vec![RANGE_FEATURE as u16, u16::MAX, u16::MAX],
+                threshold: vec![4.8, 0.0, 0.0],
+                left: vec![1, 0, 0],
+                right: vec![2, 0, 0],
+                value: vec![0.0, 0.75, 0.25],
+            }],
+        };
+        let at = |r: f64| {
+            let mut x = [0.0; N_SHAPE];
+            x[RANGE_FEATURE] = r;
+            x
+        };
+        let bounded = stump(Some(4.75));
+        assert_eq!(leg_score(&bounded, &at(3.0)), 0.75);
+        assert_eq!(leg_score(&bounded, &at(7.0)), 0.75);
+        let unbounded = stump(None);
+        assert_eq!(leg_score(&unbounded, &at(7.0)), 0.25);
+        // A model file written before the field existed reads as unbounded.
+        let mut json: serde_json::Value = serde_json::to_value(&bounded).unwrap();
+        json.as_object_mut().unwrap().remove("labelled_range_m");
+        let old: Forest = serde_json::from_value(json).unwrap();
+        assert_eq!(old.labelled_range_m, None);
+        assert_eq!(
+            serde_json::to_value(&unbounded)
+                .unwrap()
+                .get("labelled_range_m"),
+            None
+        );
+    }
 
     fn arc(cx: f64, cy: f64, r: f64, n: usize) -> Vec<[f64; 2]> {
         // The visible half of a circle seen from the origin.

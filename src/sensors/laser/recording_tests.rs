@@ -197,7 +197,9 @@ fn assert_tracked_in_world(out: &SensorStream, frames: &[super::testscene::Frame
     assert_eq!(out.samples.len(), 130);
     let s = score(out, frames, 1, 4.0, 1.5);
     assert!(s.pos_rmse() < 0.06, "{s:?}");
-    assert!(s.vel_rmse() < 0.2, "{s:?}");
+    // 0.202 m/s measured (0.181 before clusters beyond the leg model's labelled 5 m were
+    // scored as at its edge); the walker's path runs out to 5.8 m at either end.
+    assert!(s.vel_rmse() < 0.21, "{s:?}");
     assert_eq!(s.false_positives, 0, "{s:?}");
     assert_eq!(s.ids[0].len(), 1, "{s:?}");
 }

@@ -31,8 +31,8 @@ use super::context::N_CONTEXT;
 use super::farther::seen_at;
 use super::forest::{Forest, ForestParams};
 use super::legs::{
-    centroid, cluster_features, join, shape_features, Clusterer, FEATURE_NAMES, N_FEATURES,
-    N_SHAPE, RANGE_FEATURE,
+    centroid, cluster_features, join, leg_score, shape_features, Clusterer, FEATURE_NAMES,
+    N_FEATURES, N_SHAPE, RANGE_FEATURE,
 };
 use super::params::LaserParams;
 use crate::recording::msgs::LaserScan;
@@ -363,7 +363,7 @@ pub fn features_csv(samples: &[Sample], forest: &Forest) -> String {
             u8::from(s.leg),
             u8::from(s.held_out),
             x.join(","),
-            forest.predict(&s.x)
+            leg_score(forest, &s.x[..n])
         );
     }
     out
@@ -373,7 +373,10 @@ pub fn features_csv(samples: &[Sample], forest: &Forest) -> String {
 fn score(forest: &Forest, samples: &[&Sample]) -> (f64, f64, f64) {
     let (mut tp, mut fpos, mut fneg, mut tneg) = (0usize, 0usize, 0usize, 0usize);
     for s in samples {
-        match (forest.predict(&s.x) >= 0.5, s.leg) {
+        match (
+            leg_score(forest, &s.x[..forest.features.len()]) >= 0.5,
+            s.leg,
+        ) {
             (true, true) => tp += 1,
             (true, false) => fpos += 1,
             (false, true) => fneg += 1,
@@ -418,6 +421,11 @@ pub fn train(
     let mut forest = Forest::train(&x, &y, fp);
     forest.features = FEATURE_NAMES[..n].iter().map(|s| s.to_string()).collect();
     forest.reference_increment_rad = ref_inc;
+    forest.labelled_range_m = train
+        .iter()
+        .filter(|s| s.leg)
+        .map(|s| s.x[RANGE_FEATURE])
+        .max_by(f64::total_cmp);
     let real: Vec<&Sample> = test
         .iter()
         .copied()
@@ -499,6 +507,7 @@ mod tests {
             features: vec!["a".into()],
             reference_increment_rad: 0.01,
             provenance: String::new(),
+            labelled_range_m: None,
             trees: vec![Tree {
                 feature: vec![0, u16::MAX, u16::MAX],
                 threshold: vec![1.0, 0.0, 0.0],
