@@ -193,13 +193,14 @@ fn a_driving_robot_records_odometry_and_tf_that_agree_with_its_laser_and_truth()
 
 /// Today's tracker on the driving robot with standing people (`driving.toml`: seed 11, two
 /// sessions, six minutes, `realistic`, within 4 m and reached by at least 2 returns, gate
-/// 0.5 m): measured MOTA 0.416, recall 0.646 (9313 objects, 3297 misses, 2107 false positives,
-/// 39 identity switches; 1820 positions within 4 m that no return reached, mostly people
-/// behind the driving robot, are not counted). Counting those too, as before the truth had
-/// `laser_returns`: 0.359 (0.207 before the simulated laser had the real scanners' noise).
+/// 0.5 m): measured 2026-12-25 MOTA 0.440, recall 0.659 (9313 objects, 3180 misses, 2004
+/// false positives, 30 identity switches; MOTA 0.416 on 2026-12-23). The 1820 positions
+/// within 4 m that no return reached, mostly people behind the driving robot, are not
+/// counted; counting those too, as before the truth had `laser_returns`: 0.377 on 2026-12-24 (0.207 before
+/// the simulated laser had the real scanners' noise).
 /// The target of issue 15 is 0.90.
 #[test]
-#[ignore = "target; measured MOTA 0.416 with today's tracker"]
+#[ignore = "target; measured MOTA 0.440 with today's tracker"]
 fn the_laser_tracker_follows_standing_people_from_a_driving_robot() {
     let dir = tempfile::tempdir().unwrap();
     simulate(dir.path());
@@ -210,7 +211,7 @@ fn the_laser_tracker_follows_standing_people_from_a_driving_robot() {
     );
 }
 
-/// A floor a little under today's figure (MOTA 0.416, see above), so that a regression shows.
+/// A floor a little under today's figure (MOTA 0.440, see above), so that a regression shows.
 #[test]
 fn the_laser_tracker_on_a_driving_robot_keeps_its_floor() {
     let dir = tempfile::tempdir().unwrap();

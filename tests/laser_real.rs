@@ -32,7 +32,7 @@ fn the_shipped_leg_detector_scores_the_held_out_clusters() {
         .iter()
         .filter(|s| s.held_out && s.moved_to_m.is_none())
     {
-        match (f.predict(&s.x) >= 0.5, s.leg) {
+        match (leg_score(f, &s.x) >= 0.5, s.leg) {
             (true, true) => tp += 1,
             (true, false) => fp += 1,
             (false, true) => fn_ += 1,
@@ -190,10 +190,12 @@ fn legs_seen_beyond_the_labelled_5_m_are_judged_as_at_its_edge() {
 #[test]
 fn a_detector_with_context_features_is_more_precise_and_runs_with_leg_model() {
     // `train-legs --context` reads what stands around each cluster too; measured at seeds 7,
-    // 1, 2, 3: held-out precision 0.189, 0.175, 0.194, 0.180 at recall 0.906, 0.888, 0.900,
-    // 0.888 (shape alone: 0.122, 0.119, 0.121, 0.123 at 0.882, 0.850, 0.876, 0.856), and on
-    // the benchmark with `--leg-model` MOTA 0.843, 0.832, 0.843, 0.843 (shape alone 0.808,
-    // 0.784, 0.748, 0.765), recall 0.992.
+    // 1, 2, 3 (2026-12-24): held-out precision 0.189, 0.175, 0.194, 0.180 at recall 0.906,
+    // 0.888, 0.900, 0.888 (shape alone: 0.122, 0.119, 0.121, 0.123 at 0.882, 0.850, 0.876,
+    // 0.856), and on the benchmark with `--leg-model` MOTA 0.843, 0.832, 0.843, 0.843 (shape
+    // alone 0.808, 0.784, 0.748, 0.765), recall 0.992. Seed 7 since clusters beyond the
+    // labelled 5 m are scored as at its edge (2026-12-25): 0.182 at 0.906 (shape alone 0.116
+    // at 0.882), benchmark MOTA 0.843 (shape alone 0.813).
     let Some(d) = data() else { return };
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("legs.json");
@@ -229,15 +231,15 @@ fn a_detector_with_context_features_is_more_precise_and_runs_with_leg_model() {
 
 #[test]
 fn the_person_following_benchmark_is_tracked() {
-    // Measured: recall 0.996, median error 0.066 m, MOTA 0.808 (online, `backfill_secs = 0`:
-    // 0.986, 0.066 m, 0.813).
+    // Measured: recall 0.996, median error 0.066 m, MOTA 0.813 (online, `backfill_secs = 0`:
+    // 0.986, 0.066 m, 0.818).
     let Some(s) = benchmark_scores() else { return };
     let f = |k: &str| s[k].as_f64().unwrap();
     assert_eq!(s["objects"].as_u64(), Some(6179));
     assert!(f("recall") >= 0.99, "{s}");
     assert!(f("median_error_m") <= 0.15, "{s}");
     assert!(f("mota") >= 0.80, "{s}");
-    // 991 scans have nobody annotated; measured: 1,001 false positives there, MOTA 0.970
+    // 991 scans have nobody annotated; measured: 1,028 false positives there, MOTA 0.979
     // without them.
     assert_eq!(s["unannotated_scans"].as_u64(), Some(991));
     let elsewhere = f("false_positives") - f("unannotated_false_positives");
@@ -260,7 +262,7 @@ fn the_person_following_benchmark_is_tracked() {
 }
 
 #[test]
-#[ignore = "target not met yet: MOTA 0.808 (needs 0.85; 1,001 false positives on the 991 scans with nobody annotated cap it at 0.833); recall 0.996 is met"]
+#[ignore = "target not met yet: MOTA 0.813 (needs 0.85; 1,028 false positives on the 991 scans with nobody annotated cap it at 0.829); recall 0.996 is met"]
 fn the_person_following_benchmark_reaches_mota_0_85() {
     let Some(s) = benchmark_scores() else { return };
     assert!(s["mota"].as_f64().unwrap() >= 0.85, "{s}");
@@ -421,8 +423,9 @@ fn people_tracked_turning(
 fn people_on_the_labelled_bags_are_tracked() {
     // Every positive bag: the share of labelled people with a track within 0.5 m. Measured
     // 2026-12-23 with each pedestrian reported from the first scan of its feet
-    // (`backfill_secs`, 1.5 s): positive_1 0.981, _2 0.976, _3 0.971, _4 0.959, _6 0.995, _7
-    // 0.940; online (`backfill_secs = 0`): 0.875, 0.807, 0.826, 0.939, 0.930, 0.850; before a
+    // (`backfill_secs`, 1.5 s): positive_1 0.981, _2 0.976, _3 0.971 (0.983 since 2026-12-25,
+    // clusters beyond the labelled 5 m scored as at its edge), _4 0.959, _6 0.995, _7 0.940;
+    // online (`backfill_secs = 0`): 0.875, 0.807, 0.826, 0.939, 0.930, 0.850; before a
     // lone foot new in the scene could stand for a person while the robot stands, the foot
     // gate reached as far as a foot swings between two scans and two legs in one cluster
     // could continue a pedestrian: _1 0.870, _3 0.723, _7 0.798, the others the same.
@@ -443,8 +446,8 @@ fn people_on_the_labelled_bags_are_tracked_by_a_turning_robot() {
     // The same real scans seen by a robot that sways 40° left and right every 8 s (up to
     // 0.5 rad/s, some 9 beams per scan at 7.5 Hz; the labelled people stay in view), tracked
     // in the odometry frame: as many people are found as by the robot standing still.
-    // Measured 2026-12-24: standing 0.981, 0.976, 0.971, 0.959, 0.995, 0.940; turning 0.981,
-    // 0.976, 0.988, 0.959, 0.995, 0.948. With the odometry's yaw taken the wrong way round,
+    // Measured 2026-12-25: standing 0.981, 0.976, 0.983, 0.959, 0.995, 0.940; turning 0.981,
+    // 0.976, 0.983, 0.959, 0.995, 0.948. With the odometry's yaw taken the wrong way round,
     // positive_1 falls to 0.957.
     let Some(d) = data() else { return };
     for b in [1, 2, 3, 4, 6, 7] {
@@ -564,9 +567,9 @@ fn people_are_tracked_by_coarser_scanners() {
 #[test]
 fn the_person_following_benchmark_is_tracked_at_half_its_scan_rate() {
     // Every second scan of the 10 Hz benchmark (5 Hz, the slowest rate engage is made for)
-    // and the annotations of those scans. Measured 2026-12-24: recall 0.973 (0.996 at 10 Hz),
-    // median error 0.067 m, MOTA 0.750 (0.808), 0.904 without the scans with nobody
-    // annotated (0.970). A scan that misses both legs of someone 2 m away happens at either
+    // and the annotations of those scans. Measured 2026-12-25: recall 0.973 (0.996 at 10 Hz),
+    // median error 0.067 m, MOTA 0.744 (0.813), 0.898 without the scans with nobody
+    // annotated (0.979). A scan that misses both legs of someone 2 m away happens at either
     // rate; at 5 Hz two of them in a row outlast a foot track (`foot_coast_secs`, 0.4 s).
     // Longer coasting finds more (0.6 s: recall 0.989) but makes up more (MOTA 0.655).
     use engage::evaluate::laser_real::{evaluate_recording, TruthFrame};
