@@ -423,9 +423,10 @@ fn people_tracked_turning(
 fn people_on_the_labelled_bags_are_tracked() {
     // Every positive bag: the share of labelled people with a track within 0.5 m. Measured
     // 2026-12-23 with each pedestrian reported from the first scan of its feet
-    // (`backfill_secs`, 1.5 s): positive_1 0.981, _2 0.976, _3 0.971 (0.983 since 2026-12-25,
-    // clusters beyond the labelled 5 m scored as at its edge), _4 0.959, _6 0.995, _7 0.940;
-    // online (`backfill_secs = 0`): 0.875, 0.807, 0.826, 0.939, 0.930, 0.850; before a
+    // (`backfill_secs`, 1.5 s): positive_1 0.981, _2 0.976, _3 0.971, _4 0.959, _6 0.995, _7
+    // 0.940. 2026-12-25: _3 0.983 once clusters beyond the labelled 5 m were scored as at its
+    // edge, _7 0.974 once a person standing with the feet together (one cluster) could start
+    // a track; online (`backfill_secs = 0`): 0.875, 0.807, 0.826, 0.939, 0.930, 0.850; before a
     // lone foot new in the scene could stand for a person while the robot stands, the foot
     // gate reached as far as a foot swings between two scans and two legs in one cluster
     // could continue a pedestrian: _1 0.870, _3 0.723, _7 0.798, the others the same.
@@ -446,8 +447,8 @@ fn people_on_the_labelled_bags_are_tracked_by_a_turning_robot() {
     // The same real scans seen by a robot that sways 40° left and right every 8 s (up to
     // 0.5 rad/s, some 9 beams per scan at 7.5 Hz; the labelled people stay in view), tracked
     // in the odometry frame: as many people are found as by the robot standing still.
-    // Measured 2026-12-25: standing 0.981, 0.976, 0.983, 0.959, 0.995, 0.940; turning 0.981,
-    // 0.976, 0.983, 0.959, 0.995, 0.948. With the odometry's yaw taken the wrong way round,
+    // Measured 2026-12-25: standing 0.981, 0.976, 0.983, 0.959, 0.995, 0.974; turning 0.981,
+    // 0.976, 0.983, 0.959, 0.995, 0.981. With the odometry's yaw taken the wrong way round,
     // positive_1 falls to 0.957.
     let Some(d) = data() else { return };
     for b in [1, 2, 3, 4, 6, 7] {
@@ -537,8 +538,9 @@ fn people_tracked_coarser(d: &Path, every: usize, model: Option<&Path>) -> (usiz
 fn people_are_tracked_by_coarser_scanners() {
     // The held-out bag with every second and every third beam (0.70° and 1.05°, as coarser
     // scanners see it). Measured 2026-12-24, share of labelled people with a track within
-    // 0.5 m: the shipped detector (trained at 0.35°) 0.925 and 0.899 (0.940 on the full
-    // scans); a detector trained by `train-legs --every-nth-beam 3` on the 1.05° scans 0.963,
+    // 0.5 m: the shipped detector (trained at 0.35°) 0.925 and 0.899 (0.955 and 0.899 since
+    // 2026-12-25, when two legs in one cluster could start a track; on the full scans 0.940,
+    // now 0.974); a detector trained by `train-legs --every-nth-beam 3` on the 1.05° scans 0.963,
     // at the cost of more false tracks (corpus-schema/laser.md, "Coarser scanners").
     let Some(d) = data() else { return };
     let share = |(f, t): (usize, usize)| f as f64 / t as f64;

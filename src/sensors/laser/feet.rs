@@ -17,7 +17,8 @@
 //!
 //! A leg-shaped cluster wider than a shin and up to `merged_max_width_m` is two legs side by
 //! side (someone walking towards or away from the laser): it is kept as `merged`, to continue
-//! a foot of a tracked pedestrian only.
+//! a foot of a tracked pedestrian; scored at least `leg_confirm_prob`, it is someone standing
+//! with the feet together and may start a foot of its own where no foot track is near.
 
 use std::sync::OnceLock;
 
@@ -171,12 +172,17 @@ impl FeetDetector {
                 0.0
             };
             let leg = leg_prob >= p.leg_min_prob;
-            let (keep, fresh, new_in_scene) = match fg {
-                // Two legs in one cluster: only ever the continuation of a tracked foot.
-                _ if merged => (leg && n >= 3, false, false),
-                Some(fg) => {
-                    let n_fg = (s.first..=s.last).filter(|&i| fg[i]).count();
-                    let is_fg = 2 * n_fg >= n;
+            let is_fg = fg.map(|fg| 2 * (s.first..=s.last).filter(|&i| fg[i]).count() >= n);
+            let (keep, fresh, new_in_scene) = match is_fg {
+                // Two legs in one cluster: the continuation of a tracked foot or, as
+                // leg-shaped as a standing person's confirmed legs, someone standing with the
+                // feet together (real non-leg clusters this wide almost never score so high).
+                _ if merged => (
+                    leg && n >= 3,
+                    n >= 3 && leg_prob >= p.leg_confirm_prob,
+                    is_fg.unwrap_or(true),
+                ),
+                Some(is_fg) => {
                     // New in the scene and shaped like a leg: clutter uncovered or
                     // displaced by a moving scanner is new too, but not leg-shaped. A
                     // cluster as leg-shaped as a standing person's confirmed legs starts a

@@ -133,7 +133,8 @@ pub struct LaserParams {
     pub init_min_speed_mps: f64,
     /// A standing candidate is confirmed when both feet have a leg score of at least this
     /// and were seen over the whole window; a cluster the background already knows starts a
-    /// foot track only when its leg probability reaches this. Default 0.6.
+    /// foot track only when its leg probability reaches this, as do two legs in one cluster
+    /// (which then need no more to become a pedestrian alone). Default 0.6.
     pub leg_confirm_prob: f64,
     /// A walking candidate is confirmed only when the mean leg score of its two feet is at
     /// least this: clutter that moves in the scanner frame (a scanner on a robot that drives

@@ -14,6 +14,8 @@
 //!    scan for `lone_confirm_secs` as new in the scene with a leg score of at least
 //!    `lone_confirm_prob`, becomes a pedestrian on that leg: someone side-on to the laser,
 //!    whose far leg is hidden behind the near one, or at the edge of the field of view.
+//!    A foot started on two legs in one cluster (someone standing with the feet together)
+//!    needs only `leg_confirm_prob`: it carries two legs' evidence.
 //!    While the robot moves every detection is new; while it stands, only what the
 //!    background model does not know is: one leg-shaped outline that stood there from the
 //!    start is more likely furniture.
@@ -466,7 +468,13 @@ impl PedestrianTracker {
             let alone = free
                 .iter()
                 .all(|o| o.id == f.id || dist(o.kf.pos(), f.kf.pos()) >= p.stand_max_m);
-            if standing && steady && alone && f.leg_score >= p.lone_confirm_prob {
+            // Two legs in one cluster are two legs' evidence: the two-leg threshold.
+            let needs = if f.merged_start {
+                p.leg_confirm_prob
+            } else {
+                p.lone_confirm_prob
+            };
+            if standing && steady && alone && f.leg_score >= needs {
                 lone.push(f.id);
             }
         }

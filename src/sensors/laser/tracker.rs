@@ -33,6 +33,9 @@ pub struct FootTrack {
     /// Since when it has been seen in every scan as new in the scene
     /// ([`DetectionInfo::new_in_scene`]); `i64::MAX` after a miss or an old detection.
     pub new_since_nanos: i64,
+    /// Started on two legs in one cluster (a person standing with the feet together): while
+    /// free it may go on with such clusters, which no other free foot takes.
+    pub merged_start: bool,
 }
 
 /// What the feet detector says of one detection besides its position.
@@ -44,7 +47,8 @@ pub struct DetectionInfo {
     pub fresh: bool,
     /// New in the scene (foreground of the background model, or no model).
     pub new_in_scene: bool,
-    /// Two legs in one cluster: matches only a foot that belongs to a pedestrian.
+    /// Two legs in one cluster: matches only a foot that belongs to a pedestrian or was
+    /// itself started on such a cluster.
     pub merged: bool,
 }
 
@@ -129,7 +133,7 @@ impl FootTracker {
                     });
                     let inside = e2 <= cap * cap
                         && lateral <= p.foot_lateral_gate_m
-                        && (t.owner.is_some() || !info_of(j).merged);
+                        && (t.owner.is_some() || t.merged_start || !info_of(j).merged);
                     let c = if inside {
                         t.kf.mahalanobis2(d, sigma)
                     } else {
@@ -144,6 +148,11 @@ impl FootTracker {
                     let j = cols[c];
                     let t = &mut self.tracks[k];
                     t.kf.update(dets[j], sigma);
+                    if t.merged_start && !info_of(j).merged {
+                        // The feet have parted: from now on one foot, scored as one.
+                        t.merged_start = false;
+                        t.leg_score = info_of(j).leg_prob;
+                    }
                     t.leg_score += blend * (info_of(j).leg_prob - t.leg_score);
                     if !info_of(j).new_in_scene {
                         t.new_since_nanos = i64::MAX;
@@ -164,7 +173,15 @@ impl FootTracker {
             }
         }
         for (j, d) in dets.iter().enumerate() {
-            if !used[j] && info_of(j).fresh {
+            // Two legs in one cluster within reach of a foot track are that foot's and its
+            // partner's, though no foot took them in this scan (a free foot cannot).
+            let claimed = |d: &[f64; 2]| {
+                self.tracks.iter().any(|t| {
+                    let q = t.kf.pos();
+                    (d[0] - q[0]).powi(2) + (d[1] - q[1]).powi(2) <= cap * cap
+                })
+            };
+            if !used[j] && info_of(j).fresh && !(info_of(j).merged && claimed(d)) {
                 self.next_id += 1;
                 let acc_sigma = if p.foot_model == MotionModel::ConstantAcceleration {
                     5.0
@@ -195,6 +212,7 @@ impl FootTracker {
                     } else {
                         i64::MAX
                     },
+                    merged_start: info_of(j).merged,
                 });
             }
         }
@@ -296,6 +314,52 @@ mod tests {
         assert_eq!(ft.tracks.len(), 2);
         assert_eq!(ft.tracks[0].detection, Some(0));
         assert_eq!(ft.tracks[1].detection, None);
+    }
+
+    #[test]
+    fn two_legs_in_one_cluster_as_leg_shaped_as_confirmed_legs_start_their_own_foot() {
+        // Someone standing with the feet together: a free foot starts on the cluster and
+        // keeps it, while an ordinary free foot would not take it; within reach of another
+        // foot track the same cluster starts nothing (it is that foot's and its partner's).
+        let p = LaserParams::default();
+        let together = DetectionInfo {
+            leg_prob: 0.7,
+            fresh: true,
+            new_in_scene: true,
+            merged: true,
+        };
+        let mut ft = FootTracker::default();
+        ft.step(0, 0.0, &[[2.0, 0.0]], &[together], &p);
+        assert_eq!(ft.tracks.len(), 1);
+        assert!(ft.tracks[0].merged_start);
+        ft.step(100_000_000, 0.1, &[[2.02, 0.0]], &[together], &p);
+        assert_eq!((ft.tracks.len(), ft.tracks[0].detection), (1, Some(0)));
+        // the feet part: the track goes on as one foot, scored as one
+        let apart = DetectionInfo {
+            leg_prob: 0.9,
+            ..Default::default()
+        };
+        ft.step(
+            200_000_000,
+            0.1,
+            &[[2.0, 0.1], [2.0, -0.12]],
+            &[apart; 2],
+            &p,
+        );
+        assert!(!ft.tracks[0].merged_start);
+        assert!(ft.tracks[0].leg_score > 0.85, "{}", ft.tracks[0].leg_score);
+
+        let mut owned = FootTracker::default();
+        owned.step(0, 0.0, &[[2.0, 0.0]], &[], &p);
+        owned.tracks[0].owner = Some(3);
+        owned.step(
+            100_000_000,
+            0.1,
+            &[[2.0, 0.15], [2.0, -0.2]],
+            &[apart, together],
+            &p,
+        );
+        assert_eq!(owned.tracks.len(), 1, "{:?}", owned.tracks);
     }
 
     #[test]
