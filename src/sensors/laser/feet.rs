@@ -119,8 +119,10 @@ pub fn install_leg_forest(f: Forest) -> Result<(), LegModelError> {
 fn leg_probability(c: &Clusterer, scan: &LaserScan, k: usize) -> f64 {
     let forest = leg_forest();
     let context = forest.features.len() > N_SHAPE;
-    let x = cluster_features(c, scan, k, forest.reference_increment_rad, context);
-    leg_score(forest, &x[..forest.features.len()])
+    leg_score(
+        forest,
+        &cluster_features(c, scan, k, forest.reference_increment_rad, context),
+    )
 }
 
 /// Clusters scans into feet.

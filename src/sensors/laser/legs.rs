@@ -251,6 +251,7 @@ pub fn cluster_features(
 /// The probability `forest` gives a cluster of features `x` to be a leg, its range bounded
 /// to the farthest leg the forest was trained on ([`Forest::labelled_range_m`]): beyond the
 /// labelled range a cluster is judged by its shape as if it lay at the edge of that range.
+/// Features past the forest's own are not read, as by [`Forest::predict`].
 pub fn leg_score(forest: &Forest, x: &[f64]) -> f64 {
     match forest.labelled_range_m {
         Some(edge) if x.get(RANGE_FEATURE).is_some_and(|&r| r > edge) => {

@@ -363,7 +363,7 @@ pub fn features_csv(samples: &[Sample], forest: &Forest) -> String {
             u8::from(s.leg),
             u8::from(s.held_out),
             x.join(","),
-            leg_score(forest, &s.x[..n])
+            leg_score(forest, &s.x)
         );
     }
     out
@@ -373,10 +373,7 @@ pub fn features_csv(samples: &[Sample], forest: &Forest) -> String {
 fn score(forest: &Forest, samples: &[&Sample]) -> (f64, f64, f64) {
     let (mut tp, mut fpos, mut fneg, mut tneg) = (0usize, 0usize, 0usize, 0usize);
     for s in samples {
-        match (
-            leg_score(forest, &s.x[..forest.features.len()]) >= 0.5,
-            s.leg,
-        ) {
+        match (leg_score(forest, &s.x) >= 0.5, s.leg) {
             (true, true) => tp += 1,
             (true, false) => fpos += 1,
             (false, true) => fneg += 1,
