@@ -349,17 +349,15 @@ mod tests {
         assert!(!ft.tracks[0].merged_start);
         assert!(ft.tracks[0].leg_score > 0.85, "{}", ft.tracks[0].leg_score);
 
-        let mut owned = FootTracker::default();
-        owned.step(0, 0.0, &[[2.0, 0.0]], &[], &p);
-        owned.tracks[0].owner = Some(3);
-        owned.step(
-            100_000_000,
-            0.1,
-            &[[2.0, 0.15], [2.0, -0.2]],
-            &[apart, together],
-            &p,
-        );
-        assert_eq!(owned.tracks.len(), 1, "{:?}", owned.tracks);
+        let mut near = FootTracker::default();
+        near.step(0, 0.0, &[[2.0, 0.0]], &[], &p);
+        let (dets, info) = ([[2.0, 0.15], [2.0, -0.2]], [apart, together]);
+        near.step(100_000_000, 0.1, &dets, &info, &p);
+        assert_eq!(near.tracks.len(), 1, "{:?}", near.tracks);
+        // out of its reach the same cluster starts a foot of its own
+        near.step(200_000_000, 0.1, &[[2.0, 0.15], [2.0, -0.9]], &info, &p);
+        assert_eq!(near.tracks.len(), 2, "{:?}", near.tracks);
+        assert!(near.tracks[1].merged_start);
     }
 
     #[test]
