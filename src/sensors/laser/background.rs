@@ -22,6 +22,10 @@ use super::params::LaserParams;
 use super::pose::Affine2;
 use crate::recording::msgs::LaserScan;
 
+/// The laser moves at least this far in the odometry frame before the model is re-projected
+/// (metres; far under the foreground margin, `bg_margin_m`).
+pub const ALIGN_SHIFT_M: f64 = 0.01;
+
 /// Layout of a scan's beams.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BeamGeometry {
@@ -203,8 +207,16 @@ impl Background {
     }
 
     /// Re-projects the model when the laser moved in the odometry frame (no-op otherwise).
+    /// A pose within [`ALIGN_SHIFT_M`] and a quarter of a beam of the model's own leaves the
+    /// model as it is: re-projecting resamples every beam and restarts the reveal counters,
+    /// and the scan-matched motion of a robot that stands jitters by millimetres.
     pub fn align(&mut self, laser_to_odom: &Affine2, range_max: f32) {
-        if self.laser_to_odom.close_to(laser_to_odom, 1e-4) {
+        let turn_tolerance = 0.25 * self.geometry.angle_increment.abs();
+        let (a, b) = (&self.laser_to_odom, laser_to_odom);
+        let shifted = (a.t[0] - b.t[0]).hypot(a.t[1] - b.t[1]) >= ALIGN_SHIFT_M;
+        let turned =
+            (0..2).any(|r| (0..2).any(|c| (a.a[r][c] - b.a[r][c]).abs() >= turn_tolerance));
+        if !shifted && !turned {
             return;
         }
         let Some(inv) = laser_to_odom.inverse() else {

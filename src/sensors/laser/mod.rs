@@ -3,8 +3,10 @@
 //! ([`background`]), feet as shin-wide clusters of foreground returns ([`feet`]), a Kalman
 //! filter per foot with gated Hungarian association ([`tracker`]), and pedestrians by feet
 //! pairing on a constant space between legs ([`pedestrians`]). Tracking runs in the odometry
-//! frame when the recording has `/odom` (so a moving robot works) and reports pedestrians in
-//! the robot frame: `cible_x`, `cible_y`, speed, acceleration, distance, one sample per scan.
+//! frame when the recording has odometry (`/odom`, or `odom → base_link` on `/tf`), else in
+//! a frame that the scans' own motion builds ([`scan_match`]), so a moving robot works either
+//! way, and reports pedestrians in the robot frame: `cible_x`, `cible_y`, speed,
+//! acceleration, distance, one sample per scan.
 //!
 //! Documented skips (counted in [`SensorStream::skipped`], no sample for that scan): a scan
 //! with no usable reading (all NaN/0/below `range_min`), a scan not later than the previous
@@ -25,6 +27,7 @@ pub mod legs;
 pub mod params;
 pub mod pedestrians;
 pub mod pose;
+pub mod scan_match;
 pub mod streaming;
 pub mod tracker;
 pub mod train;
@@ -41,6 +44,7 @@ use background::{reading, Background, BeamGeometry, Reading};
 use feet::{FeetDetector, FootDetection};
 use pedestrians::PedestrianTracker;
 use pose::{Affine2, OdomTrack};
+use scan_match::ScanOdometry;
 use tracker::{DetectionInfo, FootTracker};
 
 pub use params::{LaserParams, MotionModel};
@@ -111,6 +115,8 @@ pub struct LaserTracker {
     /// The base pose where the robot last stopped, and since when it stands there.
     still: Option<(Affine2, i64)>,
     backfill: Backfill,
+    /// The robot's motion from the scans, for scans that come without odometry.
+    scan_odometry: ScanOdometry,
 }
 
 impl LaserTracker {
@@ -139,7 +145,13 @@ impl LaserTracker {
             info: Vec::new(),
             owned: Vec::new(),
             still: None,
+            scan_odometry: ScanOdometry::default(),
         })
+    }
+
+    /// The robot's motion from the scans of a recording without odometry.
+    pub fn scan_odometry(&self) -> &ScanOdometry {
+        &self.scan_odometry
     }
 
     /// The pedestrian tracks (tracking frame) after the last scan.
@@ -159,14 +171,15 @@ impl LaserTracker {
     }
 
     /// Processes one scan taken at `time_nanos` while the robot base was at `base_to_odom`
-    /// (identity without odometry), or returns the documented skip. The scan's sample is
+    /// (`None`: the recording has no odometry; the scans' own motion, or a robot standing
+    /// still when `scan_odometry` is off), or returns the documented skip. The scan's sample is
     /// appended to `ready` `backfill_secs` later (by the scan that ends its wait, or by
     /// [`Self::finish`]), with the pedestrians confirmed meanwhile.
     pub fn process(
         &mut self,
         time_nanos: i64,
         scan: &LaserScan,
-        base_to_odom: &Affine2,
+        base_to_odom: Option<&Affine2>,
         ready: &mut Vec<Sample>,
     ) -> Result<(), Skip> {
         let skip = |reason: String| Skip { time_nanos, reason };
@@ -199,6 +212,14 @@ impl LaserTracker {
                 "no usable range in the scan (all NaN, zero or below range_min)".into(),
             ));
         }
+        let base_to_odom = &match base_to_odom {
+            Some(pose) => *pose,
+            None if self.params.scan_odometry => {
+                let laser = self.scan_odometry.track(scan);
+                laser.compose(&self.mount.inverse().expect("checked in new"))
+            }
+            None => Affine2::IDENTITY,
+        };
         let laser_to_odom = base_to_odom.compose(&self.mount);
         let immobile = self.immobile(time_nanos, base_to_odom);
         let p = &self.params;
@@ -310,6 +331,16 @@ impl LaserTracker {
 
     /// The samples still held back (the recording has ended), in scan order.
     pub fn finish(&mut self, ready: &mut Vec<Sample>) {
+        let so = &self.scan_odometry;
+        if so.matched + so.failed + so.still > 0 {
+            tracing::info!(
+                "laser: no odometry; the robot's motion from its scans: {} scans where the one before was, {} matched, {} kept the motion before them (too little to match); {:.2} m travelled",
+                so.still,
+                so.matched,
+                so.failed,
+                so.travelled_m
+            );
+        }
         self.backfill.finish(ready);
     }
 }
@@ -327,8 +358,9 @@ pub fn track_scans(
     let mut stream = SensorStream::new("laser", &SCENE_COLUMNS, &PERSON_COLUMNS);
     stream.samples.reserve(scans.len());
     for s in scans {
-        let pose = odom.at(s.time_nanos);
-        if let Err(skip) = tracker.process(s.time_nanos, &s.msg, &pose, &mut stream.samples) {
+        let pose = (!odom.is_empty()).then(|| odom.at(s.time_nanos));
+        if let Err(skip) = tracker.process(s.time_nanos, &s.msg, pose.as_ref(), &mut stream.samples)
+        {
             stream.skipped.push(skip);
         }
     }

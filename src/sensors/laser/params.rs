@@ -24,6 +24,12 @@ pub struct LaserParams {
     /// a robot that moves without publishing odometry: engage would take it for standing.
     /// Default true.
     pub background: bool,
+    /// A recording without odometry (no `/odom`, no `odom → base_link` transform) has its
+    /// robot's motion estimated from the scans themselves, by matching each scan to a key scan
+    /// (`src/sensors/laser/scan_match.rs`): tracking then runs in that scan-matched frame, and
+    /// the background model knows when the robot stands. False: a robot without odometry is
+    /// taken to stand still, and tracking runs in the scanner frame. Default true.
+    pub scan_odometry: bool,
     /// Fixed part of the foreground margin: a return is foreground when it is closer than the
     /// beam's background by more than `bg_margin_m + bg_margin_ratio * background`.
     /// Default 0.10 m.
@@ -209,6 +215,7 @@ impl Default for LaserParams {
     fn default() -> Self {
         Self {
             background: true,
+            scan_odometry: true,
             bg_margin_m: 0.10,
             bg_margin_ratio: 0.03,
             bg_learn_rate: 0.05,

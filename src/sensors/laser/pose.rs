@@ -117,14 +117,6 @@ impl Affine2 {
         ];
         Some(Affine2 { a: inv, t })
     }
-
-    /// Whether two maps differ by less than `eps` in every coefficient.
-    pub fn close_to(&self, o: &Affine2, eps: f64) -> bool {
-        (0..2).all(|r| {
-            (0..2).all(|c| (self.a[r][c] - o.a[r][c]).abs() < eps)
-                && (self.t[r] - o.t[r]).abs() < eps
-        })
-    }
 }
 
 /// The robot's planar pose in the odometry frame over time.

@@ -242,13 +242,27 @@ fn odometry_on_tf_is_read_beside_a_mount_on_tf_static() {
     let m = laser_mount(&all, frame::LASER).unwrap();
     assert!((m.translation[0] - 0.25).abs() < 1e-12);
     assert!(super::pose::odometry_from_tf(&rec.static_transforms().unwrap()).is_empty());
-    // with the static topic alone, the robot stands still and the walker is off
+    // With the static topic alone the recording has no odometry: the robot's motion comes
+    // from its scans, and the walker is still followed. Taken for a robot standing still
+    // (`scan_odometry = false`), the walker is off.
     let static_only = Topics {
         tf: topics.tf_static.clone(),
         ..Topics::default()
     };
     let rec = Recording::open(&path, &static_only).unwrap();
     let out = LaserExtractor::default().extract(&rec).unwrap();
+    let s = score(&out[0], &frames, 1, 4.0, 1.5);
+    assert!(
+        s.misses == 0 && s.pos_rmse() < 0.06 && s.vel_rmse() < 0.25,
+        "{s:?}"
+    );
+    let standing = LaserExtractor {
+        params: LaserParams {
+            scan_odometry: false,
+            ..LaserParams::default()
+        },
+    };
+    let out = standing.extract(&rec).unwrap();
     let s = score(&out[0], &frames, 1, 4.0, 1.5);
     assert!(s.misses * 2 > s.objects && s.vel_rmse() > 0.5, "{s:?}");
 }

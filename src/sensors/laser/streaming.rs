@@ -95,9 +95,10 @@ impl LaserStream {
             while self.odom.len() >= 2 && self.odom[1].time_nanos <= t {
                 self.odom.pop_front();
             }
-            let pose = OdomTrack::new(self.odom.make_contiguous()).at(t);
+            let pose =
+                (!self.odom.is_empty()).then(|| OdomTrack::new(self.odom.make_contiguous()).at(t));
             let tracker = self.tracker.as_mut().expect("set above");
-            if let Err(skip) = tracker.process(t, &s.msg, &pose, &mut self.ready) {
+            if let Err(skip) = tracker.process(t, &s.msg, pose.as_ref(), &mut self.ready) {
                 self.skips.push_back(skip);
             }
         }

@@ -408,6 +408,33 @@ fn a_moving_robot_with_odometry_tracks_in_the_world() {
 }
 
 #[test]
+fn a_moving_robot_without_odometry_tracks_in_the_world_from_its_scans() {
+    // The same drive with no odometry at all: the motion comes from matching the scans of
+    // the room (`scan_match`). Taken for a robot standing still instead, the walker's speed
+    // is the speed relative to the turning robot.
+    let mut scene = Scene::room(vec![straight_walker()]);
+    scene.robot_motion = Some(([0.15, 0.05], 0.12));
+    let frames = scene.render(130, 17);
+    let run = |scan_odometry: bool| {
+        let p = LaserParams {
+            scan_odometry,
+            ..LaserParams::default()
+        };
+        let stream = track_scans(&scans(&scene, &frames), None, &[], &p).unwrap();
+        score(&stream, &frames, 1, 4.0, 1.5)
+    };
+    let (s, standing) = (run(true), run(false));
+    assert!(s.pos_rmse() < 0.06, "{s:?}");
+    assert!(s.vel_rmse() < 0.2, "{s:?}");
+    assert_eq!(s.false_positives, 0, "{s:?}");
+    assert_eq!(s.ids[0].len(), 1, "{s:?}");
+    assert!(
+        standing.vel_rmse() > 2.0 * s.vel_rmse(),
+        "{standing:?} against {s:?}"
+    );
+}
+
+#[test]
 fn parameters_are_checked() {
     let p = LaserParams {
         foot_min_width_m: 0.5,
