@@ -95,10 +95,12 @@ fn wrap(a: f64) -> f64 {
     (a + PI).rem_euclid(TAU) - PI
 }
 
-/// The key scan: its returns in its own laser frame, by beam (`None`: no return).
+/// The key scan: its ranges (NaN: no return) and returns in its own laser frame, by beam
+/// (`None`: no return).
 #[derive(Debug, Clone)]
 struct KeyScan {
     geometry: BeamGeometry,
+    ranges: Vec<f32>,
     points: Vec<Option<[f64; 2]>>,
     /// Pose of the key's laser frame in the odometry frame this module builds.
     pose: Pose2,
@@ -120,6 +122,9 @@ pub struct ScanOdometry {
     /// Distance the scanner travelled (the sum of the reported steps), metres.
     pub travelled_m: f64,
     reported: Option<Pose2>,
+    /// Cosine and sine of each beam's angle, for the layout in `trig_of`.
+    trig: Vec<(f64, f64)>,
+    trig_of: Option<BeamGeometry>,
     current: Vec<[f64; 2]>,
 }
 
@@ -128,7 +133,16 @@ impl ScanOdometry {
     /// the first after a change of beam layout, is the origin of its own stretch.
     pub fn track(&mut self, scan: &LaserScan) -> Affine2 {
         let g = BeamGeometry::of(scan);
-        let points = beam_points(scan, &g);
+        if self.trig_of.is_none_or(|t| !t.same_as(&g)) {
+            self.trig = (0..g.count)
+                .map(|i| {
+                    let a = g.angle_min + i as f64 * g.angle_increment;
+                    (a.cos(), a.sin())
+                })
+                .collect();
+            self.trig_of = Some(g);
+        }
+        let ranges = beam_ranges(scan);
         let Some(key) = self.key.as_ref().filter(|k| k.geometry.same_as(&g)) else {
             let pose = self
                 .key
@@ -136,14 +150,15 @@ impl ScanOdometry {
                 .map_or(Pose2::default(), |k| k.pose.compose(&self.rel));
             self.key = Some(KeyScan {
                 geometry: g,
-                points,
+                points: points_of(&ranges, &self.trig),
+                ranges,
                 pose,
             });
             self.rel = Pose2::default();
             self.step = Pose2::default();
             return pose.to_affine();
         };
-        if unmoved(key, &points) {
+        if unmoved(&key.ranges, &ranges) {
             // Where the key was: no match needed, and no jitter from matching.
             self.still += 1;
             self.rel = Pose2::default();
@@ -151,6 +166,7 @@ impl ScanOdometry {
             self.reported = Some(key.pose);
             return key.pose.to_affine();
         }
+        let points = points_of(&ranges, &self.trig);
         self.current.clear();
         self.current
             .extend(points.iter().step_by(2).flatten().copied());
@@ -183,6 +199,7 @@ impl ScanOdometry {
         if rel.x.hypot(rel.y) > KEY_MOVE_M || rel.th.abs() > KEY_TURN_RAD {
             self.key = Some(KeyScan {
                 geometry: g,
+                ranges,
                 points,
                 pose,
             });
@@ -192,18 +209,18 @@ impl ScanOdometry {
     }
 }
 
-/// Whether the scan whose returns are `points` was taken where the key was: of the beams
-/// with a return in both, at least [`UNMOVED_SHARE`] agree within [`UNMOVED_M`] plus
+/// Whether the scan of `ranges` was taken where the key (of `key`) was: of the beams with a
+/// return in both, at least [`UNMOVED_SHARE`] agree within [`UNMOVED_M`] plus
 /// [`UNMOVED_PER_M`] of the range (some five times the range noise of real scanners, 3 mm
 /// plus 0.5 mm per metre; people moving in view change the other beams). A scanner that moved
 /// farther than that tolerance changes the range of most beams by more.
-fn unmoved(key: &KeyScan, points: &[Option<[f64; 2]>]) -> bool {
+fn unmoved(key: &[f32], ranges: &[f32]) -> bool {
     let (mut both, mut agree) = (0usize, 0usize);
-    for (k, c) in key.points.iter().zip(points) {
-        if let (Some(k), Some(c)) = (k, c) {
+    for (&k, &c) in key.iter().zip(ranges) {
+        // NaN (no return) fails every comparison
+        if k >= 0.0 && c >= 0.0 {
             both += 1;
-            let (rk, rc) = (k[0].hypot(k[1]), c[0].hypot(c[1]));
-            if (rk - rc).abs() <= UNMOVED_M + UNMOVED_PER_M * rk {
+            if (k - c).abs() as f64 <= UNMOVED_M + UNMOVED_PER_M * k as f64 {
                 agree += 1;
             }
         }
@@ -211,20 +228,56 @@ fn unmoved(key: &KeyScan, points: &[Option<[f64; 2]>]) -> bool {
     both >= MIN_PAIRS && agree as f64 >= UNMOVED_SHARE * both as f64
 }
 
-/// Each beam's return as a point in the laser frame.
-fn beam_points(scan: &LaserScan, g: &BeamGeometry) -> Vec<Option<[f64; 2]>> {
-    (0..g.count)
-        .map(
-            |i| match reading(scan.ranges[i], scan.range_min, scan.range_max) {
-                Reading::Hit(r) if (r as f64) <= MAX_MATCH_RANGE_M => {
-                    let a = g.angle_min + i as f64 * g.angle_increment;
-                    let r = r as f64;
-                    Some([r * a.cos(), r * a.sin()])
-                }
-                _ => None,
-            },
-        )
+/// Each beam's range when it is a return within [`MAX_MATCH_RANGE_M`], else NaN.
+fn beam_ranges(scan: &LaserScan) -> Vec<f32> {
+    scan.ranges
+        .iter()
+        .map(|&r| match reading(r, scan.range_min, scan.range_max) {
+            Reading::Hit(r) if (r as f64) <= MAX_MATCH_RANGE_M => r,
+            _ => f32::NAN,
+        })
         .collect()
+}
+
+/// Each beam's return as a point in the laser frame.
+fn points_of(ranges: &[f32], trig: &[(f64, f64)]) -> Vec<Option<[f64; 2]>> {
+    ranges
+        .iter()
+        .zip(trig)
+        .map(|(&r, &(c, s))| (r >= 0.0).then_some([r as f64 * c, r as f64 * s]))
+        .collect()
+}
+
+/// atan2 to within 1e-5 rad (a polynomial for the arctangent on [−1, 1]), for finding the
+/// beam a point lies on: far finer than any scanner's beams.
+fn fast_atan2(y: f64, x: f64) -> f64 {
+    use std::f64::consts::{FRAC_PI_2, PI};
+    if x == 0.0 && y == 0.0 {
+        return 0.0;
+    }
+    let (ax, ay) = (x.abs(), y.abs());
+    let (t, swap) = if ay > ax {
+        (ax / ay, true)
+    } else {
+        (ay / ax, false)
+    };
+    let t2 = t * t;
+    let mut a = t
+        * (0.999_977_26
+            + t2 * (-0.332_623_47
+                + t2 * (0.193_543_46
+                    + t2 * (-0.116_432_87 + t2 * (0.052_653_32 + t2 * -0.011_721_20)))));
+    if swap {
+        a = FRAC_PI_2 - a;
+    }
+    if x < 0.0 {
+        a = PI - a;
+    }
+    if y < 0.0 {
+        -a
+    } else {
+        a
+    }
 }
 
 /// The pose of the scan whose returns are `pts` relative to `key`, from `guess`; `None` when
@@ -239,7 +292,7 @@ fn match_to(key: &KeyScan, pts: &[[f64; 2]], guess: Pose2) -> Option<Pose2> {
         pairs.clear();
         for &p in pts {
             let q = pose.apply(p);
-            let Some(j) = g.beam_of(q[1].atan2(q[0])) else {
+            let Some(j) = g.beam_of(fast_atan2(q[1], q[0])) else {
                 continue;
             };
             let j = j as isize;
@@ -495,6 +548,18 @@ mod tests {
         let est = odo.track(&s);
         assert_eq!(odo.failed, 1);
         assert_eq!(est.apply([0.0, 0.0]), [0.0, 0.0]);
+    }
+
+    #[test]
+    fn the_fast_arctangent_is_within_1e_5_rad() {
+        for k in 0..10_000 {
+            let a = -std::f64::consts::PI + (k as f64 + 0.5) * std::f64::consts::TAU / 10_000.0;
+            for r in [0.01, 1.0, 30.0] {
+                let (y, x) = (r * a.sin(), r * a.cos());
+                assert!((fast_atan2(y, x) - y.atan2(x)).abs() < 1e-5, "{a} {r}");
+            }
+        }
+        assert_eq!(fast_atan2(0.0, 0.0), 0.0);
     }
 
     #[test]
