@@ -363,4 +363,28 @@ mod tests {
             Some(0)
         );
     }
+
+    #[test]
+    fn millimetres_of_motion_leave_the_model_as_it_is() {
+        let p = LaserParams::default();
+        let s0 = scan(vec![5.0; 11]);
+        let mut bg = Background::new(BeamGeometry::of(&s0), Affine2::IDENTITY);
+        bg.update(&s0, 0, &[], &p);
+        // An object stood on beam 3 and is absorbed; it leaves, and the wall behind is seen
+        // once: one more scan reveals it, unless a re-projection restarts the count.
+        let mut s1 = s0.clone();
+        s1.ranges[3] = 2.0;
+        for k in 1..=260 {
+            bg.update(&s1, k * 80_000_000, &[], &p);
+        }
+        assert_eq!(bg.range(3), 2.0);
+        bg.update(&s0, 261 * 80_000_000, &[], &p);
+        // 5 mm and a tenth of a beam (0.2 rad): under the re-projection tolerance
+        bg.align(&Affine2::from_xy_yaw(0.005, 0.0, 0.02), 10.0);
+        bg.update(&s0, 262 * 80_000_000, &[], &p);
+        assert_eq!(bg.range(3), 5.0);
+        // 2 cm is re-projected: the model moves with the laser
+        bg.align(&Affine2::from_xy_yaw(0.025, 0.0, 0.02), 10.0);
+        assert!((bg.range(5) - 4.98).abs() < 0.01, "{}", bg.range(5));
+    }
 }
