@@ -102,6 +102,7 @@ pub fn laser_mount(transforms: &[TransformStamped], scan_frame_id: &str) -> Opti
 pub struct LaserTracker {
     params: LaserParams,
     mount: Affine2,
+    mount_inverse: Affine2,
     background: Option<Background>,
     feet: FeetDetector,
     foot_tracks: FootTracker,
@@ -125,12 +126,13 @@ impl LaserTracker {
     pub fn new(params: LaserParams, laser_pose: Option<&Transform>) -> Result<Self, SensorError> {
         params.check()?;
         let mount = laser_pose.map_or(Affine2::IDENTITY, Affine2::from_transform);
-        if mount.inverse().is_none() {
+        let Some(mount_inverse) = mount.inverse() else {
             return Err(SensorError::Config(
                 "the laser pose in /tf_static does not scan a horizontal plane".into(),
             ));
-        }
+        };
         Ok(Self {
+            mount_inverse,
             backfill: Backfill::new(params.backfill_secs),
             params,
             mount,
@@ -147,11 +149,6 @@ impl LaserTracker {
             still: None,
             scan_odometry: ScanOdometry::default(),
         })
-    }
-
-    /// The robot's motion from the scans of a recording without odometry.
-    pub fn scan_odometry(&self) -> &ScanOdometry {
-        &self.scan_odometry
     }
 
     /// The pedestrian tracks (tracking frame) after the last scan.
@@ -216,7 +213,7 @@ impl LaserTracker {
             Some(pose) => *pose,
             None if self.params.scan_odometry => {
                 let laser = self.scan_odometry.track(scan);
-                laser.compose(&self.mount.inverse().expect("checked in new"))
+                laser.compose(&self.mount_inverse)
             }
             None => Affine2::IDENTITY,
         };

@@ -19,6 +19,7 @@
 use super::background::{reading, BeamGeometry, Reading};
 use super::pose::Affine2;
 use crate::recording::msgs::LaserScan;
+use crate::sensors::body::pose::wrap_angle as wrap;
 
 /// The key scan is replaced once the scanner is this far from it (metres) …
 pub const KEY_MOVE_M: f64 = 0.3;
@@ -82,17 +83,8 @@ impl Pose2 {
     }
 
     pub fn to_affine(self) -> Affine2 {
-        let (s, c) = self.th.sin_cos();
-        Affine2 {
-            a: [[c, -s], [s, c]],
-            t: [self.x, self.y],
-        }
+        Affine2::from_xy_yaw(self.x, self.y, self.th)
     }
-}
-
-fn wrap(a: f64) -> f64 {
-    use std::f64::consts::{PI, TAU};
-    (a + PI).rem_euclid(TAU) - PI
 }
 
 /// The key scan: its ranges (NaN: no return) and returns in its own laser frame, by beam
