@@ -70,9 +70,13 @@ pub const PERSON_COLUMNS: [&str; 9] = [
     "feet_seen",
 ];
 
+/// Frames of the world, not of the robot: the odometry's, the map's and the usual fixed ones.
+const WORLD_FRAMES: [&str; 4] = [frame::ODOM, "map", "world", "odom_combined"];
+
 /// The laser's pose on the robot from `/tf_static`: the transforms from the scans' frame id
-/// (else `laser`) up to `base_link` or `base_footprint`, or to the top of its chain, composed;
-/// `None` when neither frame is present (the laser frame is then the robot frame).
+/// (else `laser`) up to `base_link` or `base_footprint`, to the frame below the odometry or
+/// map frame, or to the top of its chain, composed; `None` when neither frame is present
+/// (the laser frame is then the robot frame).
 pub fn laser_mount(transforms: &[TransformStamped], scan_frame_id: &str) -> Option<Transform> {
     let norm = |s: &str| s.trim_start_matches('/').to_string();
     let parent_of = |child: &str| transforms.iter().find(|t| norm(&t.child_frame_id) == child);
@@ -92,6 +96,11 @@ pub fn laser_mount(transforms: &[TransformStamped], scan_frame_id: &str) -> Opti
         let Some(t) = parent_of(&cur) else {
             break;
         };
+        // A transform from the odometry or map frame is where the robot is, not how the
+        // laser sits on it: a base frame by another name ends the chain there.
+        if WORLD_FRAMES.contains(&norm(&t.header.frame_id).as_str()) {
+            break;
+        }
         chain.push(t.transform);
         cur = norm(&t.header.frame_id);
     }

@@ -147,6 +147,22 @@ fn the_mount_composes_a_chain_of_static_transforms() {
         Transform::from_xyz_yaw([0.2, 0.0, 0.2], 0.0),
     )];
     assert!((laser_mount(&footprint, "laser").unwrap().translation[0] - 0.2).abs() < 1e-12);
+    // a base frame by another name: the odometry transform above it is not part of the mount
+    let named = vec![
+        tf(
+            "odom",
+            "chair_base",
+            Transform::from_xyz_yaw([4.0, -2.0, 0.0], 1.0),
+        ),
+        tf(
+            "chair_base",
+            "laser",
+            Transform::from_xyz_yaw([0.4, 0.1, 0.3], 0.05),
+        ),
+    ];
+    let m = laser_mount(&named, "laser").unwrap();
+    assert!((m.translation[0] - 0.4).abs() < 1e-12 && (m.translation[1] - 0.1).abs() < 1e-12);
+    assert!((m.yaw() - 0.05).abs() < 1e-12);
 }
 
 /// Writes to `path` a walker seen from a robot driving with its odometry only on `/tf`
