@@ -89,7 +89,7 @@ pub struct LaserEvalArgs {
     /// Laser topic of --recording.
     #[arg(long, default_value = "/scan")]
     pub topic: String,
-    /// Odometry topic of --recording (absent: the odom → base_link transforms of /tf when there are any, else the motion matched from the scans themselves; `scan_odometry = false` in --params: a robot standing still).
+    /// Odometry topic of --recording (absent: the odom → base_link transforms of /tf, whatever the base is called, when there are any, else the motion matched from the scans themselves; `scan_odometry = false` in --params: a robot standing still).
     #[arg(long, default_value = "/odom")]
     pub odom_topic: String,
     /// Distance within which a truth position counts as found, for the recall (metres).

@@ -32,7 +32,7 @@ pub struct LaserArgs {
     /// Laser topic of recordings.
     #[arg(long, default_value = "/scan")]
     pub topic: String,
-    /// Odometry topic of recordings (absent: the odom → base_link transforms of /tf when there are any, else the motion matched from the scans themselves; `scan_odometry = false` in --params: a robot standing still).
+    /// Odometry topic of recordings (absent: the odom → base_link transforms of /tf, whatever the base is called, when there are any, else the motion matched from the scans themselves; `scan_odometry = false` in --params: a robot standing still).
     #[arg(long, default_value = "/odom")]
     pub odom_topic: String,
     /// Static transforms of recordings (the laser's mount on the robot).

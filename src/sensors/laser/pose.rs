@@ -1,36 +1,49 @@
 //! Planar poses of the laser: its mount on the robot (from `/tf_static`, projected onto the
 //! floor plane so that a tilted or upside-down laser still maps correctly) and the robot's
 //! pose in the odometry frame at any scan time (interpolated between odometry messages, or
-//! between the `odom → base_link` transforms of `/tf` when a recording has no odometry topic,
-//! as many ROS 1 recordings do).
+//! between the `odom → base_link` transforms of `/tf`, whatever the base is called, when a
+//! recording has no odometry topic, as many ROS 1 recordings do).
 
 use crate::recording::msgs::{Header, Odometry, Transform, TransformStamped};
 use crate::recording::topics::frame;
 use crate::recording::Stamped;
 
-/// The robot's pose as odometry, when `t` is the `odom → base_link` (or `base_footprint`)
-/// transform of `/tf`: stamped with its header stamp, no twist.
-pub fn odometry_of(t: &TransformStamped) -> Option<Stamped<Odometry>> {
-    let norm = |s: &str| s.trim_start_matches('/').to_string();
-    let child = norm(&t.child_frame_id);
-    let base = child == frame::ROBOT || child == "base_footprint";
-    if !(base && norm(&t.header.frame_id) == frame::ODOM) {
-        return None;
-    }
-    Some(Stamped {
-        time_nanos: t.header.stamp_nanos,
-        msg: Odometry {
-            header: Header::new(t.header.stamp_nanos, frame::ODOM),
-            child_frame_id: child,
-            pose: t.transform,
-            twist: [0.0; 6],
-        },
-    })
+/// Picks the robot's odometry out of the transforms of `/tf`: the `odom → base` transforms,
+/// the base being the first child of `odom` seen (`base_link` or `base_footprint` in most
+/// recordings, but any name: in a tf tree the robot is the odometry frame's child).
+#[derive(Debug, Clone, Default)]
+pub struct TfOdometry {
+    base: Option<String>,
 }
 
-/// The odometry carried by a recording's transforms (see [`odometry_of`]), in time order.
+impl TfOdometry {
+    /// The robot's pose as odometry when `t` is an `odom → base` transform: stamped with its
+    /// header stamp, no twist.
+    pub fn take(&mut self, t: &TransformStamped) -> Option<Stamped<Odometry>> {
+        let norm = |s: &str| s.trim_start_matches('/').to_string();
+        if norm(&t.header.frame_id) != frame::ODOM {
+            return None;
+        }
+        let child = norm(&t.child_frame_id);
+        if self.base.get_or_insert_with(|| child.clone()) != &child {
+            return None;
+        }
+        Some(Stamped {
+            time_nanos: t.header.stamp_nanos,
+            msg: Odometry {
+                header: Header::new(t.header.stamp_nanos, frame::ODOM),
+                child_frame_id: child,
+                pose: t.transform,
+                twist: [0.0; 6],
+            },
+        })
+    }
+}
+
+/// The odometry carried by a recording's transforms (see [`TfOdometry`]), in time order.
 pub fn odometry_from_tf(transforms: &[TransformStamped]) -> Vec<Stamped<Odometry>> {
-    let mut out: Vec<Stamped<Odometry>> = transforms.iter().filter_map(odometry_of).collect();
+    let mut tf = TfOdometry::default();
+    let mut out: Vec<Stamped<Odometry>> = transforms.iter().filter_map(|t| tf.take(t)).collect();
     out.sort_by_key(|o| o.time_nanos);
     out
 }
@@ -179,6 +192,29 @@ impl OdomTrack {
 mod tests {
     use super::*;
     use crate::recording::msgs::Header;
+
+    #[test]
+    fn the_odometry_of_tf_is_the_first_child_of_odom() {
+        let tf = |parent: &str, child: &str, t: i64| TransformStamped {
+            header: Header::new(t, parent),
+            child_frame_id: child.into(),
+            transform: Transform::from_xyz_yaw([t as f64, 0.0, 0.0], 0.0),
+        };
+        let all = [
+            tf("base", "laser", 0),
+            tf("/odom", "/base", 2),
+            tf("odom", "other", 3),
+            tf("odom", "base", 1),
+            tf("map", "odom", 4),
+        ];
+        let odom = odometry_from_tf(&all);
+        let got: Vec<(i64, &str)> = odom
+            .iter()
+            .map(|o| (o.time_nanos, o.msg.child_frame_id.as_str()))
+            .collect();
+        assert_eq!(got, [(1, "base"), (2, "base")]);
+        assert_eq!(odom[1].msg.pose.translation[0], 2.0);
+    }
 
     #[test]
     fn mount_of_an_upside_down_laser_mirrors_y() {

@@ -167,10 +167,12 @@ fn the_mount_composes_a_chain_of_static_transforms() {
 
 /// Writes to `path` a walker seen from a robot driving with its odometry only on `/tf`
 /// (`odom → base_link`, just after each scan) and the laser's mount on `/tf_static` (once)
-/// or, with `mount_on_tf`, beside the odometry on `/tf`; returns the scene's frames.
+/// or, with `mount_on_tf`, beside the odometry on `/tf`; the robot's base frame is `base`.
+/// Returns the scene's frames.
 fn write_driving_with_tf(
     path: &std::path::Path,
     mount_on_tf: bool,
+    base: &str,
 ) -> Vec<super::testscene::Frame> {
     use crate::recording::{RecordingWriter, WriterOptions};
     let mut scene = Scene::room(vec![straight_walker()]);
@@ -179,7 +181,7 @@ fn write_driving_with_tf(
     let frames = scene.render(130, 19);
     let topics = Topics::default();
     let mount = |stamp| TransformStamped {
-        header: Header::new(stamp, frame::ROBOT),
+        header: Header::new(stamp, base),
         child_frame_id: frame::LASER.into(),
         transform: Transform::from_xyz_yaw([0.25, 0.05, 0.2], 0.3),
     };
@@ -195,7 +197,7 @@ fn write_driving_with_tf(
         let mut tf = TfMessage {
             transforms: vec![TransformStamped {
                 header: Header::new(f.time_nanos, frame::ODOM),
-                child_frame_id: frame::ROBOT.into(),
+                child_frame_id: base.into(),
                 transform: Transform::from_xyz_yaw([f.robot.0, f.robot.1, 0.0], f.robot.2),
             }],
         };
@@ -221,12 +223,38 @@ fn assert_tracked_in_world(out: &SensorStream, frames: &[super::testscene::Frame
 }
 
 #[test]
+fn a_robot_base_by_another_name_has_its_odometry_and_mount_read() {
+    // `odom → chair_base` on /tf and `chair_base → laser` on /tf_static: the base is the
+    // odometry frame's child whatever it is called. Tracked with `scan_odometry = false`, so
+    // that only the odometry of /tf can place the walker in the world: before, with odometry
+    // read only under `base_link` or `base_footprint`, the robot was taken for one standing.
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("chair.mcap");
+    let frames = write_driving_with_tf(&path, false, "chair_base");
+    let rec = Recording::open(&path, &Topics::default()).unwrap();
+    let all = rec.transforms().unwrap();
+    let odom = super::pose::odometry_from_tf(&all);
+    assert_eq!(odom.len(), 130);
+    assert_eq!(odom[0].msg.child_frame_id, "chair_base");
+    let m = laser_mount(&all, frame::LASER).unwrap();
+    assert!((m.translation[0] - 0.25).abs() < 1e-12 && (m.yaw() - 0.3).abs() < 1e-12);
+    let from_tf_only = LaserExtractor {
+        params: LaserParams {
+            scan_odometry: false,
+            ..LaserParams::default()
+        },
+    };
+    let out = from_tf_only.extract(&rec).unwrap();
+    assert_tracked_in_world(&out[0], &frames);
+}
+
+#[test]
 fn a_recording_with_its_odometry_and_mount_only_on_tf_is_tracked_in_the_world() {
     // A ROS 1-era recording: no /odom and no /tf_static; /tf carries odom → base_link and the
     // laser's mount, each published just after the scan it belongs to.
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("tf1.mcap");
-    let frames = write_driving_with_tf(&path, true);
+    let frames = write_driving_with_tf(&path, true, frame::ROBOT);
     let rec = Recording::open(&path, &Topics::default()).unwrap();
     assert_eq!(rec.topics().tf_static, "/tf");
     let out = LaserExtractor::default().extract(&rec).unwrap();
@@ -243,7 +271,7 @@ fn odometry_on_tf_is_read_beside_a_mount_on_tf_static() {
     // static topic alone, the robot would be taken for one standing still.
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("tf2.mcap");
-    let frames = write_driving_with_tf(&path, false);
+    let frames = write_driving_with_tf(&path, false, frame::ROBOT);
     let topics = Topics::default();
     let rec = Recording::open(&path, &topics).unwrap();
     assert_eq!(

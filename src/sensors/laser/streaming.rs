@@ -11,7 +11,7 @@
 
 use std::collections::VecDeque;
 
-use super::pose::{odometry_of, OdomTrack};
+use super::pose::{OdomTrack, TfOdometry};
 use super::{laser_mount, LaserParams, LaserTracker, PERSON_COLUMNS, SCENE_COLUMNS};
 use crate::frames::{Sample, SensorStream, Skip};
 use crate::recording::msgs::{LaserScan, Odometry, TfMessage, TransformStamped};
@@ -29,6 +29,8 @@ pub struct LaserStream {
     tf: Vec<TopicDecoder<TfMessage>>,
     odom_dec: Option<TopicDecoder<Odometry>>,
     transforms: Vec<TransformStamped>,
+    /// Which of `/tf` is the odometry (when the recording has no odometry topic).
+    tf_odometry: TfOdometry,
     odom: VecDeque<Stamped<Odometry>>,
     pending: VecDeque<Stamped<LaserScan>>,
     tracker: Option<LaserTracker>,
@@ -58,6 +60,7 @@ impl LaserStream {
                 .collect(),
             odom_dec: TopicDecoder::new(recording, &t.odom, |m: &Odometry| m.header.stamp_nanos)?,
             transforms: Vec::new(),
+            tf_odometry: TfOdometry::default(),
             odom: VecDeque::new(),
             pending: VecDeque::new(),
             tracker: None,
@@ -147,7 +150,11 @@ impl StreamingExtractor for LaserStream {
         } else if let Some(d) = self.tf.iter_mut().find(|d| d.topic() == topic) {
             if let Ok(m) = d.decode(log_time_nanos, payload)? {
                 for tf in m.msg.transforms {
-                    if let Some(o) = odometry_of(&tf).filter(|_| self.odom_dec.is_none()) {
+                    if let Some(o) = self
+                        .tf_odometry
+                        .take(&tf)
+                        .filter(|_| self.odom_dec.is_none())
+                    {
                         if self.odom.back().is_none_or(|b| b.time_nanos < o.time_nanos) {
                             self.odom.push_back(o);
                         }
