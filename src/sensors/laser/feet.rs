@@ -50,9 +50,17 @@ pub struct FootDetection {
     /// Two legs in one cluster (wider than `foot_max_width_m`): it may only continue a foot
     /// of a tracked pedestrian.
     pub merged: bool,
+    /// Beyond the detector's labelled range and doubted by it: `leg_prob` is `leg_min_prob`
+    /// in place of the detector's own.
+    pub shapeless: bool,
 }
 
 static FOREST: OnceLock<Forest> = OnceLock::new();
+
+/// A scanner at most this many times coarser than the leg detector's reference resolution
+/// counts as one of that resolution (0.35° against 0.42°: a 1,081-beam scanner's 0.25° and a
+/// 768-beam one's 0.35° do, a 0.5° one does not).
+const FINE_SCANNER: f64 = 1.2;
 
 /// The leg detector in use: one installed by [`install_leg_forest`], else the one engage
 /// ships (`leg_forest.json`, made by `engage train-legs`).
@@ -129,6 +137,10 @@ fn leg_probability(c: &Clusterer, scan: &LaserScan, k: usize) -> f64 {
 #[derive(Debug, Clone, Default)]
 pub struct FeetDetector {
     clusters: Clusterer,
+    /// Whether a cluster beyond the detector's labelled range that it doubts is taken for a
+    /// leg as likely as not ([`FootDetection::shapeless`]): only where the robot's motion is
+    /// known from its odometry, so that walking tells people from clutter.
+    pub far_by_motion: bool,
 }
 
 impl FeetDetector {
@@ -143,6 +155,9 @@ impl FeetDetector {
     ) {
         out.clear();
         let inc = (scan.angle_increment as f64).abs();
+        // At the detector's own resolution a far leg gives the 3-4 returns it doubts; on a
+        // coarser scanner it gives the 1-2 that are a leg as likely as not anyway.
+        let fine = inc <= FINE_SCANNER * leg_forest().reference_increment_rad;
         self.clusters.cluster(scan, None, p);
         if leg_forest().features.len() > N_SHAPE {
             self.clusters.compute_centroids();
@@ -173,6 +188,19 @@ impl FeetDetector {
             } else {
                 0.0
             };
+            // Beyond the labelled range the detector has never seen a leg, and what it says of
+            // a few returns there is an extrapolation: a shin-wide cluster it doubts is, as one
+            // of two returns is, a leg as likely as not, and a walking person only once it has
+            // walked (`shapeless_walk_m`).
+            let shapeless = self.far_by_motion
+                && fine
+                && n >= 3
+                && !merged
+                && leg_prob < p.leg_min_prob
+                && leg_forest()
+                    .labelled_range_m
+                    .is_some_and(|edge| range > edge);
+            let leg_prob = if shapeless { p.leg_min_prob } else { leg_prob };
             let leg = leg_prob >= p.leg_min_prob;
             let is_fg = fg.map(|fg| 2 * (s.first..=s.last).filter(|&i| fg[i]).count() >= n);
             let (keep, fresh, new_in_scene) = match is_fg {
@@ -219,6 +247,7 @@ impl FeetDetector {
                 fresh,
                 new_in_scene,
                 merged,
+                shapeless,
             });
         }
     }

@@ -218,6 +218,8 @@ impl LaserTracker {
                 "no usable range in the scan (all NaN, zero or below range_min)".into(),
             ));
         }
+        // Walking tells far people from clutter only where the robot's motion is known.
+        self.feet.far_by_motion = base_to_odom.is_some();
         let base_to_odom = &match base_to_odom {
             Some(pose) => *pose,
             None if self.params.scan_odometry => {
@@ -271,6 +273,7 @@ impl LaserTracker {
             fresh: d.fresh,
             new_in_scene: d.new_in_scene,
             merged: d.merged,
+            shapeless: d.shapeless,
         }));
         self.foot_tracks
             .step(time_nanos, dt, &self.world, &self.info, p);

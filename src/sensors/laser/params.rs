@@ -146,6 +146,12 @@ pub struct LaserParams {
     /// least this: clutter that moves in the scanner frame (a scanner on a robot that drives
     /// without odometry) has the motion of a person but not the shape of legs. Default 0.5.
     pub walk_confirm_prob: f64,
+    /// With odometry, a cluster beyond the leg detector's labelled range that the detector
+    /// doubts is taken for a leg as likely as not (`leg_min_prob`); a walking candidate on
+    /// such a foot is confirmed only once its feet midpoint has moved this far, and straight,
+    /// from where the pair was first seen: pose noise makes far clutter jump, not travel.
+    /// Default 0.6 m (half a second of a brisk walk); 0: on the walk alone.
+    pub shapeless_walk_m: f64,
     /// Largest distance between the feet of a standing candidate. Default 0.6 m.
     pub stand_max_m: f64,
     /// A person who stands side-on to the laser shows one leg: the other is behind it. A
@@ -253,6 +259,7 @@ impl Default for LaserParams {
             init_min_speed_mps: 0.20,
             leg_confirm_prob: 0.6,
             walk_confirm_prob: 0.5,
+            shapeless_walk_m: 0.6,
             stand_max_m: 0.6,
             lone_confirm_secs: 1.0,
             lone_confirm_prob: 0.8,
@@ -329,6 +336,7 @@ impl LaserParams {
             ("ped_grace_secs", self.ped_grace_secs),
             ("ped_merge_m", self.ped_merge_m),
             ("still_secs", self.still_secs),
+            ("shapeless_walk_m", self.shapeless_walk_m),
             ("backfill_secs", self.backfill_secs),
             (
                 "ped_meas_decorrelation_secs",

@@ -64,6 +64,10 @@ struct Candidate {
     /// Feet midpoints over the window (time in seconds, position): the initial speed of a
     /// confirmed pedestrian is their least-squares slope.
     mids: VecDeque<(f64, [f64; 2])>,
+    /// The feet midpoint of the pair's first scan, and the length of the path the midpoint
+    /// took since.
+    first_mid: [f64; 2],
+    path_m: f64,
     updated: bool,
 }
 
@@ -74,6 +78,10 @@ pub struct PedestrianTracker {
     candidates: Vec<Candidate>,
     next_id: u64,
 }
+
+/// Least share of the path a walk covers in net displacement: the feet midpoint of a
+/// walker goes one way, that of clutter to and fro.
+const STRAIGHT_WALK: f64 = 0.7;
 
 fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
     ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
@@ -321,6 +329,8 @@ impl PedestrianTracker {
                             dists: VecDeque::new(),
                             dir: d,
                             mids: VecDeque::new(),
+                            first_mid: [(pa[0] + pb[0]) / 2.0, (pa[1] + pb[1]) / 2.0],
+                            path_m: 0.0,
                             updated: false,
                         });
                         self.candidates.len() - 1
@@ -338,8 +348,9 @@ impl PedestrianTracker {
                 if fa.seen() && fb.seen() {
                     c.dists.push_back((now, dist(pa, pb)));
                 }
-                c.mids
-                    .push_back((now, [(pa[0] + pb[0]) / 2.0, (pa[1] + pb[1]) / 2.0]));
+                let mid = [(pa[0] + pb[0]) / 2.0, (pa[1] + pb[1]) / 2.0];
+                c.path_m += c.mids.back().map_or(0.0, |m| dist(m.1, mid));
+                c.mids.push_back((now, mid));
                 while c.spaces.front().is_some_and(|e| e.0 < oldest) {
                     c.spaces.pop_front();
                 }
@@ -382,7 +393,16 @@ impl PedestrianTracker {
         };
         let walk_legs_ok = |c: &Candidate| {
             let score = |id: u64| feet.get(id).map_or(0.0, |f| f.leg_score);
+            let shapeless = |id: u64| feet.get(id).is_some_and(|f| f.shapeless);
+            // A walk that pose noise cannot make of clutter: a long, straight displacement.
+            let walked = || {
+                c.mids.back().is_some_and(|m| {
+                    let net = dist(m.1, c.first_mid);
+                    net >= p.shapeless_walk_m && net >= STRAIGHT_WALK * c.path_m
+                })
+            };
             0.5 * (score(c.a) + score(c.b)) >= p.walk_confirm_prob
+                && (!(shapeless(c.a) || shapeless(c.b)) || walked())
         };
         let standing = |c: &Candidate| -> Option<(f64, f64)> {
             let (mean, std) = stats(&c.dists)?;

@@ -24,6 +24,7 @@ fn first_pedestrian(
                 fresh: true,
                 new_in_scene: new_after.is_some_and(|s| t as f64 / 1e9 >= s - 1e-9),
                 merged: false,
+                shapeless: false,
             };
             feet_at.len()
         ];

@@ -36,6 +36,9 @@ pub struct FootTrack {
     /// Started on two legs in one cluster (a person standing with the feet together): while
     /// free it may go on with such clusters, which no other free foot takes.
     pub merged_start: bool,
+    /// Its latest detection's leg probability was not the detector's
+    /// ([`DetectionInfo::shapeless`]).
+    pub shapeless: bool,
 }
 
 /// What the feet detector says of one detection besides its position.
@@ -50,6 +53,8 @@ pub struct DetectionInfo {
     /// Two legs in one cluster: matches only a foot that belongs to a pedestrian or was
     /// itself started on such a cluster.
     pub merged: bool,
+    /// Its leg probability is not the detector's (see [`super::feet::FootDetection::shapeless`]).
+    pub shapeless: bool,
 }
 
 impl Default for DetectionInfo {
@@ -60,6 +65,7 @@ impl Default for DetectionInfo {
             fresh: true,
             new_in_scene: true,
             merged: false,
+            shapeless: false,
         }
     }
 }
@@ -154,6 +160,7 @@ impl FootTracker {
                         t.leg_score = info_of(j).leg_prob;
                     }
                     t.leg_score += blend * (info_of(j).leg_prob - t.leg_score);
+                    t.shapeless = info_of(j).shapeless;
                     if !info_of(j).new_in_scene {
                         t.new_since_nanos = i64::MAX;
                     } else if t.new_since_nanos == i64::MAX {
@@ -213,6 +220,7 @@ impl FootTracker {
                         i64::MAX
                     },
                     merged_start: info_of(j).merged,
+                    shapeless: info_of(j).shapeless,
                 });
             }
         }
@@ -297,6 +305,7 @@ mod tests {
             fresh: false,
             new_in_scene: false,
             merged: true,
+            shapeless: false,
         };
         let mut ft = FootTracker::default();
         ft.step(0, 0.0, &[[1.0, 0.0], [3.0, 0.0]], &[], &p);
@@ -327,6 +336,7 @@ mod tests {
             fresh: true,
             new_in_scene: true,
             merged: true,
+            shapeless: false,
         };
         let mut ft = FootTracker::default();
         ft.step(0, 0.0, &[[2.0, 0.0]], &[together], &p);
