@@ -135,6 +135,17 @@ pub(super) fn score(
     s
 }
 
+/// `frames` of `scene` tracked with the robot's true odometry and the default parameters.
+fn tracked_with_odometry(scene: &Scene, frames: &[Frame]) -> SensorStream {
+    track_scans(
+        &scans(scene, frames),
+        None,
+        &odom(frames),
+        &LaserParams::default(),
+    )
+    .unwrap()
+}
+
 pub(super) fn straight_walker() -> Walker {
     // Passes in front of the robot from right to left at 1.2 m/s, 2 m ahead.
     Walker::new(vec![(0.5, 2.0, -5.5), (9.67, 2.0, 5.5)])
@@ -393,13 +404,7 @@ fn a_moving_robot_with_odometry_tracks_in_the_world() {
     let mut scene = Scene::room(vec![straight_walker()]);
     scene.robot_motion = Some(([0.15, 0.05], 0.12));
     let frames = scene.render(130, 17);
-    let stream = track_scans(
-        &scans(&scene, &frames),
-        None,
-        &odom(&frames),
-        &LaserParams::default(),
-    )
-    .unwrap();
+    let stream = tracked_with_odometry(&scene, &frames);
     let s = score(&stream, &frames, 1, 4.0, 1.5);
     assert!(s.pos_rmse() < 0.06, "{s:?}");
     assert!(s.vel_rmse() < 0.2, "{s:?}");
@@ -599,13 +604,7 @@ fn walkers_beyond_the_labelled_range_are_found_by_a_fine_scanner_with_odometry()
     scene.period_s = 1.0 / 7.5;
     scene.robot_motion = Some(([0.3, 0.0], 0.02));
     let frames = scene.render(90, 5);
-    let stream = track_scans(
-        &scans(&scene, &frames),
-        None,
-        &odom(&frames),
-        &LaserParams::default(),
-    )
-    .unwrap();
+    let stream = tracked_with_odometry(&scene, &frames);
     let by_time: HashMap<i64, &Sample> = stream.samples.iter().map(|x| (x.time_nanos, x)).collect();
     let near = |p: &Person, q: [f64; 2]| (p.values[1] - q[0]).hypot(p.values[2] - q[1]) < 0.5;
     let mut found = vec![(0usize, 0usize); n];
