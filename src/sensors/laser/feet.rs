@@ -19,6 +19,11 @@
 //! side (someone walking towards or away from the laser): it is kept as `merged`, to continue
 //! a foot of a tracked pedestrian; scored at least `leg_confirm_prob`, it is someone standing
 //! with the feet together and may start a foot of its own where no foot track is near.
+//!
+//! Beyond the range of the labelled legs the detector was trained on, a scanner as fine as
+//! its own sees a leg as 3-4 returns, which it doubts. With odometry such a shin-wide cluster
+//! is a leg as likely as not (`shapeless`), as a cluster of one or two returns always is, and
+//! becomes a walking person only by walking ([`super::pedestrians`]).
 
 use std::sync::OnceLock;
 
@@ -58,8 +63,8 @@ pub struct FootDetection {
 static FOREST: OnceLock<Forest> = OnceLock::new();
 
 /// A scanner at most this many times coarser than the leg detector's reference resolution
-/// counts as one of that resolution (0.35° against 0.42°: a 1,081-beam scanner's 0.25° and a
-/// 768-beam one's 0.35° do, a 0.5° one does not).
+/// counts as one of that resolution: with the shipped detector's 0.35°, scanners up to 0.42°
+/// (a 1,081-beam scanner's 0.25° and a 768-beam one's 0.35°, not a 0.5° one).
 const FINE_SCANNER: f64 = 1.2;
 
 /// The leg detector in use: one installed by [`install_leg_forest`], else the one engage
@@ -189,9 +194,9 @@ impl FeetDetector {
                 0.0
             };
             // Beyond the labelled range the detector has never seen a leg, and what it says of
-            // a few returns there is an extrapolation: a shin-wide cluster it doubts is, as one
-            // of two returns is, a leg as likely as not, and a walking person only once it has
-            // walked (`shapeless_walk_m`).
+            // a few returns there is an extrapolation: a shin-wide cluster it doubts is, like a
+            // cluster of one or two returns, a leg as likely as not, and a walking person only
+            // once it has walked (`shapeless_walk_m`).
             let shapeless = self.far_by_motion
                 && fine
                 && n >= 3

@@ -5,7 +5,9 @@
 //!    legs stays about constant and plausible. The space between legs is the sum of the
 //!    distances of both feet to the main direction vector, the sum of the two foot direction
 //!    vectors, drawn through the feet midpoint; that sum is the feet separation across the
-//!    walking direction;
+//!    walking direction. The mean leg score of its feet must reach `walk_confirm_prob`; a
+//!    candidate on a far foot the leg detector doubts (`shapeless`, with odometry only) must
+//!    also have walked `shapeless_walk_m`, about straight, since the pair was first seen;
 //! 3. a candidate that stands (slower than `init_min_speed_mps`) becomes a pedestrian when
 //!    both its feet were seen over the whole window, their distance stayed below
 //!    `stand_max_m`, and the leg detector scores both as legs (leg score at least
