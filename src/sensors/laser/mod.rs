@@ -33,6 +33,8 @@ pub mod tracker;
 pub mod train;
 
 #[cfg(test)]
+mod far_tests;
+#[cfg(test)]
 mod recording_tests;
 #[cfg(test)]
 mod tests;
